@@ -1,0 +1,7 @@
+"""Shared test set-up: offline, headless, and no telemetry, set before any test module imports mujoco or chromadb."""
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+os.environ.setdefault("HF_HUB_OFFLINE", "1")
+os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
