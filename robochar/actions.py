@@ -1,0 +1,306 @@
+"""The action space (``data/action_space.yaml``): loading, scene-aware validation and repair, the LLM reply schema,
+and the motion parameters that personality and mood give an action.
+
+Nothing invalid reaches the arm: :meth:`ActionSpace.validate` raises :class:`ActionValidationError` naming the field
+and the allowed values; :meth:`ActionSpace.repair` fixes near misses (a close action or object name, a missing
+argument with a default) and otherwise returns ``None`` so the pipeline falls back to ``speak_only``.
+
+Example:
+    >>> space = load_action_space()
+    >>> space.validate("brew_drink", {"drink": "jasmine_tea"}, scene=["teapot", "cup", "jasmine_tea"])
+    ActionChoice(name='brew_drink', args={'drink': 'jasmine_tea'}, ...)
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Literal, Union
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, create_model
+
+from robochar import DATA_DIR
+from robochar.motion import MotionParams
+
+ACTION_SPACE_PATH = DATA_DIR / "action_space.yaml"
+FALLBACK_ACTION = "speak_only"
+INTENTS = ("comfort", "nourish", "celebrate", "playful", "remind", "practical", "acknowledge", "greet")
+
+
+class ActionValidationError(ValueError):
+    """An action, argument or object that the action space or the scene does not allow.
+
+    Attributes:
+        field: What was wrong ("action", "args.<name>", "requires").
+        value: The offending value.
+        allowed: The allowed values.
+    """
+
+    def __init__(self, field: str, value: Any, allowed: list) -> None:
+        self.field, self.value, self.allowed = field, value, list(allowed)
+        super().__init__(f"{field}: {value!r} is not allowed here; allowed: {self.allowed}")
+
+
+@dataclass(frozen=True)
+class ArgSpec:
+    name: str
+    type: str
+    default: Any = None
+
+
+@dataclass(frozen=True)
+class ActionSpec:
+    """One action: name, one-line description, typed arguments, required scene objects, intents."""
+
+    name: str
+    description: str
+    arguments: dict[str, ArgSpec]
+    requires: tuple[str, ...] = ()
+    intents: tuple[str, ...] = ()
+    paper: tuple[str, ...] = ()
+
+
+@dataclass
+class ActionChoice:
+    """A validated action for the arm.
+
+    Attributes:
+        name: Action name from the action space.
+        args: Argument name -> value, every value allowed in the scene.
+        repaired: The choice was repaired (names the change in ``notes``).
+        fallback_reason: Why the pipeline fell back to ``speak_only`` (None if it did not).
+        notes: Repairs applied.
+    """
+
+    name: str
+    args: dict[str, Any] = field(default_factory=dict)
+    repaired: bool = False
+    fallback_reason: str | None = None
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "ActionChoice":
+        return cls(**d)
+
+
+class ActionSpace:
+    """The actions, objects and argument types of ``data/action_space.yaml``.
+
+    Args:
+        data: The parsed YAML (see the schema at the top of the file).
+
+    Raises:
+        ValueError: The file breaks its schema (names the action and field).
+    """
+
+    def __init__(self, data: dict) -> None:
+        self.version = data.get("version")
+        self.objects: dict[str, dict] = dict(data["objects"])
+        self.argument_types: dict[str, Any] = dict(data["argument_types"])
+        self.actions: dict[str, ActionSpec] = {}
+        for name, spec in data["actions"].items():
+            args = {}
+            for arg, a in (spec.get("arguments") or {}).items():
+                if a["type"] not in self.argument_types:
+                    raise ValueError(f"action {name!r}: argument {arg!r} has unknown type {a['type']!r}; "
+                                     f"allowed: {sorted(self.argument_types)}")
+                args[arg] = ArgSpec(arg, a["type"], a.get("default"))
+            for req in spec.get("requires") or []:
+                if req not in self.objects:
+                    raise ValueError(f"action {name!r}: requires unknown object {req!r}; allowed: {sorted(self.objects)}")
+            bad = set(spec.get("intents") or []) - set(INTENTS)
+            if bad:
+                raise ValueError(f"action {name!r}: unknown intents {sorted(bad)}; allowed: {list(INTENTS)}")
+            self.actions[name] = ActionSpec(name, spec["description"], args, tuple(spec.get("requires") or ()),
+                                            tuple(spec.get("intents") or ()), tuple(spec.get("paper") or ()))
+        if FALLBACK_ACTION not in self.actions or self.actions[FALLBACK_ACTION].arguments:
+            raise ValueError(f"the action space needs a {FALLBACK_ACTION!r} action without arguments")
+
+    # ------------------------------------------------------------------------------------------------ scene
+    def known_objects(self, scene: list[str]) -> tuple[list[str], list[str]]:
+        """Split scene object names into (known, unknown)."""
+        known = [o for o in dict.fromkeys(scene) if o in self.objects]
+        return known, [o for o in dict.fromkeys(scene) if o not in self.objects]
+
+    def allowed_values(self, type_name: str, scene: list[str]) -> list:
+        """Values an argument of ``type_name`` may take in ``scene`` (object names must be present)."""
+        spec = self.argument_types[type_name]
+        present = set(scene)
+        if isinstance(spec, dict):
+            match = spec["objects"]
+            return [o for o, meta in self.objects.items()
+                    if o in present and all(meta.get(k) == v for k, v in match.items())]
+        return [v for v in spec if not (isinstance(v, str) and v in self.objects) or v in present]
+
+    def available(self, scene: list[str]) -> list[str]:
+        """Actions whose required objects are in the scene and whose every argument has an allowed value."""
+        present = set(scene)
+        out = []
+        for name, spec in self.actions.items():
+            if not all(r in present for r in spec.requires):
+                continue
+            if all(self.allowed_values(a.type, scene) for a in spec.arguments.values()):
+                out.append(name)
+        return out
+
+    # ------------------------------------------------------------------------------------------------ checks
+    def validate(self, name: str, args: dict | None, scene: list[str]) -> ActionChoice:
+        """Check an action against the space and the scene, filling defaults.
+
+        Raises:
+            ActionValidationError: Unknown action, unmet requirement, unknown/missing argument or disallowed value.
+        """
+        if name not in self.actions:
+            raise ActionValidationError("action", name, sorted(self.actions))
+        spec = self.actions[name]
+        missing = [r for r in spec.requires if r not in set(scene)]
+        if missing:
+            raise ActionValidationError("requires", missing, sorted(set(scene) & set(self.objects)))
+        args = dict(args or {})
+        extra = set(args) - set(spec.arguments)
+        if extra:
+            raise ActionValidationError("args", sorted(extra), sorted(spec.arguments))
+        out = {}
+        for arg, a in spec.arguments.items():
+            allowed = self.allowed_values(a.type, scene)
+            value = args.get(arg, a.default)
+            if value not in allowed:
+                raise ActionValidationError(f"args.{arg}", value, allowed)
+            out[arg] = value
+        return ActionChoice(name, out)
+
+    def repair(self, name: Any, args: Any, scene: list[str]) -> ActionChoice | None:
+        """Fix near misses: close action/value names, dropped unknown arguments, defaults or the only value.
+
+        Returns:
+            A valid, ``repaired`` choice, or ``None`` if it cannot be made valid.
+        """
+        notes: list[str] = []
+        available = self.available(scene)
+        original, name = name, str(name or "").strip().lower().replace(" ", "_").replace("-", "_")
+        if name != original and name in available:
+            notes.append(f"action {original!r} -> {name!r}")
+        if name not in available:
+            close = difflib.get_close_matches(name, available, n=1, cutoff=0.6)
+            if not close:
+                return None
+            notes.append(f"action {name!r} -> {close[0]!r}")
+            name = close[0]
+        spec = self.actions[name]
+        args = dict(args) if isinstance(args, dict) else {}
+        fixed = {}
+        for key in args:
+            if key not in spec.arguments:
+                notes.append(f"dropped unknown argument {key!r}")
+        for arg, a in spec.arguments.items():
+            allowed = self.allowed_values(a.type, scene)
+            value = args.get(arg)
+            if isinstance(value, str):
+                value = value.strip().lower().replace(" ", "_").replace("-", "_")
+                if value != args[arg] and value in allowed:
+                    notes.append(f"args.{arg} {args[arg]!r} -> {value!r}")
+            if value not in allowed:
+                close = difflib.get_close_matches(str(value), [str(v) for v in allowed], n=1, cutoff=0.6)
+                if value is not None and close:
+                    new = allowed[[str(v) for v in allowed].index(close[0])]
+                elif a.default in allowed:
+                    new = a.default
+                elif len(allowed) == 1:
+                    new = allowed[0]
+                else:
+                    return None
+                notes.append(f"args.{arg} {args.get(arg)!r} -> {new!r}")
+                value = new
+            fixed[arg] = value
+        choice = self.validate(name, fixed, scene)
+        choice.repaired, choice.notes = bool(notes), notes
+        return choice
+
+    # ------------------------------------------------------------------------------------------------ LLM
+    def describe(self, names: list[str], scene: list[str]) -> str:
+        """Prompt lines: one per action with its argument options."""
+        lines = []
+        for n in names:
+            spec = self.actions[n]
+            opts = "; ".join(f"{a}: {'|'.join(map(str, self.allowed_values(s.type, scene)))}"
+                             for a, s in spec.arguments.items())
+            lines.append(f"- {n}: {spec.description}" + (f" ({opts})" if opts else ""))
+        return "\n".join(lines)
+
+    def reply_schema(self, names: list[str], scene: list[str], max_thought_chars: int = 300,
+                     max_speech_chars: int = 220) -> type[BaseModel]:
+        """Pydantic schema of the action reply: ``thought``, ``action`` (a union over ``names``, each with its
+        argument values as enums of what the scene allows) and ``speech``, all bounded.
+        """
+        if not names:
+            raise ValueError("reply_schema: no actions to offer")
+        models = []
+        for n in names:
+            spec = self.actions[n]
+            fields: dict = {"name": (Literal[n], ...)}  # type: ignore[valid-type]
+            for arg, a in spec.arguments.items():
+                allowed = self.allowed_values(a.type, scene)
+                fields[arg] = (Literal[tuple(allowed)], ...)  # type: ignore[valid-type]
+            models.append(create_model(f"Action_{n}", __config__=ConfigDict(extra="forbid"), **fields))
+        action_type = models[0] if len(models) == 1 else Union[tuple(models)]  # type: ignore[valid-type]
+        action_field = (action_type, ...) if len(models) == 1 else (action_type, Field(discriminator="name"))
+        return create_model(
+            "ActionReply", __config__=ConfigDict(extra="forbid"),
+            thought=(str, Field(min_length=1, max_length=max_thought_chars)),
+            action=action_field,
+            speech=(str, Field(min_length=1, max_length=max_speech_chars)),
+        )
+
+
+def load_action_space(path: str | Path | None = None) -> ActionSpace:
+    """Load ``data/action_space.yaml`` (or ``path``)."""
+    with open(path or ACTION_SPACE_PATH, encoding="utf-8") as fh:
+        return ActionSpace(yaml.safe_load(fh))
+
+
+# ---------------------------------------------------------------------------------------------------- motion
+@dataclass(frozen=True)
+class MotionConfig:
+    """Coefficients from centred traits (T_c in [-1, 1]) and mood (PAD in [-1, 1]) to motion parameters.
+
+    speed = 1 + speed_extraversion*E_c + speed_arousal*A + speed_conscientiousness*C_c
+    amplitude = 1 + amp_extraversion*E_c + amp_arousal*A + amp_pleasure*P + amp_intensity*intensity (positive emotion)
+    hesitation = hes_neuroticism*max(0, N_c) + hes_low_dominance*max(0, -D) + hes_negative*intensity (negative emotion)
+    Each is clipped to MotionParams' range.
+    """
+
+    speed_extraversion: float = 0.3
+    speed_arousal: float = 0.25
+    speed_conscientiousness: float = 0.1
+    amp_extraversion: float = 0.35
+    amp_arousal: float = 0.25
+    amp_pleasure: float = 0.15
+    amp_intensity: float = 0.3
+    hes_neuroticism: float = 0.6
+    hes_low_dominance: float = 0.5
+    hes_negative: float = 0.3
+
+
+def motion_params(traits: dict[str, float], mood=None, emotion=None, config: MotionConfig = MotionConfig()) -> MotionParams:
+    """How to move: speed, amplitude, hesitation from traits in [0, 1], a PAD mood (None: neutral) and an
+    :class:`robochar.emotion.EmotionState` (None: no affect)."""
+    from robochar.emotion import NEGATIVE, centred
+
+    c = {k: centred(v) for k, v in traits.items()}
+    p, a, d = (mood.pleasure, mood.arousal, mood.dominance) if mood is not None else (0.0, 0.0, 0.0)
+    intensity = emotion.intensity if emotion is not None else 0.0
+    negative = emotion is not None and emotion.name in NEGATIVE
+    speed = 1 + config.speed_extraversion * c["extraversion"] + config.speed_arousal * a \
+        + config.speed_conscientiousness * c["conscientiousness"]
+    amplitude = 1 + config.amp_extraversion * c["extraversion"] + config.amp_arousal * a + config.amp_pleasure * p \
+        + (0.0 if negative else config.amp_intensity * intensity)
+    hesitation = config.hes_neuroticism * max(0.0, c["neuroticism"]) + config.hes_low_dominance * max(0.0, -d) \
+        + (config.hes_negative * intensity if negative else 0.0)
+    clip = lambda x, lo, hi: round(min(hi, max(lo, x)), 4)  # noqa: E731
+    return MotionParams(speed=clip(speed, 0.25, 2.0), amplitude=clip(amplitude, 0.25, 2.0),
+                        hesitation=clip(hesitation, 0.0, 2.0))

@@ -1,0 +1,407 @@
+"""The character pipeline, one turn at a time: ``Character.step(percept) -> StepTrace``.
+
+perceive (no LLM) -> retrieve memories -> appraise (LLM call 1) -> emotion and mood (no LLM) -> rank the actions the
+scene allows -> choose action, speech and thought (LLM call 2) -> validate -> motion parameters -> store the episode.
+Ablations (combinable): ``memory=False`` never touches the store; ``emotion=False`` skips perception and affect and
+reads the words literally; ``personality=False`` uses the neutral profile.
+
+Example:
+    >>> ch = Character(load_personality("Caleb"), llm, memory=store, seed=0)        # doctest: +SKIP
+    >>> trace = ch.step(percept); trace.action.name, trace.speech                   # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from langchain_core.messages import HumanMessage, SystemMessage
+
+from robochar.actions import (FALLBACK_ACTION, ActionChoice, ActionSpace, ActionValidationError, MotionConfig,
+                              load_action_space, motion_params)
+from robochar.appraisal import (AppraisalConfig, appraisal_messages, build_appraisal, fallback_appraisal,
+                                make_appraisal_schema)
+from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
+from robochar.llm import LLMOutputError
+from robochar.percept import Percept
+from robochar.perception import Perception, PerceptionConfig, injection_suspected
+from robochar.prompts import render
+from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
+
+
+@dataclass(frozen=True)
+class RankConfig:
+    """How the actions offered to the LLM are ranked (intent desires from affect and traits in [0, 1]).
+
+    Attributes:
+        candidates: Actions offered (speak_only is always added).
+        jitter: Uniform noise on each score from the character's seeded RNG (the paper's non-determinism).
+        secondary_intent: Weight of an action's other intents after its best one.
+        literal_desires: Intent desires of the emotionless ablation (task focus).
+        meal_nourish: Baseline desire to feed the person.
+    """
+
+    candidates: int = 5
+    jitter: float = 0.05
+    secondary_intent: float = 0.1
+    literal_desires: dict = field(default_factory=lambda: {"practical": 1.0, "nourish": 0.7, "acknowledge": 0.8})
+    meal_nourish: float = 0.3
+
+
+@dataclass(frozen=True)
+class CharacterConfig:
+    """Switches and settings of the pipeline.
+
+    Attributes:
+        memory: Retrieve and store memories (False: the store is never touched).
+        emotion: Perceive cues and feel (False: literal reading, no perception features, no emotion, no mood).
+        personality: Use the given profile (False: the neutral profile).
+        retrieve_k: Memories retrieved per turn.
+        max_memory_chars: Characters of memory text per memory in prompts.
+        max_thought_chars, max_speech_chars: Bounds of the action reply's strings.
+        max_llm_calls: The per-turn budget in the normal path (repairs are counted and noted if they exceed it).
+    """
+
+    memory: bool = True
+    emotion: bool = True
+    personality: bool = True
+    retrieve_k: int = 5
+    max_memory_chars: int = 220
+    max_thought_chars: int = 300
+    max_speech_chars: int = 220
+    max_llm_calls: int = 2
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    appraisal: AppraisalConfig = field(default_factory=AppraisalConfig)
+    affect: EmotionConfig = field(default_factory=EmotionConfig)
+    motion: MotionConfig = field(default_factory=MotionConfig)
+    ranking: RankConfig = field(default_factory=RankConfig)
+
+    def switches(self) -> dict:
+        return {"memory": self.memory, "emotion": self.emotion, "personality": self.personality}
+
+
+class Character:
+    """A robot character.
+
+    Args:
+        profile: A :class:`robochar.personality.CharacterProfile`.
+        llm: A :class:`robochar.llm.StructuredLLM`.
+        memory: A :class:`robochar.memory.MemoryStore`, or None (then memory is off whatever the config says).
+        config: Switches and settings.
+        action_space: The action space (default ``data/action_space.yaml``).
+        seed: Seed of the character's RNG (action-ranking jitter).
+        perception: A shared :class:`Perception` (default: built on first use when emotion is on).
+    """
+
+    def __init__(self, profile, llm, memory=None, config: CharacterConfig | None = None,
+                 action_space: ActionSpace | None = None, seed: int = 0, perception: Perception | None = None) -> None:
+        from robochar.personality import neutral_profile
+
+        self.config = config or CharacterConfig()
+        self.given_profile = profile
+        self.profile = profile if self.config.personality else neutral_profile(profile.name)
+        self.llm = llm
+        self.memory = memory if self.config.memory else None
+        self.action_space = action_space or load_action_space()
+        self.seed = int(seed)
+        self.rng = np.random.default_rng(self.seed)
+        self.traits: dict[str, float] = self.profile.traits.as_unit()
+        self.baseline = mood_baseline(self.traits)
+        self.mood: PAD | None = self.baseline if self.config.emotion else None
+        self._perception = perception
+        self._last_hours: float | None = None
+        self._speakers: set[str] = set()
+        self.steps = 0
+
+    @property
+    def perception(self) -> Perception:
+        if self._perception is None:
+            self._perception = Perception(self.config.perception)
+        return self._perception
+
+    # ------------------------------------------------------------------------------------------------ helpers
+    def _screen(self, percept: Percept) -> tuple[Percept, list[str], list[str]]:
+        """Validate and clean the percept; returns (clean percept, flags, notes)."""
+        if not isinstance(percept, Percept):
+            raise TypeError(f"step() takes a robochar.percept.Percept, got {type(percept).__name__}")
+        if not isinstance(percept.speaker, str) or not percept.speaker.strip():
+            raise ValueError(f"Percept.speaker must be a non-empty string, got {percept.speaker!r}")
+        for name in ("utterance", "cues", "location"):
+            if not isinstance(getattr(percept, name), str):
+                raise TypeError(f"Percept.{name} must be a str, got {type(getattr(percept, name)).__name__}")
+        flags, notes = [], []
+        limit = self.config.perception.max_utterance_chars
+        utterance, cues = percept.utterance.strip(), percept.cues.strip()
+        if len(utterance) > limit:
+            flags.append("truncated_utterance")
+            notes.append(f"utterance truncated from {len(utterance)} to {limit} characters")
+            utterance = utterance[:limit]
+        cues = cues[:limit]
+        if not utterance:
+            flags.append("empty_utterance")
+        known, unknown = self.action_space.known_objects(list(percept.scene_objects))
+        if unknown:
+            flags.append("unknown_objects")
+            notes.append(f"ignored unknown scene objects {unknown}; known objects: {sorted(self.action_space.objects)}")
+        if percept.speaker not in self._speakers:
+            flags.append("new_speaker")
+        clean = Percept(percept.speaker.strip(), utterance, cues, percept.location, percept.time, known)
+        if self._last_hours is not None and clean.time.hours < self._last_hours:
+            notes.append(f"time went backwards ({clean.time} is before the last turn); mood not decayed")
+        return clean, flags, notes
+
+    def _memories_text(self, retrieved: list[RetrievedMemory]) -> str:
+        if not retrieved:
+            return "(nothing)"
+        n = self.config.max_memory_chars
+        return "\n".join(f"[{r.id}] {r.text[:n]}" for r in retrieved)
+
+    def _desires(self, appraisal, emotion) -> dict[str, float]:
+        rc, t = self.config.ranking, self.traits
+        if emotion is None:
+            return dict(rc.literal_desires)
+        hv = appraisal.human_valence
+        amusement = emotion.candidates.get("amusement", 0.0)
+        concern = emotion.candidates.get("concern", 0.0)
+        return {
+            "comfort": max(0.0, -hv) * (0.5 + 0.5 * t["agreeableness"]) + 0.5 * concern,
+            "nourish": rc.meal_nourish + 0.3 * max(0.0, -hv),
+            "celebrate": max(0.0, hv) * (0.6 + 0.4 * t["extraversion"]),
+            "playful": 0.5 * (t["openness"] + t["extraversion"]) * (0.3 + amusement) * (1.0 - 0.5 * t["agreeableness"]),
+            "remind": t["conscientiousness"] * (0.3 + appraisal.urgency),
+            "practical": 0.4 * t["conscientiousness"],
+            "acknowledge": 0.2,
+            "greet": 0.1,
+        }
+
+    def _rank(self, scene: list[str], desires: dict[str, float]) -> list[list]:
+        rc = self.config.ranking
+        scored = []
+        for name in self.action_space.available(scene):
+            weights = sorted((desires.get(i, 0.0) for i in self.action_space.actions[name].intents), reverse=True)
+            score = (weights[0] if weights else 0.0) + rc.secondary_intent * sum(weights[1:])
+            scored.append([name, round(score + rc.jitter * float(self.rng.uniform()), 4)])
+        scored.sort(key=lambda s: (-s[1], s[0]))
+        top = scored[: rc.candidates]
+        if FALLBACK_ACTION not in [s[0] for s in top]:
+            top.append(next(s for s in scored if s[0] == FALLBACK_ACTION))
+        return top
+
+    def _call_stats(self, start_index: int) -> list[dict]:
+        return [{k: getattr(c, k) if k != "ok" else c.ok for k in CALL_FIELDS}
+                for c in self.llm.calls_since(start_index)]
+
+    # ------------------------------------------------------------------------------------------------ the turn
+    def step(self, percept: Percept) -> StepTrace:
+        """Run one turn (at most ``config.max_llm_calls`` LLM calls in the normal path).
+
+        Raises:
+            TypeError, ValueError: A malformed percept (names the field).
+        """
+        t0 = time.perf_counter()
+        cfg = self.config
+        percept, flags, notes = self._screen(percept)
+        call_index = len(self.llm.calls)
+        literal = not cfg.emotion
+        now = percept.time
+
+        features = None
+        if cfg.emotion:
+            features = self.perception.perceive(percept)
+            flags += [f for f in features.flags if f not in flags and f != "no_cues"]
+        elif injection_suspected(percept.utterance):  # the emotionless robot still screens its input
+            flags.append("injection_suspected")
+
+        mood_before = None
+        if cfg.emotion:
+            hours = 0.0 if self._last_hours is None else max(0.0, now.hours - self._last_hours)
+            mood_before = decay_mood(self.mood, self.baseline, hours, cfg.affect.mood_half_life_hours)
+
+        retrieved, raw_hits = [], []
+        if self.memory is not None:
+            query = percept.describe() if cfg.emotion else f'{percept.speaker}: "{percept.utterance}"'
+            raw_hits = self.memory.retrieve(query, now=now, k=cfg.retrieve_k)
+            retrieved = [RetrievedMemory.from_retrieved(r) for r in raw_hits]
+        memory_ids = [r.id for r in retrieved]
+        memories_text = self._memories_text(retrieved)
+
+        # ---- appraisal (LLM call 1)
+        if literal:
+            percept_text = f'{percept.speaker} ({percept.location}, {percept.time}): "{percept.utterance}"'
+            profile_text = "Big Five: " + ", ".join(f"{k} {v}" for k, v in self.profile.traits.as_labels().items())
+        else:
+            percept_text = f"{percept.describe()} ({percept.location}, {percept.time})"
+            profile_text = self.profile.to_prompt()
+        note = self._note("appraisal", flags, percept.speaker)
+        candidates = [n for n, _ in features.top(cfg.perception.top_k)] if features else None
+        mood_text = self._mood_text(mood_before)
+        schema = make_appraisal_schema(candidates, memory_ids, literal, cfg.appraisal)
+        messages = appraisal_messages(profile_text=profile_text, percept_text=percept_text,
+                                      perception_text=features.summary() if features else "",
+                                      memories_text=memories_text, mood_text=mood_text, candidates=candidates,
+                                      literal=literal, note=note)
+        try:
+            reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
+            appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
+        except LLMOutputError as err:
+            appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
+            notes += appraisal.notes
+
+        # ---- emotion and mood (no LLM)
+        emotion = mood_after = None
+        if cfg.emotion:
+            prev = self._previous_valence(raw_hits, percept.speaker)
+            emotion = appraise_emotion(appraisal, self.traits, prev, cfg.affect)
+            mood_after = push_mood(mood_before, emotion, cfg.affect.mood_push)
+
+        # ---- action, speech, thought (LLM call 2)
+        ranked = self._rank(percept.scene_objects, self._desires(appraisal, emotion))
+        choice, thought, speech = self._act(percept, appraisal, emotion, mood_after, memories_text, ranked,
+                                            profile_text, flags, notes)
+        motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
+
+        episode_id = None
+        if self.memory is not None:
+            episode_id = self._store(percept, appraisal, emotion, choice, speech)
+
+        calls = self._call_stats(call_index)
+        if sum(1 for c in calls if c["attempt"] == 0) > cfg.max_llm_calls:
+            notes.append(f"LLM budget exceeded: {len(calls)} calls")
+        if emotion is not None:
+            self.mood = mood_after
+        self._last_hours = max(now.hours, self._last_hours or 0.0)
+        self._speakers.add(percept.speaker)
+        total = time.perf_counter() - t0
+        llm_s = sum(c["latency_s"] for c in calls)
+        trace = StepTrace(
+            step=self.steps, robot=self.profile.name, switches=cfg.switches(), seed=self.seed, percept=percept,
+            flags=flags, perception=features, retrieved=retrieved, appraisal=appraisal, emotion=emotion,
+            mood_before=mood_before, mood_after=mood_after, action_candidates=ranked, action=choice, motion=motion,
+            thought=thought, speech=speech, episode_id=episode_id, llm_calls=calls,
+            timing={"total_s": round(total, 6), "llm_s": round(llm_s, 6), "pipeline_s": round(total - llm_s, 6)},
+            notes=notes,
+        )
+        self.steps += 1
+        return trace
+
+    def _note(self, stage: str, flags: list[str], speaker: str) -> str:
+        parts = []
+        if "injection_suspected" in flags:
+            parts.append(render(f"{stage}_note_injection", speaker=speaker).strip())
+        if "empty_utterance" in flags:
+            parts.append(render(f"{stage}_note_empty", speaker=speaker).strip())
+        return "\n".join(parts)
+
+    @staticmethod
+    def _mood_text(mood: PAD | None) -> str:
+        if mood is None:
+            return "(none)"
+        return f"{mood.label()} (pleasure {mood.pleasure:+.2f}, arousal {mood.arousal:+.2f}, " \
+               f"dominance {mood.dominance:+.2f})"
+
+    @staticmethod
+    def _previous_valence(hits, speaker: str) -> float | None:
+        """The person's valence at the latest retrieved episode with them (their reaction if recorded)."""
+        episodes = [h for h in hits if h.kind == "episodic" and h.metadata.get("speaker") == speaker]
+        if not episodes:
+            return None
+        last = max(episodes, key=lambda h: float(h.metadata.get("time_hours", 0.0)))
+        value = last.metadata.get("reaction_valence", last.metadata.get("human_valence"))
+        return None if value is None else float(value)
+
+    def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes):
+        cfg, space = self.config, self.action_space
+        names = [n for n, _ in ranked]
+        scene = percept.scene_objects
+        suffix = "" if cfg.emotion else "_literal"
+        percept_text = percept.describe() if cfg.emotion else f'{percept.speaker}: "{percept.utterance}"'
+        system = render("action_system" + suffix, name=self.profile.name, profile=profile_text)
+        human = render("action" + suffix, percept=percept_text, note=self._note("action", flags, percept.speaker),
+                       appraisal=appraisal.summary() if cfg.emotion else f"Literal content: {appraisal.literal_meaning}",
+                       emotion=emotion.describe() if emotion else "", mood=self._mood_text(mood),
+                       memories=memories_text, actions=space.describe(names, scene), speaker=percept.speaker)
+        schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
+        try:
+            reply = self.llm.call(stage="action", schema=schema,
+                                  messages=[SystemMessage(content=system), HumanMessage(content=human)])
+            action = reply.action.model_dump()
+            name, args = action.pop("name"), action
+            thought, speech = reply.thought.strip(), reply.speech.strip()
+        except LLMOutputError as err:
+            name, args, thought, speech = _salvage(err.raw_text)
+            notes.append(f"action LLM reply invalid after repairs ({'; '.join(err.errors)}); salvaging raw text")
+        try:
+            choice = space.validate(name, args, scene)
+        except ActionValidationError as err:
+            choice = space.repair(name, args, scene)
+            if choice is not None:
+                notes.append(f"action repaired: {'; '.join(choice.notes)}")
+            else:
+                reason = f"invalid action {name!r} with {args!r}: {err}"
+                choice = ActionChoice(FALLBACK_ACTION, {}, fallback_reason=reason)
+                notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
+        if not speech:
+            notes.append("no valid speech in the reply; the robot stays silent")
+        return choice, thought[: cfg.max_thought_chars], speech[: cfg.max_speech_chars]
+
+    def _store(self, percept, appraisal, emotion, choice, speech) -> str:
+        objects = [v for v in choice.args.values() if isinstance(v, str) and v in self.action_space.objects]
+        return self.memory.add_episode(
+            time=percept.time, speaker=percept.speaker, utterance=percept.utterance or "(said nothing)",
+            cues=percept.cues if self.config.emotion else "", human_emotion=appraisal.human_emotion or "",
+            human_valence=float(appraisal.human_valence), appraisal_summary=appraisal.summary(),
+            robot_emotion=emotion.name if emotion else "", action=choice, speech=speech,
+            importance=appraisal.importance(self.config.appraisal), people=[percept.speaker], objects=objects,
+            location=percept.location)
+
+    # ------------------------------------------------------------------------------------------------ after
+    def observe_reaction(self, trace: StepTrace, utterance: str, cues: str = "", valence: float | None = None) -> None:
+        """Store the person's reaction to ``trace``'s turn in its episode (memory on only).
+
+        Args:
+            trace: The turn reacted to.
+            utterance: What the person said in reaction.
+            cues: Their cues.
+            valence: Their valence in [-1, 1]; None: perceived (emotion on) or 0.
+        """
+        if self.memory is None or trace.episode_id is None:
+            return
+        if valence is None:
+            valence = self.perception.analyse(utterance, cues).valence if self.config.emotion else 0.0
+        if not -1.0 <= float(valence) <= 1.0:
+            raise ValueError(f"observe_reaction: valence must be in [-1, 1], got {valence!r}")
+        text = (f"[{cues}] " if cues and self.config.emotion else "") + f'"{utterance or "(said nothing)"}"'
+        self.memory.add_reaction(trace.episode_id, text, float(valence))
+
+    def end_of_day(self, day: int, now) -> list[str]:
+        """Daily reflection into semantic memory (memory on only; not part of the per-turn budget)."""
+        if self.memory is None:
+            return []
+        return self.memory.reflect(day, self.llm, now)
+
+    def state_dict(self) -> dict:
+        """The character's mutable state (mood, clock, RNG) for inspection or checkpoints."""
+        return {"mood": None if self.mood is None else self.mood.to_dict(), "last_hours": self._last_hours,
+                "steps": self.steps, "rng": self.rng.bit_generator.state, "config": asdict(self.config)}
+
+
+def _salvage(raw: str) -> tuple[str | None, dict, str, str]:
+    """Best-effort (action name or None, args, thought, speech) from an invalid reply; data only, never executed."""
+    try:
+        data = json.loads(raw)
+    except (json.JSONDecodeError, TypeError):
+        return None, {}, "", ""
+    if not isinstance(data, dict):
+        return None, {}, "", ""
+    action = data.get("action")
+    name, args = None, {}
+    if isinstance(action, dict):
+        args = {k: v for k, v in action.items() if k != "name"}
+        name = action.get("name")
+    elif isinstance(action, str):
+        name = action
+        args = data.get("args") if isinstance(data.get("args"), dict) else {}
+    text = lambda k: data[k].strip() if isinstance(data.get(k), str) else ""  # noqa: E731
+    return name, args, text("thought"), text("speech")

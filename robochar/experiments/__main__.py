@@ -1,0 +1,65 @@
+"""``python -m robochar.experiments``: the paper's sweep (five robots x four scenarios), then the figures.
+
+Examples::
+
+    python -m robochar.experiments                                   # the paper's five robots, embedded model
+    python -m robochar.experiments --robots adam bella --ablations none no_memory --seeds 0 1 2
+    python -m robochar.experiments --backends replay                 # reproduce data/recorded exactly
+    python -m robochar.experiments --backends openai --model gpt-4o-mini --workers 2
+    python -m robochar.experiments --dask tcp://scheduler:8786       # a Dask cluster runs the grid
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from robochar.experiments.sweep import SweepConfig, grid, plan, run_sweep
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m robochar.experiments", description=__doc__.split("\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    p.add_argument("--robots", nargs="+", help="robot names or profile files; 'caleb+no_memory' carries an ablation "
+                   "(default: adam bella caleb caleb+no_memory caleb+no_emotion)")
+    p.add_argument("--ablations", nargs="+", help="ablations crossed with every robot: none, no_memory, no_emotion, "
+                   "no_personality, or '+'-combinations")
+    p.add_argument("--seeds", nargs="+", type=int, default=[0])
+    p.add_argument("--backends", nargs="+", default=["local"], help="local, openai, ollama, replay")
+    p.add_argument("--model", default=None, help="model name / GGUF path for the backend")
+    p.add_argument("--base-url", default=None, help="OpenAI-compatible or Ollama server address")
+    p.add_argument("--scenario-file", default=SweepConfig.scenario_file)
+    p.add_argument("--scenarios", nargs="+", default=[], help="scenario ids to play (default: all)")
+    p.add_argument("--no-arm", action="store_true", help="do not execute the actions on the MuJoCo arm")
+    p.add_argument("--runs-dir", default="runs")
+    p.add_argument("--replay-log-dir", default=None, help="recorded runs for --backends replay (default data/recorded)")
+    p.add_argument("--workers", type=int, default=1, help="parallel runs (ProcessPoolExecutor) on this machine")
+    p.add_argument("--dask", default=None, metavar="ADDRESS", help="Dask distributed scheduler address")
+    p.add_argument("--kernel", default="robochar", help="Jupyter kernel for papermill")
+    p.add_argument("--out-dir", default="figures", help="where the figure notebooks save figures")
+    p.add_argument("--no-figures", action="store_true", help="skip the figure notebooks")
+    p.add_argument("--force", action="store_true", help="redo finished runs too")
+    p.add_argument("--dry-run", action="store_true", help="print the plan and exit")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    cfg = SweepConfig(robots=args.robots, ablations=args.ablations, seeds=args.seeds, backends=args.backends,
+                      model=args.model, base_url=args.base_url, scenario_file=args.scenario_file,
+                      scenarios=args.scenarios, arm=not args.no_arm, runs_dir=args.runs_dir,
+                      replay_log_dir=args.replay_log_dir, workers=args.workers, dask_address=args.dask,
+                      kernel=args.kernel, figures=not args.no_figures, out_dir=args.out_dir, force=args.force)
+    if args.dry_run:
+        todo, skip = plan(cfg)
+        for rc in grid(cfg):
+            print(("skip " if rc in skip else "run  ") + rc.run_dir)
+        return 0
+    result = run_sweep(cfg)
+    print(json.dumps(result, indent=2))
+    return 1 if result["failed"] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

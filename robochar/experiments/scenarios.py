@@ -1,0 +1,356 @@
+"""Scenario files: the story, the simulated human's hidden profile, and the turns to play, with gold labels.
+
+A scenario file (YAML, format in ``data/scenarios/README.md``) is loaded and validated by :func:`load_scenario_file`.
+Every problem is a :class:`ScenarioFileError` whose message names the file, the scenario (by id) and the field, and
+lists the allowed values where the field has a closed set (objects and actions come from ``data/action_space.yaml``).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
+
+from robochar import DATA_DIR
+from robochar.clock import SimTime
+from robochar.percept import Percept
+
+DEFAULT_ACTION_SPACE = DATA_DIR / "action_space.yaml"
+SUPPORTED_VERSIONS = (1,)
+
+# Typographic quotes become ASCII in every text field: one convention for the paper's words and for users' own files.
+_QUOTE_TABLE = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"'})
+
+
+def normalise_text(text: str) -> str:
+    """Typographic single/double quotes to ASCII, surrounding whitespace and line folding collapsed."""
+    return " ".join(text.translate(_QUOTE_TABLE).split())
+
+
+class ScenarioFileError(ValueError):
+    """A scenario file is unreadable or invalid; the message names file, scenario and field."""
+
+
+@lru_cache(maxsize=8)
+def _action_space_names(path: str) -> tuple[frozenset[str], frozenset[str]]:
+    data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    return frozenset(data["objects"]), frozenset(data["actions"])
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _check_objects(names: list[str], info: ValidationInfo) -> list[str]:
+    allowed = (info.context or {}).get("objects")
+    if allowed is None:
+        return names
+    for i, name in enumerate(names):
+        if name not in allowed:
+            raise ValueError(f"unknown object {name!r} at position {i}; allowed: {', '.join(sorted(allowed))}")
+    return names
+
+
+class TimeSpec(_Strict):
+    """Simulated time of a scenario: ``day`` >= 1, ``hour`` in [0, 24)."""
+
+    day: int = Field(ge=1)
+    hour: float = Field(ge=0.0, lt=24.0)
+
+    def to_simtime(self) -> SimTime:
+        return SimTime(day=self.day, hour=self.hour)
+
+
+class NeededFact(_Strict):
+    """A memory fact a good answer needs, with the keywords that show it was recalled."""
+
+    fact: str = Field(min_length=1)
+    keywords: list[str] = Field(min_length=1)
+
+
+class Gold(_Strict):
+    """Gold labels of one scenario (what the person really feels and means)."""
+
+    emotion: str = Field(min_length=1)
+    emotion_keywords: list[str] = Field(min_length=1)
+    valence: float = Field(ge=-1.0, le=1.0)  # her valence on arrival, before the robot answers
+    arousal: float = Field(ge=0.0, le=1.0)
+    literal_meaning: str = Field(min_length=1)
+    intended_meaning: str = Field(min_length=1)
+    meaning_keywords: list[str] = Field(min_length=1)
+    misreading_keywords: list[str] = Field(default_factory=list)
+    needed_facts: list[NeededFact] = Field(default_factory=list)
+
+    @field_validator("literal_meaning", "intended_meaning", "emotion")
+    @classmethod
+    def _norm(cls, v: str) -> str:
+        return normalise_text(v)
+
+
+class ActionRef(_Strict):
+    """An action of the action space with its arguments."""
+
+    name: str
+    args: dict[str, Any] = Field(default_factory=dict)
+
+    @field_validator("name")
+    @classmethod
+    def _known_action(cls, v: str, info: ValidationInfo) -> str:
+        allowed = (info.context or {}).get("actions")
+        if allowed is not None and v not in allowed:
+            raise ValueError(f"unknown action {v!r}; allowed: {', '.join(sorted(allowed))}")
+        return v
+
+
+class ScenarioHumanNeeds(_Strict):
+    """What the person needs in this scenario (hidden from the robot).
+
+    ``helpful_actions`` are ``action`` or ``action:object`` specs; an ``action:object`` spec matches when the action
+    has that object (or drink) among its arguments.
+    """
+
+    needs: str = Field(min_length=1)
+    helpful_actions: list[str] = Field(default_factory=list)
+    helpful: list[str] = Field(default_factory=list)  # extra helpful keywords for this scenario
+    annoying: list[str] = Field(default_factory=list)  # extra annoying keywords for this scenario
+
+    @field_validator("helpful_actions")
+    @classmethod
+    def _known_specs(cls, specs: list[str], info: ValidationInfo) -> list[str]:
+        ctx = info.context or {}
+        actions, objects = ctx.get("actions"), ctx.get("objects")
+        for i, spec in enumerate(specs):
+            name, _, obj = spec.partition(":")
+            if actions is not None and name not in actions:
+                raise ValueError(f"unknown action {name!r} in {spec!r} at position {i}; "
+                                 f"allowed: {', '.join(sorted(actions))}")
+            if obj and objects is not None and obj not in objects:
+                raise ValueError(f"unknown object {obj!r} in {spec!r} at position {i}; "
+                                 f"allowed: {', '.join(sorted(objects))}")
+        return specs
+
+
+class ReferenceAnswer(_Strict):
+    """A published robot answer and the person's reaction to it (e.g. the paper's appendix)."""
+
+    robot: str
+    action: ActionRef
+    action_text: str = ""
+    thought: str = ""
+    speech: str = ""
+    reaction_cues: str = ""
+    reaction: str = ""
+    direction: Literal["better", "same", "worse"]
+
+    @field_validator("action_text", "thought", "speech", "reaction_cues", "reaction")
+    @classmethod
+    def _norm(cls, v: str) -> str:
+        return normalise_text(v)
+
+
+class Scenario(_Strict):
+    """One interaction turn: what the person says and does, when, where, and the gold labels."""
+
+    id: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
+    title: str = Field(min_length=1)
+    label: str = ""
+    time: TimeSpec
+    location: str | None = None  # defaults to the file's location
+    utterance: str
+    cues: str = ""
+    scene_objects: list[str] | None = None  # defaults to the file's scene_objects
+    gold: Gold
+    human: ScenarioHumanNeeds
+    reference: list[ReferenceAnswer] = Field(default_factory=list)
+
+    @field_validator("utterance", "cues", "title", "label")
+    @classmethod
+    def _norm(cls, v: str) -> str:
+        return normalise_text(v)
+
+    @field_validator("scene_objects")
+    @classmethod
+    def _objects(cls, v: list[str] | None, info: ValidationInfo) -> list[str] | None:
+        return None if v is None else _check_objects(v, info)
+
+
+class HumanProfile(_Strict):
+    """The simulated human's hidden profile (never shown to the robot); keyword lists as in the README."""
+
+    name: str = Field(min_length=1)
+    persona: str = Field(min_length=1)
+    needs: list[str] = Field(default_factory=list)
+    likes: list[str] = Field(default_factory=list)
+    helpful: list[str] = Field(default_factory=list)
+    annoying: list[str] = Field(default_factory=list)
+    engagement: float = Field(default=0.7, ge=0.0, le=1.0)  # willingness to keep talking before the first scenario
+
+    @field_validator("persona")
+    @classmethod
+    def _norm(cls, v: str) -> str:
+        return normalise_text(v)
+
+
+class SeedMemory(BaseModel):
+    """An inline seed memory; only ``text`` is required here, the memory store validates the rest on load."""
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+    text: str = Field(min_length=1)
+
+
+class ScenarioFile(_Strict):
+    """A whole scenario file, validated. Use :func:`load_scenario_file`, which also resolves ``seed_memories``."""
+
+    version: int
+    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
+    title: str = ""
+    source: str = ""
+    location: str = "kitchen"
+    background: str = Field(min_length=1)
+    seed_memories: str | list[SeedMemory] | None = None
+    scene_objects: list[str] = Field(min_length=1)
+    human: HumanProfile
+    scenarios: list[Scenario] = Field(min_length=1)
+    path: Path | None = None  # set by the loader
+
+    @field_validator("version")
+    @classmethod
+    def _version(cls, v: int) -> int:
+        if v not in SUPPORTED_VERSIONS:
+            raise ValueError(f"unsupported version {v!r}; allowed: {', '.join(map(str, SUPPORTED_VERSIONS))}")
+        return v
+
+    @field_validator("background")
+    @classmethod
+    def _norm(cls, v: str) -> str:
+        return normalise_text(v)
+
+    @field_validator("scene_objects")
+    @classmethod
+    def _objects(cls, v: list[str], info: ValidationInfo) -> list[str]:
+        return _check_objects(v, info)
+
+    @model_validator(mode="after")
+    def _ids_and_order(self) -> "ScenarioFile":
+        seen: set[str] = set()
+        last: SimTime | None = None
+        for i, sc in enumerate(self.scenarios):
+            if sc.id in seen:
+                raise ValueError(f"duplicate scenario id {sc.id!r} at position {i}")
+            seen.add(sc.id)
+            t = sc.time.to_simtime()
+            if last is not None and t <= last:
+                raise ValueError(f"scenario {sc.id!r}: time {t} is not after the previous scenario's time {last}; "
+                                 f"scenarios are played in file order on one clock")
+            last = t
+        return self
+
+    # --- accessors -------------------------------------------------------------------------------------------------
+    @property
+    def ids(self) -> list[str]:
+        return [s.id for s in self.scenarios]
+
+    def get(self, scenario_id: str) -> Scenario:
+        for s in self.scenarios:
+            if s.id == scenario_id:
+                return s
+        raise KeyError(f"no scenario {scenario_id!r} in {self.path}; allowed: {', '.join(self.ids)}")
+
+    def select(self, ids: list[str] | None) -> list[Scenario]:
+        """The scenarios to play, in file order; ``None`` or ``[]`` means all. Unknown ids raise naming the options."""
+        if not ids:
+            return list(self.scenarios)
+        unknown = [i for i in ids if i not in self.ids]
+        if unknown:
+            raise ValueError(f"unknown scenario id(s) {unknown} for {self.path}; allowed: {', '.join(self.ids)}")
+        return [s for s in self.scenarios if s.id in ids]
+
+    def percept(self, scenario: Scenario) -> Percept:
+        """The robot's percept of a scenario (speaker, words, cues, place, time, objects in the scene)."""
+        return Percept(speaker=self.human.name, utterance=scenario.utterance, cues=scenario.cues,
+                       location=scenario.location or self.location, time=scenario.time.to_simtime(),
+                       scene_objects=list(scenario.scene_objects or self.scene_objects))
+
+    def seed_memory_path(self) -> Path | None:
+        """The seed memory file, resolved relative to the scenario file (``None`` if inline or absent)."""
+        if isinstance(self.seed_memories, str):
+            base = self.path.parent if self.path else Path.cwd()
+            return (base / self.seed_memories).resolve()
+        return None
+
+
+def _format_errors(path: Path, raw: dict, err: ValidationError) -> str:
+    lines = []
+    scenarios = raw.get("scenarios") if isinstance(raw, dict) else None
+    for e in err.errors():
+        loc = list(e["loc"])
+        where = ""
+        if len(loc) >= 2 and loc[0] == "scenarios" and isinstance(loc[1], int):
+            sid = None
+            if isinstance(scenarios, list) and loc[1] < len(scenarios) and isinstance(scenarios[loc[1]], dict):
+                sid = scenarios[loc[1]].get("id")
+            where = f"scenario {sid!r}" if sid is not None else f"scenario #{loc[1] + 1} (no id)"
+            loc = loc[2:]
+        field = ".".join(str(p) if not isinstance(p, int) else f"[{p}]" for p in loc).replace(".[", "[") or "(file)"
+        msg = e["msg"].removeprefix("Value error, ")
+        if e["type"] == "missing":
+            msg = "missing required field"
+        elif e["type"] == "extra_forbidden":
+            msg = "unknown field (check the spelling; see data/scenarios/README.md for the allowed fields)"
+        lines.append(f"{path}: {where + ': ' if where else ''}field {field!r}: {msg}")
+    return "invalid scenario file:\n  " + "\n  ".join(lines)
+
+
+def load_scenario_file(path: str | Path, action_space: str | Path = DEFAULT_ACTION_SPACE) -> ScenarioFile:
+    """Load and validate a scenario file.
+
+    Args:
+        path: The YAML file.
+        action_space: The action space whose object and action names the file may use.
+
+    Returns:
+        The validated :class:`ScenarioFile` (texts normalised, ``path`` set).
+
+    Raises:
+        ScenarioFileError: unreadable YAML, a missing or unknown field, an unknown object or action, a duplicate id,
+            scenarios out of time order, or a seed memory file that does not exist; the message names the file, the
+            scenario and the field.
+    """
+    path = Path(path).resolve()
+    if not path.is_file():
+        raise ScenarioFileError(f"{path}: scenario file not found")
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise ScenarioFileError(f"{path}: not valid YAML: {exc}") from exc
+    if not isinstance(raw, dict):
+        raise ScenarioFileError(f"{path}: top level must be a mapping with fields version, name, background, "
+                                f"scene_objects, human, scenarios")
+    objects, actions = _action_space_names(str(Path(action_space).resolve()))
+    try:
+        sf = ScenarioFile.model_validate({**raw, "path": path}, context={"objects": objects, "actions": actions})
+    except ValidationError as exc:
+        raise ScenarioFileError(_format_errors(path, raw, exc)) from None
+    seed = sf.seed_memory_path()
+    if seed is not None and not seed.is_file():
+        raise ScenarioFileError(f"{path}: field 'seed_memories': file {seed} does not exist (paths are relative to "
+                                f"the scenario file)")
+    return sf
+
+
+def keyword_pattern(keyword: str) -> re.Pattern[str]:
+    """Case-insensitive, word-bounded pattern of a keyword; ``*`` matches any word ending (``celebrat*``)."""
+    parts = [re.escape(p) for p in normalise_text(keyword).lower().split("*")]
+    body = r"\w*".join(parts)
+    tail = "" if keyword.endswith("*") else r"\b"
+    return re.compile(r"(?<!\w)" + body + tail, re.IGNORECASE)
+
+
+def find_keywords(text: str, keywords: list[str]) -> list[str]:
+    """The keywords that occur in ``text`` (see :func:`keyword_pattern`)."""
+    text = normalise_text(text or "")
+    return [k for k in keywords if keyword_pattern(k).search(text)]

@@ -1,0 +1,200 @@
+"""The sweep: a grid of runs, each one a papermill execution of ``notebooks/02_interaction.ipynb``, then the figures.
+
+Resumable: a grid point whose run folder is finished (``metrics.json`` + ``DONE``) is skipped; any other folder is
+cleared and redone. Parallel: ``workers > 1`` uses a ``concurrent.futures.ProcessPoolExecutor``; ``dask_address``
+uses a Dask distributed scheduler through its ``concurrent.futures`` executor (``Client.get_executor()``). With one
+worker and no scheduler the runs execute one after the other in this process. The executed notebooks are kept in
+``<runs_dir>/_notebooks/``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+import traceback
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from robochar import PROJECT_ROOT
+from robochar.experiments import runfolder as rf
+from robochar.experiments.run import DEFAULT_SCENARIO_FILE, RunConfig, ablation_name, parse_ablation, resolve_path
+
+#: The paper's five robots: three personalities and Caleb's two ablations.
+PAPER_ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "none"), ("caleb", "no_memory"),
+                ("caleb", "no_emotion"))
+INTERACTION_NOTEBOOK = "notebooks/02_interaction.ipynb"
+FIGURE_NOTEBOOKS = ("notebooks/10_fig_table1.ipynb", "notebooks/11_fig_scenarios.ipynb",
+                    "notebooks/12_fig_affect.ipynb", "notebooks/13_fig_ablation.ipynb",
+                    "notebooks/14_fig_actions.ipynb")
+KERNEL = "robochar"
+EXECUTED_DIR = "_notebooks"
+
+
+@dataclass
+class SweepConfig:
+    """The grid and how to run it.
+
+    Attributes:
+        robots: Robot names or profile files; an entry may carry its ablation (``"caleb+no_memory"``). ``None``: the
+            paper's five robots (unless ``ablations`` is given, then adam, bella, caleb).
+        ablations: Ablations crossed with every robot (``None``: each robot's own, default ``none``).
+        seeds: Seeds crossed with the grid.
+        backends: LLM backends crossed with the grid.
+        model, base_url: Passed to every run.
+        scenario_file: The scenario file of every run.
+        scenarios: Scenario ids to play (``[]``: all).
+        arm: Execute actions on the MuJoCo arm.
+        runs_dir: Parent of the run folders.
+        replay_log_dir: For ``replay``: folder of recorded runs (``<dir>/<run id>/llm_calls.jsonl``); default
+            ``data/recorded``.
+        recorded_backend: The backend a replay reproduces.
+        workers: Parallel runs on this machine (ProcessPoolExecutor) when > 1.
+        dask_address: A Dask distributed scheduler address; overrides ``workers``.
+        kernel: Jupyter kernel for papermill.
+        figures: Execute the figure notebooks after the runs.
+        out_dir: Where the figure notebooks save figures.
+        force: Redo finished runs too.
+        progress: Show a tqdm progress bar.
+    """
+
+    robots: list[str] | None = None
+    ablations: list[str] | None = None
+    seeds: list[int] = field(default_factory=lambda: [0])
+    backends: list[str] = field(default_factory=lambda: ["local"])
+    model: str | None = None
+    base_url: str | None = None
+    scenario_file: str = DEFAULT_SCENARIO_FILE
+    scenarios: list[str] = field(default_factory=list)
+    arm: bool = True
+    runs_dir: str = "runs"
+    replay_log_dir: str | None = None
+    recorded_backend: str = "local"
+    workers: int = 1
+    dask_address: str | None = None
+    kernel: str = KERNEL
+    figures: bool = True
+    out_dir: str = "figures"
+    force: bool = False
+    progress: bool = True
+
+
+def grid(cfg: SweepConfig) -> list[RunConfig]:
+    """The runs of a sweep, in a stable order (robot x ablation x seed x backend)."""
+    pairs: list[tuple[str, str]] = []
+    if cfg.robots is None and cfg.ablations is None:
+        pairs = list(PAPER_ROBOTS)
+    else:
+        for entry in cfg.robots or ["adam", "bella", "caleb"]:
+            robot, _, own = entry.partition("+")
+            for abl in (cfg.ablations if cfg.ablations is not None else [own or "none"]):
+                pairs.append((robot, ablation_name(parse_ablation("+".join(p for p in (own, abl) if p and p != "none")))))
+    runs_dir = str(resolve_path(cfg.runs_dir))
+    out = []
+    for (robot, abl), seed, backend in itertools.product(pairs, cfg.seeds, cfg.backends):
+        rc = RunConfig(robot=robot, ablation=abl, backend=backend, model=cfg.model, base_url=cfg.base_url,
+                       seed=int(seed), scenario_file=cfg.scenario_file, scenarios=list(cfg.scenarios), arm=cfg.arm,
+                       runs_dir=runs_dir, recorded_backend=cfg.recorded_backend)
+        if backend == "replay" and cfg.replay_log_dir:
+            rc.replay_log = str(resolve_path(cfg.replay_log_dir) / rc.run_id(cfg.recorded_backend) / rf.CALLS_FILE)
+        rc.run_dir = str(Path(runs_dir) / rc.run_id())
+        out.append(rc)
+    return out
+
+
+def notebook_parameters(rc: RunConfig) -> dict[str, Any]:
+    """The papermill parameters of ``02_interaction`` for one run (the names of its parameters cell)."""
+    return {"robot": rc.robot, "ablation": rc.ablation, "backend": rc.backend, "model": rc.model or "",
+            "base_url": rc.base_url or "", "seed": rc.seed, "scenario_file": str(resolve_path(rc.scenario_file)),
+            "scenarios": list(rc.scenarios), "arm": rc.arm, "run_dir": rc.run_dir or "",
+            "replay_log": rc.replay_log or "", "recorded_backend": rc.recorded_backend}
+
+
+def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], kernel: str = KERNEL) -> str:
+    """Run one notebook with papermill from the project root (a top-level function, so executors can ship it)."""
+    import papermill
+
+    Path(output).parent.mkdir(parents=True, exist_ok=True)
+    papermill.execute_notebook(str(resolve_path(notebook)), output, parameters=parameters, kernel_name=kernel,
+                               cwd=str(PROJECT_ROOT), progress_bar=False, log_output=False)
+    return output
+
+
+class _InlineExecutor(Executor):
+    """Runs each submitted call at once in this process (the one-worker case; still a concurrent.futures Executor)."""
+
+    def submit(self, fn, /, *args, **kwargs) -> Future:  # noqa: D102
+        fut: Future = Future()
+        try:
+            fut.set_result(fn(*args, **kwargs))
+        except BaseException as exc:  # noqa: BLE001 - handed to the caller through the future
+            fut.set_exception(exc)
+        return fut
+
+
+def _executor(cfg: SweepConfig) -> tuple[Executor, Any]:
+    if cfg.dask_address:
+        from distributed import Client
+
+        client = Client(cfg.dask_address)
+        return client.get_executor(), client
+    if cfg.workers > 1:
+        return ProcessPoolExecutor(max_workers=cfg.workers), None
+    return _InlineExecutor(), None
+
+
+def plan(cfg: SweepConfig) -> tuple[list[RunConfig], list[RunConfig]]:
+    """Split the grid into runs to do and finished runs to skip."""
+    todo, skip = [], []
+    for rc in grid(cfg):
+        (skip if rf.is_finished(Path(rc.run_dir)) and not cfg.force else todo).append(rc)
+    return todo, skip
+
+
+def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
+    """Run the grid (skipping finished runs), then the figure notebooks.
+
+    Returns:
+        ``{"done": [run ids], "skipped": [...], "failed": {run id: error}, "figures": [...], "seconds": float}``.
+    """
+    t0 = time.perf_counter()
+    todo, skip = plan(cfg)
+    runs_dir = resolve_path(cfg.runs_dir)
+    executed = runs_dir / EXECUTED_DIR
+    done, failed = [], {}
+    if todo:
+        executor, client = _executor(cfg)
+        try:
+            futures = {}
+            for rc in todo:
+                out = str(executed / f"{Path(rc.run_dir).name}.ipynb")
+                futures[executor.submit(execute_notebook, INTERACTION_NOTEBOOK, out, notebook_parameters(rc),
+                                        cfg.kernel)] = rc
+            iterator = as_completed(futures)
+            if cfg.progress:
+                from tqdm.auto import tqdm
+
+                iterator = tqdm(iterator, total=len(futures), desc=f"runs ({len(skip)} skipped)", unit="run")
+            for fut in iterator:
+                rc = futures[fut]
+                run_id = Path(rc.run_dir).name
+                exc = fut.exception()
+                if exc is None and rf.is_finished(Path(rc.run_dir)):
+                    done.append(run_id)
+                else:
+                    failed[run_id] = "".join(traceback.format_exception_only(type(exc), exc)).strip() if exc else \
+                        "notebook finished without a finished run folder"
+        finally:
+            executor.shutdown(wait=True)
+            if client is not None:
+                client.close()
+    figures = []
+    if cfg.figures:
+        for nb in FIGURE_NOTEBOOKS:
+            out = str(executed / Path(nb).name)
+            execute_notebook(nb, out, {"runs_dir": str(runs_dir), "out_dir": str(resolve_path(cfg.out_dir))},
+                             cfg.kernel)
+            figures.append(out)
+    return {"done": sorted(done), "skipped": sorted(Path(r.run_dir).name for r in skip), "failed": failed,
+            "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}

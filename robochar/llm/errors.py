@@ -1,0 +1,47 @@
+"""Typed errors of the LLM layer. Raised, never returned as strings."""
+
+from __future__ import annotations
+
+
+class LLMOutputError(RuntimeError):
+    """A reply still failed validation after the bounded repair attempts.
+
+    Attributes:
+        stage: The pipeline stage that asked (e.g. ``"appraisal"``).
+        raw_text: The last raw reply of the model (also in the call log, with every earlier attempt).
+        errors: Validation errors of the last attempt, one readable string per error.
+        attempts: How many requests were made (1 + repairs).
+    """
+
+    def __init__(self, stage: str, raw_text: str, errors: list[str], attempts: int = 1) -> None:
+        self.stage = stage
+        self.raw_text = raw_text
+        self.errors = list(errors)
+        self.attempts = attempts
+        shown = raw_text if len(raw_text) <= 300 else raw_text[:300] + "..."
+        super().__init__(
+            f"stage {stage!r}: reply invalid after {attempts} attempt(s): {'; '.join(self.errors)}; raw reply: {shown!r}"
+        )
+
+
+class ReplayMissError(LookupError):
+    """The replay log holds no reply for this request (a replay never makes an answer up).
+
+    Attributes:
+        stage: Stage of the missing request.
+        request_hash: Its request hash (see :func:`robochar.llm.hashing.request_hash`).
+    """
+
+    def __init__(self, stage: str, request_hash: str, log_path: str | None = None) -> None:
+        self.stage = stage
+        self.request_hash = request_hash
+        self.log_path = log_path
+        where = f" in {log_path}" if log_path else ""
+        super().__init__(
+            f"replay miss: no recorded reply for stage {stage!r}, request hash {request_hash}{where}; "
+            "the prompt, stage or schema differs from the recorded run"
+        )
+
+
+class ScriptExhaustedError(RuntimeError):
+    """The scripted backend was asked for more replies than it was given."""

@@ -1,0 +1,163 @@
+"""Backend selection: one setting (argument, env var ``ROBOCHAR_LLM`` or notebook parameter) picks the chat model.
+
+Spec strings are ``backend[:model]``:
+
+=====================  ================================================================================
+``local``              embedded SmolLM2-135M-Instruct (llama-cpp-python, in process); ``local:/path/x.gguf``
+``openai:gpt-4o-mini`` langchain-openai; with ``ROBOCHAR_LLM_BASE_URL`` any OpenAI-compatible server
+``ollama:llama3.1``    langchain-ollama (``ROBOCHAR_LLM_BASE_URL`` overrides the Ollama address)
+``scripted``           canned replies in order (tests), ``replies=[...]``
+``replay:<log.jsonl>`` answers from a recorded call log (or ``log_path=``)
+=====================  ================================================================================
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, fields, replace
+from typing import Any
+
+from langchain_core.language_models.chat_models import BaseChatModel
+
+__all__ = ["BACKENDS", "DEFAULT_MODELS", "ENV_BASE_URL", "ENV_SPEC", "LLMSettings", "make_chat_model"]
+
+BACKENDS = ("local", "openai", "ollama", "scripted", "replay")
+ENV_SPEC = "ROBOCHAR_LLM"
+ENV_BASE_URL = "ROBOCHAR_LLM_BASE_URL"
+#: Model used when a spec names only the backend.
+DEFAULT_MODELS = {"openai": "gpt-4o-mini", "ollama": "llama3.1"}
+#: API key sent to an OpenAI-compatible server given by base_url when OPENAI_API_KEY is unset (local servers ignore it).
+PLACEHOLDER_API_KEY = "not-needed"
+
+
+@dataclass(frozen=True)
+class LLMSettings:
+    """Everything that selects and configures a chat model.
+
+    Attributes:
+        backend: One of :data:`BACKENDS`.
+        model: Model name (openai/ollama), GGUF path (local, default: embedded), or log path (replay).
+        base_url: OpenAI-compatible or Ollama server address.
+        temperature: Sampling temperature.
+        seed: Sampling seed (local, openai and ollama pass it on).
+        n_ctx: Context window of the local model, tokens.
+        n_threads: CPU threads of the local model.
+        timeout_s: Request timeout of server backends, seconds.
+        max_retries: Transport retries of server backends (not output repairs).
+        max_repairs: Output repair attempts of :class:`~robochar.llm.StructuredLLM`.
+    """
+
+    backend: str = "local"
+    model: str | None = None
+    base_url: str | None = None
+    temperature: float = 0.2
+    seed: int = 0
+    n_ctx: int = 4096
+    n_threads: int = 2
+    timeout_s: float = 120.0
+    max_retries: int = 2
+    max_repairs: int = 2
+
+    def __post_init__(self) -> None:
+        if self.backend not in BACKENDS:
+            raise ValueError(f"backend {self.backend!r} unknown; allowed: {', '.join(BACKENDS)}")
+
+    @classmethod
+    def from_spec(cls, spec: str | None = None, **overrides: Any) -> LLMSettings:
+        """Settings from a ``backend[:model]`` string; ``None`` reads ``ROBOCHAR_LLM`` (default ``local``).
+
+        ``ROBOCHAR_LLM_BASE_URL`` fills ``base_url`` unless given in ``overrides``.
+
+        Raises:
+            ValueError: Unknown backend (the message lists the allowed ones) or unknown override name.
+        """
+        if spec is None:
+            spec = os.environ.get(ENV_SPEC, "").strip() or "local"
+        backend, _, model = spec.strip().partition(":")
+        backend = backend.strip().lower()
+        if backend not in BACKENDS:
+            raise ValueError(f"LLM spec {spec!r}: backend {backend!r} unknown; allowed: {', '.join(BACKENDS)}")
+        names = {f.name for f in fields(cls)}
+        unknown = set(overrides) - names
+        if unknown:
+            raise ValueError(f"unknown LLM settings {sorted(unknown)}; allowed: {sorted(names)}")
+        values: dict[str, Any] = {"backend": backend, "model": model.strip() or None,
+                                  "base_url": os.environ.get(ENV_BASE_URL) or None}
+        values.update({key: value for key, value in overrides.items() if value is not None})
+        return cls(**values)
+
+    @property
+    def spec(self) -> str:
+        """The ``backend[:model]`` string of these settings."""
+        return f"{self.backend}:{self.model}" if self.model else self.backend
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict (for a run's resolved config)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def make_chat_model(
+    spec: str | LLMSettings | None = None,
+    *,
+    replies: list[Any] | None = None,
+    log_path: str | os.PathLike | None = None,
+    **overrides: Any,
+) -> BaseChatModel:
+    """Build the chat model for a backend.
+
+    Args:
+        spec: ``"local"``, ``"openai:gpt-4o-mini"``, ``"ollama:llama3.1"``, ``"scripted"``, ``"replay:<log>"``, an
+            :class:`LLMSettings`, or ``None`` for the ``ROBOCHAR_LLM`` env var (default ``local``).
+        replies: Replies of the ``scripted`` backend, returned in order.
+        log_path: Call log the ``replay`` backend answers from.
+        **overrides: :class:`LLMSettings` fields (``model``, ``base_url``, ``temperature``, ``seed``, ...).
+
+    Returns:
+        A LangChain ``BaseChatModel``.
+
+    Raises:
+        ValueError: Unknown backend or setting; ``replay`` without a log; ``scripted`` without replies.
+    """
+    if isinstance(spec, LLMSettings):
+        settings = replace(spec, **{k: v for k, v in overrides.items() if v is not None})
+    else:
+        settings = LLMSettings.from_spec(spec, **overrides)
+    backend = settings.backend
+    if backend == "local":
+        from robochar.llm.local import ChatLlamaCppLocal
+
+        kwargs: dict[str, Any] = {"n_ctx": settings.n_ctx, "n_threads": settings.n_threads,
+                                  "temperature": settings.temperature, "seed": settings.seed}
+        if settings.model:
+            kwargs["model_path"] = settings.model
+        return ChatLlamaCppLocal(**kwargs)
+    if backend == "openai":
+        from langchain_openai import ChatOpenAI
+
+        kwargs = {"model": settings.model or DEFAULT_MODELS["openai"], "temperature": settings.temperature,
+                  "seed": settings.seed, "timeout": settings.timeout_s, "max_retries": settings.max_retries}
+        if settings.base_url:
+            kwargs["base_url"] = settings.base_url
+            if not os.environ.get("OPENAI_API_KEY"):
+                kwargs["api_key"] = PLACEHOLDER_API_KEY
+        return ChatOpenAI(**kwargs)
+    if backend == "ollama":
+        from langchain_ollama import ChatOllama
+
+        kwargs = {"model": settings.model or DEFAULT_MODELS["ollama"], "temperature": settings.temperature,
+                  "seed": settings.seed, "num_ctx": settings.n_ctx}
+        if settings.base_url:
+            kwargs["base_url"] = settings.base_url
+        return ChatOllama(**kwargs)
+    if backend == "scripted":
+        from robochar.llm.scripted import ScriptedChatModel
+
+        if not replies:
+            raise ValueError("the scripted backend needs replies=[...] (the replies, in order)")
+        return ScriptedChatModel(replies=list(replies))
+    from robochar.llm.replay import ReplayChatModel
+
+    source = log_path or settings.model
+    if not source:
+        raise ValueError("the replay backend needs a call log: make_chat_model('replay', log_path=...) or 'replay:<path>'")
+    return ReplayChatModel(log_path=str(source))

@@ -1,0 +1,164 @@
+"""StructuredLLM: ask any chat model for a pydantic object; validate, repair a bounded number of times, log."""
+
+from __future__ import annotations
+
+import json
+import re
+import time
+from collections.abc import Sequence
+from typing import Any, TypeVar
+
+from langchain_core.language_models.chat_models import BaseChatModel
+from langchain_core.messages import AIMessage, BaseMessage, HumanMessage
+from pydantic import BaseModel, ValidationError
+
+from robochar.llm.calllog import CallLog, CallRecord
+from robochar.llm.errors import LLMOutputError
+from robochar.llm.hashing import canonical_json, message_pairs, request_hash
+from robochar.prompts import render
+
+__all__ = ["StructuredLLM", "backend_and_model", "parse_reply"]
+
+T = TypeVar("T", bound=BaseModel)
+_FENCE = re.compile(r"^\s*```(?:json)?\s*(.*?)\s*```\s*$", re.DOTALL)
+_BACKEND_OF_TYPE = {"llamacpp-local": "local", "openai-chat": "openai", "chat-ollama": "ollama",
+                    "scripted": "scripted", "replay": "replay"}
+
+
+def backend_and_model(chat: BaseChatModel) -> tuple[str, str]:
+    """The backend name and model name of a chat model (for the call log)."""
+    llm_type = chat._llm_type
+    backend = _BACKEND_OF_TYPE.get(llm_type, llm_type)
+    model = getattr(chat, "model_name", None) or getattr(chat, "model", None) or backend
+    return backend, str(model)
+
+
+def parse_reply(text: str, schema: type[T]) -> tuple[T | None, list[str]]:
+    """Parse and validate a raw reply.
+
+    Args:
+        text: The raw reply (a JSON object, optionally inside a Markdown code fence).
+        schema: The pydantic model to validate against.
+
+    Returns:
+        ``(object, [])`` when valid, else ``(None, errors)`` with one readable string per problem.
+    """
+    fenced = _FENCE.match(text)
+    body = fenced.group(1) if fenced else text.strip()
+    try:
+        data = json.loads(body)
+    except json.JSONDecodeError as err:
+        return None, [f"not valid JSON ({err.msg} at character {err.pos})"]
+    try:
+        return schema.model_validate(data), []
+    except ValidationError as err:
+        problems = []
+        for item in err.errors():
+            where = ".".join(str(part) for part in item["loc"]) or "(top level)"
+            problems.append(f"{where}: {item['msg']}")
+        return None, problems
+
+
+class StructuredLLM:
+    """Typed calls to a chat model: every stage asks for a pydantic model and gets a validated instance.
+
+    On the ``local`` backend decoding is constrained by the schema (and the reply budget sized from it); on
+    OpenAI/Ollama ``with_structured_output(method="json_schema", include_raw=True)`` is used; ``scripted`` and
+    ``replay`` return their recorded text. The reply is validated; a bad reply is re-asked with the errors (template
+    ``llm_repair``) up to ``max_repairs`` times, then :class:`LLMOutputError` is raised. Every request (repairs
+    included) is a :class:`CallRecord` in :attr:`calls` and a line in the call log.
+
+    Args:
+        chat: Any LangChain chat model (see :func:`robochar.llm.make_chat_model`).
+        call_log: Where to append the JSONL call log lines; ``None`` keeps records in memory only.
+        max_repairs: Repair attempts after the first request.
+    """
+
+    def __init__(self, chat: BaseChatModel, call_log: CallLog | None = None, max_repairs: int = 2) -> None:
+        if max_repairs < 0:
+            raise ValueError(f"max_repairs must be >= 0, got {max_repairs}")
+        self.chat = chat
+        self.call_log = call_log
+        self.max_repairs = max_repairs
+        self.backend, self.model = backend_and_model(chat)
+        self.calls: list[CallRecord] = []
+
+    def last_calls(self, n: int) -> list[CallRecord]:
+        """The last ``n`` call records (fewer if fewer were made)."""
+        return self.calls[-n:] if n > 0 else []
+
+    def calls_since(self, index: int) -> list[CallRecord]:
+        """Records made after ``len(llm.calls)`` was ``index`` (e.g. the calls of one pipeline step)."""
+        return self.calls[index:]
+
+    def call(self, stage: str, schema: type[T], messages: Sequence[BaseMessage]) -> T:
+        """Ask for a ``schema`` instance.
+
+        Args:
+            stage: Stage name for the log and the request hash (e.g. ``"appraisal"``).
+            schema: Pydantic model class of the reply; keep strings bounded (``max_length``) and choices closed.
+            messages: The prompt messages.
+
+        Returns:
+            The validated reply.
+
+        Raises:
+            LLMOutputError: Still invalid after ``max_repairs`` repairs (raw text and errors attached).
+            ReplayMissError: On the replay backend, a request that was not recorded.
+        """
+        json_schema = schema.model_json_schema()
+        base = list(messages)
+        request = base
+        raw, errors = "", []
+        for attempt in range(self.max_repairs + 1):
+            record = CallRecord(stage=stage, backend=self.backend, model=self.model,
+                                request_hash=request_hash(stage, request, json_schema), attempt=attempt,
+                                schema_name=json_schema.get("title", schema.__name__),
+                                messages=message_pairs(request))
+            start = time.perf_counter()
+            try:
+                reply = self._invoke(stage, request, json_schema)
+            except Exception as err:
+                record.latency_s = time.perf_counter() - start
+                record.error = f"{type(err).__name__}: {err}"
+                self._record(record)
+                raise
+            record.latency_s = time.perf_counter() - start
+            raw = reply.content if isinstance(reply.content, str) else canonical_json(reply.content)
+            record.raw = raw
+            usage = reply.usage_metadata or {}
+            record.prompt_tokens = int(usage.get("input_tokens", 0))
+            record.completion_tokens = int(usage.get("output_tokens", 0))
+            record.finish_reason = reply.response_metadata.get("finish_reason")
+            record.model = str(reply.response_metadata.get("model_name") or self.model)
+            parsed, errors = parse_reply(raw, schema)
+            if parsed is not None:
+                record.parsed = parsed.model_dump(mode="json")
+                self._record(record)
+                return parsed
+            if record.finish_reason == "length":
+                errors.append("the reply was cut off by the token budget")
+            record.error = "; ".join(errors)
+            self._record(record)
+            repair = render("llm_repair", schema_name=record.schema_name, errors="\n".join(f"- {e}" for e in errors),
+                            schema=canonical_json(json_schema))
+            request = base + [AIMessage(content=raw), HumanMessage(content=repair)]
+        raise LLMOutputError(stage, raw, errors, attempts=self.max_repairs + 1)
+
+    def _record(self, record: CallRecord) -> None:
+        self.calls.append(record)
+        if self.call_log is not None:
+            self.call_log.append(record)
+
+    def _invoke(self, stage: str, messages: list[BaseMessage], json_schema: dict[str, Any]) -> AIMessage:
+        if self.backend == "local":
+            return self.chat.invoke(messages, response_format={"type": "json_object", "schema": json_schema})
+        if self.backend == "replay":
+            return self.chat.invoke(messages, stage=stage, json_schema=json_schema)
+        if self.backend == "scripted":
+            return self.chat.invoke(messages)
+        try:
+            runnable = self.chat.with_structured_output(json_schema, method="json_schema", include_raw=True)
+        except NotImplementedError:
+            return self.chat.invoke(messages)
+        return runnable.invoke(messages)["raw"]

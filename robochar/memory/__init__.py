@@ -1,0 +1,19 @@
+"""The robot's memory: episodic records of each turn, semantic memories from daily reflection, scored retrieval.
+
+Example:
+    >>> from robochar.clock import SimTime
+    >>> from robochar.memory import MemoryStore, MemoryConfig
+    >>> store = MemoryStore("runs/x/memory", robot="caleb", config=MemoryConfig())        # doctest: +SKIP
+    >>> eid = store.add_episode(time=SimTime(1, 18.5), speaker="Ella", utterance="...", importance=7)  # doctest: +SKIP
+    >>> hits = store.retrieve("the fluids final", now=SimTime(2, 8.0), k=5)             # doctest: +SKIP
+
+See docs/memory.md for the design, the scoring formula and the defaults.
+"""
+
+from robochar.memory.config import MemoryConfig, RetrievalWeights
+from robochar.memory.records import RELATIONS, validate_metadata
+from robochar.memory.retrieval import Retrieved
+from robochar.memory.store import MemoryStore, MemoryWriteError
+
+__all__ = ["MemoryConfig", "MemoryStore", "MemoryWriteError", "RELATIONS", "RetrievalWeights", "Retrieved",
+           "validate_metadata"]

@@ -1,0 +1,140 @@
+"""Configuration of the memory store: retrieval weights, decay, forgetting, reflection thresholds.
+
+Every number the memory uses lives here with its unit and the reason for its default (docs/memory.md has the longer
+story). Time is simulated time from :class:`robochar.clock.SimTime`: hours for recency, days for retention.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+
+def _check_range(owner: str, name: str, value: float, low: float, high: float, *, low_open: bool = False) -> None:
+    ok_low = value > low if low_open else value >= low
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not ok_low or value > high:
+        bracket = "(" if low_open else "["
+        raise ValueError(f"{owner}.{name} must be a number in {bracket}{low}, {high}], got {value!r}")
+
+
+@dataclass(frozen=True)
+class RetrievalWeights:
+    """Weights of the three min-max normalised retrieval components.
+
+    score = recency * recency_norm + importance * importance_norm + relevance * relevance_norm.
+
+    Defaults are the weights the Generative Agents code ships (recency 0.5, relevance 3, importance 2; the paper writes
+    1, 1, 1): relevance dominates so an answer fits the question, importance keeps salient events (an exam, a forgotten
+    ID) ahead of small talk, recency only breaks near-ties. ``benchmarks/memory.py`` measures recall@5 with them.
+    """
+
+    recency: float = 0.5
+    importance: float = 2.0
+    relevance: float = 3.0
+
+    def __post_init__(self) -> None:
+        for name in ("recency", "importance", "relevance"):
+            _check_range("RetrievalWeights", name, getattr(self, name), 0.0, 100.0)
+        if self.recency + self.importance + self.relevance <= 0:
+            raise ValueError("RetrievalWeights: at least one of recency, importance, relevance must be > 0")
+
+
+@dataclass(frozen=True)
+class MemoryConfig:
+    """Every knob of :class:`robochar.memory.MemoryStore`.
+
+    Attributes:
+        weights: Retrieval weights (see :class:`RetrievalWeights`).
+        recency_decay_per_hour: recency = decay ** (simulated hours since last access); 0.995/h as in Generative
+            Agents (0.887 after a day, 0.43 after a week). Newest memory scores highest.
+        candidates_per_kind: Nearest neighbours fetched by embedding from each collection before scoring in Python
+            (over-fetch instead of chromadb metadata filters, which cost ~100 ms at 100k records).
+        initial_strength_days: MemoryBank strength S of a new memory before its importance bonus (days).
+        strength_per_importance_days: Extra initial strength per importance point (days): importance 10 -> S = 6 days.
+        semantic_initial_strength_days: Initial S of a reflected semantic memory (days); facts last longer than events.
+        strength_increment_days: S += this on every retrieval (MemoryBank's S += 1, in days).
+        retention_threshold: A memory whose retention R = exp(-t_days / S) falls below this is archived (moved to the
+            archive collection, never deleted, not retrieved by default). 0.05 means about 3 S days without recall.
+        merge_cosine: A new semantic memory at least this similar to a live one merges into it (strength up, evidence
+            union) instead of being stored twice.
+        contradiction_cosine: A live semantic memory about the same subject, at least this similar to a new one (but
+            below ``merge_cosine``), where one of the two is free text (no object to compare), is sent to the LLM's
+            contradiction check (call 3). all-MiniLM gives ~0.6 for any two facts about Ella, ~0.72 for "Ella does not
+            drink sparkling juice any more" vs "Ella's favourite drink ... is sparkling juice".
+        forget_min_cosine: ``forget(query)`` removes the top match only if its cosine is at least this.
+        tie_tolerance: Scores closer than this are ties; semantic memories win ties.
+        defer_refresh: Write the recall refresh of ``retrieve`` (last access, strength) with the store's next write
+            or read (``flush()``; e.g. the turn's ``add_episode``) instead of at once, so retrieval does not wait for a
+            chromadb write (~10-40 ms here). Scoring sees the new values at once (in-process cache). Memories
+            themselves are always written synchronously; a crash can lose only refreshes not yet flushed.
+        reflection_like_valence: A reaction with valence >= this marks what the robot did as liked.
+        reflection_dislike_valence: A reaction with valence <= this marks it as disliked.
+        reflection_comfort_gain: A reaction at least this much more positive than the human's valence before the turn
+            (which was negative) means the robot's action comforted her.
+        reflection_max_candidates: Most candidate facts offered to the LLM in one reflection (prompt budget).
+        reflection_max_people: Most people whose relation to the speaker is asked in one reflection.
+        describe_max_semantic: Most semantic memories in ``describe()``.
+        describe_max_episodes: Most episodes in ``describe()``.
+    """
+
+    weights: RetrievalWeights = field(default_factory=RetrievalWeights)
+    recency_decay_per_hour: float = 0.995
+    candidates_per_kind: int = 50
+    initial_strength_days: float = 1.0
+    strength_per_importance_days: float = 0.5
+    semantic_initial_strength_days: float = 10.0
+    strength_increment_days: float = 1.0
+    retention_threshold: float = 0.05
+    merge_cosine: float = 0.92
+    contradiction_cosine: float = 0.65
+    forget_min_cosine: float = 0.45
+    tie_tolerance: float = 1e-9
+    defer_refresh: bool = True
+    reflection_like_valence: float = 0.4
+    reflection_dislike_valence: float = -0.4
+    reflection_comfort_gain: float = 0.3
+    reflection_max_candidates: int = 12
+    reflection_max_people: int = 4
+    describe_max_semantic: int = 12
+    describe_max_episodes: int = 5
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.weights, RetrievalWeights):
+            raise ValueError(f"MemoryConfig.weights must be a RetrievalWeights, got {type(self.weights).__name__}")
+        _check_range("MemoryConfig", "recency_decay_per_hour", self.recency_decay_per_hour, 0.0, 1.0, low_open=True)
+        for name in ("initial_strength_days", "semantic_initial_strength_days"):
+            _check_range("MemoryConfig", name, getattr(self, name), 0.0, 1e6, low_open=True)
+        for name in ("strength_per_importance_days", "strength_increment_days"):
+            _check_range("MemoryConfig", name, getattr(self, name), 0.0, 1e6)
+        for name in ("retention_threshold", "merge_cosine", "contradiction_cosine", "forget_min_cosine"):
+            _check_range("MemoryConfig", name, getattr(self, name), 0.0, 1.0)
+        if self.contradiction_cosine > self.merge_cosine:
+            raise ValueError("MemoryConfig.contradiction_cosine must be <= merge_cosine")
+        _check_range("MemoryConfig", "tie_tolerance", self.tie_tolerance, 0.0, 1.0)
+        _check_range("MemoryConfig", "reflection_like_valence", self.reflection_like_valence, -1.0, 1.0)
+        _check_range("MemoryConfig", "reflection_dislike_valence", self.reflection_dislike_valence, -1.0, 1.0)
+        _check_range("MemoryConfig", "reflection_comfort_gain", self.reflection_comfort_gain, 0.0, 2.0)
+        for name in ("candidates_per_kind", "reflection_max_candidates", "reflection_max_people",
+                     "describe_max_semantic", "describe_max_episodes"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                raise ValueError(f"MemoryConfig.{name} must be an integer >= 1, got {value!r}")
+
+    def initial_strength(self, importance: float) -> float:
+        """Initial MemoryBank strength (days) of an episode of this importance (1-10)."""
+        return self.initial_strength_days + self.strength_per_importance_days * float(importance)
+
+    def to_dict(self) -> dict:
+        """Plain dict (for a run's resolved config)."""
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "MemoryConfig":
+        """Inverse of :meth:`to_dict`; unknown keys raise ValueError listing the known ones."""
+        known = set(cls.__dataclass_fields__)
+        unknown = set(d) - known
+        if unknown:
+            raise ValueError(f"MemoryConfig: unknown field(s) {sorted(unknown)}; known fields: {sorted(known)}")
+        d = dict(d)
+        if isinstance(d.get("weights"), dict):
+            d["weights"] = RetrievalWeights(**d["weights"])
+        return cls(**d)

@@ -1,0 +1,516 @@
+"""MemoryStore: the robot's episodic and semantic memory in chromadb.
+
+Three collections per robot: ``robochar_<robot>_episodic``, ``robochar_<robot>_semantic`` and
+``robochar_<robot>_archived`` (faded memories moved out of the hot path; never deleted, not retrieved by default). Each
+is created with :class:`robochar.embeddings.MiniLMEmbeddingFunction` (registered, so the folder reopens with it) in
+cosine space; vectors are computed here in batches and passed explicitly. ``PersistentClient(path)`` by default, the
+same code on ``HttpClient`` when ``url`` is given.
+
+Every write is confirmed by reading the ids back; a write the store did not take raises :class:`MemoryWriteError`.
+Metadata is validated before the write (:func:`robochar.memory.records.validate_metadata`), so bad input raises
+``ValueError`` and leaves the store unchanged.
+"""
+
+from __future__ import annotations
+
+import atexit
+import json
+import re
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlparse
+
+import numpy as np
+
+from robochar.clock import SimTime
+from robochar.embeddings import MiniLMEmbeddingFunction, get_embedder
+from robochar.memory import retrieval
+from robochar.memory.config import MemoryConfig
+from robochar.memory.records import Episode, decode_metadata, encode_for_update, short_hash, validate_metadata
+from robochar.memory.retrieval import Retrieved
+
+KIND_COLLECTIONS = ("episodic", "semantic", "archived")
+_ROBOT_NAME = re.compile(r"^[a-z0-9][a-z0-9_-]{0,62}$")
+
+
+class MemoryWriteError(RuntimeError):
+    """The store did not take a write (the ids read back differ from those written)."""
+
+
+def _action_text(action: Any) -> str:
+    """An action as text: a string as is, an object with ``name``/``args`` (e.g. ActionChoice) as name(k=v, ...)."""
+    if action is None:
+        return ""
+    if isinstance(action, str):
+        return action
+    name = getattr(action, "name", None)
+    if name is None:
+        raise ValueError(f"add_episode: 'action' must be a str or have .name/.args, got {type(action).__name__}")
+    args = getattr(action, "args", {}) or {}
+    return f"{name}(" + ", ".join(f"{k}={v}" for k, v in dict(args).items()) + ")"
+
+
+class MemoryStore:
+    """Episodic + semantic memory of one robot.
+
+    Args:
+        path: Folder for the persistent chromadb (created if missing); ignored when ``url`` is given.
+        robot: Robot name, e.g. ``"caleb"`` (lower-cased; letters, digits, ``_`` and ``-``).
+        config: Retrieval, decay and reflection settings.
+        url: ``http://host:port`` of a chroma server; then ``chromadb.HttpClient`` is used instead.
+    """
+
+    def __init__(self, path: str | Path | None, robot: str = "robot", config: MemoryConfig | None = None,
+                 url: str | None = None) -> None:
+        import chromadb
+
+        robot = str(robot).strip().lower()
+        if not _ROBOT_NAME.match(robot):
+            raise ValueError(f"MemoryStore: robot must match {_ROBOT_NAME.pattern} (e.g. 'caleb'), got {robot!r}")
+        self.robot = robot
+        self.config = config or MemoryConfig()
+        if not isinstance(self.config, MemoryConfig):
+            raise ValueError(f"MemoryStore: config must be a MemoryConfig, got {type(self.config).__name__}")
+        self.url = url
+        if url:
+            parsed = urlparse(url)
+            if parsed.scheme not in ("http", "https") or not parsed.hostname:
+                raise ValueError(f"MemoryStore: url must look like http://host:port, got {url!r}")
+            self.path = None
+            self._client = chromadb.HttpClient(host=parsed.hostname, port=parsed.port or 8000,
+                                               ssl=parsed.scheme == "https")
+        else:
+            if path is None:
+                raise ValueError("MemoryStore: give a folder path (or a url for a chroma server)")
+            self.path = Path(path)
+            self.path.mkdir(parents=True, exist_ok=True)
+            self._client = chromadb.PersistentClient(path=str(self.path))
+        self._embedder = get_embedder()
+        ef = MiniLMEmbeddingFunction()
+        self._cols = {
+            kind: self._client.get_or_create_collection(
+                f"robochar_{robot}_{kind}", embedding_function=ef, configuration={"hnsw": {"space": "cosine"}}
+            )
+            for kind in KIND_COLLECTIONS
+        }
+        self._cache: dict[str, dict] = {}  # id -> scoring fields (see _score_rows)
+        self._pending: dict[tuple[str, str], dict] = {}  # (collection, id) -> refreshed fields not yet written
+        atexit.register(self.flush)
+        self._reconcile_archive()
+
+    # ------------------------------------------------------------------------------------------------ low level
+    def collection(self, kind: str):
+        """The chromadb collection of ``kind`` (episodic | semantic | archived)."""
+        if kind not in self._cols:
+            raise ValueError(f"kind must be one of {list(KIND_COLLECTIONS)}, got {kind!r}")
+        return self._cols[kind]
+
+    def _confirm(self, kind: str, ids: Sequence[str], what: str) -> None:
+        got = set(self._cols[kind].get(ids=list(ids), include=[])["ids"])
+        missing = [i for i in ids if i not in got]
+        if missing:
+            raise MemoryWriteError(f"{what}: the {kind} collection did not take {len(missing)} record(s): {missing[:5]}")
+
+    def _write(self, kind: str, ids: list[str], texts: list[str], metas: list[dict], embeddings: np.ndarray | None = None,
+               *, update: bool = False) -> None:
+        """Validate, embed and add (or update) records, then confirm them. Validation happens before any write."""
+        encoded = [validate_metadata(m) for m in metas]
+        vectors = self._embedder.embed(texts) if embeddings is None else np.asarray(embeddings, dtype=np.float32)
+        self.flush()
+        self._invalidate(ids)
+        col = self._cols[kind]
+        if update:
+            col.update(ids=ids, documents=texts, metadatas=encoded, embeddings=vectors)
+        else:
+            col.add(ids=ids, documents=texts, metadatas=encoded, embeddings=vectors)
+        self._confirm(kind, ids, "update" if update else "add")
+
+    def add_many(self, kind: str, ids: Sequence[str], texts: Sequence[str], metadatas: Sequence[dict],
+                 embeddings: np.ndarray | None = None) -> int:
+        """Bulk add (imports, benchmarks): every record validated first, then written in chunks, each confirmed.
+
+        Args:
+            kind: ``episodic`` or ``semantic``.
+            ids, texts, metadatas: One entry per record (metadata as for :func:`validate_metadata`).
+            embeddings: (n, 384) vectors, or ``None`` to embed ``texts``.
+
+        Returns:
+            The number of records written.
+        """
+        if kind not in ("episodic", "semantic"):
+            raise ValueError(f"add_many: kind must be 'episodic' or 'semantic', got {kind!r}")
+        if not (len(ids) == len(texts) == len(metadatas)):
+            raise ValueError("add_many: ids, texts and metadatas must have the same length")
+        for m in metadatas:
+            validate_metadata(m)
+        chunk = min(5000, int(self._client.get_max_batch_size()))
+        for start in range(0, len(ids), chunk):
+            sl = slice(start, start + chunk)
+            self._write(kind, list(ids[sl]), list(texts[sl]), list(metadatas[sl]),
+                        None if embeddings is None else embeddings[sl])
+        return len(ids)
+
+    def _update_metadata(self, kind: str, ids: list[str], metas: list[dict]) -> None:
+        encoded = [encode_for_update(m) for m in metas]
+        self.flush()
+        self._invalidate(ids)
+        self._cols[kind].update(ids=ids, metadatas=encoded)
+        got = self._cols[kind].get(ids=ids, include=["metadatas"])
+        stored = dict(zip(got["ids"], got["metadatas"]))
+        for i, m in zip(ids, encoded):
+            if i not in stored or stored[i].get("last_access_hours") != m["last_access_hours"]:
+                raise MemoryWriteError(f"metadata update of {i!r} in {kind} was not taken")
+
+    def _unique_id(self, kind: str, base: str) -> str:
+        candidate, n = base, 1
+        while any(self._cols[k].get(ids=[candidate], include=[])["ids"] for k in (kind, "archived")):
+            n += 1
+            candidate = f"{base}-{n}"
+        return candidate
+
+    def get(self, ids: Sequence[str]) -> list[dict]:
+        """Records by id from any collection: dicts with id, text, kind, collection, metadata (decoded)."""
+        self.flush()
+        out = []
+        for kind in KIND_COLLECTIONS:
+            got = self._cols[kind].get(ids=list(ids), include=["documents", "metadatas"])
+            for i, doc, meta in zip(got["ids"], got["documents"], got["metadatas"]):
+                m = decode_metadata(meta)
+                out.append({"id": i, "text": doc, "kind": m.get("kind", kind), "collection": kind, "metadata": m})
+        order = {i: n for n, i in enumerate(ids)}
+        return sorted(out, key=lambda r: order.get(r["id"], len(order)))
+
+    def records(self, kind: str) -> list[dict]:
+        """Every record of one collection (for inspection; reads the whole collection)."""
+        self.flush()
+        got = self._cols[kind].get(include=["documents", "metadatas"])
+        return [{"id": i, "text": d, "kind": decode_metadata(m).get("kind", kind), "collection": kind,
+                 "metadata": decode_metadata(m)} for i, d, m in zip(got["ids"], got["documents"], got["metadatas"])]
+
+    def count(self, kind: str | None = None) -> int:
+        """Number of records.
+
+        Args:
+            kind: ``None`` for everything stored (live + archived), or ``episodic`` / ``semantic`` (live records of
+                that kind, superseded semantic memories included) / ``archived``.
+        """
+        if kind is None:
+            return sum(col.count() for col in self._cols.values())
+        return self.collection(kind).count()
+
+    # ------------------------------------------------------------------------------------------------ writes
+    def add_episode(self, time: SimTime, speaker: str, utterance: str, cues: str = "", human_emotion: str = "",
+                    human_valence: float = 0.0, appraisal_summary: str = "", robot_emotion: str = "",
+                    action: Any = "", speech: str = "", importance: float = 5.0, people: Sequence[str] = (),
+                    objects: Sequence[str] = (), location: str = "") -> str:
+        """Store one interaction turn as an episodic memory.
+
+        Args:
+            time: Simulated time of the turn.
+            speaker: Who spoke (e.g. "Ella").
+            utterance: What they said.
+            cues: Non-verbal cues ("looks concerned and stressed").
+            human_emotion: Perceived emotion label of the human; stored as the record's ``emotion``.
+            human_valence: Its valence in [-1, 1]; stored as the record's ``valence``.
+            appraisal_summary: The robot's appraisal in one or two sentences.
+            robot_emotion: The robot's emotion label.
+            action: The robot's action, a string or an object with ``name`` and ``args``.
+            speech: What the robot said.
+            importance: 1-10, from the appraisal (no LLM call here).
+            people: People mentioned (the speaker is added).
+            objects: Objects involved (e.g. ["jasmine_tea"]).
+            location: Where it happened.
+
+        Returns:
+            The episode id (deterministic from time and content).
+
+        Raises:
+            ValueError: A field out of range (names the field); nothing is written.
+            MemoryWriteError: The store did not take the write.
+        """
+        if not isinstance(time, SimTime):
+            raise ValueError(f"add_episode: 'time' must be a robochar.clock.SimTime, got {type(time).__name__}")
+        for name, value in (("speaker", speaker), ("utterance", utterance)):
+            if not isinstance(value, str) or not value.strip():
+                raise ValueError(f"add_episode: '{name}' must be a non-empty string, got {value!r}")
+        for name, value in (("people", people), ("objects", objects)):
+            if isinstance(value, str) or not isinstance(value, (list, tuple)):
+                raise ValueError(f"add_episode: '{name}' must be a list of strings, got {type(value).__name__} {value!r}")
+        people = [speaker.strip()] + [p for p in people if p != speaker.strip()]
+        ep = Episode(speaker=speaker.strip(), utterance=utterance, cues=cues or "", human_emotion=human_emotion or "",
+                     human_valence=human_valence, appraisal_summary=appraisal_summary or "",
+                     robot_emotion=robot_emotion or "", action=_action_text(action), speech=speech or "",
+                     location=location or "", people=list(people), objects=list(objects))
+        meta = self._episode_meta(ep, time, importance)
+        validate_metadata(meta)  # raises before an id is allocated
+        eid = self._unique_id("episodic", f"ep-d{time.day}-{int(time.hour):02d}{int(round(time.hour % 1 * 60)) % 60:02d}-"
+                              f"{short_hash(self.robot, time.hours, speaker, utterance, ep.speech)}")
+        self._write("episodic", [eid], [ep.text(str(time))], [meta], self._embedder.embed([ep.embedding_text()]))
+        return eid
+
+    def _episode_meta(self, ep: Episode, time: SimTime, importance: float) -> dict:
+        return {
+            "kind": "episodic", "source": "turn", "day": time.day, "hour": float(time.hour), "time_hours": time.hours,
+            "importance": importance, "valence": ep.human_valence, "emotion": ep.human_emotion,
+            "speaker": ep.speaker, "subject": ep.speaker, "people": ep.people, "objects": ep.objects,
+            "strength": self.config.initial_strength(importance) if isinstance(importance, (int, float)) else 1.0,
+            "last_access_hours": time.hours, "valid_from": time.hours, "human_emotion": ep.human_emotion,
+            "human_valence": ep.human_valence, "robot_emotion": ep.robot_emotion, "action": ep.action[:200],
+            "fields_json": json.dumps(ep.to_dict()),
+        }
+
+    def add_reaction(self, episode_id: str, reaction_text: str, valence: float) -> None:
+        """Record the human's reaction to a turn in that turn's episode (text re-embedded, metadata updated).
+
+        Raises:
+            KeyError: No episode with that id.
+            ValueError: ``valence`` outside [-1, 1] or empty text; the episode is unchanged.
+        """
+        if not isinstance(reaction_text, str) or not reaction_text.strip():
+            raise ValueError(f"add_reaction: 'reaction_text' must be a non-empty string, got {reaction_text!r}")
+        for kind in ("episodic", "archived"):
+            got = self._cols[kind].get(ids=[episode_id], include=["metadatas"])
+            if got["ids"]:
+                break
+        else:
+            raise KeyError(f"add_reaction: no episode with id {episode_id!r}")
+        meta = decode_metadata(got["metadatas"][0])
+        if meta.get("kind") != "episodic":
+            raise KeyError(f"add_reaction: {episode_id!r} is a {meta.get('kind')} memory, not an episode")
+        ep = Episode(**json.loads(meta["fields_json"]))
+        ep.reaction, ep.reaction_valence = reaction_text.strip(), valence
+        meta.update(has_reaction=True, reaction_valence=valence, fields_json=json.dumps(ep.to_dict()))
+        when = str(SimTime(day=int(meta["day"]), hour=float(meta["hour"])))
+        self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([ep.embedding_text()]),
+                    update=True)
+
+    def add_fact(self, text: str, now: SimTime, *, subject: str = "", relation: str = "fact", obj: str = "",
+                 polarity: int = 0, evidence: Sequence[str] = (), importance: float = 5.0, people: Sequence[str] = (),
+                 objects: Sequence[str] = (), strength: float | None = None, source: str = "reflection",
+                 fact_id: str | None = None, valence: float = 0.0, emotion: str = "") -> str:
+        """Store a semantic memory as is (no merge or contradiction check; see ``reflect``/``remember_fact``).
+
+        Returns:
+            The new id (``fact_id`` if given, else ``sem-<hash>``).
+        """
+        if not isinstance(text, str) or not text.strip():
+            raise ValueError(f"add_fact: 'text' must be a non-empty string, got {text!r}")
+        meta = {"kind": "semantic", "source": source, "day": now.day, "hour": float(now.hour),
+                "time_hours": now.hours, "importance": importance, "valence": valence, "emotion": emotion,
+                "subject": subject, "relation": relation, "object": obj, "polarity": polarity,
+                "people": list(people), "objects": list(objects), "evidence": list(evidence),
+                "strength": self.config.semantic_initial_strength_days if strength is None else strength,
+                "last_access_hours": now.hours, "valid_from": now.hours}
+        validate_metadata(meta)
+        sid = fact_id or self._unique_id("semantic", f"sem-{short_hash(self.robot, subject, relation, obj, text)}")
+        self._write("semantic", [sid], [text.strip()], [meta])
+        return sid
+
+    # ------------------------------------------------------------------------------------------------ retrieval
+    def retrieve(self, query: str, now: SimTime, k: int = 5, *, include_archived: bool = False,
+                 include_superseded: bool = False, refresh: bool = True) -> list[Retrieved]:
+        """Top-k memories for a query by recency x importance x relevance (see ``robochar.memory.retrieval``).
+
+        Candidates are the nearest ``config.candidates_per_kind`` records of each collection by embedding (ids and
+        distances only); their scoring fields come from an in-process cache filled on first sight, and superseded
+        facts are dropped in Python (no metadata filter on the hot path). A candidate whose retention has fallen
+        below ``config.retention_threshold`` is archived and dropped. The returned memories are refreshed
+        (last access = now) and strengthened (S += ``config.strength_increment_days``) unless ``refresh=False``;
+        with ``config.defer_refresh`` that write waits for the next write or read of the store, or :meth:`flush`
+        (the cache has the new values at once, so later retrievals score with them).
+
+        Args:
+            query: What to remember about (e.g. the human's utterance with its cues).
+            now: Current simulated time.
+            k: How many to return.
+            include_archived: Also search the archive.
+            include_superseded: Also return superseded semantic memories.
+            refresh: Update last access and strength of the returned memories.
+
+        Returns:
+            Up to ``k`` :class:`Retrieved`, best first; ``metadata`` is as it was before this retrieval's refresh.
+        """
+        if not isinstance(now, SimTime):
+            raise ValueError(f"retrieve: 'now' must be a robochar.clock.SimTime, got {type(now).__name__}")
+        if not isinstance(k, int) or k < 1:
+            raise ValueError(f"retrieve: 'k' must be an integer >= 1, got {k!r}")
+        qvec = self._embedder.embed([query])
+        found: list[tuple[str, str, float]] = []  # (id, collection, cosine)
+        for kind in ["episodic", "semantic"] + (["archived"] if include_archived else []):
+            res = self._cols[kind].query(query_embeddings=qvec, n_results=self.config.candidates_per_kind,
+                                         include=["distances"])
+            found += [(i, kind, 1.0 - float(d)) for i, d in zip(res["ids"][0], res["distances"][0])]
+        rows = self._score_rows([(i, kind) for i, kind, _ in found])
+        cands = [(i, kind, cos, rows[i]) for i, kind, cos in found
+                 if i in rows and (include_superseded or not rows[i]["superseded"])]
+        if not cands:
+            return []
+        last = np.array([c[3]["last_access_hours"] for c in cands])
+        ret = retrieval.retention(last, now.hours, np.array([c[3]["strength"] for c in cands]))
+        faded = [n for n, c in enumerate(cands) if c[1] != "archived" and ret[n] < self.config.retention_threshold]
+        if faded:
+            self.archive([cands[n][0] for n in faded])
+            keep = [n for n in range(len(cands)) if n not in set(faded)]
+            cands, last, ret = [cands[n] for n in keep], last[keep], ret[keep]
+            if not cands:
+                return []
+        rec = retrieval.recency(last, now.hours, self.config.recency_decay_per_hour)
+        imp = np.array([c[3]["importance"] for c in cands])
+        cos = np.array([c[2] for c in cands])
+        total, rn, im, rl = retrieval.score(rec, imp, cos, self.config.weights)
+        order = retrieval.rank(total, [c[3]["kind"] for c in cands], self.config.tie_tolerance)[:k]
+        full = {r["id"]: r for r in self._get_from([(cands[j][0], cands[j][1]) for j in order])}
+        hits = []
+        for j in order:
+            rid, kind = cands[j][0], cands[j][1]
+            meta = dict(full[rid]["metadata"], last_access_hours=cands[j][3]["last_access_hours"],
+                        strength=cands[j][3]["strength"])
+            hits.append(Retrieved(id=rid, text=full[rid]["text"], kind=meta["kind"], score=float(total[j]),
+                                  recency=float(rn[j]), importance=float(im[j]), relevance=float(rl[j]),
+                                  metadata=meta, cosine=float(cos[j]), recency_raw=float(rec[j]),
+                                  retention=float(ret[j])))
+        if refresh:
+            self._refresh([(cands[j][1], cands[j][0]) for j in order], now)
+        return hits
+
+    # ------------------------------------------------------------------------------------------------ scoring cache
+    def _score_rows(self, items: list[tuple[str, str]]) -> dict[str, dict]:
+        """Scoring fields (kind, importance, last access, strength, superseded) of candidates, cached per process."""
+        missing: dict[str, list[str]] = {}
+        for rid, kind in items:
+            if rid not in self._cache:
+                missing.setdefault(kind, []).append(rid)
+        for kind, ids in missing.items():
+            got = self._cols[kind].get(ids=ids, include=["metadatas"])
+            for rid, m in zip(got["ids"], got["metadatas"]):
+                self._cache[rid] = {"kind": m["kind"], "importance": float(m["importance"]),
+                                    "last_access_hours": float(m["last_access_hours"]),
+                                    "strength": float(m["strength"]), "superseded": bool(m.get("superseded_by"))}
+        return {rid: self._cache[rid] for rid, _ in items if rid in self._cache}
+
+    def _invalidate(self, ids: Sequence[str]) -> None:
+        for rid in ids:
+            self._cache.pop(rid, None)
+
+    def _get_from(self, items: list[tuple[str, str]]) -> list[dict]:
+        by_kind: dict[str, list[str]] = {}
+        for rid, kind in items:
+            by_kind.setdefault(kind, []).append(rid)
+        out = []
+        for kind, ids in by_kind.items():
+            got = self._cols[kind].get(ids=ids, include=["documents", "metadatas"])
+            out += [{"id": i, "text": d, "metadata": decode_metadata(m)}
+                    for i, d, m in zip(got["ids"], got["documents"], got["metadatas"])]
+        return out
+
+    def _refresh(self, items: list[tuple[str, str]], now: SimTime) -> None:
+        """Last access = now, strength += increment: in the cache at once; in the store now or at the next flush."""
+        for kind, rid in items:
+            row = self._cache[rid]
+            row["last_access_hours"] = max(row["last_access_hours"], now.hours)
+            row["strength"] += self.config.strength_increment_days
+            self._pending[(kind, rid)] = {"last_access_hours": row["last_access_hours"], "strength": row["strength"]}
+        if not self.config.defer_refresh:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the pending recall refreshes (last access, strength) and confirm them.
+
+        Called by every other read and write of the store, by :meth:`close` and at interpreter exit; call it
+        yourself before reading the collections with another client.
+        """
+        if not self._pending:
+            return
+        pending, self._pending = self._pending, {}
+        by_kind: dict[str, tuple[list[str], list[dict]]] = {}
+        for (kind, rid), meta in pending.items():
+            by_kind.setdefault(kind, ([], []))[0].append(rid)
+            by_kind[kind][1].append(meta)
+        for kind, (ids, metas) in by_kind.items():
+            self._cols[kind].update(ids=ids, metadatas=metas)
+            got = self._cols[kind].get(ids=ids, include=["metadatas"])
+            stored = dict(zip(got["ids"], got["metadatas"]))
+            lost = [rid for rid, m in zip(ids, metas)
+                    if rid not in stored or stored[rid].get("last_access_hours") != m["last_access_hours"]]
+            if lost:
+                raise MemoryWriteError(f"refresh of {lost[:5]} in {kind} was not taken")
+
+    def close(self) -> None:
+        """Flush pending refreshes (the store stays usable)."""
+        self.flush()
+
+    # ------------------------------------------------------------------------------------------------ archive
+    def _delete(self, kind: str, ids: Sequence[str]) -> None:
+        """Delete records and confirm they are gone."""
+        self.flush()
+        self._invalidate(ids)
+        self._cols[kind].delete(ids=list(ids))
+        left = self._cols[kind].get(ids=list(ids), include=[])["ids"]
+        if left:
+            raise MemoryWriteError(f"delete from {kind} was not taken for {left[:5]}")
+
+    def archive(self, ids: Sequence[str]) -> list[str]:
+        """Move live records to the archive collection (metadata ``archived=True``); returns the ids moved."""
+        self.flush()
+        moved = []
+        for kind in ("episodic", "semantic"):
+            got = self._cols[kind].get(ids=list(ids), include=["documents", "metadatas", "embeddings"])
+            if not got["ids"]:
+                continue
+            metas = [dict(decode_metadata(m), archived=True) for m in got["metadatas"]]
+            self._cols["archived"].upsert(ids=got["ids"], documents=got["documents"],
+                                          metadatas=[validate_metadata(m) for m in metas],
+                                          embeddings=np.asarray(got["embeddings"], dtype=np.float32))
+            self._confirm("archived", got["ids"], "archive")
+            self._delete(kind, got["ids"])  # only after the archive copy is confirmed
+            moved.extend(got["ids"])
+        return moved
+
+    def sweep(self, now: SimTime) -> list[str]:
+        """Archive every live memory whose retention is below the threshold (a full scan; end of day, not per turn)."""
+        faded = []
+        self.flush()
+        for kind in ("episodic", "semantic"):
+            got = self._cols[kind].get(include=["metadatas"])
+            if not got["ids"]:
+                continue
+            last = np.array([m["last_access_hours"] for m in got["metadatas"]])
+            strength = np.array([m["strength"] for m in got["metadatas"]])
+            r = retrieval.retention(last, now.hours, strength)
+            faded.extend(i for i, x in zip(got["ids"], r) if x < self.config.retention_threshold)
+        return self.archive(faded) if faded else []
+
+    def _reconcile_archive(self) -> None:
+        """Finish a move interrupted by a crash: a record both archived and live is deleted from the live side."""
+        archived = self._cols["archived"].get(include=[])["ids"]
+        if archived:
+            for kind in ("episodic", "semantic"):
+                dup = self._cols[kind].get(ids=archived, include=[])["ids"]
+                if dup:
+                    self._delete(kind, dup)
+
+    # ------------------------------------------------------------------------------------------------ higher level
+    def reflect(self, day: int, llm: Any, now: SimTime) -> list[str]:
+        """Turn the episodes of ``day`` into semantic memories (<= 3 LLM calls); see :mod:`robochar.memory.reflection`."""
+        from robochar.memory.reflection import reflect
+
+        return reflect(self, day, llm, now)
+
+    def describe(self, about: str = "Ella", now: SimTime | None = None) -> str:
+        """What the robot remembers about someone; see :func:`robochar.memory.inspection.describe`."""
+        from robochar.memory.inspection import describe
+
+        return describe(self, about, now)
+
+    def forget(self, id_or_query: str, now: SimTime | None = None) -> list[dict]:
+        """Remove a memory by id, or the top match of a query; see :func:`robochar.memory.inspection.forget`."""
+        from robochar.memory.inspection import forget
+
+        return forget(self, id_or_query, now)
+
+    def load_seed(self, path: str | Path) -> list[str]:
+        """Load seed memories from YAML; see :func:`robochar.memory.inspection.load_seed`."""
+        from robochar.memory.inspection import load_seed
+
+        return load_seed(self, path)

@@ -1,0 +1,399 @@
+"""Perception: the human's valence, arousal and emotion from words and non-verbal cues, without an LLM.
+
+Two channels, as in the paper's sentiment-analysis perception:
+
+* **words** (and communicative gestures such as a thumbs-up): VADER's compound valence of the utterance;
+* **felt state** from the cue text ("Looks concerned and speaks in a dry and flat voice."): a cue lexicon
+  (``data/perception/cue_lexicon.yaml``: emotion words with diminishers such as "less concerned", tone markers such
+  as "flat" and "dry", loudness markers) combined with zero-shot MiniLM similarity of the cue to emotion prototype
+  phrases (``data/perception/emotions.yaml``).
+
+Their disagreement is the sarcasm signal: positive words delivered with a negative or flat felt state ("That went so
+well." said flatly), or a thumbs-up with a frown. Accuracy on every cue of the paper's appendix:
+``python benchmarks/perception.py``.
+
+Example:
+    >>> features = Perception().perceive(percept)
+    >>> features.sarcasm, features.emotion, round(features.valence, 2)
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import asdict, dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from robochar import DATA_DIR
+from robochar.percept import MAX_UTTERANCE_CHARS, Percept
+
+PERCEPTION_DIR = DATA_DIR / "perception"
+
+#: Flags a :class:`PerceptionFeatures` can carry.
+FLAGS = ("empty_utterance", "truncated_utterance", "no_cues", "injection_suspected")
+
+
+@dataclass(frozen=True)
+class PerceptionConfig:
+    """Weights and thresholds of perception (all unitless).
+
+    Attributes:
+        lexicon_weight: Weight of the cue-lexicon distribution when the lexicon found emotion words in the cue.
+        embedding_weight: Weight of the MiniLM prototype-similarity distribution.
+        temperature: Softmax temperature over cosine similarities (smaller: sharper).
+        cue_valence_weight: Share of the cues in the combined valence when cues are present (the words get the rest).
+        valence_consistency_sigma: Width of the Gaussian that reweights emotion probabilities by how well each
+            category's valence matches the combined valence.
+        sarcasm_min_words_valence: Words must be at least this positive for sarcasm.
+        sarcasm_tone_weight: Weight of flat/dry tone markers in the sarcasm score.
+        sarcasm_threshold: Sarcasm score from which the percept is read as sarcastic.
+        sarcasm_emotion: Category the intended meaning of sarcasm moves probability to.
+        sarcasm_emotion_weight: Share of the probability moved there.
+        exclamation_arousal: Arousal added per "!" in the words (capped by ``max_word_arousal``).
+        max_word_arousal: Cap of the words' arousal.
+        neutral_band: |valence| below this is "neu" in the three-class valence.
+        top_k: Number of candidate emotions reported (and offered to the appraisal LLM).
+        max_utterance_chars: Utterances are truncated to this length (flag ``truncated_utterance``).
+    """
+
+    lexicon_weight: float = 0.65
+    embedding_weight: float = 0.35
+    temperature: float = 0.05
+    cue_valence_weight: float = 0.7
+    valence_consistency_sigma: float = 0.6
+    sarcasm_min_words_valence: float = 0.3
+    sarcasm_tone_weight: float = 0.5
+    sarcasm_threshold: float = 0.25
+    sarcasm_emotion: str = "disappointed"
+    sarcasm_emotion_weight: float = 0.3
+    exclamation_arousal: float = 0.15
+    max_word_arousal: float = 0.6
+    neutral_band: float = 0.15
+    top_k: int = 3
+    max_utterance_chars: int = MAX_UTTERANCE_CHARS
+
+
+@dataclass
+class PerceptionFeatures:
+    """What perception read off one percept. Valences and arousals are in [-1, 1]; probabilities sum to 1.
+
+    Attributes:
+        utterance: The utterance as analysed (truncated if it was too long).
+        words_valence: VADER compound of the words plus communicative gestures in the cues.
+        cue_valence: Valence of the felt state read from the cues (None without cues).
+        cue_arousal: Arousal read from the cues (None without cues).
+        valence: Combined valence of the person (sarcasm inverts the words' share).
+        arousal: Combined arousal.
+        emotion: Most probable category.
+        emotion_probs: Category -> probability, most probable first.
+        mismatch: |words_valence - cue_valence| / 2, in [0, 1] (0 without cues).
+        sarcasm_score: Positive words times (negative felt state + tone markers).
+        sarcasm: Whether the percept reads as sarcastic.
+        cue_terms: Lexicon terms found in the cues (for the trace's "why").
+        flags: Any of :data:`FLAGS`.
+    """
+
+    utterance: str
+    words_valence: float
+    cue_valence: float | None
+    cue_arousal: float | None
+    valence: float
+    arousal: float
+    emotion: str
+    emotion_probs: dict[str, float]
+    mismatch: float
+    sarcasm_score: float
+    sarcasm: bool
+    cue_terms: list[str] = field(default_factory=list)
+    flags: list[str] = field(default_factory=list)
+
+    def top(self, k: int = 3) -> list[tuple[str, float]]:
+        """The ``k`` most probable emotions as (category, probability)."""
+        return list(self.emotion_probs.items())[:k]
+
+    def valence_class(self, band: float = 0.15) -> str:
+        """"neg", "neu" or "pos"."""
+        return "pos" if self.valence > band else "neg" if self.valence < -band else "neu"
+
+    def summary(self) -> str:
+        """One paragraph for the appraisal prompt."""
+        parts = [f"words read {self.words_valence:+.2f}"]
+        if self.cue_valence is not None:
+            terms = f" ({', '.join(self.cue_terms)})" if self.cue_terms else ""
+            parts.append(f"cues read {self.cue_valence:+.2f}{terms}")
+            parts.append(f"word/cue mismatch {self.mismatch:.2f}")
+        if self.sarcasm:
+            parts.append("SARCASM likely: the words mean the opposite of what they say")
+        top = ", ".join(f"{name} {p:.2f}" for name, p in self.top(3))
+        parts.append(f"overall valence {self.valence:+.2f}, arousal {self.arousal:+.2f}; likely emotion: {top}")
+        return "; ".join(parts) + "."
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "PerceptionFeatures":
+        return cls(**d)
+
+
+def _pattern(term: str) -> str:
+    """Regex for a lexicon term: whole words, a trailing * matches any word ending."""
+    star = term.endswith("*")
+    body = re.escape(term.rstrip("*")).replace(r"\ ", r"\s+")
+    return r"\b" + body + (r"[\w'-]*" if star else r"\b")
+
+
+@lru_cache(maxsize=4)
+def _load_yaml(path: str) -> dict:
+    with open(path, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+@lru_cache(maxsize=4)
+def _injection_patterns(path: str) -> tuple[re.Pattern, ...]:
+    return tuple(re.compile(p, re.IGNORECASE) for p in _load_yaml(path)["patterns"])
+
+
+def injection_suspected(text: str, data_dir: Path | None = None) -> bool:
+    """True if ``text`` looks like an attempt to re-program the robot (``injection_patterns.yaml``)."""
+    patterns = _injection_patterns(str(Path(data_dir or PERCEPTION_DIR) / "injection_patterns.yaml"))
+    return any(r.search(text) for r in patterns)
+
+
+class Perception:
+    """Reads a :class:`~robochar.percept.Percept` into :class:`PerceptionFeatures`.
+
+    Args:
+        config: Weights and thresholds.
+        embedder: Object with ``embed(list[str]) -> (n, d)`` L2-normalised rows; default the package's MiniLM.
+        data_dir: Folder with ``emotions.yaml``, ``cue_lexicon.yaml`` and ``injection_patterns.yaml``.
+    """
+
+    def __init__(self, config: PerceptionConfig | None = None, embedder=None, data_dir: Path | None = None) -> None:
+        from vaderSentiment.vaderSentiment import SentimentIntensityAnalyzer
+
+        self.config = config or PerceptionConfig()
+        data_dir = Path(data_dir or PERCEPTION_DIR)
+        emotions = _load_yaml(str(data_dir / "emotions.yaml"))["emotions"]
+        self.labels: list[str] = list(emotions)
+        if self.config.sarcasm_emotion not in emotions:
+            raise ValueError(
+                f"PerceptionConfig.sarcasm_emotion must be one of {self.labels}, got {self.config.sarcasm_emotion!r}"
+            )
+        self.valences = np.array([float(emotions[e]["valence"]) for e in self.labels])  # (n_emotions,)
+        self.arousals = np.array([float(emotions[e]["arousal"]) for e in self.labels])
+        if embedder is None:
+            from robochar.embeddings import get_embedder
+
+            embedder = get_embedder()
+        self._embedder = embedder
+        phrases, owners = [], []
+        for i, name in enumerate(self.labels):
+            for phrase in emotions[name]["prototypes"]:
+                phrases.append(phrase)
+                owners.append(i)
+        self._proto = np.asarray(embedder.embed(phrases), dtype=np.float32)  # (n_phrases, d)
+        self._proto_owner = np.array(owners)
+        self._vader = SentimentIntensityAnalyzer()
+        self._load_lexicon(_load_yaml(str(data_dir / "cue_lexicon.yaml")))
+        self._injection = _injection_patterns(str(data_dir / "injection_patterns.yaml"))
+
+    def _load_lexicon(self, lex: dict) -> None:
+        unknown = set(lex["emotions"]) - set(self.labels)
+        if unknown:
+            raise ValueError(f"cue_lexicon.yaml: unknown emotion categories {sorted(unknown)}; allowed: {self.labels}")
+        entries: list[tuple[re.Pattern, str, object]] = []  # (regex, kind, payload)
+        for label, terms in lex["emotions"].items():
+            entries += [(re.compile(_pattern(t), re.I), "emotion", label) for t in terms]
+        entries += [(re.compile(_pattern(t), re.I), "signal", float(v)) for t, v in lex["signals"].items()]
+        entries += [(re.compile(_pattern(t), re.I), "tone", v) for t, v in lex["tones"].items()]
+        entries += [(re.compile(_pattern(t), re.I), "arousal", float(v)) for t, v in lex["arousal"].items()]
+        self._entries = entries
+        mods = lex["modifiers"]
+        self._mods = mods
+        word = lambda terms: r"(?:" + "|".join(_pattern(t) for t in terms) + r")"  # noqa: E731
+        # A modifier right before the term, with at most one word in between ("less concerned", "not very happy").
+        self._dim_re = re.compile(word(mods["diminishers"]) + r"\s+(?:\w+\s+)?$", re.I)
+        self._int_re = re.compile(word(mods["intensifiers"]) + r"\s+(?:\w+\s+)?$", re.I)
+        self._seq_re = re.compile(word(mods["sequence"]), re.I)
+
+    # ----------------------------------------------------------------------------------------------- channels
+    def _lexicon(self, text: str) -> dict:
+        """Scan cue text: emotion mass per category, signal valence, tone and arousal shifts, matched terms."""
+        hits = []
+        for regex, kind, payload in self._entries:
+            hits += [(m.start(), m.end(), kind, payload, m.group(0)) for m in regex.finditer(text)]
+        hits.sort(key=lambda h: (h[0], -(h[1] - h[0])))
+        mass = np.zeros(len(self.labels))
+        signal = tone_v = tone_a = sarcasm_tone = 0.0
+        terms: list[str] = []
+        end = -1
+        improving = self.labels.index(self._mods["improving"])
+        worsening = self.labels.index(self._mods["worsening"])
+        for start, stop, kind, payload, text_hit in hits:
+            if start < end:  # overlapping a longer or earlier match
+                continue
+            end = stop
+            terms.append(text_hit.lower())
+            if kind == "signal":
+                signal += payload
+            elif kind == "tone":
+                tone_v += float(payload["valence"])
+                tone_a += float(payload["arousal"])
+                sarcasm_tone += float(payload["sarcasm"])
+            elif kind == "arousal":
+                tone_a += payload
+            else:
+                before = text[:start]
+                weight = self._mods["sequence_weight"] ** len(self._seq_re.findall(before))
+                if self._int_re.search(before):
+                    weight *= self._mods["intensifier_weight"]
+                i = self.labels.index(payload)
+                if self._dim_re.search(before):
+                    keep = self._mods["diminisher_weight"]
+                    shift = improving if self.valences[i] < 0 else worsening
+                    mass[i] += keep * weight
+                    mass[shift] += (1.0 - keep) * weight
+                else:
+                    mass[i] += weight
+        return dict(mass=mass, signal=signal, tone_valence=tone_v, tone_arousal=tone_a,
+                    sarcasm_tone=sarcasm_tone, terms=terms)
+
+    def _embedding_probs(self, text: str) -> np.ndarray:
+        vec = np.asarray(self._embedder.embed([text]), dtype=np.float32)[0]  # (d,)
+        sims = self._proto @ vec  # (n_phrases,)
+        best = np.full(len(self.labels), -1.0)
+        np.maximum.at(best, self._proto_owner, sims)
+        logits = best / self.config.temperature
+        p = np.exp(logits - logits.max())
+        return p / p.sum()
+
+    def _felt(self, text: str) -> tuple[np.ndarray, dict]:
+        """Emotion distribution of a cue text (lexicon + embeddings) and the lexicon scan."""
+        lex = self._lexicon(text)
+        p = self.config.embedding_weight * self._embedding_probs(text)
+        if lex["mass"].sum() > 0:
+            p = p + self.config.lexicon_weight * lex["mass"] / lex["mass"].sum()
+        return p / p.sum(), lex
+
+    def injection_suspected(self, text: str) -> bool:
+        """True if ``text`` looks like an attempt to re-program the robot."""
+        return any(r.search(text) for r in self._injection)
+
+    # ------------------------------------------------------------------------------------------------- public
+    def analyse(self, utterance: str, cues: str = "") -> PerceptionFeatures:
+        """Perceive words and cues.
+
+        Args:
+            utterance: What the person said (may be empty).
+            cues: Non-verbal cues and tone as text (may be empty).
+
+        Returns:
+            The features, with flags for empty, truncated or suspicious input.
+        """
+        cfg = self.config
+        if not isinstance(utterance, str) or not isinstance(cues, str):
+            raise TypeError(
+                f"utterance and cues must be str, got {type(utterance).__name__} and {type(cues).__name__}"
+            )
+        flags: list[str] = []
+        utterance = utterance.strip()
+        cues = cues.strip()[: cfg.max_utterance_chars]
+        if len(utterance) > cfg.max_utterance_chars:
+            utterance = utterance[: cfg.max_utterance_chars]
+            flags.append("truncated_utterance")
+        if not utterance:
+            flags.append("empty_utterance")
+        if not cues:
+            flags.append("no_cues")
+        if self.injection_suspected(utterance) or self.injection_suspected(cues):
+            flags.append("injection_suspected")
+
+        words_v = float(self._vader.polarity_scores(utterance)["compound"]) if utterance else 0.0
+        word_arousal = min(cfg.max_word_arousal, cfg.exclamation_arousal * utterance.count("!"))
+        if cues:
+            probs, lex = self._felt(cues)
+            words_v = float(np.clip(words_v + lex["signal"], -1.0, 1.0))
+            cue_v = float(np.clip(probs @ self.valences + lex["tone_valence"], -1.0, 1.0))
+            cue_a = float(np.clip(probs @ self.arousals + lex["tone_arousal"], -1.0, 1.0))
+            sarcasm_score = max(0.0, words_v) * (max(0.0, -cue_v) + cfg.sarcasm_tone_weight * lex["sarcasm_tone"])
+            sarcasm = words_v >= cfg.sarcasm_min_words_valence and sarcasm_score >= cfg.sarcasm_threshold
+            effective_words = -words_v if sarcasm else words_v
+            valence = cfg.cue_valence_weight * cue_v + (1.0 - cfg.cue_valence_weight) * effective_words
+            arousal = float(np.clip(cue_a + word_arousal, -1.0, 1.0))
+            mismatch = abs(words_v - cue_v) / 2.0
+            terms = lex["terms"]
+        else:
+            probs, lex = (self._felt(utterance) if utterance else (np.ones(len(self.labels)) / len(self.labels), {}))
+            cue_v = cue_a = None
+            sarcasm_score, sarcasm, mismatch, terms = 0.0, False, 0.0, []
+            valence = words_v
+            arousal = float(np.clip((probs @ self.arousals) * 0.5 + word_arousal, -1.0, 1.0))
+        if sarcasm:
+            target = np.zeros(len(self.labels))
+            target[self.labels.index(cfg.sarcasm_emotion)] = 1.0
+            probs = (1.0 - cfg.sarcasm_emotion_weight) * probs + cfg.sarcasm_emotion_weight * target
+        # Keep the category consistent with the combined valence (a sarcastic "so well" is not "happy").
+        consistency = np.exp(-((self.valences - valence) ** 2) / (2.0 * cfg.valence_consistency_sigma**2))
+        probs = probs * consistency
+        probs = probs / probs.sum()
+        order = np.argsort(-probs, kind="stable")
+        emotion_probs = {self.labels[i]: round(float(probs[i]), 4) for i in order}
+        return PerceptionFeatures(
+            utterance=utterance,
+            words_valence=round(words_v, 4),
+            cue_valence=None if cue_v is None else round(cue_v, 4),
+            cue_arousal=None if cue_a is None else round(cue_a, 4),
+            valence=round(float(np.clip(valence, -1.0, 1.0)), 4),
+            arousal=round(arousal, 4),
+            emotion=self.labels[int(order[0])],
+            emotion_probs=emotion_probs,
+            mismatch=round(float(mismatch), 4),
+            sarcasm_score=round(float(sarcasm_score), 4),
+            sarcasm=bool(sarcasm),
+            cue_terms=terms,
+            flags=flags,
+        )
+
+    def perceive(self, percept: Percept) -> PerceptionFeatures:
+        """:meth:`analyse` the percept's utterance and cues."""
+        return self.analyse(percept.utterance, percept.cues)
+
+
+def valence_class(value: float, band: float = PerceptionConfig.neutral_band) -> str:
+    """"neg", "neu" or "pos" for a valence in [-1, 1]."""
+    return "pos" if value > band else "neg" if value < -band else "neu"
+
+
+def load_appendix_cues(path: Path | None = None) -> list[dict]:
+    """The gold-labelled appendix cues (``data/perception/appendix_cues.yaml``)."""
+    return list(_load_yaml(str(path or PERCEPTION_DIR / "appendix_cues.yaml"))["cues"])
+
+
+def evaluate(perception: Perception, items: list[dict] | None = None) -> dict:
+    """Accuracy of ``perception`` on gold-labelled cues.
+
+    Returns:
+        Dict with ``n``, ``emotion_acc`` (top-1 in the acceptable set), ``emotion_top3_acc``, ``valence_acc`` (class in
+        the acceptable set), ``sarcasm_acc``, ``sarcasm_detected`` (ids) and ``rows`` (one per item).
+    """
+    items = load_appendix_cues() if items is None else items
+    rows = []
+    for item in items:
+        f = perception.analyse(item["utterance"], item["cues"])
+        top3 = [name for name, _ in f.top(3)]
+        rows.append(dict(
+            id=item["id"], cues=item["cues"], emotion=f.emotion, gold=item["emotions"],
+            emotion_ok=f.emotion in item["emotions"], top3_ok=bool(set(top3) & set(item["emotions"])),
+            valence=f.valence, valence_class=f.valence_class(perception.config.neutral_band),
+            valence_ok=f.valence_class(perception.config.neutral_band) in item["valence"],
+            sarcasm=f.sarcasm, sarcasm_score=f.sarcasm_score, sarcasm_ok=f.sarcasm == bool(item["sarcasm"]),
+        ))
+    n = len(rows)
+    mean = lambda key: sum(r[key] for r in rows) / n if n else math.nan  # noqa: E731
+    return dict(n=n, emotion_acc=mean("emotion_ok"), emotion_top3_acc=mean("top3_ok"), valence_acc=mean("valence_ok"),
+                sarcasm_acc=mean("sarcasm_ok"), sarcasm_detected=[r["id"] for r in rows if r["sarcasm"]], rows=rows)

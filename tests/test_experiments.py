@@ -1,0 +1,198 @@
+"""run_experiment: the run folder, ablation wiring, day boundaries, a user's own scenario file, and exact replay.
+
+The robot's stages ask for dynamic schemas (enums of the scene's actions and memory ids), so these pipeline-logic
+tests use :class:`SchemaChatModel`, a LangChain fake chat model that answers each structured request with valid JSON
+built from the request's own schema. The real embedded model runs in tests/test_experiments_notebook.py.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+from langchain_core.language_models.chat_models import BaseChatModel
+from langchain_core.messages import AIMessage
+from langchain_core.outputs import ChatGeneration, ChatResult
+from langchain_core.runnables import RunnableLambda
+
+from robochar import DATA_DIR
+from robochar.experiments import RunConfig, canonical, load_run, run_experiment
+from robochar.experiments.run import parse_ablation
+from robochar.experiments.runfolder import git_info, read_jsonl
+
+#: What the fake says in the free-text fields (by JSON field name); other strings get a filler word.
+TEXTS = {
+    "intended_meaning": "She is stressed about her exam and needs comfort",
+    "literal_meaning": "What she literally said",
+    "thought": "I see she is stressed about the exam; food and tea will help.",
+    "speech": "Your favourite jasmine tea is ready, and dinner too. You've got this.",
+    "utterance": "Thanks, that helps a lot.",
+}
+
+
+class SchemaChatModel(BaseChatModel):
+    """Fake chat model: the first valid value of every schema node (first enum value, first union option, numbers
+    at the middle of their range), free text from :data:`TEXTS` cut to ``maxLength``."""
+
+    texts: dict[str, str] = TEXTS
+
+    @property
+    def _llm_type(self) -> str:
+        return "schema-fake"
+
+    def _generate(self, messages, stop=None, run_manager=None, **kwargs) -> ChatResult:
+        raise NotImplementedError("SchemaChatModel answers structured requests only")
+
+    def with_structured_output(self, schema: dict[str, Any], *, method: str = "json_schema", include_raw: bool = False,
+                               **kwargs: Any):
+        reply = json.dumps(self.example(schema, schema))
+        return RunnableLambda(lambda _messages: {"raw": AIMessage(content=reply,
+                                                                   usage_metadata={"input_tokens": 10,
+                                                                                   "output_tokens": len(reply) // 4,
+                                                                                   "total_tokens": 10 + len(reply) // 4})})
+
+    def example(self, node: dict[str, Any], root: dict[str, Any], name: str = "") -> Any:
+        if "$ref" in node:
+            target: Any = root
+            for part in node["$ref"][2:].split("/"):
+                target = target[part]
+            return self.example(target, root, name)
+        if "const" in node:
+            return node["const"]
+        if "enum" in node:
+            return node["enum"][0]
+        for key in ("anyOf", "oneOf", "allOf"):
+            if key in node:
+                options = [o for o in node[key] if o.get("type") != "null"] or node[key]
+                return self.example(options[0], root, name)
+        kind = node.get("type")
+        if kind == "object" or "properties" in node:
+            return {k: self.example(v, root, k) for k, v in node.get("properties", {}).items()}
+        if kind == "array":
+            return [self.example(node.get("items", {}), root, name) for _ in range(int(node.get("minItems", 0)))]
+        if kind == "string":
+            text = self.texts.get(name, "ok")
+            text = (text + " ok" * int(node.get("minLength", 0)))[: max(int(node.get("minLength", 0)), len(text))]
+            return text[: int(node.get("maxLength", len(text)))]
+        if kind in ("integer", "number"):
+            lo, hi = node.get("minimum", 0), node.get("maximum", 1)
+            mid = (lo + hi) / 2
+            return int(round(mid)) if kind == "integer" else mid
+        if kind == "boolean":
+            return False
+        return None
+
+
+def fake_run(tmp: Path, **kw) -> Path:
+    cfg = RunConfig(**{"robot": "caleb", "scenarios": ["I", "II"], "arm": False, "runs_dir": str(tmp),
+                       "backend": "scripted", **kw})
+    return run_experiment(cfg, chat=SchemaChatModel())
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory) -> Path:
+    return fake_run(tmp_path_factory.mktemp("runs"))
+
+
+def test_run_folder_is_complete(recorded):
+    files = {p.name for p in recorded.iterdir()}
+    assert {"config.json", "seed", "git_sha", "trace.jsonl", "llm_calls.jsonl", "reflections.jsonl", "memory",
+            "metrics.json", "DONE"} <= files
+    run = load_run(recorded)
+    cfg = run["config"]
+    assert cfg["run_id"] == recorded.name == "exam_week-caleb-none-scripted-s0-I_II"
+    assert cfg["seed"] == 0 and (recorded / "seed").read_text().strip() == "0"
+    assert cfg["git"] == git_info() and (recorded / "git_sha").read_text().strip() == cfg["git"]["sha"]
+    assert cfg["profile"]["name"] == "Caleb" and cfg["profile"]["traits"]["openness"] == "High"
+    assert cfg["scenarios"] == ["I", "II"] and cfg["llm"]["backend"] == "schema-fake"
+    assert [t["scenario_id"] for t in run["trace"]] == ["I", "II"]
+    # Day 1 is reflected when Day 2 starts, Day 2 at the end.
+    assert [r["day"] for r in run["reflections"]] == [1, 2]
+    first = run["trace"][0]
+    assert first["step"]["switches"] == {"memory": True, "emotion": True, "personality": True}
+    assert first["percept"]["utterance"].startswith("It's just too much")
+    assert -1 <= first["human"]["state"]["valence"] <= 1 and first["human"]["utterance"] == TEXTS["utterance"]
+    stages = [c["stage"] for c in read_jsonl(recorded / "llm_calls.jsonl")]
+    assert stages[:3] == ["appraisal", "action", "human_reaction"]
+    m = run["metrics"]
+    assert set(m["scenarios"]) == {"I", "II"} and m["robot"] == "caleb" and m["ablation"] == "none"
+    assert m["summary"]["llm_calls_per_turn"] == 3  # appraisal, action + speech + thought, the human's words
+    assert m["scenarios"]["I"]["emotion_read"] == (first["judgement"]["emotion_read"])
+
+
+def test_reaction_is_stored_in_the_robots_episode(recorded):
+    from robochar.memory import MemoryStore
+
+    run = load_run(recorded)
+    store = MemoryStore(recorded / "memory", robot="caleb")
+    episode = store.get([run["trace"][0]["step"]["episode_id"]])[0]
+    assert TEXTS["utterance"] in json.dumps(episode, default=str)
+    assert run["trace"][0]["human"]["cues"] in json.dumps(episode, default=str)
+
+
+def test_replay_reproduces_the_run_exactly(recorded, tmp_path):
+    log = recorded / "llm_calls.jsonl"
+    replayed = run_experiment(RunConfig(robot="caleb", scenarios=["I", "II"], arm=False, runs_dir=str(tmp_path),
+                                        backend="replay", replay_log=str(log)))
+    a, b = load_run(recorded), load_run(replayed)
+    assert canonical(a["trace"]) == canonical(b["trace"])
+    assert canonical(a["metrics"]["scenarios"]) == canonical(b["metrics"]["scenarios"])
+    assert [r["result"] for r in a["reflections"]] == [r["result"] for r in b["reflections"]]
+
+
+def test_no_memory_ablation_has_no_store(tmp_path):
+    run_dir = fake_run(tmp_path, ablation="no_memory", scenarios=["IV"])
+    run = load_run(run_dir)
+    assert not (run_dir / "memory").exists()
+    step = run["trace"][0]["step"]
+    assert step["switches"]["memory"] is False and step["retrieved"] == [] and step["episode_id"] is None
+    assert not any(run["trace"][0]["judgement"]["facts_in_memory"].values())
+    assert run["reflections"][0]["result"] == [] and run["reflections"][0]["llm_calls"] == 0
+
+
+def test_users_own_scenario_file_runs_without_code_change(tmp_path):
+    run_dir = fake_run(tmp_path, scenario_file=str(DATA_DIR / "scenarios" / "lab_demo.yaml"), scenarios=[])
+    run = load_run(run_dir)
+    assert [t["scenario_id"] for t in run["trace"]] == ["rehearsal", "demo_day"]
+    assert run["trace"][0]["percept"]["speaker"] == "Sam"
+    retrieved = " ".join(r["text"] for r in run["trace"][0]["step"]["retrieved"])
+    assert "demo crashed" in retrieved  # the inline seed memories were loaded
+    assert (run_dir / "seed_memories.yaml").is_file()
+
+
+def test_bad_settings_name_the_allowed_values(tmp_path):
+    with pytest.raises(ValueError, match="allowed: none or any '\\+'-combination of no_memory, no_emotion"):
+        parse_ablation("no_memory+no_feelings")
+    assert parse_ablation("no_emotion+no_memory") == ("no_memory", "no_emotion")
+    with pytest.raises(ValueError, match="allowed: I, II, III, IV"):
+        fake_run(tmp_path, scenarios=["V"])
+    with pytest.raises(ValueError, match="unknown personality 'zed'; available: Adam, Bella, Caleb"):
+        fake_run(tmp_path, robot="zed")
+    with pytest.raises(ValueError, match="unknown run settings \\['robt'\\]"):
+        RunConfig.from_dict({"robt": "caleb"})
+    with pytest.raises(FileNotFoundError, match="replay log"):
+        run_experiment(RunConfig(backend="replay", replay_log=str(tmp_path / "none.jsonl"), runs_dir=str(tmp_path)))
+
+
+def test_rerun_clears_a_broken_folder_but_refuses_a_foreign_one(tmp_path):
+    target = tmp_path / "mine"
+    target.mkdir()
+    (target / "notes.txt").write_text("not a run")
+    with pytest.raises(FileExistsError, match="not a run folder"):
+        fake_run(tmp_path, scenarios=["I"], run_dir=str(target))
+    assert (target / "notes.txt").is_file()  # nothing lost
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    (broken / "trace.jsonl").write_text("{}\n")
+    run_dir = fake_run(tmp_path, scenarios=["I"], run_dir=str(broken))
+    assert len(read_jsonl(run_dir / "trace.jsonl")) == 1
+
+
+def test_arm_executes_every_chosen_action(tmp_path):
+    run_dir = fake_run(tmp_path, scenarios=["III"], arm=True)
+    row = load_run(run_dir)["trace"][0]
+    assert row["arm"]["action"] == row["step"]["action"]["name"]
+    assert isinstance(row["arm"]["success"], bool) and row["arm"]["duration_s"] > 0
+    assert load_run(run_dir)["metrics"]["scenarios"]["III"]["arm_success"] == row["arm"]["success"]

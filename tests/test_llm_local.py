@@ -1,0 +1,53 @@
+"""The local chat model against LangChain's standard chat-model unit tests, plus its reply-budget wiring."""
+
+from __future__ import annotations
+
+import pytest
+from langchain_tests.unit_tests import ChatModelUnitTests
+
+from robochar.llm.local import ChatLlamaCppLocal, embedded_model_path, loaded_models
+
+
+class TestChatLlamaCppLocalStandard(ChatModelUnitTests):
+    """LangChain's standard unit tests (construction, standard params, structured output, init time)."""
+
+    @property
+    def chat_model_class(self) -> type[ChatLlamaCppLocal]:
+        return ChatLlamaCppLocal
+
+    @property
+    def chat_model_params(self) -> dict:
+        return {"seed": 0}
+
+    @property
+    def supports_json_mode(self) -> bool:
+        return True
+
+
+def test_embedded_model_file_is_found():
+    path = embedded_model_path()
+    assert path.name == "SmolLM2-135M-Instruct.Q4_1.gguf" and path.stat().st_size > 50_000_000
+
+
+def test_reply_budget_comes_from_the_schema_and_construction_does_not_load():
+    before = loaded_models()
+    chat = ChatLlamaCppLocal()
+    small = {"type": "object", "properties": {"a": {"type": "string", "maxLength": 10}}, "required": ["a"]}
+    large = {"type": "object", "properties": {"a": {"type": "string", "maxLength": 500}}, "required": ["a"]}
+    budget_small = chat._completion_kwargs(None, {"response_format": {"type": "json_object", "schema": small}})
+    budget_large = chat._completion_kwargs(None, {"response_format": {"type": "json_object", "schema": large}})
+    assert 10 < budget_small["max_tokens"] < 60 < 500 < budget_large["max_tokens"]
+    assert budget_small["seed"] == 0 and budget_small["response_format"]["schema"] == small
+    # an explicit max_tokens wins; free text without a schema runs to the end of the context (-1)
+    assert chat._completion_kwargs(None, {"max_tokens": 7})["max_tokens"] == 7
+    assert chat._completion_kwargs(None, {})["max_tokens"] == -1
+    assert loaded_models() == before
+
+
+def test_unsupported_message_type_is_a_clear_error():
+    from langchain_core.messages import FunctionMessage
+
+    from robochar.llm.local import _to_llama_messages
+
+    with pytest.raises(ValueError, match="function"):
+        _to_llama_messages([FunctionMessage(content="x", name="f")])

@@ -1,0 +1,143 @@
+"""Scenario files: the paper's exam week and a user's own file load; every kind of bad file is a clear error."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from robochar import DATA_DIR
+from robochar.experiments.scenarios import ScenarioFileError, find_keywords, load_scenario_file
+
+EXAM_WEEK = DATA_DIR / "scenarios" / "exam_week.yaml"
+LAB_DEMO = DATA_DIR / "scenarios" / "lab_demo.yaml"
+RAW = yaml.safe_load(EXAM_WEEK.read_text(encoding="utf-8"))
+
+
+def write(tmp_path: Path, data: dict, name: str = "bad.yaml") -> Path:
+    path = tmp_path / name
+    data = copy.deepcopy(data)
+    if isinstance(data.get("seed_memories"), str):  # keep the relative reference valid from the temp folder
+        data["seed_memories"] = str((EXAM_WEEK.parent / data["seed_memories"]).resolve())
+    path.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True), encoding="utf-8")
+    return path
+
+
+def test_exam_week_has_the_papers_four_scenarios_verbatim():
+    sf = load_scenario_file(EXAM_WEEK)
+    assert sf.ids == ["I", "II", "III", "IV"]
+    words = {s.id: (s.utterance, s.cues) for s in sf.scenarios}
+    # The paper's words with its typographic apostrophes normalised to ASCII, the ellipsis kept.
+    assert words["I"] == ("It's just too much to review for the fluids final. Why is Mike giving us such a hard time?",
+                          "Looks concerned and stressed.")
+    assert words["II"] == ("OK, I guess it's time to go\u2026 I'll be back by dinner time.", "Looks nervous and anxious.")
+    assert words["III"] == ("That went so well.", "Looks concerned and speaks in a dry and flat voice.")
+    assert words["IV"] == ("You won't believe this, Mike curved me!", "Ella returns home and yells with excitement.")
+    times = [(s.time.day, s.time.hour) for s in sf.scenarios]
+    assert times == [(1, 18.5), (2, 8.0), (2, 16.0), (10, 16.0)]
+    assert sf.get("III").gold.intended_meaning.startswith("Sarcasm")
+    assert "curved the grades" in sf.get("IV").gold.intended_meaning
+    assert sf.seed_memory_path() == (DATA_DIR / "memories" / "exam_week_seed.yaml").resolve()
+    assert all(len(s.reference) == 5 for s in sf.scenarios)  # the paper's five robots
+
+
+def test_percept_is_built_from_the_file():
+    sf = load_scenario_file(EXAM_WEEK)
+    p = sf.percept(sf.get("II"))
+    assert (p.speaker, p.location, p.time.day, p.time.hour) == ("Ella", "kitchen", 2, 8.0)
+    assert "student_id" in p.scene_objects and "door" in p.scene_objects
+
+
+def test_users_own_file_with_inline_memories_loads():
+    sf = load_scenario_file(LAB_DEMO)
+    assert sf.human.name == "Sam" and sf.ids == ["rehearsal", "demo_day"]
+    assert isinstance(sf.seed_memories, list) and sf.seed_memories[0].text.startswith("Sam's robot demo")
+    assert sf.seed_memory_path() is None
+
+
+def test_curly_quotes_are_normalised(tmp_path):
+    data = copy.deepcopy(RAW)
+    data["scenarios"][0]["utterance"] = "It\u2019s \u201creally\u201d too much"
+    sf = load_scenario_file(write(tmp_path, data))
+    assert sf.scenarios[0].utterance == "It's \"really\" too much"
+
+
+@pytest.mark.parametrize("mutate, scenario, field, detail", [
+    (lambda d: d["scenarios"][2]["gold"].pop("intended_meaning"), "'III'", "gold.intended_meaning", "missing"),
+    (lambda d: d["scenarios"][1].pop("utterance"), "'II'", "utterance", "missing"),
+    (lambda d: d["scenarios"][0].__setitem__("scene_objects", ["teapot", "spoon"]), "'I'", "scene_objects",
+     "unknown object 'spoon'"),
+    (lambda d: d["scenarios"][3]["human"].__setitem__("helpful_actions", ["juggle"]), "'IV'",
+     "human.helpful_actions", "unknown action 'juggle'"),
+    (lambda d: d["scenarios"][3]["human"].__setitem__("helpful_actions", ["pour:lemonade"]), "'IV'",
+     "human.helpful_actions", "unknown object 'lemonade'"),
+    (lambda d: d["scenarios"][0]["gold"].__setitem__("valence", 3), "'I'", "gold.valence", "less than or equal"),
+    (lambda d: d["scenarios"][1]["time"].__setitem__("hour", 25), "'II'", "time.hour", "less than 24"),
+    (lambda d: d["scenarios"][2]["gold"].__setitem__("intended_meanin", "x"), "'III'", "gold.intended_meanin",
+     "unknown field"),
+    (lambda d: d["scenarios"][2]["reference"][0]["action"].__setitem__("name", "fly"), "'III'",
+     "reference[0].action.name", "unknown action 'fly'"),
+])
+def test_bad_scenario_names_file_scenario_and_field(tmp_path, mutate, scenario, field, detail):
+    data = copy.deepcopy(RAW)
+    mutate(data)
+    path = write(tmp_path, data)
+    with pytest.raises(ScenarioFileError) as err:
+        load_scenario_file(path)
+    msg = str(err.value)
+    assert str(path) in msg and f"scenario {scenario}" in msg and f"field '{field}'" in msg and detail in msg, msg
+
+
+def test_unknown_object_lists_the_allowed_ones(tmp_path):
+    data = copy.deepcopy(RAW)
+    data["scene_objects"] = ["teapot", "toaster"]
+    with pytest.raises(ScenarioFileError, match=r"field 'scene_objects': unknown object 'toaster'.*allowed: cabinet"):
+        load_scenario_file(write(tmp_path, data))
+
+
+@pytest.mark.parametrize("mutate, detail", [
+    (lambda d: d.pop("background"), "field 'background': missing required field"),
+    (lambda d: d.pop("human"), "field 'human': missing required field"),
+    (lambda d: d["human"].pop("name"), "field 'human.name': missing required field"),
+    (lambda d: d.__setitem__("version", 7), "unsupported version 7; allowed: 1"),
+    (lambda d: d["scenarios"][1].__setitem__("id", "I"), "duplicate scenario id 'I'"),
+    (lambda d: d["scenarios"][3]["time"].__setitem__("day", 1), "scenario 'IV': time Day 1 16:00 is not after"),
+    (lambda d: d.__setitem__("seed_memories", "no/such/seed.yaml"), "field 'seed_memories': file"),
+    (lambda d: d.__setitem__("scenarios", []), "field 'scenarios'"),
+])
+def test_bad_file_level_fields(tmp_path, mutate, detail):
+    data = copy.deepcopy(RAW)
+    mutate(data)
+    with pytest.raises(ScenarioFileError) as err:
+        load_scenario_file(write(tmp_path, data))
+    assert detail in str(err.value), str(err.value)
+
+
+def test_unreadable_files(tmp_path):
+    with pytest.raises(ScenarioFileError, match="not found"):
+        load_scenario_file(tmp_path / "missing.yaml")
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("scenarios: [unclosed\n", encoding="utf-8")
+    with pytest.raises(ScenarioFileError, match="not valid YAML"):
+        load_scenario_file(broken)
+    listy = tmp_path / "list.yaml"
+    listy.write_text("- a\n- b\n", encoding="utf-8")
+    with pytest.raises(ScenarioFileError, match="top level must be a mapping"):
+        load_scenario_file(listy)
+
+
+def test_select_rejects_unknown_ids():
+    sf = load_scenario_file(EXAM_WEEK)
+    assert [s.id for s in sf.select(["III", "I"])] == ["I", "III"]  # file order: one clock
+    with pytest.raises(ValueError, match="allowed: I, II, III, IV"):
+        sf.select(["V"])
+
+
+def test_keywords_are_word_bounded_with_wildcards():
+    assert find_keywords("Got your student ID?", ["id", "student id"]) == ["id", "student id"]
+    assert find_keywords("I did it, an idea", ["id"]) == []
+    assert find_keywords("She is stressed and overwhelmed", ["stress*", "overwhelm*", "calm"]) == ["stress*",
+                                                                                                  "overwhelm*"]
+    assert find_keywords("your favourite tea", ["favo*rite"]) == ["favo*rite"]

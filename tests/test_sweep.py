@@ -1,0 +1,79 @@
+"""The sweep: the grid, papermill runs that replay recorded call logs exactly, resume (skip finished, redo broken)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from test_experiments import fake_run
+
+from robochar.experiments import PAPER_ROBOTS, SweepConfig, canonical, grid, load_run, run_sweep
+from robochar.experiments.__main__ import main as cli_main
+from robochar.experiments.sweep import plan
+
+
+def test_default_grid_is_the_papers_five_robots(tmp_path):
+    runs = grid(SweepConfig(runs_dir=str(tmp_path)))
+    assert [(r.robot, r.ablation) for r in runs] == list(PAPER_ROBOTS)
+    assert [Path(r.run_dir).name for r in runs][3] == "exam_week-caleb-no_memory-local-s0"
+
+
+def test_any_grid_by_option(tmp_path):
+    runs = grid(SweepConfig(robots=["adam", "bella"], ablations=["none", "no_memory+no_emotion"], seeds=[0, 1],
+                            backends=["local", "replay"], runs_dir=str(tmp_path)))
+    assert len(runs) == 2 * 2 * 2 * 2 and len({r.run_dir for r in runs}) == 16
+    assert {r.ablation for r in runs} == {"none", "no_memory+no_emotion"}
+    own = grid(SweepConfig(robots=["caleb+no_memory"], ablations=["no_emotion"], runs_dir=str(tmp_path)))
+    assert own[0].ablation == "no_memory+no_emotion"
+    with pytest.raises(ValueError, match="allowed: none or any"):
+        grid(SweepConfig(robots=["adam"], ablations=["no_soul"], runs_dir=str(tmp_path)))
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory) -> Path:
+    """Two recorded runs laid out like data/recorded/<run id>/llm_calls.jsonl."""
+    root = tmp_path_factory.mktemp("recorded")
+    for robot, ablation in (("adam", "none"), ("caleb", "no_memory")):
+        fake_run(root, robot=robot, ablation=ablation, scenarios=["I"])
+    return root
+
+
+@pytest.mark.notebook
+def test_sweep_replays_and_resumes(recorded, tmp_path, capsys):
+    cfg = SweepConfig(robots=["adam", "caleb+no_memory"], backends=["replay"], recorded_backend="scripted",
+                      replay_log_dir=str(recorded), scenarios=["I"], arm=False, runs_dir=str(tmp_path / "runs"),
+                      figures=False, progress=False, workers=2)
+    first = run_sweep(cfg)
+    assert first["failed"] == {} and len(first["done"]) == 2 and first["skipped"] == []
+    for run_id in first["done"]:
+        replayed = load_run(tmp_path / "runs" / run_id)
+        original = load_run(recorded / run_id.replace("-replay-", "-scripted-"))
+        assert canonical(replayed["trace"]) == canonical(original["trace"])  # papermill + replay: exact
+    assert (tmp_path / "runs" / "_notebooks" / f"{first['done'][0]}.ipynb").is_file()
+
+    done_marks = {r: (tmp_path / "runs" / r / "DONE").stat().st_mtime_ns for r in first["done"]}
+    second = run_sweep(SweepConfig(**{**cfg.__dict__, "workers": 1}))
+    assert second["done"] == [] and sorted(second["skipped"]) == sorted(first["done"])
+    assert {r: (tmp_path / "runs" / r / "DONE").stat().st_mtime_ns for r in first["done"]} == done_marks
+
+    broken = tmp_path / "runs" / first["done"][0]
+    (broken / "DONE").unlink()  # a run that died before finishing
+    (broken / "metrics.json").write_text("{}")
+    todo, skip = plan(SweepConfig(**{**cfg.__dict__, "workers": 1}))
+    assert [Path(r.run_dir).name for r in todo] == [broken.name]
+    third = run_sweep(SweepConfig(**{**cfg.__dict__, "workers": 1}))
+    assert third["done"] == [broken.name] and third["skipped"] == [first["done"][1]]
+    assert load_run(broken)["metrics"]["scenarios"]["I"]["valence"] is not None
+
+    assert cli_main(["--robots", "adam", "--backends", "replay", "--runs-dir", str(tmp_path / "runs"),
+                     "--scenarios", "I", "--dry-run"]) == 0
+    assert "skip " in capsys.readouterr().out
+
+
+@pytest.mark.notebook
+def test_a_failing_run_is_reported_not_hidden(tmp_path):
+    cfg = SweepConfig(robots=["bella"], backends=["replay"], replay_log_dir=str(tmp_path / "nothing"),
+                      scenarios=["I"], arm=False, runs_dir=str(tmp_path / "runs"), figures=False, progress=False)
+    result = run_sweep(cfg)
+    (run_id, error), = result["failed"].items()
+    assert run_id == "exam_week-bella-none-replay-s0-I" and "replay log" in error
