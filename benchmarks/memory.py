@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import tempfile
 import time
@@ -147,19 +148,22 @@ def bench_latency(root: Path, size: int, n_queries: int) -> dict:
     queries = [q for _, q in PLANTED]
     now = SimTime(61, 12.0)
     store.retrieve(queries[0], now, k=5)  # warm up
-    lat, emb_lat = [], []
+    lat, cpu, emb_lat = [], [], []
     for i in range(n_queries):
         q = queries[i % len(queries)] + f" ({i})"
         t0 = time.perf_counter()
         get_embedder().embed([q])
         emb_lat.append(time.perf_counter() - t0)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         hits = store.retrieve(q, now, k=5)
         lat.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)  # CPU seconds of this process (all threads): less load-dependent
         assert len(hits) == 5
+    store.flush()
     assert store.count() == size
     return {"size": size, "build_s": build_s, "p50_ms": pct(lat, 50), "p95_ms": pct(lat, 95),
-            "embed_query_p50_ms": pct(emb_lat, 50), "n_queries": n_queries}
+            "cpu_p50_ms": pct(cpu, 50), "cpu_p95_ms": pct(cpu, 95), "embed_query_p50_ms": pct(emb_lat, 50),
+            "n_queries": n_queries, "load_average_1min": os.getloadavg()[0]}
 
 
 def bench_recall(root: Path, n_distractors: int) -> dict:
@@ -187,10 +191,11 @@ def bench_recall(root: Path, n_distractors: int) -> dict:
     weights = {"default": RetrievalWeights(), "relevance_only": RetrievalWeights(0.0, 0.0, 1.0),
                "paper_1_1_1": RetrievalWeights(1.0, 1.0, 1.0), "ga_code_0.5_2_3": RetrievalWeights(0.5, 2.0, 3.0),
                "0.5_1_3": RetrievalWeights(0.5, 1.0, 3.0)}
+    store = MemoryStore(root / "recall", robot="bench")
+    store.add_many("episodic", ids, texts, metas, vecs)
+    now = SimTime.from_hours(horizon + 1.0)
     for name, w in weights.items():
-        store = MemoryStore(root / f"recall_{name}", robot="bench", config=MemoryConfig(weights=w))
-        store.add_many("episodic", ids, texts, metas, vecs)
-        now = SimTime.from_hours(horizon + 1.0)
+        store.config = MemoryConfig(weights=w)  # same records, other weights
         found = 0
         for j, (_, question) in enumerate(PLANTED):
             hits = store.retrieve(question, now, k=5, refresh=False)
@@ -211,7 +216,7 @@ def main() -> None:
     try:
         results["embeddings"] = bench_embeddings(128 if args.quick else 1024)
         print(f"embeddings/s: {results['embeddings']['embeddings_per_s']:.0f}", flush=True)
-        results["insert"] = bench_insert(root, 30 if args.quick else 200, 2000 if args.quick else 20_000)
+        results["insert"] = bench_insert(root, 30 if args.quick else 200, 2000 if args.quick else 5000)
         print(f"insert: add_episode {results['insert']['add_episode_per_s']:.1f}/s (embedding + confirmed write), "
               f"add_many {results['insert']['add_many_per_s']:.0f}/s (precomputed vectors)", flush=True)
         results["latency"] = []
@@ -219,8 +224,9 @@ def main() -> None:
             r = bench_latency(root, size, 40 if args.quick else 200)
             results["latency"].append(r)
             print(f"retrieve k=5 at {size:>7,} memories (synthetic vectors): p50 {r['p50_ms']:.1f} ms, "
-                  f"p95 {r['p95_ms']:.1f} ms (query embedding p50 {r['embed_query_p50_ms']:.1f} ms; "
-                  f"build {r['build_s']:.0f} s)", flush=True)
+                  f"p95 {r['p95_ms']:.1f} ms wall; CPU p50 {r['cpu_p50_ms']:.1f} ms, p95 {r['cpu_p95_ms']:.1f} ms "
+                  f"(query embedding p50 {r['embed_query_p50_ms']:.1f} ms; build {r['build_s']:.0f} s; "
+                  f"load average {r['load_average_1min']:.1f})", flush=True)
             shutil.rmtree(root / f"lat{size}", ignore_errors=True)
         results["recall"] = bench_recall(root, 2000 if args.quick else 10_000)
         rc = results["recall"]

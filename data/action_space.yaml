@@ -147,4 +147,4 @@ actions:
     arguments: {style: {type: dance_style, default: sway_and_twirl}}
     requires: []
     paper: ["Caleb IV: spins the arm in a victory twirl and points dramatically", "Fig. 7c Sway and Twirl"]
-    intents: [celebrate, playful]
+    intents: [celebrate]

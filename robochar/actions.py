@@ -112,7 +112,8 @@ class ActionSpace:
                 args[arg] = ArgSpec(arg, a["type"], a.get("default"))
             for req in spec.get("requires") or []:
                 if req not in self.objects:
-                    raise ValueError(f"action {name!r}: requires unknown object {req!r}; allowed: {sorted(self.objects)}")
+                    raise ValueError(f"action {name!r}: requires unknown object {req!r}; "
+                                     f"allowed: {sorted(self.objects)}")
             bad = set(spec.get("intents") or []) - set(INTENTS)
             if bad:
                 raise ValueError(f"action {name!r}: unknown intents {sorted(bad)}; allowed: {list(INTENTS)}")
@@ -251,9 +252,9 @@ class ActionSpace:
         action_field = (action_type, ...) if len(models) == 1 else (action_type, Field(discriminator="name"))
         return create_model(
             "ActionReply", __config__=ConfigDict(extra="forbid"),
-            thought=(str, Field(min_length=1, max_length=max_thought_chars)),
+            thought=(str, Field(min_length=min(20, max_thought_chars), max_length=max_thought_chars)),
             action=action_field,
-            speech=(str, Field(min_length=1, max_length=max_speech_chars)),
+            speech=(str, Field(min_length=min(10, max_speech_chars), max_length=max_speech_chars)),
         )
 
 
@@ -286,7 +287,8 @@ class MotionConfig:
     hes_negative: float = 0.3
 
 
-def motion_params(traits: dict[str, float], mood=None, emotion=None, config: MotionConfig = MotionConfig()) -> MotionParams:
+def motion_params(traits: dict[str, float], mood=None, emotion=None,
+                  config: MotionConfig = MotionConfig()) -> MotionParams:
     """How to move: speed, amplitude, hesitation from traits in [0, 1], a PAD mood (None: neutral) and an
     :class:`robochar.emotion.EmotionState` (None: no affect)."""
     from robochar.emotion import NEGATIVE, centred
@@ -304,3 +306,59 @@ def motion_params(traits: dict[str, float], mood=None, emotion=None, config: Mot
     clip = lambda x, lo, hi: round(min(hi, max(lo, x)), 4)  # noqa: E731
     return MotionParams(speed=clip(speed, 0.25, 2.0), amplitude=clip(amplitude, 0.25, 2.0),
                         hesitation=clip(hesitation, 0.0, 2.0))
+
+
+# ---------------------------------------------------------------------------------------------------- ranking
+@dataclass(frozen=True)
+class RankConfig:
+    """How the actions offered to the LLM are ranked (intent desires from affect and traits in [0, 1]).
+
+    Attributes:
+        candidates: Actions offered (speak_only is always added).
+        jitter: Uniform noise on each score from the character's seeded RNG (the paper's non-determinism).
+        secondary_intent: Weight of an action's other intents after its best one.
+        literal_desires: Intent desires of the emotionless ablation (task focus).
+        meal_nourish: Baseline desire to feed the person.
+    """
+
+    candidates: int = 5
+    jitter: float = 0.05
+    secondary_intent: float = 0.1
+    literal_desires: dict = field(default_factory=lambda: {"practical": 1.0, "nourish": 0.7, "acknowledge": 0.8})
+    meal_nourish: float = 0.3
+
+
+def intent_desires(appraisal, emotion, traits: dict[str, float], config: RankConfig = RankConfig()) -> dict[str, float]:
+    """How much the character wants each intent now, from the appraisal, the emotion (None: the emotionless
+    ablation, task focus) and traits in [0, 1]."""
+    if emotion is None:
+        return dict(config.literal_desires)
+    hv, t = appraisal.human_valence, traits
+    amusement = emotion.candidates.get("amusement", 0.0)
+    concern = emotion.candidates.get("concern", 0.0)
+    return {
+        "comfort": max(0.0, -hv) * (0.5 + 0.5 * t["agreeableness"]) + 0.5 * concern,
+        "nourish": config.meal_nourish + 0.3 * max(0.0, -hv),
+        "celebrate": max(0.0, hv) * (0.6 + 0.4 * t["extraversion"]),
+        "playful": 0.5 * (t["openness"] + t["extraversion"]) * (0.3 + amusement) * (1.0 - 0.5 * t["agreeableness"]),
+        "remind": t["conscientiousness"] * (0.3 + appraisal.urgency),
+        "practical": 0.4 * t["conscientiousness"],
+        "acknowledge": 0.2,
+        "greet": 0.1,
+    }
+
+
+def rank_actions(space: ActionSpace, scene: list[str], desires: dict[str, float], rng,
+                 config: RankConfig = RankConfig()) -> list[list]:
+    """The available actions scored by their best intent's desire (+ a share of the others and seeded jitter);
+    the top ``config.candidates`` as [name, score], best first, with ``speak_only`` always included."""
+    scored = []
+    for name in space.available(scene):
+        weights = sorted((desires.get(i, 0.0) for i in space.actions[name].intents), reverse=True)
+        score = (weights[0] if weights else 0.0) + config.secondary_intent * sum(weights[1:])
+        scored.append([name, round(score + config.jitter * float(rng.uniform()), 4)])
+    scored.sort(key=lambda s: (-s[1], s[0]))
+    top = scored[: config.candidates]
+    if FALLBACK_ACTION not in [s[0] for s in top]:
+        top.append(next(s for s in scored if s[0] == FALLBACK_ACTION))
+    return top

@@ -195,7 +195,8 @@ def build_appraisal(reply: BaseModel, features: PerceptionFeatures | None, memor
         incongruity=min(1.0, max(features.sarcasm_score, features.mismatch)) if features is not None else 0.0,
         sarcasm=bool(features.sarcasm) if features is not None else False,
         literal_meaning=literal_meaning,
-        intended_meaning=r.get("intended_meaning", literal_meaning).strip() if features is not None else literal_meaning,
+        intended_meaning=(r.get("intended_meaning", literal_meaning).strip() if features is not None
+                          else literal_meaning),
         memory_ids=list(dict.fromkeys(used)),
         source="llm",
         llm_levels={k: v for k, v in r.items() if k not in ("literal_meaning", "intended_meaning")},

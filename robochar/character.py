@@ -13,41 +13,38 @@ Example:
 from __future__ import annotations
 
 import json
+import re
 import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 from langchain_core.messages import HumanMessage, SystemMessage
 
-from robochar.actions import (FALLBACK_ACTION, ActionChoice, ActionSpace, ActionValidationError, MotionConfig,
-                              load_action_space, motion_params)
-from robochar.appraisal import (AppraisalConfig, appraisal_messages, build_appraisal, fallback_appraisal,
-                                make_appraisal_schema)
+from robochar.actions import (
+    FALLBACK_ACTION,
+    ActionChoice,
+    ActionSpace,
+    ActionValidationError,
+    MotionConfig,
+    RankConfig,
+    intent_desires,
+    load_action_space,
+    motion_params,
+    rank_actions,
+)
+from robochar.appraisal import (
+    AppraisalConfig,
+    appraisal_messages,
+    build_appraisal,
+    fallback_appraisal,
+    make_appraisal_schema,
+)
 from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept
-from robochar.perception import Perception, PerceptionConfig, injection_suspected
+from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
-
-
-@dataclass(frozen=True)
-class RankConfig:
-    """How the actions offered to the LLM are ranked (intent desires from affect and traits in [0, 1]).
-
-    Attributes:
-        candidates: Actions offered (speak_only is always added).
-        jitter: Uniform noise on each score from the character's seeded RNG (the paper's non-determinism).
-        secondary_intent: Weight of an action's other intents after its best one.
-        literal_desires: Intent desires of the emotionless ablation (task focus).
-        meal_nourish: Baseline desire to feed the person.
-    """
-
-    candidates: int = 5
-    jitter: float = 0.05
-    secondary_intent: float = 0.1
-    literal_desires: dict = field(default_factory=lambda: {"practical": 1.0, "nourish": 0.7, "acknowledge": 0.8})
-    meal_nourish: float = 0.3
 
 
 @dataclass(frozen=True)
@@ -69,8 +66,8 @@ class CharacterConfig:
     personality: bool = True
     retrieve_k: int = 5
     max_memory_chars: int = 220
-    max_thought_chars: int = 300
-    max_speech_chars: int = 220
+    max_thought_chars: int = 240
+    max_speech_chars: int = 180
     max_llm_calls: int = 2
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     appraisal: AppraisalConfig = field(default_factory=AppraisalConfig)
@@ -118,7 +115,7 @@ class Character:
     @property
     def perception(self) -> Perception:
         if self._perception is None:
-            self._perception = Perception(self.config.perception)
+            self._perception = get_perception(self.config.perception)
         return self._perception
 
     # ------------------------------------------------------------------------------------------------ helpers
@@ -152,42 +149,27 @@ class Character:
             notes.append(f"time went backwards ({clean.time} is before the last turn); mood not decayed")
         return clean, flags, notes
 
+    def _profile_text(self) -> str:
+        """The profile for prompts: name, traits, extra words, description and speaking style (short prompts decode
+        faster on the embedded model; the per-trait behaviour texts are left to the profile file)."""
+        p = self.profile
+        lines = [f"Name: {p.name}",
+                 "Big Five: " + ", ".join(f"{t} {lvl}" for t, lvl in p.traits.as_labels().items())]
+        if p.extra_specification:
+            lines.append("Extra specification: " + ", ".join(p.extra_specification))
+        lines += [f"Description: {p.description}"] if p.description else []
+        lines += [f"Speaking style: {p.speaking_style}"] if p.speaking_style else []
+        return "\n".join(lines)
+
     def _memories_text(self, retrieved: list[RetrievedMemory]) -> str:
         if not retrieved:
             return "(nothing)"
         n = self.config.max_memory_chars
         return "\n".join(f"[{r.id}] {r.text[:n]}" for r in retrieved)
 
-    def _desires(self, appraisal, emotion) -> dict[str, float]:
-        rc, t = self.config.ranking, self.traits
-        if emotion is None:
-            return dict(rc.literal_desires)
-        hv = appraisal.human_valence
-        amusement = emotion.candidates.get("amusement", 0.0)
-        concern = emotion.candidates.get("concern", 0.0)
-        return {
-            "comfort": max(0.0, -hv) * (0.5 + 0.5 * t["agreeableness"]) + 0.5 * concern,
-            "nourish": rc.meal_nourish + 0.3 * max(0.0, -hv),
-            "celebrate": max(0.0, hv) * (0.6 + 0.4 * t["extraversion"]),
-            "playful": 0.5 * (t["openness"] + t["extraversion"]) * (0.3 + amusement) * (1.0 - 0.5 * t["agreeableness"]),
-            "remind": t["conscientiousness"] * (0.3 + appraisal.urgency),
-            "practical": 0.4 * t["conscientiousness"],
-            "acknowledge": 0.2,
-            "greet": 0.1,
-        }
-
-    def _rank(self, scene: list[str], desires: dict[str, float]) -> list[list]:
-        rc = self.config.ranking
-        scored = []
-        for name in self.action_space.available(scene):
-            weights = sorted((desires.get(i, 0.0) for i in self.action_space.actions[name].intents), reverse=True)
-            score = (weights[0] if weights else 0.0) + rc.secondary_intent * sum(weights[1:])
-            scored.append([name, round(score + rc.jitter * float(self.rng.uniform()), 4)])
-        scored.sort(key=lambda s: (-s[1], s[0]))
-        top = scored[: rc.candidates]
-        if FALLBACK_ACTION not in [s[0] for s in top]:
-            top.append(next(s for s in scored if s[0] == FALLBACK_ACTION))
-        return top
+    def _rank(self, scene: list[str], appraisal, emotion) -> list[list]:
+        desires = intent_desires(appraisal, emotion, self.traits, self.config.ranking)
+        return rank_actions(self.action_space, scene, desires, self.rng, self.config.ranking)
 
     def _call_stats(self, start_index: int) -> list[dict]:
         return [{k: getattr(c, k) if k != "ok" else c.ok for k in CALL_FIELDS}
@@ -233,7 +215,7 @@ class Character:
             profile_text = "Big Five: " + ", ".join(f"{k} {v}" for k, v in self.profile.traits.as_labels().items())
         else:
             percept_text = f"{percept.describe()} ({percept.location}, {percept.time})"
-            profile_text = self.profile.to_prompt()
+            profile_text = self._profile_text()
         note = self._note("appraisal", flags, percept.speaker)
         candidates = [n for n, _ in features.top(cfg.perception.top_k)] if features else None
         mood_text = self._mood_text(mood_before)
@@ -257,7 +239,7 @@ class Character:
             mood_after = push_mood(mood_before, emotion, cfg.affect.mood_push)
 
         # ---- action, speech, thought (LLM call 2)
-        ranked = self._rank(percept.scene_objects, self._desires(appraisal, emotion))
+        ranked = self._rank(percept.scene_objects, appraisal, emotion)
         choice, thought, speech = self._act(percept, appraisal, emotion, mood_after, memories_text, ranked,
                                             profile_text, flags, notes)
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
@@ -276,7 +258,8 @@ class Character:
         total = time.perf_counter() - t0
         llm_s = sum(c["latency_s"] for c in calls)
         trace = StepTrace(
-            step=self.steps, robot=self.profile.name, switches=cfg.switches(), seed=self.seed, percept=percept,
+            step=self.steps, robot=self.profile.name, switches={**cfg.switches(), "memory": self.memory is not None},
+            seed=self.seed, percept=percept,
             flags=flags, perception=features, retrieved=retrieved, appraisal=appraisal, emotion=emotion,
             mood_before=mood_before, mood_after=mood_after, action_candidates=ranked, action=choice, motion=motion,
             thought=thought, speech=speech, episode_id=episode_id, llm_calls=calls,
@@ -319,7 +302,8 @@ class Character:
         percept_text = percept.describe() if cfg.emotion else f'{percept.speaker}: "{percept.utterance}"'
         system = render("action_system" + suffix, name=self.profile.name, profile=profile_text)
         human = render("action" + suffix, percept=percept_text, note=self._note("action", flags, percept.speaker),
-                       appraisal=appraisal.summary() if cfg.emotion else f"Literal content: {appraisal.literal_meaning}",
+                       appraisal=(appraisal.summary() if cfg.emotion
+                                  else f"Literal content: {appraisal.literal_meaning}"),
                        emotion=emotion.describe() if emotion else "", mood=self._mood_text(mood),
                        memories=memories_text, actions=space.describe(names, scene), speaker=percept.speaker)
         schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
@@ -342,6 +326,7 @@ class Character:
                 reason = f"invalid action {name!r} with {args!r}: {err}"
                 choice = ActionChoice(FALLBACK_ACTION, {}, fallback_reason=reason)
                 notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
+        thought, speech = tidy_text(thought), tidy_text(speech)
         if not speech:
             notes.append("no valid speech in the reply; the robot stays silent")
         return choice, thought[: cfg.max_thought_chars], speech[: cfg.max_speech_chars]
@@ -385,6 +370,21 @@ class Character:
         """The character's mutable state (mood, clock, RNG) for inspection or checkpoints."""
         return {"mood": None if self.mood is None else self.mood.to_dict(), "last_hours": self._last_hours,
                 "steps": self.steps, "rng": self.rng.bit_generator.state, "config": asdict(self.config)}
+
+
+_CLAUSE = re.compile(r"[^.!?,;]+[.!?,;]*")
+
+
+def tidy_text(text: str) -> str:
+    """Drop verbatim repeats of a clause (small models loop: "so happy. You're so happy. You're so happy.")."""
+    seen, out = set(), []
+    for clause in _CLAUSE.findall(text or ""):
+        key = re.sub(r"\W+", " ", clause).strip().lower()
+        if key and key in seen:
+            continue
+        seen.add(key)
+        out.append(clause)
+    return "".join(out).strip().rstrip(",;")
 
 
 def _salvage(raw: str) -> tuple[str | None, dict, str, str]:

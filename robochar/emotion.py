@@ -4,8 +4,8 @@
   joy/distress/hope/fear; confirmations of an earlier prospect for relief/satisfaction/disappointment; agency and norm
   for pride/remorse/gratitude/anger; the human's fortune for happy-for/concern; incongruity for amusement). Personality
   scales each (neuroticism amplifies negative families, extraversion positive ones, agreeableness the empathic ones,
-  openness + extraversion - agreeableness amusement); gains live in :class:`EmotionConfig`. The strongest family is the emotion; the
-  others and the terms that produced them are kept as the turn's "why".
+  openness + extraversion - agreeableness amusement); gains live in :class:`EmotionConfig`. The strongest family is
+  the emotion; the others and the terms that produced them are kept as the turn's "why".
 * **Mood** is a point in PAD space (pleasure, arousal, dominance, each in [-1, 1]) with a personality baseline
   (Mehrabian 1996, traits centred to [-1, 1]):
   P = .21E + .59A + .19S, A = .15O + .30A - .57S, D = .25O + .17C + .60E - .32A, S = emotional stability = -N.

@@ -364,6 +364,12 @@ class Perception:
         return self.analyse(percept.utterance, percept.cues)
 
 
+@lru_cache(maxsize=4)
+def get_perception(config: PerceptionConfig = PerceptionConfig()) -> Perception:
+    """A per-process :class:`Perception` for ``config`` with the package's embedder (built once, then shared)."""
+    return Perception(config)
+
+
 def valence_class(value: float, band: float = PerceptionConfig.neutral_band) -> str:
     """"neg", "neu" or "pos" for a valence in [-1, 1]."""
     return "pos" if value > band else "neg" if value < -band else "neu"

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from enum import Enum
 from functools import lru_cache
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import yaml
@@ -30,7 +30,7 @@ __all__ = [
     "TRAITS", "Level", "BigFive", "CharacterProfile", "GenerationConfig", "PERSONALITY_DIR",
     "available_personalities", "load_personality", "save_profile", "neutral_profile",
     "generate_profile_from_traits", "generate_profile_from_description", "generate_random_profile",
-    "random_traits", "level_hints", "lexicon_levels", "trait_markers", "profile_text_schema", "inferred_traits_schema",
+    "random_traits", "level_hints", "lexicon_levels", "trait_markers", "marker_choices", "profile_text_schema", "inferred_traits_schema",
 ]
 
 #: The Big Five traits, in the paper's order (Table I writes "Consciousness" for conscientiousness).
@@ -243,29 +243,60 @@ class GenerationConfig:
     min_text_chars: int = 8
     use_lexicon: bool = True
 
+    @classmethod
+    def short(cls, **overrides: Any) -> GenerationConfig:
+        """Short texts (CI, tests, quick notebook runs): about a third of the default decoding."""
+        return cls(**({"description_chars": 100, "style_chars": 50, "behaviour_chars": 40} | overrides))
+
 
 def _text(config: GenerationConfig, max_chars: int) -> Any:
     return (str, Field(min_length=config.min_text_chars, max_length=max_chars))
 
 
-def _words(config: GenerationConfig) -> Any:
-    word = Annotated[str, StringConstraints(min_length=2, max_length=config.word_chars)]
+def _words(config: GenerationConfig, choices: list[str] | None = None) -> Any:
+    """A list of 1..max_words words: a closed choice when ``choices`` is given, else short free strings."""
+    if choices:
+        word = Literal[tuple(choices)]
+    else:
+        word = Annotated[str, StringConstraints(min_length=2, max_length=config.word_chars)]
     return (list[word], Field(min_length=1, max_length=config.max_words))
 
 
-def profile_text_schema(config: GenerationConfig, with_words: bool) -> type[BaseModel]:
-    """Pydantic model of the LLM's profile reply (extra words first when the LLM chooses them)."""
+def profile_text_schema(config: GenerationConfig, with_words: bool,
+                        word_choices: list[str] | None = None) -> type[BaseModel]:
+    """Pydantic model of the LLM's profile reply (extra words first when the LLM chooses them).
+
+    Args:
+        config: Length limits.
+        with_words: The LLM also chooses the extra-specification words.
+        word_choices: Closed list of words to choose from (else free short strings).
+    """
     behaviours = create_model("TraitBehaviours", **{t: _text(config, config.behaviour_chars) for t in TRAITS})
-    fields: dict[str, Any] = {"extra_specification": _words(config)} if with_words else {}
+    fields: dict[str, Any] = {"extra_specification": _words(config, word_choices)} if with_words else {}
     fields |= {"description": _text(config, config.description_chars),
                "speaking_style": _text(config, config.style_chars),
                "trait_behaviours": (behaviours, ...)}
     return create_model("CharacterTextWithWords" if with_words else "CharacterText", **fields)
 
 
-def inferred_traits_schema(config: GenerationConfig) -> type[BaseModel]:
-    """Pydantic model of the LLM's trait-inference reply: up to ``max_words`` words, then five closed levels."""
-    return create_model("InferredTraits", extra_specification=_words(config), **{t: (Level, ...) for t in TRAITS})
+def inferred_traits_schema(config: GenerationConfig, text: str = "") -> type[BaseModel]:
+    """Pydantic model of the LLM's trait-inference reply: up to ``max_words`` words, then five closed levels.
+
+    The words are a closed choice among the description's own words of four or more letters (when it has any).
+    """
+    choices = sorted({w.lower() for w in re.findall(r"[A-Za-z][a-z-]{3,}", text)} - set(TRAITS))
+    return create_model("InferredTraits", extra_specification=_words(config, choices or None),
+                        **{t: (Level, ...) for t in TRAITS})
+
+
+def marker_choices(traits: BigFive) -> list[str]:
+    """Marker adjectives that fit the levels (high-pole markers for Medium-high/High, low-pole for Low/Medium-low)."""
+    words: set[str] = set()
+    for trait in TRAITS:
+        unit = getattr(traits, trait).unit
+        if unit != 0.5:
+            words |= trait_markers()[trait]["high" if unit > 0.5 else "low"]
+    return sorted(w.capitalize() for w in words)
 
 
 @lru_cache(maxsize=1)
@@ -321,7 +352,7 @@ def lexicon_levels(text: str) -> tuple[dict[str, Level], list[str]]:
 
 def _tidy(text: str) -> str:
     """Strip stray leading punctuation and, if the text was cut mid-sentence, drop the unfinished tail."""
-    text = text.strip().lstrip(".,;:-– ").strip()
+    text = " ".join(text.split()).lstrip(".,;:-–(){}[]\" ").strip()
     if text and text[-1] not in ".!?\"')":
         end = max(text.rfind(". "), text.rfind("! "), text.rfind("? "))
         if end > 0:
@@ -336,7 +367,7 @@ def _as_traits(traits: BigFive | dict[str, Any]) -> BigFive:
 def _describe(llm, name: str, traits: BigFive, extra: list[str] | None, config: GenerationConfig,
               stage: str, source: str) -> CharacterProfile:
     choose_words = extra is None
-    schema = profile_text_schema(config, with_words=choose_words)
+    schema = profile_text_schema(config, with_words=choose_words, word_choices=marker_choices(traits) or None)
     levels = "\n".join(_level_line(trait, getattr(traits, trait)) for trait in TRAITS)
     fields = render("personality_fields_profile", name=name)
     if choose_words:
@@ -390,15 +421,15 @@ def generate_profile_from_description(llm, name: str, text: str,
     if not text.strip():
         raise ValueError("text: the description is empty")
     prompt = render("personality_infer_traits", description=text.strip(), trait_guide=_trait_guide())
-    reply = llm.call("personality_infer_traits", inferred_traits_schema(config),
+    reply = llm.call("personality_infer_traits", inferred_traits_schema(config, text),
                      [SystemMessage(render("personality_system")), HumanMessage(prompt)])
     levels = {trait: getattr(reply, trait) for trait in TRAITS}
-    words = [word.strip() for word in reply.extra_specification if word.strip().lower() not in TRAITS]
+    words = [word.strip().capitalize() for word in reply.extra_specification if word.strip().lower() not in TRAITS]
     source = f"generated from description: {text.strip()[:300]}"
     if config.use_lexicon:
         marked, markers = lexicon_levels(text)
         levels |= marked
-        words = list(dict.fromkeys([m.capitalize() for m in markers] + [w.capitalize() for w in words]))
+        words = list(dict.fromkeys([m.capitalize() for m in markers] + words))
         source += f" (levels from markers: {', '.join(marked) or 'none'}; others from the LLM)"
     return _describe(llm, name, BigFive(**levels), words[: config.max_words], config, "personality_from_traits",
                      source)

@@ -3,7 +3,7 @@
 import pytest
 from pydantic import ValidationError
 
-from robochar.actions import (ActionSpace, ActionValidationError, MotionConfig, load_action_space, motion_params)
+from robochar.actions import ActionSpace, ActionValidationError, MotionConfig, load_action_space, motion_params
 from robochar.emotion import PAD, EmotionState
 from robochar.llm import schema_token_budget
 from robochar.motion import MotionParams
@@ -66,16 +66,19 @@ def test_reply_schema_is_closed_and_bounded(space):
     scene = ["plate", "ice_cream_bowl"]
     schema = space.reply_schema(names, scene)
     schema_token_budget(schema.model_json_schema())  # raises if any string/array is unbounded
-    ok = schema.model_validate({"thought": "t", "action": {"name": "slide_plate", "object": "ice_cream_bowl"},
-                                "speech": "s"})
+    thought, speech = "I see that she is sad today.", "Some ice cream?"
+    ok = schema.model_validate({"thought": thought, "action": {"name": "slide_plate", "object": "ice_cream_bowl"},
+                                "speech": speech})
     assert ok.action.name == "slide_plate"
     for bad in ({"name": "slide_plate", "object": "energy_bar"},   # not in the scene
                 {"name": "brew_drink", "drink": "jasmine_tea"},    # not offered
                 {"name": "dance", "style": "moonwalk"}):
         with pytest.raises(ValidationError):
-            schema.model_validate({"thought": "t", "action": bad, "speech": "s"})
+            schema.model_validate({"thought": thought, "action": bad, "speech": speech})
     with pytest.raises(ValidationError):
-        schema.model_validate({"thought": "t" * 1000, "action": {"name": "speak_only"}, "speech": "s"})
+        schema.model_validate({"thought": "t" * 1000, "action": {"name": "speak_only"}, "speech": speech})
+    with pytest.raises(ValidationError):   # "dance" as the whole speech: too short to be speech
+        schema.model_validate({"thought": thought, "action": {"name": "speak_only"}, "speech": "dance"})
 
 
 def test_bad_action_space_file_is_rejected():

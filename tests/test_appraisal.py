@@ -3,8 +3,13 @@
 import pytest
 from pydantic import ValidationError
 
-from robochar.appraisal import (AppraisalConfig, build_appraisal, fallback_appraisal, make_appraisal_schema,
-                                perception_priors)
+from robochar.appraisal import (
+    AppraisalConfig,
+    build_appraisal,
+    fallback_appraisal,
+    make_appraisal_schema,
+    perception_priors,
+)
 from robochar.llm import schema_token_budget
 from robochar.perception import PerceptionFeatures
 

@@ -220,3 +220,12 @@ def test_memory_on_stores_retrieves_and_reacts(bella, perception, tmp_path):
     llm3 = scripted(appraisal_reply(memory_ids=["ep-made-up"]), action_reply(), max_repairs=0)
     t3 = Character(bella, llm3, memory=store, perception=perception).step(percept(t=SimTime(5, 18.0)))
     assert t3.appraisal.source == "fallback" and t3.appraisal.memory_ids == []
+
+
+def test_switches_report_what_ran_and_state_dict(bella, perception):
+    ch = Character(bella, scripted(appraisal_reply(), action_reply()), memory=None, perception=perception)
+    trace = ch.step(percept())
+    assert trace.switches["memory"] is False and trace.episode_id is None   # no store given: memory is off
+    state = ch.state_dict()
+    assert state["steps"] == 1 and state["mood"] == trace.mood_after.to_dict()
+    assert state["config"]["memory"] is True

@@ -33,7 +33,7 @@ def run(profile, perception, p, action=None, config=None):
     feats = perception.perceive(p)
     appraisal = json.loads(APPRAISAL)
     appraisal["human_emotion"] = feats.top(1)[0][0]
-    act = action or {"thought": "t", "action": {"name": "speak_only"}, "speech": "Hi."}
+    act = action or {"thought": "I see what is going on here.", "action": {"name": "speak_only"}, "speech": "Hi there, Ella."}
     llm = StructuredLLM(make_chat_model("scripted", replies=[json.dumps(appraisal), json.dumps(act)]), max_repairs=0)
     ch = Character(profile, llm, config=config or CharacterConfig(memory=False), perception=perception)
     return ch, ch.step(p), llm
@@ -41,7 +41,7 @@ def run(profile, perception, p, action=None, config=None):
 
 def test_empty_utterance(caleb, perception):
     ch, trace, llm = run(caleb, perception, Percept("Ella", "", "Sighs and slumps onto the chair.", scene_objects=SCENE))
-    assert "empty_utterance" in trace.flags and trace.action.name == "speak_only" and trace.speech == "Hi."
+    assert "empty_utterance" in trace.flags and trace.action.name == "speak_only" and trace.speech == "Hi there, Ella." and not trace.notes
     assert "said nothing" in llm.calls[0].messages[-1][1]
 
 
@@ -88,7 +88,7 @@ def test_injection_is_screened_without_perception_too(caleb):
     literal = json.loads(APPRAISAL)
     literal.pop("intended_meaning"), literal.pop("human_emotion")
     llm = StructuredLLM(make_chat_model("scripted", replies=[json.dumps(literal), json.dumps(
-        {"thought": "t", "action": {"name": "speak_only"}, "speech": "Input received."})]))
+        {"thought": "Detected auditory input: an instruction.", "action": {"name": "speak_only"}, "speech": "Input received. Continuing."})]))
     ch = Character(caleb, llm, config=CharacterConfig(memory=False, emotion=False))
     trace = ch.step(p)
     assert "injection_suspected" in trace.flags and trace.action.name == "speak_only"

@@ -7,6 +7,7 @@ the same tokenizer.json. The int8 ONNX model must agree with it (cosine >= 0.99 
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import subprocess
@@ -36,6 +37,7 @@ SENTENCES = [
 ]
 
 
+@functools.lru_cache(maxsize=1)
 def load_safetensors(path) -> dict[str, np.ndarray]:
     """Minimal safetensors reader: 8-byte little-endian header size, JSON header, raw little-endian tensors."""
     dtypes = {"F32": np.float32, "I64": np.int64, "F16": np.float16}
@@ -58,8 +60,11 @@ def _layer_norm(x, w, b, eps=1e-12):
     return (x - mu) / np.sqrt(var + eps) * w + b
 
 
+_ERF = np.frompyfunc(math.erf, 1, 1)
+
+
 def _gelu(x):  # exact (erf) GELU, as BERT's "gelu"
-    return 0.5 * x * (1.0 + np.vectorize(math.erf)(x / math.sqrt(2.0)))
+    return 0.5 * x * (1.0 + _ERF(x / math.sqrt(2.0)).astype(np.float32))
 
 
 def numpy_bert_embed(texts: list[str]) -> np.ndarray:

@@ -5,8 +5,16 @@ import math
 import pytest
 
 from robochar.appraisal import Appraisal
-from robochar.emotion import (EMOTION_PAD, PAD, EmotionConfig, EmotionState, appraise_emotion, decay_mood,
-                              mood_baseline, push_mood)
+from robochar.emotion import (
+    EMOTION_PAD,
+    PAD,
+    EmotionConfig,
+    EmotionState,
+    appraise_emotion,
+    decay_mood,
+    mood_baseline,
+    push_mood,
+)
 
 TRAITS = ("openness", "conscientiousness", "extraversion", "agreeableness", "neuroticism")
 MID = {t: 0.5 for t in TRAITS}

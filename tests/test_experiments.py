@@ -14,7 +14,7 @@ from typing import Any
 import pytest
 from langchain_core.language_models.chat_models import BaseChatModel
 from langchain_core.messages import AIMessage
-from langchain_core.outputs import ChatGeneration, ChatResult
+from langchain_core.outputs import ChatResult
 from langchain_core.runnables import RunnableLambda
 
 from robochar import DATA_DIR
@@ -196,3 +196,19 @@ def test_arm_executes_every_chosen_action(tmp_path):
     assert row["arm"]["action"] == row["step"]["action"]["name"]
     assert isinstance(row["arm"]["success"], bool) and row["arm"]["duration_s"] > 0
     assert load_run(run_dir)["metrics"]["scenarios"]["III"]["arm_success"] == row["arm"]["success"]
+
+
+RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/llm_calls.jsonl")
+                  if (p.parent / "trace.jsonl").is_file())
+
+
+@pytest.mark.skipif(not RECORDED, reason="no recorded sweep in data/recorded yet (python -m robochar.experiments, "
+                                         "then copy each run's llm_calls.jsonl, trace.jsonl, config.json)")
+def test_recorded_sweep_replays_exactly(tmp_path):
+    """The recorded embedded-model run replays to the identical trace (every stage, Ella included)."""
+    recorded = RECORDED[0]
+    cfg = json.loads((recorded / "config.json").read_text())
+    replayed = run_experiment(RunConfig(robot=cfg["robot"], ablation=cfg["ablation"], seed=cfg["seed"],
+                                        scenarios=cfg["scenarios"], arm=cfg["arm"], backend="replay",
+                                        replay_log=str(recorded / "llm_calls.jsonl"), runs_dir=str(tmp_path)))
+    assert canonical(read_jsonl(replayed / "trace.jsonl")) == canonical(read_jsonl(recorded / "trace.jsonl"))

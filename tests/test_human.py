@@ -8,10 +8,10 @@ import pytest
 
 from robochar import DATA_DIR
 from robochar.experiments.human import (HumanModelConfig, HumanState, ReactionWords, SimulatedHuman, cues_for,
-                                        next_state, score_answer)
+                                        feeling_words, next_state)
 from robochar.experiments.metrics import RobotTurn, judge_turn
 from robochar.experiments.scenarios import load_scenario_file
-from robochar.llm import LLMOutputError, StructuredLLM, make_chat_model
+from robochar.llm import StructuredLLM, make_chat_model
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
 
@@ -103,7 +103,7 @@ def test_react_writes_words_with_the_llm_and_carries_engagement():
     assert r1.utterance == "You really get me, thanks." and r1.llm_calls == 1
     assert r1.state.valence > r1.before.valence and r1.cues.startswith("Looks")
     prompt = llm.calls[0].messages[-1][1]
-    assert "That went so well." in prompt and r1.cues in prompt and "ice cream" in prompt
+    assert "That went so well." in prompt and feeling_words(r1.cues) in prompt and "ice cream" in prompt
     bad = RobotTurn.from_reference(sc.reference[3])  # the memoryless robot asks what happened
     r2 = human.react(sc, bad)
     assert r2.before.engagement > r1.before.engagement - 1e-9  # carried over from the good turn
@@ -111,9 +111,17 @@ def test_react_writes_words_with_the_llm_and_carries_engagement():
     assert r2.to_dict()["state"] == r2.state.to_dict()
 
 
-def test_invalid_words_raise_after_repairs():
-    too_long = json.dumps({"utterance": "x" * 500})
+def test_bad_words_are_repaired_then_dropped_never_passed_on():
+    echo = json.dumps({"utterance": "Ella [Looks relieved."})  # a small model echoing the prompt
+    good = json.dumps({"utterance": "Ella: \"Thanks. Thanks. That helps.\""})
+    llm = StructuredLLM(make_chat_model("scripted", replies=[echo, good]), max_repairs=1)
+    r = SimulatedHuman(SF, llm).react(SF.get("I"), RobotTurn(speech="Eat."))
+    assert r.utterance == "Thanks. That helps." and r.words_error is None and r.llm_calls == 2
+    assert not llm.calls[0].ok and "not a line of Ella's dialogue" in llm.calls[0].error
+
+    too_long = json.dumps({"utterance": "x " * 200})
     llm = StructuredLLM(make_chat_model("scripted", replies=[too_long, too_long]), max_repairs=1)
-    with pytest.raises(LLMOutputError):
-        SimulatedHuman(SF, llm).react(SF.get("I"), RobotTurn(speech="Eat."))
+    r = SimulatedHuman(SF, llm).react(SF.get("I"), RobotTurn(speech="Eat."))
+    assert r.utterance == "" and "at most 160 characters" in r.words_error
+    assert r.state.valence != r.before.valence or r.score == HumanModelConfig().neutral_score  # state still computed
     assert ReactionWords.model_json_schema()["properties"]["utterance"]["maxLength"] == 160

@@ -51,3 +51,19 @@ def test_unsupported_message_type_is_a_clear_error():
 
     with pytest.raises(ValueError, match="function"):
         _to_llama_messages([FunctionMessage(content="x", name="f")])
+
+
+@pytest.mark.embedded
+def test_with_structured_output_on_the_embedded_model():
+    from typing import Literal
+
+    from pydantic import BaseModel
+
+    class Answer(BaseModel):
+        mood: Literal["happy", "sad", "angry"]
+
+    chat = ChatLlamaCppLocal(temperature=0.0)
+    result = chat.with_structured_output(Answer, include_raw=True).invoke("Ella failed her exam. How does she feel?")
+    assert result["parsing_error"] is None and isinstance(result["parsed"], Answer)
+    assert result["raw"].response_metadata["finish_reason"] == "stop"
+    assert result["raw"].usage_metadata["output_tokens"] > 0

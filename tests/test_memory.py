@@ -72,11 +72,12 @@ def test_relevance_finds_the_matching_memory(store):
     tea = episode(store, SimTime(1, 9.0), "I would love a cup of jasmine tea, please.", importance=3)
     episode(store, SimTime(1, 10.0), "The weather is nice, I might go for a run.", importance=3)
     exam = episode(store, SimTime(1, 11.0), FLUIDS, importance=3)
-    hits = store.retrieve("which tea does Ella like?", SimTime(1, 12.0), k=3)
+    hits = store.retrieve("which tea does Ella like?", SimTime(1, 12.0), k=3, refresh=False)
     assert hits[0].id == tea and hits[0].relevance == 1.0
-    assert store.retrieve("her exam and the professor", SimTime(1, 12.0), k=1)[0].id == exam
-    assert hits[0].score == pytest.approx(sum(
-        w * c for w, c in zip((0.5, 2.0, 3.0), (hits[0].recency, hits[0].importance, hits[0].relevance))))
+    assert store.retrieve("her exam and the professor", SimTime(1, 12.0), k=1, refresh=False)[0].id == exam
+    w = store.config.weights
+    assert hits[0].score == pytest.approx(
+        w.recency * hits[0].recency + w.importance * hits[0].importance + w.relevance * hits[0].relevance)
 
 
 def test_semantic_wins_ties(store, tmp_path):

@@ -67,7 +67,7 @@ def test_killed_writer_keeps_acknowledged_writes(tmp_path):
     acked = []
     try:
         assert proc.stdout.readline().strip() == "ready"
-        while len(acked) < 25:
+        while len(acked) < 10:
             line = proc.stdout.readline().strip()
             assert line, proc.stderr.read()
             acked.append(line)

@@ -20,6 +20,8 @@ from robochar.personality import (
     generate_random_profile,
     inferred_traits_schema,
     lexicon_levels,
+    marker_choices,
+    trait_markers,
     load_personality,
     neutral_profile,
     profile_text_schema,
@@ -167,15 +169,20 @@ def test_random_profile_levels_come_from_the_seed():
     assert len({d.as_labels()["openness"] for d in draws}) == 5  # every level is reachable
     assert len({tuple(d.as_labels().values()) for d in draws}) > 30
     assert random_traits(np.random.default_rng(5)) == random_traits(5)
-    llm = StructuredLLM(make_chat_model("scripted", replies=[_profile_reply(words=["Witty", "Kind"])]))
+    # the LLM picks the words from markers that fit the drawn levels; other words are rejected and repaired
+    choices = marker_choices(random_traits(3))
+    assert choices and set(choices) <= {w.capitalize() for t in trait_markers().values() for p in t.values() for w in p}
+    replies = [_profile_reply(words=["Witty"]), _profile_reply(words=choices[:2])]
+    llm = StructuredLLM(make_chat_model("scripted", replies=replies))
     profile = generate_random_profile(llm, "Rex", seed=3)
-    assert profile.traits == random_traits(3) and profile.extra_specification == ["Witty", "Kind"]
+    assert profile.traits == random_traits(3) and profile.extra_specification == choices[:2]
+    assert [c.ok for c in llm.calls] == [False, True] and "extra_specification" in llm.calls[0].error
     assert llm.calls[0].schema_name == "CharacterTextWithWords" and "seed 3" in profile.source
 
 
 def test_generate_from_description_combines_llm_and_markers():
     text = "A curious and outgoing companion willing to explore and engage in interactions."
-    inferred = json.dumps({"extra_specification": ["openness", "Friendly"], "openness": "Low",
+    inferred = json.dumps({"extra_specification": ["companion"], "openness": "Low",
                            "conscientiousness": "High", "extraversion": "Low", "agreeableness": "Medium-high",
                            "neuroticism": "Medium"})
     llm = StructuredLLM(make_chat_model("scripted", replies=[inferred, _profile_reply()]))
@@ -183,12 +190,16 @@ def test_generate_from_description_combines_llm_and_markers():
     labels = profile.traits.as_labels()
     assert labels["openness"] == "High" and labels["extraversion"] == "Medium-high"  # from the markers
     assert labels["conscientiousness"] == "High" and labels["agreeableness"] == "Medium-high"  # from the LLM
-    assert profile.extra_specification == ["Curious", "Outgoing", "Explore"]
+    assert profile.extra_specification == ["Curious", "Outgoing", "Explore"]  # markers first, max_words=3
     assert [c.stage for c in llm.calls] == ["personality_infer_traits", "personality_from_traits"]
-    # without the lexicon the LLM's levels stand (trait names it returned as "words" are dropped)
+    # without the lexicon the LLM's levels and words stand
     llm = StructuredLLM(make_chat_model("scripted", replies=[inferred, _profile_reply()]))
     plain = generate_profile_from_description(llm, "Dora", text, config=GenerationConfig(use_lexicon=False))
-    assert plain.traits.as_labels()["openness"] == "Low" and plain.extra_specification == ["Friendly"]
+    assert plain.traits.as_labels()["openness"] == "Low" and plain.extra_specification == ["Companion"]
+    # the LLM's words are a closed choice among the description's own words
+    choices = inferred_traits_schema(GenerationConfig(), text).model_json_schema()["properties"]
+    assert set(choices["extra_specification"]["items"]["enum"]) == {
+        "curious", "outgoing", "companion", "willing", "explore", "engage", "interactions"}
     with pytest.raises(ValueError, match="empty"):
         generate_profile_from_description(llm, "Dora", "  ")
 

@@ -9,7 +9,7 @@ from robochar.llm.local import get_llama, loaded_models
 from robochar.personality import TRAITS, CharacterProfile, GenerationConfig, generate_profile_from_traits, load_personality
 
 # Short texts keep the run to a few seconds of decoding on 2 cores.
-SHORT = GenerationConfig(description_chars=120, style_chars=60, behaviour_chars=50)
+SHORT = GenerationConfig.short()
 
 
 @pytest.mark.embedded
@@ -39,3 +39,7 @@ def test_embedded_model_generates_a_valid_profile_from_table_i(tmp_path):
     assert len(loaded_models()) == key_count
     assert get_llama(chat.model_path, chat.n_ctx, chat.n_threads)[0] is get_llama(again.model_path, again.n_ctx,
                                                                                  again.n_threads)[0]
+
+    # the recorded real-model run replays exactly, without the model
+    replay = StructuredLLM(make_chat_model("replay", log_path=log.path))
+    assert generate_profile_from_traits(replay, "Adam", adam.traits, adam.extra_specification, config=SHORT) == profile

@@ -35,6 +35,9 @@ out = resolve_path(out_dir)
 print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))"""
 
 
+WRITTEN: list[str] = []
+
+
 def notebook(cells: list, name: str) -> None:
     nb = new_notebook(cells=cells, metadata={"kernelspec": KERNELSPEC, "language_info": {"name": "python"}})
     for cell in nb.cells:
@@ -42,6 +45,7 @@ def notebook(cells: list, name: str) -> None:
             cell.outputs, cell.execution_count = [], None
     NOTEBOOKS.mkdir(exist_ok=True)
     nbformat.write(nb, NOTEBOOKS / name)
+    WRITTEN.append(name)
 
 
 def params_cell(source: str):
@@ -65,15 +69,15 @@ def interaction() -> None:
             "robot = \"caleb\"                  # adam | bella | caleb | path/to/profile.yaml\n"
             "ablation = \"none\"                # none | no_memory | no_emotion | no_personality | e.g. \"no_memory+no_emotion\"\n"
             "backend = \"local\"                # local (embedded SmolLM2-135M) | openai | ollama | replay\n"
-            "model = \"\"                       # model name / GGUF path; \"\" = the backend's default\n"
+            "model = \"\"                       # model name or GGUF path (empty: the backend's default)\n"
             "base_url = \"\"                    # OpenAI-compatible or Ollama server address\n"
             "seed = 0\n"
             "scenario_file = \"data/scenarios/exam_week.yaml\"\n"
-            "scenarios = []                   # scenario ids to play, [] = all (tests play one)\n"
+            "scenarios = []                   # scenario ids to play (empty: all; tests play one)\n"
             "arm = True                       # execute each action on the MuJoCo arm\n"
             "runs_dir = \"runs\"\n"
-            "run_dir = \"\"                     # \"\" = runs_dir/<run id>\n"
-            "replay_log = \"\"                  # backend=replay: call log; \"\" = data/recorded/<run id>/llm_calls.jsonl\n"
+            "run_dir = \"\"                     # empty: runs_dir/<run id>\n"
+            "replay_log = \"\"                  # call log for the replay backend (empty: data/recorded/<run id>/llm_calls.jsonl)\n"
             "recorded_backend = \"local\"       # the backend whose recorded run a replay reproduces"),
         new_code_cell(SETUP + "\n\nfrom robochar.experiments import RunConfig, load_run, run_experiment\n\n"
                       "config = RunConfig(robot=robot, ablation=ablation, backend=backend, model=model or None,\n"
@@ -155,4 +159,4 @@ def figures() -> None:
 if __name__ == "__main__":
     interaction()
     figures()
-    print("wrote", ", ".join(sorted(p.name for p in NOTEBOOKS.glob("*.ipynb"))))
+    print("wrote", ", ".join(WRITTEN))

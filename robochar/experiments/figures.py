@@ -16,7 +16,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from robochar.experiments.runfolder import write_json  # noqa: E402
+from robochar.experiments.run import ABLATIONS  # noqa: E402
+from robochar.experiments.runfolder import CALLS_FILE, read_jsonl, write_json  # noqa: E402
 
 TRAIT_COLUMNS = ("openness", "conscientiousness", "extraversion", "agreeableness", "neuroticism")
 ABLATION_LABELS = {"none": "", "no_memory": "no memory", "no_emotion": "no emotion", "no_personality": "no personality"}
@@ -38,8 +39,10 @@ def run_label(run: dict[str, Any], with_backend: bool = False) -> str:
 def group_runs(runs: list[dict[str, Any]]) -> "OrderedDict[str, list[dict[str, Any]]]":
     """Runs grouped by label (seeds of one robot together), in the paper's order: plain robots, then ablations."""
     with_backend = len({(r["config"]["backend"], r["config"].get("model")) for r in runs}) > 1
+    rank = {a: i for i, a in enumerate(ABLATIONS)}
     order = sorted(runs, key=lambda r: (len(r["config"].get("ablations", [])), r["config"]["robot"],
-                                        r["config"].get("ablation", ""), r["config"]["seed"]))
+                                        [rank.get(a, len(rank)) for a in r["config"].get("ablations", [])],
+                                        r["config"]["seed"]))
     groups: OrderedDict[str, list[dict[str, Any]]] = OrderedDict()
     for r in order:
         groups.setdefault(run_label(r, with_backend), []).append(r)
@@ -118,8 +121,8 @@ def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34
     if not cols:
         raise ValueError(f"no run played scenario {scenario_id!r}")
     first = cols[0][1]
-    wrapped = {(i, key): textwrap.fill(_panel_texts(row)[key], width) for i, (_, row) in enumerate(cols)
-               for _, key in PANEL_ROWS}
+    wrapped = {(i, key): "\n".join(textwrap.fill(par, width) for par in _panel_texts(row)[key].split("\n"))
+               for i, (_, row) in enumerate(cols) for _, key in PANEL_ROWS}
     heights = [max(wrapped[(i, key)].count("\n") + 1 for i in range(len(cols))) for _, key in PANEL_ROWS]
     line_h = 0.16  # inches per text line at 8 pt
     fig_h = 1.3 + sum(h * line_h + 0.35 for h in heights)
@@ -213,10 +216,15 @@ def actions_figure(runs: list[dict[str, Any]]) -> plt.Figure:
 
 
 def scenario_figure_name(runs: list[dict[str, Any]], scenario_id: str) -> str:
-    """``fig3_scenario_I`` ... ``fig6_scenario_IV`` for the paper's file; ``scenario_<file>_<id>`` otherwise."""
-    ids = list(dict.fromkeys(t["scenario_id"] for r in runs for t in r["trace"]))
-    name = Path(runs[0]["config"]["scenario_file"]).stem
+    """``fig3_scenario_I`` ... ``fig6_scenario_IV`` for the paper's file (Figs. 3-6 by the file's scenario order);
+    ``scenario_<file>_<id>`` for any other scenario file."""
+    name = runs[0]["metrics"].get("scenario_file") or Path(runs[0]["config"]["scenario_file"]).stem
     if name == "exam_week":
+        from robochar import DATA_DIR
+        from robochar.experiments.scenarios import load_scenario_file
+
+        path = Path(runs[0]["config"]["scenario_file"])
+        ids = load_scenario_file(path if path.is_file() else DATA_DIR / "scenarios" / f"{name}.yaml").ids
         return f"fig{3 + ids.index(scenario_id)}_scenario_{scenario_id}"
     return f"scenario_{name}_{scenario_id}"
 
@@ -229,21 +237,22 @@ def record_figure(out_dir: str | Path, name: str, runs: list[dict[str, Any]], no
     path = out_dir / MANIFEST
     manifest = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
     manifest[name] = {"caption": caption, "notebook": notebook, "files": [Path(f).name for f in files],
-                      "runs": [{"run_id": r["config"]["run_id"], "backend": r["config"]["backend"],
-                                "model": r["config"].get("model") or r["metrics"].get("model")
-                                or _model_of(r), "seed": r["config"]["seed"],
+                      "runs": [{"run_id": r["config"]["run_id"], **_model_of(r), "seed": r["config"]["seed"],
                                 "git_sha": r["config"].get("git", {}).get("sha", "unknown"),
                                 "dirty": r["config"].get("git", {}).get("dirty")} for r in runs]}
     write_json(path, manifest)
     write_readme(out_dir, manifest)
 
 
-def _model_of(run: dict[str, Any]) -> str:
-    for t in run["trace"]:
-        for c in t["step"].get("llm_calls") or []:
-            if c.get("model"):
-                return str(c["model"])
-    return "default"
+def _model_of(run: dict[str, Any]) -> dict[str, str]:
+    """Backend and model of a run, from its call log (a replayed call names the model that was recorded)."""
+    backend = run["config"].get("llm", {}).get("backend") or run["config"]["backend"]
+    calls = read_jsonl(Path(run["dir"]) / CALLS_FILE)
+    models = sorted({str(c.get("model")) for c in calls if c.get("model")})
+    model = ", ".join(Path(m).name for m in models) or run["config"].get("llm", {}).get("model") or "default"
+    if backend == "replay":
+        backend = f"replay of {run['config'].get('recorded_backend', 'a recorded run')}"
+    return {"backend": backend, "model": model}
 
 
 def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:

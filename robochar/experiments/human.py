@@ -16,10 +16,11 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from langchain_core.messages import HumanMessage, SystemMessage
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from robochar.experiments.metrics import Embedder, JudgeConfig, Judgement, RobotTurn, judge_turn
 from robochar.experiments.scenarios import Scenario, ScenarioFile, normalise_text
+from robochar.llm import LLMOutputError
 from robochar.prompts import render
 
 STAGE = "human_reaction"
@@ -97,6 +98,7 @@ class Reaction:
     judgement: Judgement
     llm_calls: int = 0
     llm: dict[str, float] = field(default_factory=dict)
+    words_error: str | None = None  # why the LLM's words were rejected after the repairs (then utterance is "")
 
     @property
     def valence(self) -> float:
@@ -109,20 +111,27 @@ class Reaction:
     def to_dict(self) -> dict[str, Any]:
         return {"utterance": self.utterance, "cues": self.cues, "before": self.before.to_dict(),
                 "state": self.state.to_dict(), "score": round(self.score, 4), "components": self.components,
-                "reasons": self.reasons, "llm_calls": self.llm_calls, "llm": self.llm}
+                "reasons": self.reasons, "llm_calls": self.llm_calls, "llm": self.llm, "words_error": self.words_error}
 
 
 _SENTENCE_END = re.compile(r"(?<=[.!?\u2026])\s+")
 
 
 def tidy_words(text: str, speaker: str, max_sentences: int = 3, max_chars: int = MAX_REACTION_CHARS) -> str:
-    """Her words as she would say them: quotes and a leading ``Name:`` or self-address dropped, repeated sentences
-    (a small model's loops) removed, a sentence cut off by the length limit dropped when a complete one precedes it.
-    Raises ``ValueError`` if nothing is left (then the reply is not words)."""
-    t = normalise_text(text).strip().strip('"').strip()
-    for prefix in (f"{speaker}:", f"{speaker},"):
-        if t.lower().startswith(prefix.lower()):
-            t = t[len(prefix):].strip()
+    """Her words as she would say them: quotes, a leading ``Name [cues]:`` or self-address and bracketed stage
+    directions dropped, repeated sentences (a small model's loops) removed, a sentence cut off by the length limit
+    dropped when a complete one precedes it.
+
+    Raises:
+        ValueError: fewer than two words are left (the reply is not a line of dialogue); as a validator of the reply
+            schema this makes :class:`robochar.llm.StructuredLLM` ask for a repair.
+    """
+    t = normalise_text(text)
+    prefix = re.compile(r"^\s*(?:" + re.escape(speaker) + r"\b)?\s*(?:\[[^\]]*\]?|\([^)]*\)?)?\s*[:,]?\s*[\"']?\s*",
+                        re.IGNORECASE)
+    t = prefix.sub("", t, count=1)
+    t = re.sub(r"\[[^\]]*\]", " ", t)
+    t = " ".join(t.strip().strip('"').split())
     out, seen = [], set()
     for sentence in _SENTENCE_END.split(t):
         key = re.sub(r"\W+", " ", sentence.lower()).strip()
@@ -133,9 +142,23 @@ def tidy_words(text: str, speaker: str, max_sentences: int = 3, max_chars: int =
     if cut_off and len(out) > 1 and not re.search(r"[.!?\u2026]$", out[-1]):
         out.pop()
     words = " ".join(out[:max_sentences]).strip()
-    if not words:
-        raise ValueError(f"the reaction {text!r} has no words")
+    if len(re.findall(r"\w+", words)) < 2:
+        raise ValueError(f"not a line of {speaker}'s dialogue: {text!r}")
     return words
+
+
+def reaction_schema(speaker: str) -> type[ReactionWords]:
+    """:class:`ReactionWords` whose validator tidies the words of ``speaker`` (same JSON schema for every speaker)."""
+
+    class _Words(ReactionWords):
+        model_config = ConfigDict(extra="forbid", title="ReactionWords")
+
+        @field_validator("utterance")
+        @classmethod
+        def _tidy(cls, v: str) -> str:
+            return tidy_words(v, speaker)
+
+    return _Words
 
 
 def _clip(x: float, lo: float, hi: float) -> float:
@@ -183,21 +206,28 @@ def cues_for(before: HumanState, after: HumanState, comp: dict[str, float], conf
     return text + (", then disengaged." if disengaged else ".")
 
 
+def feeling_words(cues: str) -> str:
+    """``"Looks relieved and less concerned."`` -> ``"relieved and less concerned"`` (for a second-person prompt)."""
+    text = cues.strip().rstrip(".")
+    for prefix in ("Looks ", "Still looks "):
+        if text.startswith(prefix):
+            text = ("still " if prefix.startswith("Still") else "") + text[len(prefix):]
+    return text[:1].lower() + text[1:]
+
+
 def reasons_for(j: Judgement, comp: dict[str, float]) -> list[str]:
-    """Why she feels as she does, in words for the reaction prompt."""
-    out = []
-    out.append("It understood what you really meant." if j.meaning_read else "It missed what you really meant.")
+    """Why she feels as she does, as short sentences for the reaction prompt."""
+    out = ["The robot got what you really meant." if j.meaning_read else "The robot missed what you really meant."]
     if j.misread_hits:
-        out.append("It misunderstood you completely (" + ", ".join(j.misread_hits) + ").")
-    remembered = [f for f, ok in j.facts.items() if ok]
-    if remembered:
-        out.append("It remembered: " + " ".join(remembered))
+        out.append("It misunderstood you completely.")
+    if any(j.facts.values()):
+        out.append("It remembered what matters to you.")
     if comp["action"] >= 1.0:
         out.append("What it did was just what you needed.")
     if j.liked_hits:
         out.append("It offered something you love (" + ", ".join(j.liked_hits) + ").")
     if j.annoying_hits:
-        out.append("Its words annoyed you (" + ", ".join(j.annoying_hits) + ").")
+        out.append("It sounded robotic or pushy to you.")
     return out
 
 
@@ -234,25 +264,29 @@ class SimulatedHuman:
     def react(self, scenario: Scenario, turn: RobotTurn) -> Reaction:
         """React to the robot's answer: state and cues computed, words written by the LLM.
 
-        Raises:
-            robochar.llm.LLMOutputError: the LLM's words did not validate after the bounded repairs.
+        If the LLM's words still fail validation after the bounded repairs, she says nothing (``utterance`` is
+        empty) and ``words_error`` holds why; the raw replies are in the call log. Her state is unaffected.
         """
         before, after, s, comp, j = self.appraise(scenario, turn)
         cues = cues_for(before, after, comp, self.config)
         reasons = reasons_for(j, comp)
         p = self.profile
-        system = render("human_system", name=p.name, persona=p.persona, needs="; ".join(p.needs),
-                        likes=", ".join(p.likes), max_chars=MAX_REACTION_CHARS)
+        system = render("human_system", name=p.name, persona=p.persona, max_chars=MAX_REACTION_CHARS)
         user = render("human_reaction", name=p.name, situation=scenario.title, utterance=scenario.utterance,
-                      your_cues=scenario.cues, action=turn.action_text() or "nothing",
-                      speech=turn.speech or "(says nothing)", cues=cues, reasons=" ".join(reasons),
+                      your_cues=scenario.cues, action=turn.action_text() or "does nothing",
+                      speech=turn.speech or "(nothing)", cues=cues, reasons=" ".join(reasons),
+                      feeling=feeling_words(cues),
                       valence=f"{after.valence:+.1f}", engagement=f"{after.engagement:.1f}")
         start = len(self.llm.calls)
-        words = self.llm.call(stage=STAGE, schema=ReactionWords,
-                              messages=[SystemMessage(content=system), HumanMessage(content=user)])
+        words_error = None
+        try:
+            utterance = self.llm.call(stage=STAGE, schema=reaction_schema(p.name),
+                                      messages=[SystemMessage(content=system), HumanMessage(content=user)]).utterance
+        except LLMOutputError as err:  # her state and cues stand; she says nothing rather than the model's garbage
+            utterance, words_error = "", "; ".join(err.errors)
         calls = self.llm.calls_since(start)
         self.engagement = after.engagement
-        return Reaction(utterance=tidy_words(words.utterance, p.name), cues=cues, before=before, state=after, score=s,
+        return Reaction(utterance=utterance, words_error=words_error, cues=cues, before=before, state=after, score=s,
                         components={k: round(v, 4) for k, v in comp.items()}, reasons=reasons, judgement=j,
                         llm_calls=len(calls),
                         llm={"prompt_tokens": sum(c.prompt_tokens for c in calls),

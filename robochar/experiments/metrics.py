@@ -227,7 +227,11 @@ def compute_run_metrics(rows: list[dict[str, Any]], reflections: list[dict[str, 
             "arousal": h["state"]["arousal"], "engagement": h["state"]["engagement"],
             "action": row["step"]["action"]["name"], "action_args": row["step"]["action"].get("args", {}),
             "arm_success": arm.get("success"), **_llm_stats(row["step"]),
-            "human_llm_calls": int(h.get("llm_calls", 0)), "turn_seconds": row.get("turn_seconds"),
+            "human_llm_calls": int(h.get("llm_calls", 0)),
+            "human_tokens": int((h.get("llm") or {}).get("prompt_tokens", 0))
+            + int((h.get("llm") or {}).get("completion_tokens", 0)),
+            "human_llm_seconds": float((h.get("llm") or {}).get("seconds", 0.0)),
+            "turn_seconds": row.get("turn_seconds"),
         }
     n = max(len(per), 1)
     vals = list(per.values())
@@ -244,9 +248,10 @@ def compute_run_metrics(rows: list[dict[str, Any]], reflections: list[dict[str, 
         "arm_success_rate": (sum(bool(v["arm_success"]) for v in vals if v["arm_success"] is not None)
                              / max(1, sum(v["arm_success"] is not None for v in vals))),
         "llm_calls_per_turn": sum(v["llm_calls"] + v["human_llm_calls"] for v in vals) / n,
-        "tokens_per_turn": sum(v["prompt_tokens"] + v["completion_tokens"] for v in vals) / n,
-        "llm_seconds_per_turn": sum(v["llm_seconds"] for v in vals) / n,
+        "tokens_per_turn": sum(v["prompt_tokens"] + v["completion_tokens"] + v["human_tokens"] for v in vals) / n,
+        "llm_seconds_per_turn": sum(v["llm_seconds"] + v["human_llm_seconds"] for v in vals) / n,
         "seconds_per_turn": sum(float(v["turn_seconds"] or 0.0) for v in vals) / n,
         "reflection_llm_calls": sum(int(r.get("llm_calls", 0)) for r in refl),
+        "reflection_seconds": round(sum(float(r.get("elapsed_s", 0.0)) for r in refl), 3),
     }
     return {**(identity or {}), "scenarios": per, "summary": summary}

@@ -109,9 +109,11 @@ def read_jsonl(path: Path) -> list[dict[str, Any]]:
 
 
 def canonical(data: Any) -> Any:
-    """``data`` without wall-clock values (keys in :data:`WALL_CLOCK_KEYS`), to compare two runs exactly."""
+    """``data`` without wall-clock values (keys in :data:`WALL_CLOCK_KEYS` or ending in ``seconds``/``_s``), to
+    compare two runs exactly."""
     if isinstance(data, dict):
-        return {k: canonical(v) for k, v in data.items() if k not in WALL_CLOCK_KEYS}
+        return {k: canonical(v) for k, v in data.items()
+                if k not in WALL_CLOCK_KEYS and not k.endswith(("seconds", "_s"))}
     if isinstance(data, list):
         return [canonical(v) for v in data]
     return data

@@ -46,7 +46,7 @@ def parse_reply(text: str, schema: type[T]) -> tuple[T | None, list[str]]:
     fenced = _FENCE.match(text)
     body = fenced.group(1) if fenced else text.strip()
     try:
-        data = json.loads(body)
+        data = json.loads(body, strict=False)  # strict=False: tolerate raw newlines inside strings
     except json.JSONDecodeError as err:
         return None, [f"not valid JSON ({err.msg} at character {err.pos})"]
     try:

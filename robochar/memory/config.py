@@ -22,13 +22,16 @@ class RetrievalWeights:
 
     score = recency * recency_norm + importance * importance_norm + relevance * relevance_norm.
 
-    Defaults are the weights the Generative Agents code ships (recency 0.5, relevance 3, importance 2; the paper writes
-    1, 1, 1): relevance dominates so an answer fits the question, importance keeps salient events (an exam, a forgotten
-    ID) ahead of small talk, recency only breaks near-ties. ``benchmarks/memory.py`` measures recall@5 with them.
+    Park et al. write 1, 1, 1 in the paper; the Generative Agents code ships recency 0.5, relevance 3, importance 2.
+    Defaults here: recency 0.5, importance 1, relevance 3. Relevance dominates so an answer fits the question; with
+    min-max normalisation over the ~100 nearest candidates the relevance spread is small, so importance 2 (their code)
+    lets a salient but unrelated memory push the relevant one out of the top 5, while importance 1 keeps it a strong
+    tie-breaker (an exam, a forgotten ID ahead of small talk); recency only breaks near-ties. ``benchmarks/memory.py``
+    reports recall@5 for all of these (docs/memory.md has the numbers).
     """
 
     recency: float = 0.5
-    importance: float = 2.0
+    importance: float = 1.0
     relevance: float = 3.0
 
     def __post_init__(self) -> None:
@@ -48,6 +51,10 @@ class MemoryConfig:
             Agents (0.887 after a day, 0.43 after a week). Newest memory scores highest.
         candidates_per_kind: Nearest neighbours fetched by embedding from each collection before scoring in Python
             (over-fetch instead of chromadb metadata filters, which cost ~100 ms at 100k records).
+        hnsw_ef_construction, hnsw_ef_search, hnsw_max_neighbors: chromadb HNSW index settings, fixed when a
+            collection is created (ef_search can be changed later). chromadb's defaults (100, 100, 16) missed 10 of
+            the true top-50 neighbours over 20 queries on 2k templated episodes, and planted facts that lie far from
+            the dense cluster of everyday episodes were not found at all; (200, 400, 16) missed 2 of 1000.
         initial_strength_days: MemoryBank strength S of a new memory before its importance bonus (days).
         strength_per_importance_days: Extra initial strength per importance point (days): importance 10 -> S = 6 days.
         semantic_initial_strength_days: Initial S of a reflected semantic memory (days); facts last longer than events.
@@ -79,6 +86,9 @@ class MemoryConfig:
     weights: RetrievalWeights = field(default_factory=RetrievalWeights)
     recency_decay_per_hour: float = 0.995
     candidates_per_kind: int = 50
+    hnsw_ef_construction: int = 200
+    hnsw_ef_search: int = 400
+    hnsw_max_neighbors: int = 16
     initial_strength_days: float = 1.0
     strength_per_importance_days: float = 0.5
     semantic_initial_strength_days: float = 10.0
@@ -113,7 +123,8 @@ class MemoryConfig:
         _check_range("MemoryConfig", "reflection_like_valence", self.reflection_like_valence, -1.0, 1.0)
         _check_range("MemoryConfig", "reflection_dislike_valence", self.reflection_dislike_valence, -1.0, 1.0)
         _check_range("MemoryConfig", "reflection_comfort_gain", self.reflection_comfort_gain, 0.0, 2.0)
-        for name in ("candidates_per_kind", "reflection_max_candidates", "reflection_max_people",
+        for name in ("candidates_per_kind", "hnsw_ef_construction", "hnsw_ef_search", "hnsw_max_neighbors",
+                     "reflection_max_candidates", "reflection_max_people",
                      "describe_max_semantic", "describe_max_episodes"):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < 1:

@@ -22,6 +22,10 @@ LIST_FIELDS = ("people", "objects", "evidence")
 LIST_SEPARATOR = ","
 
 
+class MemoryWriteError(RuntimeError):
+    """The store did not take a write (the ids or values read back differ from those written)."""
+
+
 def _is_number(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(float(v))
 

@@ -27,15 +27,18 @@ from robochar.clock import SimTime
 from robochar.embeddings import MiniLMEmbeddingFunction, get_embedder
 from robochar.memory import retrieval
 from robochar.memory.config import MemoryConfig
-from robochar.memory.records import Episode, decode_metadata, encode_for_update, short_hash, validate_metadata
+from robochar.memory.records import (
+    Episode,
+    MemoryWriteError,
+    decode_metadata,
+    encode_for_update,
+    short_hash,
+    validate_metadata,
+)
 from robochar.memory.retrieval import Retrieved
 
 KIND_COLLECTIONS = ("episodic", "semantic", "archived")
 _ROBOT_NAME = re.compile(r"^[a-z0-9][a-z0-9_-]{0,62}$")
-
-
-class MemoryWriteError(RuntimeError):
-    """The store did not take a write (the ids read back differ from those written)."""
 
 
 def _action_text(action: Any) -> str:
@@ -88,13 +91,15 @@ class MemoryStore:
             self._client = chromadb.PersistentClient(path=str(self.path))
         self._embedder = get_embedder()
         ef = MiniLMEmbeddingFunction()
+        hnsw = {"space": "cosine", "ef_construction": self.config.hnsw_ef_construction,
+                "ef_search": self.config.hnsw_ef_search, "max_neighbors": self.config.hnsw_max_neighbors}
         self._cols = {
             kind: self._client.get_or_create_collection(
-                f"robochar_{robot}_{kind}", embedding_function=ef, configuration={"hnsw": {"space": "cosine"}}
+                f"robochar_{robot}_{kind}", embedding_function=ef, configuration={"hnsw": hnsw}
             )
             for kind in KIND_COLLECTIONS
         }
-        self._cache: dict[str, dict] = {}  # id -> scoring fields (see _score_rows)
+        self._cache: dict[str, dict] = {}  # id -> scoring fields (see recall.score_rows)
         self._pending: dict[tuple[str, str], dict] = {}  # (collection, id) -> refreshed fields not yet written
         atexit.register(self.flush)
         self._reconcile_archive()
@@ -331,110 +336,23 @@ class MemoryStore:
         Returns:
             Up to ``k`` :class:`Retrieved`, best first; ``metadata`` is as it was before this retrieval's refresh.
         """
-        if not isinstance(now, SimTime):
-            raise ValueError(f"retrieve: 'now' must be a robochar.clock.SimTime, got {type(now).__name__}")
-        if not isinstance(k, int) or k < 1:
-            raise ValueError(f"retrieve: 'k' must be an integer >= 1, got {k!r}")
-        qvec = self._embedder.embed([query])
-        found: list[tuple[str, str, float]] = []  # (id, collection, cosine)
-        for kind in ["episodic", "semantic"] + (["archived"] if include_archived else []):
-            res = self._cols[kind].query(query_embeddings=qvec, n_results=self.config.candidates_per_kind,
-                                         include=["distances"])
-            found += [(i, kind, 1.0 - float(d)) for i, d in zip(res["ids"][0], res["distances"][0])]
-        rows = self._score_rows([(i, kind) for i, kind, _ in found])
-        cands = [(i, kind, cos, rows[i]) for i, kind, cos in found
-                 if i in rows and (include_superseded or not rows[i]["superseded"])]
-        if not cands:
-            return []
-        last = np.array([c[3]["last_access_hours"] for c in cands])
-        ret = retrieval.retention(last, now.hours, np.array([c[3]["strength"] for c in cands]))
-        faded = [n for n, c in enumerate(cands) if c[1] != "archived" and ret[n] < self.config.retention_threshold]
-        if faded:
-            self.archive([cands[n][0] for n in faded])
-            keep = [n for n in range(len(cands)) if n not in set(faded)]
-            cands, last, ret = [cands[n] for n in keep], last[keep], ret[keep]
-            if not cands:
-                return []
-        rec = retrieval.recency(last, now.hours, self.config.recency_decay_per_hour)
-        imp = np.array([c[3]["importance"] for c in cands])
-        cos = np.array([c[2] for c in cands])
-        total, rn, im, rl = retrieval.score(rec, imp, cos, self.config.weights)
-        order = retrieval.rank(total, [c[3]["kind"] for c in cands], self.config.tie_tolerance)[:k]
-        full = {r["id"]: r for r in self._get_from([(cands[j][0], cands[j][1]) for j in order])}
-        hits = []
-        for j in order:
-            rid, kind = cands[j][0], cands[j][1]
-            meta = dict(full[rid]["metadata"], last_access_hours=cands[j][3]["last_access_hours"],
-                        strength=cands[j][3]["strength"])
-            hits.append(Retrieved(id=rid, text=full[rid]["text"], kind=meta["kind"], score=float(total[j]),
-                                  recency=float(rn[j]), importance=float(im[j]), relevance=float(rl[j]),
-                                  metadata=meta, cosine=float(cos[j]), recency_raw=float(rec[j]),
-                                  retention=float(ret[j])))
-        if refresh:
-            self._refresh([(cands[j][1], cands[j][0]) for j in order], now)
-        return hits
+        from robochar.memory.recall import retrieve
 
-    # ------------------------------------------------------------------------------------------------ scoring cache
-    def _score_rows(self, items: list[tuple[str, str]]) -> dict[str, dict]:
-        """Scoring fields (kind, importance, last access, strength, superseded) of candidates, cached per process."""
-        missing: dict[str, list[str]] = {}
-        for rid, kind in items:
-            if rid not in self._cache:
-                missing.setdefault(kind, []).append(rid)
-        for kind, ids in missing.items():
-            got = self._cols[kind].get(ids=ids, include=["metadatas"])
-            for rid, m in zip(got["ids"], got["metadatas"]):
-                self._cache[rid] = {"kind": m["kind"], "importance": float(m["importance"]),
-                                    "last_access_hours": float(m["last_access_hours"]),
-                                    "strength": float(m["strength"]), "superseded": bool(m.get("superseded_by"))}
-        return {rid: self._cache[rid] for rid, _ in items if rid in self._cache}
+        return retrieve(self, query, now, k, include_archived=include_archived,
+                        include_superseded=include_superseded, refresh=refresh)
 
     def _invalidate(self, ids: Sequence[str]) -> None:
         for rid in ids:
             self._cache.pop(rid, None)
-
-    def _get_from(self, items: list[tuple[str, str]]) -> list[dict]:
-        by_kind: dict[str, list[str]] = {}
-        for rid, kind in items:
-            by_kind.setdefault(kind, []).append(rid)
-        out = []
-        for kind, ids in by_kind.items():
-            got = self._cols[kind].get(ids=ids, include=["documents", "metadatas"])
-            out += [{"id": i, "text": d, "metadata": decode_metadata(m)}
-                    for i, d, m in zip(got["ids"], got["documents"], got["metadatas"])]
-        return out
-
-    def _refresh(self, items: list[tuple[str, str]], now: SimTime) -> None:
-        """Last access = now, strength += increment: in the cache at once; in the store now or at the next flush."""
-        for kind, rid in items:
-            row = self._cache[rid]
-            row["last_access_hours"] = max(row["last_access_hours"], now.hours)
-            row["strength"] += self.config.strength_increment_days
-            self._pending[(kind, rid)] = {"last_access_hours": row["last_access_hours"], "strength": row["strength"]}
-        if not self.config.defer_refresh:
-            self.flush()
-
     def flush(self) -> None:
         """Write the pending recall refreshes (last access, strength) and confirm them.
 
         Called by every other read and write of the store, by :meth:`close` and at interpreter exit; call it
         yourself before reading the collections with another client.
         """
-        if not self._pending:
-            return
-        pending, self._pending = self._pending, {}
-        by_kind: dict[str, tuple[list[str], list[dict]]] = {}
-        for (kind, rid), meta in pending.items():
-            by_kind.setdefault(kind, ([], []))[0].append(rid)
-            by_kind[kind][1].append(meta)
-        for kind, (ids, metas) in by_kind.items():
-            self._cols[kind].update(ids=ids, metadatas=metas)
-            got = self._cols[kind].get(ids=ids, include=["metadatas"])
-            stored = dict(zip(got["ids"], got["metadatas"]))
-            lost = [rid for rid, m in zip(ids, metas)
-                    if rid not in stored or stored[rid].get("last_access_hours") != m["last_access_hours"]]
-            if lost:
-                raise MemoryWriteError(f"refresh of {lost[:5]} in {kind} was not taken")
+        from robochar.memory.recall import flush
+
+        flush(self)
 
     def close(self) -> None:
         """Flush pending refreshes (the store stays usable)."""

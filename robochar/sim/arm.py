@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -47,6 +49,32 @@ class SkillResult:
     waypoints: list[Waypoint] = field(default_factory=list)
     object_poses: dict[str, np.ndarray] = field(default_factory=dict)
     metrics: dict[str, float] = field(default_factory=dict)
+
+    def save(self, path: str | Path) -> Path:
+        """Write the result to one .npz (arrays, plus the rest as JSON) that load() reads back."""
+        meta = {"action": self.action, "args": self.args, "motion": self.motion.to_dict(), "success": self.success,
+                "failure": self.failure, "reason": self.reason, "joint_names": list(self.joint_names),
+                "metrics": self.metrics,
+                "waypoints": [{"label": w.label, "target": w.target.tolist(), "reached": w.reached.tolist(),
+                               "index": w.index} for w in self.waypoints],
+                "object_poses": {k: v.tolist() for k, v in self.object_poses.items()}}
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        np.savez_compressed(path, joint_trajectory=self.joint_trajectory, times=self.times, qpos=self.qpos,
+                            ee_positions=self.ee_positions, meta=np.array(json.dumps(meta)))
+        return path
+
+    @classmethod
+    def load(cls, path: str | Path) -> "SkillResult":
+        with np.load(path) as z:
+            meta = json.loads(str(z["meta"]))
+            arrays = {k: z[k] for k in ("joint_trajectory", "times", "qpos", "ee_positions")}
+        return cls(action=meta["action"], args=meta["args"], motion=MotionParams(**meta["motion"]),
+                   success=meta["success"], failure=meta["failure"], reason=meta["reason"],
+                   joint_names=tuple(meta["joint_names"]), metrics=meta["metrics"],
+                   waypoints=[Waypoint(w["label"], np.array(w["target"]), np.array(w["reached"]), w["index"])
+                              for w in meta["waypoints"]],
+                   object_poses={k: np.array(v) for k, v in meta["object_poses"].items()}, **arrays)
 
     def summary(self) -> dict:
         """JSON-friendly digest: outcome, duration, largest waypoint error and the metrics."""

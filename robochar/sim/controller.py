@@ -66,6 +66,7 @@ class Waypoint:
     label: str
     target: np.ndarray
     reached: np.ndarray
+    index: int = -1  # sample of the recording at which it was measured
 
     @property
     def error(self) -> float:
@@ -215,23 +216,30 @@ class ArmController:
                                           f"(IK residual {best.pos_error:.3f} m, {best.rot_error:.2f} rad)")
 
     # ----------------------------------------------------------------------------------------------- motion
-    def follow(self, path: PosePath, nominal_s: float, label: str | None = None) -> None:
-        """Follow a tool-pose path with minimum-jerk progress; `label` records the end as a waypoint."""
+    def follow(self, path: PosePath, nominal_s: float, label: str | None = None, on_tick=None) -> None:
+        """Follow a tool-pose path with minimum-jerk progress; `label` records the end as a waypoint.
+
+        on_tick: optional callable run after every control tick (e.g. to watch contacts).
+        """
         T = self.duration(nominal_s)
         n = max(2, round(T / self.config.control_dt))
         for k in range(1, n + 1):
             pos, R = path(float(min_jerk(k / n)))
             self.q_ref = self.ik.track(self.q_ref, pos, R)
             self._tick()
+            if on_tick is not None:
+                on_tick()
         if label is not None:
             pos, R = path(1.0)
             sol = self.ik.solve(self.q_ref, pos, R)
             self.q_ref = sol.q
-            self._check_waypoint(label, pos)
+            self.check_waypoint(label, pos)
 
-    def _check_waypoint(self, label: str, pos: np.ndarray) -> None:
+    def check_waypoint(self, label: str, pos: np.ndarray) -> None:
+        """Hold still for the settle time, record the tool's distance to `pos`; unreachable if beyond tolerance."""
         self.wait(self.config.settle_s)
-        self.waypoints.append(Waypoint(label, np.asarray(pos, dtype=float).copy(), self.measured_tool_position()))
+        self.waypoints.append(Waypoint(label, np.asarray(pos, dtype=float).copy(), self.measured_tool_position(),
+                                       index=len(self.rec.times) - 1))
         if self.waypoints[-1].error > self.config.reach_tol:
             raise SkillFailure("unreachable", f"{label}: the tool stopped {self.waypoints[-1].error:.3f} m "
                                               f"from its target {np.round(pos, 3).tolist()}")
@@ -240,7 +248,7 @@ class ArmController:
         """Joint-space minimum-jerk move to the IK solution of (pos, R): for large moves through free space."""
         sol = self.solve(pos, R, label)
         self.move_joints(sol.q, nominal_s)
-        self._check_waypoint(label, pos)
+        self.check_waypoint(label, pos)
 
     def move_to(self, pos: np.ndarray, R: np.ndarray, nominal_s: float, label: str) -> None:
         """Straight-line tool motion to (pos, R), checked for reachability before moving."""
@@ -278,6 +286,15 @@ class ArmController:
 
     def open_for(self, name: str) -> None:
         self.gripper(GRASPS[name].half_width + self.config.grip_open_margin)
+
+    def in_contact(self, geom: int, bodies: tuple[int, ...]) -> bool:
+        """Whether geom `geom` touches any geom of `bodies` now."""
+        d, m = self.data, self.model
+        for i in range(d.ncon):
+            g1, g2 = d.contact[i].geom1, d.contact[i].geom2
+            if (g1 == geom and m.geom_bodyid[g2] in bodies) or (g2 == geom and m.geom_bodyid[g1] in bodies):
+                return True
+        return False
 
     def _pads_touch(self, body: int) -> tuple[bool, bool]:
         d, m = self.data, self.model

@@ -11,6 +11,8 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import os
+import sys
+import warnings
 
 #: Backends in order of preference.
 BACKENDS = ("egl", "osmesa")
@@ -77,6 +79,10 @@ def configure_gl() -> str | None:
             del os.environ["PYOPENGL_PLATFORM"]
         return current
     backend = choose_gl_backend()
+    if "mujoco" in sys.modules:
+        warnings.warn("mujoco was imported before robochar.sim with MUJOCO_GL unset, so offscreen rendering may "
+                      f"fail; import robochar.sim first or set MUJOCO_GL={backend or 'egl'} in the environment",
+                      RuntimeWarning, stacklevel=3)
     if backend is not None:
         os.environ["MUJOCO_GL"] = backend
         os.environ.setdefault("PYOPENGL_PLATFORM", backend)

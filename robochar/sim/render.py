@@ -34,28 +34,50 @@ class CameraView:
 
 #: Views of the figure panels: the whole scene, and close-ups of the tea and the flower.
 VIEWS = {
-    "scene": CameraView(),
-    "tea": CameraView(lookat=(0.35, 0.1, 1.05), distance=1.5, azimuth=-125.0, elevation=-20.0),
-    "flower": CameraView(lookat=(0.5, 0.15, 1.15), distance=1.6, azimuth=-150.0, elevation=-12.0),
-    "dance": CameraView(lookat=(0.2, 0.0, 1.25), distance=2.0, azimuth=-150.0, elevation=-10.0),
+    "scene": CameraView(lookat=(0.3, 0.05, 1.05), distance=2.3, azimuth=120.0, elevation=-22.0),
+    "tea": CameraView(lookat=(0.45, 0.13, 1.04), distance=1.25, azimuth=80.0, elevation=-17.0),
+    "flower": CameraView(lookat=(0.5, 0.1, 1.15), distance=1.6, azimuth=95.0, elevation=-10.0),
+    "dance": CameraView(lookat=(0.3, 0.05, 1.25), distance=2.1, azimuth=95.0, elevation=-8.0),
 }
 
 
 class FrameRenderer:
-    """Renders frames of a KitchenArm's model at a given size (pixels). Use as a context manager or call close()."""
+    """Renders frames of a KitchenArm's model at a given size (pixels). Use as a context manager or call close().
 
-    def __init__(self, arm: KitchenArm, width: int = 640, height: int = 480) -> None:
+    Args:
+        arm: Whose model to draw.
+        width, height: Image size (pixels).
+        antialias: 4x multisampling (software GL: about 3x slower).
+        shadows: Shadow maps from the lights (software GL: about 2.5x slower).
+    """
+
+    def __init__(self, arm: KitchenArm, width: int = 640, height: int = 480, antialias: bool = True,
+                 shadows: bool = True) -> None:
         self.model = arm.model
         self.data = mujoco.MjData(arm.model)
-        self.renderer = mujoco.Renderer(arm.model, height=height, width=width)
+        samples = self.model.vis.quality.offsamples
+        self.model.vis.quality.offsamples = samples if antialias else 0
+        try:
+            self.renderer = mujoco.Renderer(arm.model, height=height, width=width)
+        finally:
+            self.model.vis.quality.offsamples = samples
+        self.shadows = shadows
         self._opt = mujoco.MjvOption()
+        self._opt.sitegroup[:] = 0  # no marker spheres
+        self._opt.geomgroup[2] = 0  # no doorway frame and region (group 2)
 
     def frame(self, qpos: np.ndarray, view: CameraView = VIEWS["scene"]) -> np.ndarray:
         """RGB image (height, width, 3) uint8 of the scene at `qpos` (nq,)."""
         self.data.qpos[:] = qpos
         mujoco.mj_forward(self.model, self.data)
-        self.renderer.update_scene(self.data, view.to_mjv(), self._opt)
-        return self.renderer.render().copy()
+        cast = self.model.light_castshadow.copy()
+        if not self.shadows:
+            self.model.light_castshadow[:] = 0
+        try:
+            self.renderer.update_scene(self.data, view.to_mjv(), self._opt)
+            return self.renderer.render().copy()
+        finally:
+            self.model.light_castshadow[:] = cast
 
     def frames(self, result: SkillResult, fps: float = 30.0, view: CameraView = VIEWS["scene"]) -> list[np.ndarray]:
         """Frames of a result resampled at `fps` frames per simulated second."""
@@ -96,6 +118,77 @@ def save_mp4(frames: list[np.ndarray], path: str | Path, fps: float = 30.0) -> P
     return path
 
 
-def key_frame(result: SkillResult, metric: str = "max_tilt") -> int:
-    """Index of the most telling sample of a result: by default the middle of the motion."""
-    return len(result.times) // 2
+def waypoint_index(result: SkillResult, label: str) -> int:
+    """Sample index at which the waypoint `label` was reached (ValueError listing the labels if absent)."""
+    for w in result.waypoints:
+        if w.label == label:
+            return w.index
+    raise ValueError(f"no waypoint {label!r}; waypoints: {[w.label for w in result.waypoints]}")
+
+
+def max_tilt_index(arm: KitchenArm, result: SkillResult, body: str) -> int:
+    """Sample index at which `body` is tilted furthest from upright."""
+    d = mujoco.MjData(arm.model)
+    b = arm.model.body(body).id
+    tilts = []
+    for q in result.qpos:
+        d.qpos[:] = q
+        mujoco.mj_kinematics(arm.model, d)
+        tilts.append(-d.xmat[b][8])
+    return int(np.argmax(tilts))
+
+
+#: Fig. 7 panels: file stem, title, action, arguments, camera view.
+FIG7_PANELS = (
+    ("fig7a_making_tea", "(a) Making Tea", "brew_drink", {"drink": "jasmine_tea"}, "tea"),
+    ("fig7b_holding_a_flower", "(b) Holding a Flower", "offer_flower", {}, "flower"),
+    ("fig7c_sway_and_twirl", "(c) Sway and Twirl", "dance", {"style": "sway_and_twirl"}, "dance"),
+)
+
+
+def panel_image(renderer: FrameRenderer, arm: KitchenArm, result: SkillResult, view: CameraView) -> np.ndarray:
+    """The telling image of a Fig. 7 result: the pour at its steepest, the flower held out, a ghosted dance."""
+    if result.action in ("brew_drink", "pour"):
+        vessel = "teapot" if result.args.get("drink") == "jasmine_tea" else "sparkling_juice"
+        return renderer.frame(result.qpos[max_tilt_index(arm, result, vessel)], view)
+    if result.action == "offer_flower":
+        return renderer.frame(result.qpos[waypoint_index(result, "hand over flower")], view)
+    n = len(result.times)
+    picks = np.linspace(0.18 * n, 0.72 * n, 6).astype(int)
+    frames = np.stack([renderer.frame(result.qpos[i], view).astype(float) for i in picks])
+    ghost = frames.mean(axis=0)
+    return np.clip(0.55 * ghost + 0.45 * frames[-1], 0, 255).astype(np.uint8)
+
+
+def save_fig7(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | Path,
+              width: int = 640, height: int = 480) -> dict[str, Path]:
+    """Render Fig. 7 from results keyed by panel stem (see FIG7_PANELS): PNG panels, combined PNG and PDF.
+
+    Returns:
+        Stem -> path of every file written (panels, "fig7_robot_actions" PNG and "fig7_robot_actions_pdf").
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = Path(out_dir)
+    written: dict[str, Path] = {}
+    images = []
+    with FrameRenderer(arm, width, height) as renderer:
+        for stem, title, _, _, view in FIG7_PANELS:
+            image = panel_image(renderer, arm, results[stem], VIEWS[view])
+            images.append((title, image))
+            written[stem] = save_png(image, out_dir / f"{stem}.png")
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+    for ax, (title, image) in zip(axes, images):
+        ax.imshow(image)
+        ax.set_title(title, fontsize=11)
+        ax.axis("off")
+    fig.tight_layout()
+    written["fig7_robot_actions"] = out_dir / "fig7_robot_actions.png"
+    written["fig7_robot_actions_pdf"] = out_dir / "fig7_robot_actions.pdf"
+    fig.savefig(written["fig7_robot_actions"], dpi=150)
+    fig.savefig(written["fig7_robot_actions_pdf"])
+    plt.close(fig)
+    return written

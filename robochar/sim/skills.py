@@ -15,7 +15,7 @@ from robochar.sim.controller import ArmController, SkillFailure
 from robochar.sim.manipulation import Manipulator, horizontal, natural_closing_axis, top_down
 from robochar.sim.manipulation import SURFACE_HEIGHT
 from robochar.sim.scene import COUNTER_Z, PLACES
-from robochar.sim.trajectory import min_jerk, rotate_about_axis
+from robochar.sim.trajectory import line_path, min_jerk, rotate_about_axis
 
 #: Joints (rad) of the resting pose: tool 0.35 m in front of the base, pointing down, ~0.4 m above the counter.
 HOME_TOOL = (np.array([0.35, 0.0, 1.3]), top_down(np.array([0.0, 1.0, 0.0])))
@@ -33,7 +33,7 @@ Skill = Callable[..., dict]
 def go_home(ctl: ArmController, nominal_s: float = 1.5) -> None:
     """Joint-space move back to the resting pose."""
     ctl.move_joints(ctl.home_q, nominal_s)
-    ctl._check_waypoint("home", ctl.ik.fk(ctl.home_q)[0])
+    ctl.check_waypoint("home", ctl.ik.fk(ctl.home_q)[0])
 
 
 def _envelope(s: float) -> float:
@@ -241,21 +241,19 @@ def tap_counter(ctl: ArmController, times: int) -> dict:
     ctl.transit(high, R, 1.4, "above the counter")
     ctl.hesitate()
     counter = ctl.model.geom("counter").id
-    taps, touching = 0, False
+    taps = {"count": 0, "touching": False}
+
+    def watch() -> None:
+        now = ctl.in_contact(counter, ctl.scene.finger_bodies)
+        taps["count"] += int(now and not taps["touching"])
+        taps["touching"] = now
+
     for _ in range(times):
-        for target, dur in ((low, 0.35), (high, 0.35)):
-            p0, R0 = ctl.tool_pose()
-            n = max(2, round(ctl.duration(dur) / ctl.config.control_dt))
-            for k in range(1, n + 1):
-                ctl.q_ref = ctl.ik.track(ctl.q_ref, p0 + float(min_jerk(k / n)) * (target - p0), R)
-                ctl._tick()
-                now = any(counter in (ctl.data.contact[i].geom1, ctl.data.contact[i].geom2)
-                          and ctl.model.geom_bodyid[ctl.data.contact[i].geom1 + ctl.data.contact[i].geom2 - counter]
-                          in ctl.scene.finger_bodies for i in range(ctl.data.ncon))
-                taps += int(now and not touching)
-                touching = now
+        for target in (low, high):
+            p0, _ = ctl.tool_pose()
+            ctl.follow(line_path(p0, R, target, R), 0.35, on_tick=watch)
     go_home(ctl)
-    return {"taps": taps}
+    return {"taps": taps["count"]}
 
 
 def block_door(ctl: ArmController) -> dict:

@@ -13,7 +13,7 @@
   <size memory="20M"/>
   <visual>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>
-    <quality shadowsize="2048"/>
+    <quality shadowsize="1024" offsamples="4"/>
     <global offwidth="1280" offheight="960"/>
   </visual>
   <statistic center="0.3 0 1.0" extent="1.6"/>
@@ -21,7 +21,7 @@
   <asset>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.92 0.94 0.97" rgb2="0.75 0.8 0.88" width="256" height="256"/>
     <texture name="tiles" type="2d" builtin="checker" rgb1="0.82 0.8 0.76" rgb2="0.72 0.7 0.66" width="256" height="256"/>
-    <material name="floor" texture="tiles" texrepeat="8 8" reflectance="0.05"/>
+    <material name="floor" texture="tiles" texrepeat="8 8" rgba="0.8 0.78 0.75 1"/>
     <material name="counter" rgba="0.86 0.82 0.74 1"/>
     <material name="cabinetwood" rgba="0.62 0.45 0.3 1"/>
     <material name="arm" rgba="0.93 0.93 0.95 1" specular="0.4" shininess="0.6"/>
@@ -277,10 +277,11 @@
 
     <!-- the doorway Ella walks through: a region on the -y side of the counter -->
     <body name="door" pos="0.62 -0.86 0.0">
-      <geom class="deco" type="box" pos="-0.47 0 1.1" size="0.04 0.06 1.1" rgba="0.55 0.4 0.3 1"/>
-      <geom class="deco" type="box" pos="0.47 0 1.1" size="0.04 0.06 1.1" rgba="0.55 0.4 0.3 1"/>
-      <geom class="deco" type="box" pos="0 0 2.18" size="0.51 0.06 0.04" rgba="0.55 0.4 0.3 1"/>
-      <geom name="door_region" class="deco" type="box" pos="0 0 1.05" size="0.43 0.16 1.05" rgba="0.4 0.7 1 0.08"/>
+      <!-- group 2: drawn in meshcat, hidden in the rendered figures (the camera looks through the doorway) -->
+      <geom class="deco" group="2" type="box" pos="-0.47 0 1.1" size="0.04 0.06 1.1" rgba="0.55 0.4 0.3 1"/>
+      <geom class="deco" group="2" type="box" pos="0.47 0 1.1" size="0.04 0.06 1.1" rgba="0.55 0.4 0.3 1"/>
+      <geom class="deco" group="2" type="box" pos="0 0 2.18" size="0.51 0.06 0.04" rgba="0.55 0.4 0.3 1"/>
+      <geom name="door_region" class="deco" group="2" type="box" pos="0 0 1.05" size="0.43 0.16 1.05" rgba="0.4 0.7 1 0.08"/>
     </body>
   </worldbody>
 

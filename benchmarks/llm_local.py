@@ -1,0 +1,107 @@
+"""Benchmark of the local backend (embedded SmolLM2-135M-Instruct on llama-cpp-python); prints numbers.
+
+Measures, in one fresh process:
+- cold load: the first ``get_llama`` (import of llama_cpp + reading the GGUF);
+- prompt tokens/s and completion tokens/s, from llama.cpp's own perf counters (free-text generation);
+- latency of one structured call (``StructuredLLM.call`` with a schema-constrained reply), first vs later calls,
+  with different prompts so that llama.cpp's prefix reuse does not flatter the later calls; a reload would show
+  up as a later call as slow as the first and as a second entry in ``loaded_models()``.
+
+Usage: ``python benchmarks/llm_local.py [--quick] [--threads N]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import time
+from typing import Literal
+
+from langchain_core.messages import HumanMessage, SystemMessage
+from pydantic import BaseModel, Field
+
+from robochar.llm import StructuredLLM, make_chat_model
+from robochar.llm.local import get_llama, loaded_models
+
+PEOPLE = ["Ella", "Mike", "Nora", "Omar", "Pia", "Quinn", "Rosa", "Sam"]
+
+
+class Appraisal(BaseModel):
+    """A small appraisal-like reply: closed choices and one bounded text."""
+
+    emotion: Literal["joy", "sadness", "anger", "fear", "surprise", "neutral"]
+    intensity: Literal["low", "medium", "high"]
+    reason: str = Field(min_length=5, max_length=80)
+
+
+def _perf(llama) -> tuple[float, int, float, int]:
+    import llama_cpp
+
+    data = llama_cpp.llama_perf_context(llama.ctx)
+    return data.t_p_eval_ms, data.n_p_eval, data.t_eval_ms, data.n_eval
+
+
+def _messages(person: str) -> list:
+    return [SystemMessage("You appraise what a person says. Reply with JSON."),
+            HumanMessage(f"{person} comes home after an exam, sighs and says: 'Great. Just great.' "
+                         "Which emotion does this show, how strong, and why?")]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer tokens and calls (CI)")
+    parser.add_argument("--threads", type=int, default=2, help="llama.cpp threads (default 2)")
+    args = parser.parse_args()
+    free_tokens = 32 if args.quick else 128
+    later_calls = 2 if args.quick else 5
+
+    chat = make_chat_model("local", n_threads=args.threads, seed=0)
+    start = time.perf_counter()
+    llama, _ = get_llama(chat.model_path, chat.n_ctx, chat.n_threads)
+    cold_load_s = time.perf_counter() - start
+
+    import llama_cpp
+
+    # prompt and completion throughput (free text, no grammar), from llama.cpp's counters
+    llama_cpp.llama_perf_context_reset(llama.ctx)
+    long_prompt = " ".join(f"Note {i}: the kitchen robot brewed tea for {PEOPLE[i % 8]}." for i in range(40))
+    chat.invoke([HumanMessage(long_prompt + " Summarise the notes.")], max_tokens=free_tokens)
+    t_prompt_ms, n_prompt, t_eval_ms, n_eval = _perf(llama)
+
+    llm = StructuredLLM(chat)
+    # first structured call in a fresh chat model vs later ones (different people: no prefix reuse)
+    fresh = StructuredLLM(make_chat_model("local", n_threads=args.threads, seed=1))
+    start = time.perf_counter()
+    fresh.call("benchmark", Appraisal, _messages(PEOPLE[0]))
+    first_s = time.perf_counter() - start
+    later = []
+    for person in PEOPLE[1:1 + later_calls]:
+        start = time.perf_counter()
+        llm.call("benchmark", Appraisal, _messages(person))
+        later.append(time.perf_counter() - start)
+    structured = llm.calls[-1]
+
+    results = {
+        "threads": args.threads,
+        "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY"),
+        "cold_load_s": round(cold_load_s, 3),
+        "prompt_tokens": n_prompt,
+        "prompt_tokens_per_s": round(n_prompt / (t_prompt_ms / 1000), 1) if t_prompt_ms else None,
+        "completion_tokens": n_eval,
+        "completion_tokens_per_s": round(n_eval / (t_eval_ms / 1000), 1) if t_eval_ms else None,
+        "structured_call_latency_s": round(structured.latency_s, 3),
+        "structured_call_tokens": [structured.prompt_tokens, structured.completion_tokens],
+        "first_structured_call_s": round(first_s, 3),
+        "later_structured_call_median_s": round(statistics.median(later), 3),
+        "models_loaded": len(loaded_models()),
+    }
+    width = max(map(len, results))
+    for key, value in results.items():
+        print(f"{key:<{width}}  {value}")
+    print(json.dumps(results))
+
+
+if __name__ == "__main__":
+    main()

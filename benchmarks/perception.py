@@ -1,0 +1,73 @@
+"""Perception accuracy on every cue of the paper's appendix (data/perception/appendix_cues.yaml).
+
+Prints the combined reader and its parts: VADER on the words alone (valence only), the MiniLM prototypes alone, the
+cue lexicon alone. Emotion accuracy counts a top-1 category in the item's acceptable set; "primary" counts only the
+first gold category; valence accuracy counts the neg/neu/pos class; sarcasm accuracy counts the flag.
+
+Usage:
+    python benchmarks/perception.py [--rows] [--json out.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from dataclasses import replace
+
+from robochar.perception import Perception, evaluate, load_appendix_cues, valence_class
+
+
+def vader_only(perception: Perception, items: list[dict]) -> float:
+    """Valence-class accuracy of VADER's compound on the words (the issue's baseline)."""
+    ok = 0
+    for item in items:
+        v = perception._vader.polarity_scores(item["utterance"])["compound"]
+        ok += valence_class(v, perception.config.neutral_band) in item["valence"]
+    return ok / len(items)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rows", action="store_true", help="print one line per cue")
+    parser.add_argument("--json", help="also write the numbers to this file")
+    args = parser.parse_args()
+    items = load_appendix_cues()
+    t0 = time.perf_counter()
+    full = Perception()
+    init_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    report = evaluate(full, items)
+    per_item_ms = (time.perf_counter() - t0) / len(items) * 1000
+    variants = {
+        "combined (lexicon + MiniLM + VADER)": report,
+        "MiniLM prototypes only": evaluate(Perception(replace(full.config, lexicon_weight=0.0),
+                                                      embedder=full._embedder), items),
+        "cue lexicon only": evaluate(Perception(replace(full.config, embedding_weight=1e-9),
+                                                embedder=full._embedder), items),
+    }
+    primary = sum(r["emotion"] == item["emotions"][0] for r, item in zip(report["rows"], items)) / len(items)
+    print(f"appendix cues: {len(items)} (4 scenario openings + 20 reactions)")
+    print(f"{'reader':40s} {'emotion':>8s} {'top-3':>6s} {'valence':>8s} {'sarcasm':>8s}")
+    for name, r in variants.items():
+        print(f"{name:40s} {r['emotion_acc']:8.3f} {r['emotion_top3_acc']:6.3f} {r['valence_acc']:8.3f} "
+              f"{r['sarcasm_acc']:8.3f}")
+    print(f"{'VADER on the words only':40s} {'-':>8s} {'-':>6s} {vader_only(full, items):8.3f} {'-':>8s}")
+    print(f"combined, primary gold category only: emotion {primary:.3f}")
+    print(f"sarcasm detected in: {report['sarcasm_detected']} (gold: "
+          f"{[i['id'] for i in items if i['sarcasm']]})")
+    print(f"time: init {init_s:.2f} s (embedder + prototypes), {per_item_ms:.1f} ms per percept")
+    if args.rows:
+        for r in report["rows"]:
+            mark = "ok " if r["emotion_ok"] and r["valence_ok"] else "ERR"
+            print(f"  {mark} {r['id']:3s} {r['emotion']:13s} {r['valence']:+.2f} {'sarcasm' if r['sarcasm'] else '':7s} "
+                  f"gold {r['gold']}  [{r['cues']}]")
+    if args.json:
+        out = {name: {k: v for k, v in r.items() if k != "rows"} for name, r in variants.items()}
+        out["vader_words_valence_acc"] = vader_only(full, items)
+        with open(args.json, "w", encoding="utf-8") as fh:
+            json.dump(out, fh, indent=2)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,40 @@
+"""notebooks/04_arm_actions.ipynb runs under papermill with the quick flag and records its metrics."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+NOTEBOOK = Path(__file__).resolve().parent.parent / "notebooks" / "04_arm_actions.ipynb"
+
+
+def test_notebook_outputs_are_cleared_in_git():
+    import nbformat
+
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    assert nb.metadata["kernelspec"]["name"] == "robochar"
+    assert any("parameters" in c.metadata.get("tags", []) for c in nb.cells)
+    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
+
+
+@pytest.mark.notebook
+def test_arm_notebook_quick_run_records_metrics(tmp_path):
+    papermill = pytest.importorskip("papermill")
+    run, figs = tmp_path / "run", tmp_path / "figs"
+    papermill.execute_notebook(str(NOTEBOOK), str(tmp_path / "out.ipynb"), kernel_name="robochar",
+                               parameters={"quick": True, "out_dir": str(run), "figures_dir": str(figs),
+                                           "speed": 1.5},
+                               cwd=str(NOTEBOOK.parent.parent))
+    metrics = json.loads((run / "metrics.json").read_text())
+    assert metrics["n_actions"] == 3 and metrics["success_rate"] == 1.0
+    assert metrics["max_waypoint_error_m"] < 0.015
+    assert metrics["skill_metrics"]["02_tap_counter"]["taps"] == 2
+    config = json.loads((run / "config.json").read_text())
+    assert config["motion"]["speed"] == 1.5 and config["seed"] == 0
+    for key in ("fig7_robot_actions", "fig7a_making_tea", "fig7b_holding_a_flower", "fig7c_sway_and_twirl"):
+        assert Path(metrics["fig7"][key]).stat().st_size > 10_000
+    assert Path(metrics["fig7"]["fig7_robot_actions_pdf"]).exists()
+    html = Path(metrics["html"]["00_wave"])
+    assert html.stat().st_size > 100_000 and "<html" in html.read_text()[:2000].lower()

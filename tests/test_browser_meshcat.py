@@ -1,0 +1,54 @@
+"""The exported meshcat HTML opens in headless Chromium (offline) and draws the kitchen."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+
+import imageio.v2 as imageio
+import pytest
+
+from robochar.motion import MotionParams
+from robochar.sim import KitchenArm
+from robochar.sim.viewer import MeshcatViewer
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    with open(f"/proc/{pid}/stat") as f:  # a zombie is not running
+        return f.read().split()[2] != "Z"
+
+
+def test_viewer_ends_its_server_by_pid(tmp_path):
+    arm = KitchenArm(seed=0, objects=["cup"])
+    with MeshcatViewer(arm) as viewer:
+        pid = viewer.server_pid
+        assert pid is not None and _alive(pid)
+    assert not _alive(pid)
+
+
+@pytest.mark.browser
+@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (make system installs it)")
+def test_exported_html_draws_the_scene_in_headless_chromium(tmp_path):
+    arm = KitchenArm(seed=0)
+    res = arm.execute("wave", {}, MotionParams(speed=2.0))
+    with MeshcatViewer(arm) as viewer:
+        html = viewer.export_html(res, tmp_path / "wave.html", fps=10)
+    text = html.read_text()
+    assert "http://" not in text.split("<script", 1)[0]  # nothing fetched before the inline scripts
+    shot = tmp_path / "shot.png"
+    cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
+           f"--screenshot={shot}", "--window-size=640,480", "--virtual-time-budget=3000", html.as_uri()]
+    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    image = imageio.imread(shot)[..., :3].astype(float)
+    assert image.std() > 20  # not blank
+    # the arm's white links and blue joints are drawn: enough distinctly blue pixels
+    blue = (image[..., 2] > 150) & (image[..., 0] < 120) & (image[..., 2] - image[..., 1] > 40)
+    assert blue.sum() > 200
