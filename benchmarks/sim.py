@@ -61,7 +61,8 @@ def main() -> None:
     summary = {"gl_backend": GL_BACKEND, "timestep_s": arm.model.opt.timestep, "skills": {}}
     for action in args.skills.split(","):
         sim, wall, rtf = real_time_factor(arm, action, DEFAULT_SKILLS.get(action, {}))
-        summary["skills"][action] = {"sim_s": round(sim, 2), "wall_s": round(wall, 3), "real_time_factor": round(rtf, 1)}
+        summary["skills"][action] = {"sim_s": round(sim, 2), "wall_s": round(wall, 3),
+                                     "real_time_factor": round(rtf, 1)}
         print(f"physics {action:14s} sim {sim:6.2f} s  wall {wall:6.3f} s  real-time factor {rtf:6.1f}x")
     for quality, key in ((True, "figure"), (False, "fast")):
         fps = render_fps(arm, args.frames, quality=quality)

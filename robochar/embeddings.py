@@ -37,11 +37,15 @@ class EmbedderConfig:
         intra_op_threads: onnxruntime intra-op threads (the machine has 2 cores shared by several processes).
         max_length: Longest token sequence; longer texts are truncated (all-MiniLM-L6-v2 was trained with 256).
         batch_size: Texts per onnxruntime call; a batch is padded to its longest member.
+        allow_spinning: Let onnxruntime's idle threads busy-wait for work. Off by default: on a few shared cores
+            spinning burns CPU that other processes need (a single query: ~6 ms wall without, 15-35 ms with,
+            measured at load average 7 on 2 cores).
     """
 
     intra_op_threads: int = 2
     max_length: int = 256
     batch_size: int = 32
+    allow_spinning: bool = False
 
     def __post_init__(self) -> None:
         for field, low in (("intra_op_threads", 1), ("max_length", 8), ("batch_size", 1)):
@@ -112,6 +116,7 @@ class Embedder:
         options.intra_op_num_threads = self.config.intra_op_threads
         options.inter_op_num_threads = 1
         options.log_severity_level = 3
+        options.add_session_config_entry("session.intra_op.allow_spinning", "1" if self.config.allow_spinning else "0")
         self._session = ort.InferenceSession(
             str(onnx_model_path()), sess_options=options, providers=["CPUExecutionProvider"]
         )

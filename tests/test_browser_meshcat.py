@@ -41,7 +41,7 @@ def test_exported_html_draws_the_scene_in_headless_chromium(tmp_path):
     with MeshcatViewer(arm) as viewer:
         html = viewer.export_html(res, tmp_path / "wave.html", fps=10)
     text = html.read_text()
-    assert "http://" not in text.split("<script", 1)[0]  # nothing fetched before the inline scripts
+    assert 'src="http' not in text and "<script" in text  # self-contained: three.js and the scene are inline
     shot = tmp_path / "shot.png"
     cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
            "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",

@@ -212,3 +212,10 @@ def test_recorded_sweep_replays_exactly(tmp_path):
                                         scenarios=cfg["scenarios"], arm=cfg["arm"], backend="replay",
                                         replay_log=str(recorded / "llm_calls.jsonl"), runs_dir=str(tmp_path)))
     assert canonical(read_jsonl(replayed / "trace.jsonl")) == canonical(read_jsonl(recorded / "trace.jsonl"))
+
+
+def test_git_info_outside_a_checkout_is_unknown(tmp_path):
+    assert git_info(tmp_path) == {"sha": "unknown", "dirty": None}
+    info = git_info()
+    assert info["sha"] == "unknown" or len(info["sha"]) == 40
+    assert info["dirty"] in (True, False)

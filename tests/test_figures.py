@@ -48,7 +48,7 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
     out = tmp_path / "figures"
     for nb in FIGURE_NOTEBOOKS:
         execute_notebook(nb, str(tmp_path / Path(nb).name), {"runs_dir": str(runs_dir), "out_dir": str(out)})
-    expected = ["table1_personalities", "fig5_scenario_III", "fig6_scenario_IV", "fig_affect", "fig_ablation",
+    expected = ["table1_from_runs", "fig5_scenario_III", "fig6_scenario_IV", "fig_affect", "fig_ablation",
                 "fig_actions"]
     for name in expected:
         for ext in ("png", "pdf"):

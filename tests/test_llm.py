@@ -273,3 +273,20 @@ def test_budget_rejects_unbounded_fields_naming_the_path():
 
     with pytest.raises(UnboundedSchemaError, match="maxItems"):
         max_json_chars(NoMaxItems.model_json_schema())
+
+
+@pytest.mark.parametrize("spec", ["openai:any-model", "ollama:any-model"])
+def test_server_backends_go_through_structured_output_and_log_transport_errors(spec, tmp_path):
+    # nothing listens on port 9: the request is built (with_structured_output, json_schema) and then fails to connect
+    chat = make_chat_model(spec, base_url="http://127.0.0.1:9" + ("/v1" if spec.startswith("openai") else ""),
+                           max_retries=0, timeout_s=5)
+    structured = chat.with_structured_output(Mood.model_json_schema(), method="json_schema", include_raw=True)
+    assert structured is not None
+    log = CallLog(tmp_path / "calls.jsonl")
+    llm = StructuredLLM(chat, call_log=log)
+    assert llm.backend == spec.split(":")[0] and llm.model == "any-model"
+    with pytest.raises(Exception) as err:
+        llm.call("appraisal", Mood, MESSAGES)
+    assert not isinstance(err.value, (LLMOutputError, ReplayMissError))
+    rows = read_call_log(log.path)
+    assert len(rows) == 1 and rows[0]["raw"] is None and rows[0]["error"] and not rows[0]["ok"]

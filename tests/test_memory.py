@@ -180,3 +180,11 @@ def test_metadata_schema_errors_name_fields():
         MemoryStore(None, robot="caleb", url="localhost:8000")
     with pytest.raises(ValueError, match="MemoryConfig.merge_cosine"):
         MemoryConfig(merge_cosine=1.5)
+
+
+def test_adding_an_existing_id_is_refused_not_silently_kept(store):
+    """chromadb's add keeps the old record when an id exists; the store must not report such a write as done."""
+    sid = store.add_fact("Ella likes jasmine tea.", now=SimTime(1, 9.0), fact_id="fact-tea")
+    with pytest.raises(ValueError, match="already stored"):
+        store.add_fact("Ella hates jasmine tea.", now=SimTime(1, 10.0), fact_id=sid)
+    assert store.get([sid])[0]["text"] == "Ella likes jasmine tea." and store.count() == 1

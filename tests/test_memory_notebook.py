@@ -16,7 +16,7 @@ NOTEBOOK = PROJECT_ROOT / "notebooks" / "03_memory_inspection.ipynb"
 def test_memory_inspection_notebook_runs_and_records_metrics(tmp_path):
     papermill = pytest.importorskip("papermill")
     replies = [json.dumps({"drop": [], "insight": "", "insight_evidence": []}),
-               json.dumps({"people": [{"name": "Mike", "relation": "teacher"}]}),
+               json.dumps({"Mike": "teacher"}),
                json.dumps({"pairs": []})]
     papermill.execute_notebook(
         str(NOTEBOOK), str(tmp_path / "out.ipynb"), kernel_name="robochar", cwd=str(tmp_path),

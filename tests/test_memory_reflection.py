@@ -46,7 +46,7 @@ def texts(store: MemoryStore, ids: list[str]) -> list[str]:
 
 def test_reflect_turns_the_day_into_facts_with_evidence(store):
     eid = day1_dinner(store)
-    llm = scripted(KEEP_ALL, json.dumps({"people": [{"name": "Mike", "relation": "teacher"}]}))
+    llm = scripted(KEEP_ALL, json.dumps({"Mike": "teacher"}))
     ids = store.reflect(1, llm, now=SimTime(1, 23.0))
     facts = texts(store, ids)
     assert "Mike teaches Ella's fluids course." in facts
@@ -65,16 +65,16 @@ def test_llm_can_drop_candidates_and_invented_evidence_is_dropped(store):
     eid = day1_dinner(store)
     select = json.dumps({"drop": [1, 2, 3, 99], "insight": "Ella wants to review fluids together.",
                          "insight_evidence": [eid, "ep-invented-by-the-model"]})
-    ids = store.reflect(1, scripted(select, json.dumps({"people": []})), now=SimTime(1, 23.0))
+    ids = store.reflect(1, scripted(select, json.dumps({"Mike": "other"})), now=SimTime(1, 23.0))
     recs = store.get(ids)
     insight = [r for r in recs if r["text"] == "Ella wants to review fluids together."]
     assert insight and insight[0]["metadata"]["evidence"] == [eid]  # the invented id is gone
     assert "Jasmine tea comforts Ella when Ella feels stressed." not in [r["text"] for r in recs]
-    # a person the model did not classify still gets a neutral fact, never an invented relation
+    # a person classified as "other" gets a neutral fact, never an invented relation
     assert "Ella talked about Mike in connection with the fluids final." in [r["text"] for r in recs]
 
     only_invented = json.dumps({"drop": [], "insight": "Ella hates Mondays.", "insight_evidence": ["ep-nope"]})
-    llm = scripted(only_invented, json.dumps({"people": []}), json.dumps({"pairs": []}))
+    llm = scripted(only_invented, json.dumps({"Mike": "other"}), json.dumps({"pairs": []}))
     ids2 = store.reflect(1, llm, now=SimTime(1, 23.5))
     assert len(llm.calls) <= MAX_CALLS
     assert "Ella hates Mondays." not in texts(store, ids2)
@@ -83,11 +83,11 @@ def test_llm_can_drop_candidates_and_invented_evidence_is_dropped(store):
 def test_duplicate_merges_instead_of_adding_twice(store):
     store.load_seed(SEED)
     first = day1_dinner(store)
-    ids1 = store.reflect(1, scripted(KEEP_ALL, json.dumps({"people": []})), now=SimTime(1, 23.0))
+    ids1 = store.reflect(1, scripted(KEEP_ALL, json.dumps({"Mike": "other"})), now=SimTime(1, 23.0))
     n_sem = store.count("semantic")
     strength = {r["id"]: r["metadata"]["strength"] for r in store.get(ids1)}
     # reflecting on the same day again adds nothing and does not inflate strength (no new evidence)
-    ids_again = store.reflect(1, scripted(KEEP_ALL, json.dumps({"people": []})), now=SimTime(1, 23.5))
+    ids_again = store.reflect(1, scripted(KEEP_ALL, json.dumps({"Mike": "other"})), now=SimTime(1, 23.5))
     assert sorted(ids_again) == sorted(ids1) and store.count("semantic") == n_sem
     assert {r["id"]: r["metadata"]["strength"] for r in store.get(ids1)} == strength
     # a new day with the same comfort: merged into the same memory, evidence union, strength up
@@ -153,7 +153,7 @@ def test_undecided_pair_asks_the_llm_and_its_verdict_is_applied(store):
 def test_describe_and_forget(store):
     store.load_seed(SEED)
     eid = day1_dinner(store)
-    store.reflect(1, scripted(KEEP_ALL, json.dumps({"people": [{"name": "Mike", "relation": "teacher"}]})),
+    store.reflect(1, scripted(KEEP_ALL, json.dumps({"Mike": "teacher"})),
                   now=SimTime(1, 23.0))
     text = store.describe(about="Ella")
     for needle in ("jasmine tea", "ice cream", "sparkling juice", "Mike teaches Ella's fluids course",
@@ -201,9 +201,27 @@ def test_reflection_with_the_real_embedded_model(store):
     eid = day1_dinner(store)
     llm = StructuredLLM(make_chat_model("local"))
     ids = store.reflect(1, llm, now=SimTime(1, 23.0))
-    assert len({c.stage for c in llm.calls}) <= MAX_CALLS and all(c.ok for c in llm.calls[-1:])
+    stages = {c.stage: c for c in llm.calls}  # the last record of each stage (repairs are extra records)
+    assert len(stages) <= MAX_CALLS and all(c.ok for c in stages.values())
     assert ids
-    for rec in store.get(ids):
+    recs = store.get(ids)
+    print([r["text"] for r in recs])
+    for rec in recs:
         assert rec["metadata"]["evidence"] and set(rec["metadata"]["evidence"]) <= {eid}
+    assert any(r["metadata"]["subject"] == "Mike" for r in recs)  # the people call was answered for Mike
     vec = get_embedder().embed(texts(store, ids))
     assert np.isfinite(vec).all()
+
+
+def test_people_schema_has_one_required_key_per_name():
+    from pydantic import ValidationError
+
+    from robochar.memory.reflection import people_schema
+
+    schema = people_schema(["Mike", "Dr. Lee"])
+    js = schema.model_json_schema()
+    assert sorted(js["properties"]) == ["Dr. Lee", "Mike"] and sorted(js["required"]) == ["Dr. Lee", "Mike"]
+    assert js["properties"]["Mike"]["enum"] == ["teacher", "friend", "family", "classmate", "colleague", "other"]
+    assert schema.model_validate({"Mike": "teacher", "Dr. Lee": "other"}).model_dump(by_alias=True)["Mike"] == "teacher"
+    with pytest.raises(ValidationError):
+        schema.model_validate({"Mike": "boyfriend", "Dr. Lee": "other"})

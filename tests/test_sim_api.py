@@ -118,3 +118,14 @@ def test_result_round_trips_through_a_file(arm, tmp_path):
     assert np.array_equal(back.qpos, res.qpos) and back.metrics == res.metrics
     assert [w.label for w in back.waypoints] == [w.label for w in res.waypoints]
     assert back.waypoints[-1].index == res.waypoints[-1].index
+
+
+def test_actions_chain_and_placements_avoid_occupied_spots():
+    arm = KitchenArm(seed=0)
+    first = arm.execute("fetch", {"object": "cup"}, MotionParams(speed=2.0))
+    second = arm.execute("fetch", {"object": "snack_box"}, MotionParams(speed=2.0))
+    assert first.success and second.success, (first.reason, second.reason)
+    cup, box = second.object_poses["cup"], second.object_poses["snack_box"]
+    assert np.linalg.norm(cup[:2] - first.object_poses["cup"][:2]) < 0.005  # the cup was not disturbed
+    assert np.linalg.norm(box[:2] - cup[:2]) > 0.035 + 0.025 + 0.02  # the box went next to it, not onto it
+    assert abs(box[2] - 0.9) < 0.006

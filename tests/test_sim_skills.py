@@ -161,7 +161,8 @@ def test_cabinet_door_opens(results):
 def test_stir_stays_inside_the_pot(arm, results):
     res = results["stir_pot"]
     pot = arm.data.xpos[arm.model.body("pot").id]
-    inside = (np.linalg.norm(res.ee_positions[:, :2] - pot[:2], axis=1) < 0.06) & (res.ee_positions[:, 2] < pot[2] + 0.1)
+    near_axis = np.linalg.norm(res.ee_positions[:, :2] - pot[:2], axis=1) < 0.06
+    inside = near_axis & (res.ee_positions[:, 2] < pot[2] + 0.1)
     assert inside.sum() * 0.01 > 2.0  # seconds of stirring
 
 
@@ -190,3 +191,20 @@ def test_amplitude_and_speed_shape_the_gesture():
     assert spread(big) > 2 * spread(small)
     assert fast.times[-1] < 0.6 * big.times[-1]
     assert hesitant.times[-1] == pytest.approx(fast.times[-1] + 1.0, abs=0.05)
+
+
+@pytest.mark.parametrize("action,args,name,goal", [
+    ("dance", {"style": "victory_twirl"}, None, None),
+    ("dance", {"style": "happy_wiggle"}, None, None),
+    ("brew_drink", {"drink": "sparkling_juice"}, "cup", "counter_front"),
+    ("pick_and_place", {"object": "glass", "target": "counter_side"}, "glass", "counter_side"),
+    ("hand_over", {"object": "energy_bar"}, None, None),
+])
+def test_other_argument_values(arm, action, args, name, goal):
+    arm.reset()
+    res = arm.execute(action, args, MotionParams(speed=2.0))
+    assert res.success, res.reason
+    assert max(w.error for w in res.waypoints) < TOOL_TOL
+    if name is not None:
+        pose = res.object_poses[name]
+        assert np.linalg.norm(pose[:2] - np.array(PLACES[goal])) < 0.02 and uprightness(pose) > 0.99

@@ -117,8 +117,8 @@ def figures() -> None:
            "the runs' resolved profiles (`config.json`).",
            "df = F.table_one(runs)\n"
            "fig = F.table_figure(df, \"Table I: Personality traits of the robots\")\n"
-           "files = F.save(fig, out, \"table1_personalities\")\n"
-           "F.record_figure(out, \"table1_personalities\", runs, \"notebooks/10_fig_table1.ipynb\",\n"
+           "files = F.save(fig, out, \"table1_from_runs\")\n"
+           "F.record_figure(out, \"table1_from_runs\", runs, \"notebooks/10_fig_table1.ipynb\",\n"
            "                \"Table I: Big Five levels and extra specification of each robot (from the runs' profiles).\", files)\n"
            "df")
     figure("11_fig_scenarios.ipynb",

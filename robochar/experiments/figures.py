@@ -89,6 +89,7 @@ def table_figure(df: pd.DataFrame, title: str) -> plt.Figure:
     tab = ax.table(cellText=df.values, colLabels=list(df.columns), loc="center", cellLoc="center")
     tab.auto_set_font_size(False)
     tab.set_fontsize(9)
+    tab.auto_set_column_width(list(range(len(df.columns))))
     tab.scale(1, 1.5)
     ax.set_title(title, fontsize=11)
     return fig

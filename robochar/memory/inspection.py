@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from robochar.clock import SimTime
-from robochar.memory.records import KINDS, RELATIONS, validate_metadata
+from robochar.memory.records import KINDS, RELATIONS, decode_metadata, validate_metadata
 
 if TYPE_CHECKING:
     from robochar.memory.store import MemoryStore
@@ -64,9 +64,9 @@ def describe(store: "MemoryStore", about: str = "Ella", now: SimTime | None = No
     store.flush()
     facts = [r for r in store.records("semantic") if _mentions(r, about) and not r["metadata"].get("superseded_by")]
     facts.sort(key=lambda r: (-float(r["metadata"]["importance"]) * float(r["metadata"]["strength"]), r["id"]))
-    got = store.collection("episodic").get(where_document={"$contains": about}, include=["documents", "metadatas"])
-    from robochar.memory.records import decode_metadata
-
+    variants = sorted({about, about.capitalize(), about.lower()})
+    where_doc = {"$or": [{"$contains": v} for v in variants]} if len(variants) > 1 else {"$contains": about}
+    got = store.collection("episodic").get(where_document=where_doc, include=["documents", "metadatas"])
     eps = [{"id": i, "text": d, "metadata": decode_metadata(m)} for i, d, m in
            zip(got["ids"], got["documents"], got["metadatas"])]
     eps = [r for r in eps if _mentions(r, about)]

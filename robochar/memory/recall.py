@@ -121,6 +121,6 @@ def flush(store: "MemoryStore") -> None:
         got = store._cols[kind].get(ids=ids, include=["metadatas"])
         stored = dict(zip(got["ids"], got["metadatas"]))
         lost = [rid for rid, m in zip(ids, metas)
-                if rid not in stored or stored[rid].get("last_access_hours") != m["last_access_hours"]]
+                if rid not in stored or any(stored[rid].get(key) != value for key, value in m.items())]
         if lost:
             raise MemoryWriteError(f"refresh of {lost[:5]} in {kind} was not taken")

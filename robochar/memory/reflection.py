@@ -7,7 +7,8 @@ only filters and fills closed choices, in at most three calls:
 1. ``memory_reflect_select``: which numbered candidates are wrong or trivial (dropped), plus at most one extra insight
    of <= 120 characters citing episode ids (ids that do not exist are dropped; an insight without evidence is dropped).
 2. ``memory_reflect_people`` (only if someone besides the speaker was mentioned): each person's relation to the
-   speaker, from a closed list (teacher, friend, family, classmate, colleague, other).
+   speaker, from a closed list (teacher, friend, family, classmate, colleague, other); the schema has one key per
+   name, so the model cannot invent or blank a name.
 3. ``memory_reflect_contradiction`` (only for pairs the structured fields leave undecided): is a new fact the same
    as, contradicting, or compatible with a similar stored one.
 
@@ -24,7 +25,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import numpy as np
 from langchain_core.messages import HumanMessage, SystemMessage
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, create_model
 
 from robochar.clock import SimTime
 from robochar.memory.records import decode_metadata, words_of
@@ -53,15 +54,15 @@ class ReflectionSelection(BaseModel):
     insight_evidence: list[EpisodeId] = Field(default_factory=list, max_length=3)
 
 
-class PersonRelation(BaseModel):
-    name: str = Field(max_length=40)
-    relation: Literal["teacher", "friend", "family", "classmate", "colleague", "other"]
+def people_schema(names: list[str]) -> type[BaseModel]:
+    """Reply of call 2: one required key per person asked, each a closed choice of relation.
 
-
-class PeopleRelations(BaseModel):
-    """Reply of call 2: each mentioned person's relation to the speaker."""
-
-    people: list[PersonRelation] = Field(default_factory=list, max_length=4)
+    The keys are the names themselves, so constrained decoding writes every name exactly and a small model only has
+    to choose the relation (a free ``name`` field let SmolLM2-135M answer ``""``).
+    """
+    relation = Literal[PERSON_RELATIONS]  # type: ignore[valid-type]
+    fields = {f"person_{i}": (relation, Field(alias=name)) for i, name in enumerate(names)}
+    return create_model("PeopleRelations", **fields)  # type: ignore[call-overload]
 
 
 class PairJudgement(BaseModel):
@@ -227,9 +228,10 @@ def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]
     if people:
         ctx_lines = "\n".join(f"- {p}: mentioned by {c['speaker']} in: " + " | ".join(f'"{t}"' for t in c["lines"][:3])
                               for p, c in people.items())
-        rel = llm.call(stage="memory_reflect_people", schema=PeopleRelations,
-                       messages=_messages("memory_reflect_people", people=ctx_lines, names=", ".join(people)))
-        answered = {r.name: r.relation for r in rel.people if r.name in people}  # invented names are dropped
+        names = list(people)
+        rel = llm.call(stage="memory_reflect_people", schema=people_schema(names),
+                       messages=_messages("memory_reflect_people", people=ctx_lines, names=", ".join(names)))
+        answered = rel.model_dump(by_alias=True)  # {name: relation}; only the names asked can be keys
         facts.extend(person_fact(p, answered.get(p, "other"), ctx) for p, ctx in people.items())
     return _integrate(store, facts, llm, now)
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 import atexit
 import json
 import re
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -101,7 +102,7 @@ class MemoryStore:
         }
         self._cache: dict[str, dict] = {}  # id -> scoring fields (see recall.score_rows)
         self._pending: dict[tuple[str, str], dict] = {}  # (collection, id) -> refreshed fields not yet written
-        atexit.register(self.flush)
+        atexit.register(self._flush_at_exit)
         self._reconcile_archive()
 
     # ------------------------------------------------------------------------------------------------ low level
@@ -128,6 +129,9 @@ class MemoryStore:
         if update:
             col.update(ids=ids, documents=texts, metadatas=encoded, embeddings=vectors)
         else:
+            taken = col.get(ids=list(ids), include=[])["ids"]
+            if taken:  # chromadb's add keeps the old record silently: refuse instead of "confirming" it
+                raise ValueError(f"ids already stored in {kind}: {taken[:5]}")
             col.add(ids=ids, documents=texts, metadatas=encoded, embeddings=vectors)
         self._confirm(kind, ids, "update" if update else "add")
 
@@ -164,7 +168,7 @@ class MemoryStore:
         got = self._cols[kind].get(ids=ids, include=["metadatas"])
         stored = dict(zip(got["ids"], got["metadatas"]))
         for i, m in zip(ids, encoded):
-            if i not in stored or stored[i].get("last_access_hours") != m["last_access_hours"]:
+            if i not in stored or any(stored[i].get(key) != value for key, value in m.items()):
                 raise MemoryWriteError(f"metadata update of {i!r} in {kind} was not taken")
 
     def _unique_id(self, kind: str, base: str) -> str:
@@ -353,6 +357,12 @@ class MemoryStore:
         from robochar.memory.recall import flush
 
         flush(self)
+
+    def _flush_at_exit(self) -> None:
+        try:
+            self.flush()
+        except Exception as err:  # the folder may be gone (a temp dir); never fail interpreter shutdown
+            warnings.warn(f"MemoryStore({self.robot!r}): pending refreshes not written at exit: {err}", stacklevel=1)
 
     def close(self) -> None:
         """Flush pending refreshes (the store stays usable)."""

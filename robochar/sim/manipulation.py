@@ -125,6 +125,20 @@ class Manipulator:
         ctl.move_to(up, R, cfg.descend_s, f"lift {name}")
 
     # ------------------------------------------------------------------------------------------- placing
+    def free_spot(self, name: str, xy: np.ndarray, step: float = 0.12, tries: int = 5) -> np.ndarray:
+        """`xy`, or the nearest spot along the counter's y axis (steps of `step` m) clear of the other objects."""
+        scene = self.ctl.scene
+        others = [o for o in scene.objects if o in GRASPS and o != name and o != "flower"]
+        mine = GRASPS[name].half_width
+        for k in range(tries):
+            offset = step * ((k + 1) // 2) * (1 if k % 2 else -1) if k else 0.0
+            spot = np.asarray(xy, dtype=float) + np.array([0.0, offset])
+            clear = all(np.linalg.norm(self.ctl.body_pose(o)[0][:2] - spot) > mine + GRASPS[o].half_width + 0.02
+                        for o in others)
+            if clear:
+                return spot
+        return np.asarray(xy, dtype=float)
+
     def tool_for_object_pose(self, name: str, p_obj: np.ndarray, R_obj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Tool pose that puts the held object at (p_obj, R_obj), keeping the grasp offset."""
         p_to, R_to = self.ctl.tool_in_object(name)

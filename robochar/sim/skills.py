@@ -55,7 +55,7 @@ def brew_drink(ctl: ArmController, drink: str) -> dict:
     tilt = man.pour(vessel, "cup")
     ctl.hesitate()
     man.pick("cup")
-    man.place("cup", np.array(PLACES["counter_front"]))
+    man.place("cup", man.free_spot("cup", np.array(PLACES["counter_front"])))
     go_home(ctl)
     return {"max_tilt_rad": tilt}
 
@@ -67,7 +67,7 @@ def pour(ctl: ArmController, drink: str, container: str) -> dict:
     man.require(vessel, container)
     tilt = man.pour(vessel, container)
     ctl.hesitate()
-    man.slide(container, np.array(PLACES["counter_front"]))
+    man.slide(container, man.free_spot(container, np.array(PLACES["counter_front"])))
     go_home(ctl)
     return {"max_tilt_rad": tilt}
 
@@ -76,7 +76,7 @@ def fetch(ctl: ArmController, object: str) -> dict:  # noqa: A002 - the action s
     """Bring an object to the counter in front of Ella."""
     man = Manipulator(ctl)
     man.pick(object)
-    man.place(object, np.array(PLACES["counter_front"]))
+    man.place(object, man.free_spot(object, np.array(PLACES["counter_front"])))
     go_home(ctl)
     return {}
 
@@ -93,7 +93,7 @@ def pick_and_place(ctl: ArmController, object: str, target: str) -> dict:  # noq
         p_plate, _ = ctl.body_pose("plate")
         xy, surface = p_plate[:2], p_plate[2] + SURFACE_HEIGHT["plate"]
     else:
-        xy, surface = np.array(PLACES[target]), COUNTER_Z
+        xy, surface = man.free_spot(object, np.array(PLACES[target])), COUNTER_Z
     man.pick(object)
     man.place(object, xy, surface_z=surface)
     go_home(ctl)
@@ -117,7 +117,7 @@ def serve_dish(ctl: ArmController, object: str) -> dict:  # noqa: A002
 def slide_plate(ctl: ArmController, object: str) -> dict:  # noqa: A002
     """Slide a dish across the counter to Ella, then a small flourish of the wrist."""
     man = Manipulator(ctl)
-    man.slide(object, np.array(PLACES["counter_front"]))
+    man.slide(object, man.free_spot(object, np.array(PLACES["counter_front"])))
     q0 = ctl.q_ref.copy()
     flair = 0.35 * ctl.motion.amplitude
     ctl.joint_path(lambda s: q0 + np.array([0, 0, 0, 0, 0, flair * np.sin(2 * np.pi * s)]) * _envelope(s), 0.8)

@@ -28,7 +28,7 @@ VISIBLE_GROUPS = (0, 1, 2)
 PLANE_HALF_SIZE = 2.5
 #: Camera of the exported view: looked-at point and camera offset from it, world frame (m).
 CAMERA_TARGET = (0.25, 0.0, 1.0)
-CAMERA_OFFSET = (1.3, 1.7, 0.9)
+CAMERA_OFFSET = (0.35, 1.9, 0.8)
 
 
 def _color(rgba: np.ndarray) -> tuple[int, float]:
