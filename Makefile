@@ -11,6 +11,9 @@ LLAMA_CMAKE_ARGS := -DGGML_NATIVE=OFF -DGGML_AVX=ON -DGGML_AVX2=ON -DGGML_FMA=ON
 export MUJOCO_GL ?= egl
 export HF_HUB_OFFLINE := 1
 export ANONYMIZED_TELEMETRY := False
+# llama.cpp's OpenMP threads spin by default; on a shared 2-core machine that cuts decoding ~16x. Must be set
+# before llama_cpp is imported.
+export OMP_WAIT_POLICY ?= PASSIVE
 
 # pytest selection for `make test`: everything, including the embedded-model and notebook tests.
 PYTEST_ARGS ?=

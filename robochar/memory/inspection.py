@@ -41,7 +41,8 @@ def _episode_line(rec: dict) -> str:
     if f.get("action"):
         line += f"; I did {f['action']}"
     if f.get("reaction"):
-        line += f"; {f['speaker']} reacted \"{f['reaction']}\""
+        said = f["reaction"] if '"' in f["reaction"] else f'"{f["reaction"]}"'
+        line += f"; {f['speaker']} reacted {said}"
     return line + "."
 
 

@@ -206,7 +206,9 @@ class Episode:
             parts.append(f"I said: \"{self.speech.strip()}\"")
         if self.reaction.strip():
             rv = "" if self.reaction_valence is None else f" ({valence_word(self.reaction_valence)})"
-            parts.append(f"{self.speaker} reacted: \"{self.reaction.strip()}\"{rv}")
+            said = self.reaction.strip()
+            said = said if '"' in said else f'"{said}"'  # callers may pass '[cues] "words"' already quoted
+            parts.append(f"{self.speaker} reacted: {said}{rv}")
         return " ".join(parts)
 
     def embedding_text(self) -> str:

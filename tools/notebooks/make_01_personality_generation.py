@@ -1,0 +1,223 @@
+"""Builds notebooks/01_personality_generation.ipynb (outputs cleared)."""
+import nbformat
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+cells = []
+md = lambda s: cells.append(new_markdown_cell(s.strip()))
+code = lambda s, **kw: cells.append(new_code_cell(s.strip(), **kw))
+
+md("""
+# 01 · Personality generation
+
+The robot's personality is the Big Five on the paper's five-level scale (Low, Medium-low, Medium, Medium-high, High
+→ 0, 0.25, 0.5, 0.75, 1) plus a few words of *extra specification*. The paper initialises it in three ways, all run
+here through one `StructuredLLM` (validated, bounded-repair, logged calls):
+
+1. **traits**: from given trait levels (+ optional words), here a Table I robot's;
+2. **description**: from a free-text description; the LLM infers the levels (closed choices), trait-marker adjectives
+   in the text fix the traits they mark;
+3. **random**: levels drawn from a seeded RNG, then described.
+
+Every run writes a run folder (`config.json`, `llm_calls.jsonl`, `profiles/`, `table1_personalities.csv`,
+`metrics.json`); the Table I figure is made from the run folder's CSV. Switch the LLM with `backend`
+(e.g. `"openai:gpt-4o-mini"` with `base_url` for any OpenAI-compatible server, `"ollama:llama3.1"`), or replay a
+recorded run exactly with `backend="replay:<run folder>/llm_calls.jsonl"`.
+""")
+
+code('''
+# Parameters: papermill injects overrides after this cell.
+backend = None  # "local" (embedded SmolLM2-135M), "openai:<model>", "ollama:<model>", "replay:<llm_calls.jsonl>"; None: $ROBOCHAR_LLM or "local"
+base_url = None  # OpenAI-compatible or Ollama server address; None: $ROBOCHAR_LLM_BASE_URL
+seed = 0  # LLM sampling seed, and the RNG seed of the random mode
+temperature = 0.2  # LLM sampling temperature
+max_repairs = 2  # re-asks after an invalid reply, then LLMOutputError
+modes = ["traits", "description", "random"]  # which of the paper's three ways to run
+traits_robot = "Adam"  # traits mode: the Table I robot whose levels and extra specification are used
+description_name = "Dora"  # description mode: name of the new character
+description_text = "A curious and outgoing companion willing to explore and engage in interactions."
+random_name = "Rex"  # random mode: name of the new character
+out_dir = "../runs"  # run folders go to <out_dir>/<run_id>/
+run_id = None  # None: personality-<UTC time>
+figures_dir = "../figures"  # where table1_personalities.{png,csv} are written
+quick = False  # short texts (CI and tests): fewer tokens to decode
+''', metadata={"tags": ["parameters"]})
+
+code('''
+import json
+import subprocess
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+
+from robochar.llm import CallLog, LLMSettings, StructuredLLM, make_chat_model
+from robochar.personality import (
+    TRAITS,
+    CharacterProfile,
+    GenerationConfig,
+    available_personalities,
+    generate_profile_from_description,
+    generate_profile_from_traits,
+    generate_random_profile,
+    load_personality,
+    save_profile,
+)
+
+MODES = ("traits", "description", "random")
+unknown_modes = sorted(set(modes) - set(MODES))
+if unknown_modes:
+    raise ValueError(f"modes: unknown {unknown_modes}; allowed: {', '.join(MODES)}")
+
+settings = LLMSettings.from_spec(backend, base_url=base_url, seed=seed, temperature=temperature,
+                                 max_repairs=max_repairs)
+config = GenerationConfig.short() if quick else GenerationConfig()
+run_id = run_id or f"personality-{datetime.now(timezone.utc):%Y%m%d-%H%M%S}"
+run_dir = Path(out_dir) / run_id
+run_dir.mkdir(parents=True, exist_ok=True)
+try:
+    git_sha = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+except (OSError, subprocess.CalledProcessError):
+    git_sha = "unknown"
+
+resolved = {"notebook": "01_personality_generation", "run_id": run_id, "git_sha": git_sha, "seed": seed,
+            "llm": settings.to_dict(), "generation": config.__dict__, "modes": list(modes),
+            "traits_robot": traits_robot, "description_name": description_name,
+            "description_text": description_text, "random_name": random_name, "quick": quick}
+(run_dir / "config.json").write_text(json.dumps(resolved, indent=2))
+llm = StructuredLLM(make_chat_model(settings), call_log=CallLog(run_dir / "llm_calls.jsonl"),
+                    max_repairs=settings.max_repairs)
+print(f"run folder: {run_dir}\\nLLM: {llm.backend} / {llm.model}")
+''')
+
+md("""
+## Table I
+
+The three robots of the paper, loaded from `data/personalities/` (the paper's header "Consciousness" is
+conscientiousness). The figure is drawn from the CSV written to the run folder.
+""")
+
+code('''
+# NBVAL_CHECK_OUTPUT
+table1 = pd.DataFrame(
+    [{"Robot": p.name, "Extra Specification": ", ".join(p.extra_specification),
+      **{trait.capitalize(): level for trait, level in p.traits.as_labels().items()}}
+     for p in map(load_personality, available_personalities())]
+).set_index("Robot")
+table1.to_csv(run_dir / "table1_personalities.csv")
+print(table1.to_string())
+''')
+
+code('''
+table = pd.read_csv(run_dir / "table1_personalities.csv", index_col="Robot")
+figures = Path(figures_dir)
+figures.mkdir(parents=True, exist_ok=True)
+table.to_csv(figures / "table1_personalities.csv")
+
+fig, ax = plt.subplots(figsize=(11, 1.5))
+ax.axis("off")
+grid = ax.table(cellText=table.reset_index().values.tolist(), colLabels=["Robot", *table.columns],
+                loc="center", cellLoc="center")
+grid.auto_set_font_size(False)
+grid.set_fontsize(9)
+grid.auto_set_column_width(col=list(range(len(table.columns) + 1)))
+grid.scale(1, 1.5)
+ax.set_title("Table I: personality traits of the robots", fontsize=10)
+fig.savefig(figures / "table1_personalities.png", dpi=150, bbox_inches="tight")
+plt.show()
+''')
+
+md("## The three ways\n\n### 1 · From trait levels (+ extra specification)")
+
+code('''
+profiles, seconds = {}, {}
+
+
+def timed(mode, generate):
+    """Run one generation, keep its profile and wall time, save it to the run folder."""
+    start = time.perf_counter()
+    profile = generate()
+    seconds[mode] = round(time.perf_counter() - start, 3)
+    profiles[mode] = profile
+    save_profile(profile, run_dir / "profiles" / f"{mode}_{profile.name.lower()}.yaml")
+    print(profile.to_prompt())
+
+
+if "traits" in modes:
+    reference = load_personality(traits_robot)
+    timed("traits", lambda: generate_profile_from_traits(llm, reference.name, reference.traits,
+                                                         reference.extra_specification, config=config))
+''')
+
+md("### 2 · From a free-text description (the LLM infers the levels)")
+
+code('''
+if "description" in modes:
+    timed("description", lambda: generate_profile_from_description(llm, description_name, description_text,
+                                                                   config=config))
+''')
+
+md("### 3 · Random (levels from a seeded RNG, then described)")
+
+code('''
+if "random" in modes:
+    timed("random", lambda: generate_random_profile(llm, random_name, seed=seed, config=config))
+''')
+
+md("## Generated characters next to Table I (levels on [0, 1])")
+
+code('''
+rows = {f"{p.name} (Table I)": p.traits.as_unit() for p in map(load_personality, available_personalities())}
+rows |= {f"{p.name} ({mode})": p.traits.as_unit() for mode, p in profiles.items()}
+levels = pd.DataFrame(rows).T[list(TRAITS)]
+levels
+''')
+
+md("## Metrics")
+
+code('''
+calls = llm.calls
+metrics = {
+    "run_id": run_id,
+    "backend": llm.backend,
+    "model": llm.model,
+    "modes": list(profiles),
+    "profiles_valid": all(CharacterProfile.model_validate(p.model_dump()) == p for p in profiles.values()),
+    "traits": {mode: p.traits.as_labels() for mode, p in profiles.items()},
+    "extra_specification": {mode: p.extra_specification for mode, p in profiles.items()},
+    "seconds_per_mode": seconds,
+    "llm_calls": len(calls),
+    "repairs": sum(c.attempt > 0 for c in calls),
+    "failed_calls": sum(not c.ok for c in calls),
+    "prompt_tokens": sum(c.prompt_tokens for c in calls),
+    "completion_tokens": sum(c.completion_tokens for c in calls),
+    "llm_seconds": round(sum(c.latency_s for c in calls), 3),
+    "table1_rows": len(table1),
+}
+(run_dir / "metrics.json").write_text(json.dumps(metrics, indent=2))
+print(json.dumps(metrics, indent=2))
+''')
+
+for index, cell in enumerate(cells):
+    cell.id = f"cell-{index:02d}"  # stable ids: regenerating gives a clean diff
+nb = new_notebook(cells=cells, metadata={
+    "kernelspec": {"name": "robochar", "display_name": "robochar (.venv)", "language": "python"},
+    "language_info": {"name": "python"},
+})
+nbformat.write(nb, "/work/main/notebooks/01_personality_generation.ipynb")
+print("written")
+
+# Keep the stored output of the NBVAL_CHECK_OUTPUT cell (nbval compares it); every other output stays cleared.
+import sys
+if len(sys.argv) > 1:
+    executed = nbformat.read(sys.argv[1], as_version=4)
+    reference = {c.source: c.outputs for c in executed.cells if c.cell_type == "code"}
+    for cell in nb.cells:
+        if cell.cell_type == "code" and cell.source.startswith("# NBVAL_CHECK_OUTPUT"):
+            cell.outputs = [o for o in reference[cell.source] if o.get("output_type") == "stream"]
+            cell.execution_count = 1  # nbval treats a reference cell without a count as unrun
+            for o in cell.outputs:
+                o.pop("execution_count", None)
+    nbformat.write(nb, "/work/main/notebooks/01_personality_generation.ipynb")
+    print("kept check-cell outputs")
