@@ -202,8 +202,8 @@ RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/llm_calls.js
                   if (p.parent / "trace.jsonl").is_file())
 
 
-@pytest.mark.skipif(not RECORDED, reason="no recorded sweep in data/recorded yet (python -m robochar.experiments, "
-                                         "then copy each run's llm_calls.jsonl, trace.jsonl, config.json)")
+@pytest.mark.skipif(not RECORDED, reason="no recorded sweep in data/recorded yet "
+                                         "(python -m robochar.experiments --record-to data/recorded)")
 def test_recorded_sweep_replays_exactly(tmp_path):
     """The recorded embedded-model run replays to the identical trace (every stage, Ella included)."""
     recorded = RECORDED[0]

@@ -125,3 +125,17 @@ def test_bad_words_are_repaired_then_dropped_never_passed_on():
     assert r.utterance == "" and "at most 160 characters" in r.words_error
     assert r.state.valence != r.before.valence or r.score == HumanModelConfig().neutral_score  # state still computed
     assert ReactionWords.model_json_schema()["properties"]["utterance"]["maxLength"] == 160
+
+
+def test_echoes_and_narration_are_not_her_words():
+    from robochar.experiments.human import check_not_echo, reaction_schema
+
+    with pytest.raises(ValueError, match="repeats"):
+        check_not_echo("You won't believe this, Mike curved me!", ["You won't believe this, Mike curved me!"])
+    with pytest.raises(ValueError, match="narration"):
+        check_not_echo("The robot smiled, and said:", [])
+    assert check_not_echo("Ha, finally some good news!", ["You won't believe this, Mike curved me!"])
+    schema = reaction_schema("Ella", ["That went so well."])
+    assert schema.model_json_schema() == ReactionWords.model_json_schema()  # one request hash for every speaker
+    with pytest.raises(ValueError):
+        schema(utterance="That went so well.")

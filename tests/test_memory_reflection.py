@@ -225,3 +225,13 @@ def test_people_schema_has_one_required_key_per_name():
     assert schema.model_validate({"Mike": "teacher", "Dr. Lee": "other"}).model_dump(by_alias=True)["Mike"] == "teacher"
     with pytest.raises(ValidationError):
         schema.model_validate({"Mike": "boyfriend", "Dr. Lee": "other"})
+
+
+def test_end_of_day_reflection_archives_faded_episodes(store):
+    """reflect() ends the day with a sweep: a trivial old episode that was never recalled is archived, not deleted."""
+    small_talk = store.add_episode(time=SimTime(1, 9.0), speaker="Ella", utterance="Nice weather.", importance=1)
+    store.add_episode(time=SimTime(6, 18.0), speaker="Ella", utterance="I love jasmine tea.", importance=4,
+                      objects=["jasmine_tea"])
+    store.reflect(6, scripted(KEEP_ALL), now=SimTime(6, 23.0))  # S = 1.5 days, t = 5.6 days: R < 0.05
+    assert store.get([small_talk])[0]["collection"] == "archived"
+    assert store.count("episodic") == 1 and store.count("archived") == 1

@@ -9,7 +9,7 @@ from test_experiments import fake_run
 
 from robochar.experiments import PAPER_ROBOTS, SweepConfig, canonical, grid, load_run, run_sweep
 from robochar.experiments.__main__ import main as cli_main
-from robochar.experiments.sweep import plan
+from robochar.experiments.sweep import plan, record_runs
 
 
 def test_default_grid_is_the_papers_five_robots(tmp_path):
@@ -50,6 +50,10 @@ def test_sweep_replays_and_resumes(recorded, tmp_path, capsys):
         original = load_run(recorded / run_id.replace("-replay-", "-scripted-"))
         assert canonical(replayed["trace"]) == canonical(original["trace"])  # papermill + replay: exact
     assert (tmp_path / "runs" / "_notebooks" / f"{first['done'][0]}.ipynb").is_file()
+    kept = record_runs(grid(cfg), tmp_path / "recorded")
+    assert sorted(p.name for p in kept) == first["done"]
+    assert {p.name for p in kept[0].iterdir()} >= {"llm_calls.jsonl", "trace.jsonl", "config.json", "metrics.json"}
+    assert not (kept[0] / "memory").exists()
 
     done_marks = {r: (tmp_path / "runs" / r / "DONE").stat().st_mtime_ns for r in first["done"]}
     second = run_sweep(SweepConfig(**{**cfg.__dict__, "workers": 1}))

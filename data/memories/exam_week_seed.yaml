@@ -3,9 +3,9 @@
 #
 # Format (robochar.memory.MemoryStore.load_seed):
 #   memories: a list of entries with
-#     id          unique id (kept as is; loading the file twice adds nothing)
-#     kind        episodic | semantic
-#     text        the memory as the robot would say it
+#     text        the memory as the robot would say it (the only required key)
+#     id          unique id (kept as is; loading the file twice adds nothing); default seed-<hash of kind and text>
+#     kind        episodic | semantic (default semantic)
 #     day, hour   simulated time it is dated at (Day 1 00:00 = start of the scenario; older memories sit there too)
 #     importance  1-10        valence  -1..1        emotion  a label
 #     people, objects         lists of names (no commas)

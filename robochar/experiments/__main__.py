@@ -15,7 +15,10 @@ import argparse
 import json
 import sys
 
-from robochar.experiments.sweep import SweepConfig, grid, plan, run_sweep
+from pathlib import Path
+
+from robochar.experiments.runfolder import is_finished
+from robochar.experiments.sweep import SweepConfig, grid, plan, record_runs, run_sweep
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -40,6 +43,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out-dir", default="figures", help="where the figure notebooks save figures")
     p.add_argument("--no-figures", action="store_true", help="skip the figure notebooks")
     p.add_argument("--force", action="store_true", help="redo finished runs too")
+    p.add_argument("--record-to", default=None, metavar="DIR",
+                   help="after the sweep, copy each finished run's call log, trace, config and metrics to DIR/<run id>/ "
+                        "(e.g. data/recorded) so --backends replay reproduces it")
     p.add_argument("--dry-run", action="store_true", help="print the plan and exit")
     return p
 
@@ -57,6 +63,9 @@ def main(argv: list[str] | None = None) -> int:
             print(("skip " if rc in skip else "run  ") + rc.run_dir)
         return 0
     result = run_sweep(cfg)
+    if args.record_to:
+        finished = [rc for rc in grid(cfg) if is_finished(Path(rc.run_dir))]
+        result["recorded"] = [str(p) for p in record_runs(finished, args.record_to)]
     print(json.dumps(result, indent=2))
     return 1 if result["failed"] else 0
 

@@ -147,16 +147,41 @@ def tidy_words(text: str, speaker: str, max_sentences: int = 3, max_chars: int =
     return words
 
 
-def reaction_schema(speaker: str) -> type[ReactionWords]:
-    """:class:`ReactionWords` whose validator tidies the words of ``speaker`` (same JSON schema for every speaker)."""
+def _word_set(text: str) -> set[str]:
+    return set(re.findall(r"\w+", text.lower()))
+
+
+def check_not_echo(words: str, echoes: list[str], max_overlap: float = 0.7) -> str:
+    """Reject a line that copies a given text (her own last words, the robot's speech) or narrates (ends in ``:``).
+
+    ``max_overlap`` is the largest share of the line's distinct words that may come from one such text.
+
+    Raises:
+        ValueError: an echo or narration (a validator error, so the LLM is asked for a repair).
+    """
+    if words.rstrip().endswith(":"):
+        raise ValueError(f"narration, not a line of dialogue: {words!r}")
+    mine = _word_set(words)
+    for text in echoes:
+        other = _word_set(text)
+        if mine and other and len(mine & other) / len(mine) > max_overlap:
+            raise ValueError(f"repeats {text!r} instead of reacting to it: {words!r}")
+    return words
+
+
+def reaction_schema(speaker: str, echoes: list[str] | None = None) -> type[ReactionWords]:
+    """:class:`ReactionWords` whose validator tidies the words of ``speaker`` and rejects copies of ``echoes``
+    (same JSON schema for every speaker)."""
+    echoes = [e for e in (echoes or []) if e.strip()]
 
     class _Words(ReactionWords):
+        __doc__ = ReactionWords.__doc__
         model_config = ConfigDict(extra="forbid", title="ReactionWords")
 
         @field_validator("utterance")
         @classmethod
         def _tidy(cls, v: str) -> str:
-            return tidy_words(v, speaker)
+            return check_not_echo(tidy_words(v, speaker), echoes)
 
     return _Words
 
@@ -280,7 +305,7 @@ class SimulatedHuman:
         start = len(self.llm.calls)
         words_error = None
         try:
-            utterance = self.llm.call(stage=STAGE, schema=reaction_schema(p.name),
+            utterance = self.llm.call(stage=STAGE, schema=reaction_schema(p.name, [scenario.utterance, turn.speech]),
                                       messages=[SystemMessage(content=system), HumanMessage(content=user)]).utterance
         except LLMOutputError as err:  # her state and cues stand; she says nothing rather than the model's garbage
             utterance, words_error = "", "; ".join(err.errors)

@@ -10,6 +10,7 @@ worker and no scheduler the runs execute one after the other in this process. Th
 from __future__ import annotations
 
 import itertools
+import shutil
 import time
 import traceback
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
@@ -150,6 +151,30 @@ def plan(cfg: SweepConfig) -> tuple[list[RunConfig], list[RunConfig]]:
     for rc in grid(cfg):
         (skip if rf.is_finished(Path(rc.run_dir)) and not cfg.force else todo).append(rc)
     return todo, skip
+
+
+#: What a recorded run keeps (``data/recorded/<run id>/``): enough to replay it and to check the replay.
+RECORDED_FILES = (rf.CALLS_FILE, rf.TRACE_FILE, rf.CONFIG_FILE, rf.METRICS_FILE, rf.REFLECTIONS_FILE, "seed", "git_sha")
+
+
+def record_runs(runs: list[RunConfig], dest: str | Path) -> list[Path]:
+    """Copy finished runs' call logs (and their trace, config, metrics) to ``dest/<run id>/`` for later replay.
+
+    Raises:
+        FileNotFoundError: a run is not finished (nothing is copied for it).
+    """
+    out = []
+    for rc in runs:
+        src = Path(rc.run_dir)
+        if not rf.is_finished(src):
+            raise FileNotFoundError(f"{src} is not a finished run; nothing recorded for it")
+        target = resolve_path(dest) / src.name
+        target.mkdir(parents=True, exist_ok=True)
+        for name in RECORDED_FILES:
+            if (src / name).is_file():
+                shutil.copy2(src / name, target / name)
+        out.append(target)
+    return out
 
 
 def run_sweep(cfg: SweepConfig) -> dict[str, Any]:

@@ -24,10 +24,11 @@ class RetrievalWeights:
 
     Park et al. write 1, 1, 1 in the paper; the Generative Agents code ships recency 0.5, relevance 3, importance 2.
     Defaults here: recency 0.5, importance 1, relevance 3. Relevance dominates so an answer fits the question; with
-    min-max normalisation over the ~100 nearest candidates the relevance spread is small, so importance 2 (their code)
-    lets a salient but unrelated memory push the relevant one out of the top 5, while importance 1 keeps it a strong
-    tie-breaker (an exam, a forgotten ID ahead of small talk); recency only breaks near-ties. ``benchmarks/memory.py``
-    reports recall@5 for all of these (docs/memory.md has the numbers).
+    min-max normalisation over the ~100 nearest candidates the relevance spread is small, so a large importance weight
+    lets a salient but unrelated memory push the relevant one out of the top 5 (measured: one planted fact more lost
+    with importance 2 than 1 at 2k distractors; both 0.95 recall@5 at 10k after the embedding-text fix; 1, 1, 1 gets
+    0.60), while importance 1 keeps it a strong tie-breaker (an exam, a forgotten ID ahead of small talk); recency
+    only breaks near-ties. ``benchmarks/memory.py`` reports recall@5 for all of these (docs/memory.md).
     """
 
     recency: float = 0.5

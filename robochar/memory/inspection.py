@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from robochar.clock import SimTime
-from robochar.memory.records import KINDS, RELATIONS, decode_metadata, validate_metadata
+from robochar.memory.records import KINDS, RELATIONS, decode_metadata, short_hash, validate_metadata
 
 if TYPE_CHECKING:
     from robochar.memory.store import MemoryStore
@@ -144,6 +144,7 @@ def forget(store: "MemoryStore", id_or_query: str, now: SimTime | None = None) -
 def load_seed(store: "MemoryStore", path: str | Path) -> list[str]:
     """Load seed memories from a YAML file (see ``data/memories/exam_week_seed.yaml`` for the format).
 
+    Each entry needs ``text``; ``kind`` defaults to ``semantic`` and ``id`` to ``seed-<hash of kind and text>``.
     Records already in the store (same id) are left as they are, so loading twice adds nothing.
 
     Returns:
@@ -165,7 +166,12 @@ def load_seed(store: "MemoryStore", path: str | Path) -> list[str]:
         unknown = set(e) - SEED_KEYS
         if unknown:
             raise ValueError(f"{where}: unknown key(s) {sorted(unknown)}; allowed: {sorted(SEED_KEYS)}")
-        for key in ("id", "kind", "text"):
+        e = dict(e)
+        if not isinstance(e.get("text"), str) or not e["text"].strip():
+            raise ValueError(f"{where}: 'text' must be a non-empty string")
+        e.setdefault("kind", "semantic")  # a bare text is a fact the robot knows
+        e.setdefault("id", f"seed-{short_hash(e['kind'], e['text'])}")
+        for key in ("id", "kind"):
             if not isinstance(e.get(key), str) or not e[key].strip():
                 raise ValueError(f"{where}: '{key}' must be a non-empty string")
         if e["kind"] not in KINDS:

@@ -212,17 +212,14 @@ class Episode:
         return " ".join(parts)
 
     def embedding_text(self) -> str:
-        """What is embedded for relevance: the content of the turn without the date and the boilerplate words,
-        which all episodes share and which only dilute the cosine (the stored document is :meth:`text`)."""
-        parts = [f"{self.speaker}" + (f" ({self.cues.strip()})" if self.cues.strip() else "") + f": {self.utterance.strip()}"]
-        if self.human_emotion:
-            parts.append(f"{self.speaker} felt {self.human_emotion}.")
-        for extra in (self.appraisal_summary, self.action and words_of(self.action), self.speech):
-            if extra and extra.strip():
-                parts.append(extra.strip())
-        if self.reaction.strip():
-            parts.append(f"{self.speaker}: {self.reaction.strip()}")
-        return " ".join(parts)
+        """What is embedded for relevance: the content of the turn only (cues, utterance, appraisal, action, speech,
+        reaction). The date, the speaker's name and the emotion label are left out: every episode shares them, they
+        pull all vectors together and cost recall (on the benchmark's 10k distractors, brute-force recall@5 was 0.85
+        with a "Ella: ... Ella felt neutral." wrapper and 1.0 without). The stored document is :meth:`text`."""
+        parts = [f"({self.cues.strip()})" if self.cues.strip() else "", self.utterance.strip()]
+        parts += [self.appraisal_summary.strip(), words_of(self.action) if self.action else "", self.speech.strip(),
+                  self.reaction.strip()]
+        return " ".join(p for p in parts if p)
 
     def to_dict(self) -> dict:
         return asdict(self)

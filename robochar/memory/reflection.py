@@ -196,6 +196,8 @@ def _messages(template: str, **fields: Any) -> list:
 def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]:
     """Reflect on the episodes of ``day``; returns the new or merged semantic memory ids (at most 3 LLM calls).
 
+    Ends with :meth:`MemoryStore.sweep` (memories whose retention has fallen below the threshold are archived).
+
     Args:
         store: The memory store.
         day: Simulated day whose episodes are reflected on.
@@ -233,7 +235,9 @@ def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]
                        messages=_messages("memory_reflect_people", people=ctx_lines, names=", ".join(names)))
         answered = rel.model_dump(by_alias=True)  # {name: relation}; only the names asked can be keys
         facts.extend(person_fact(p, answered.get(p, "other"), ctx) for p, ctx in people.items())
-    return _integrate(store, facts, llm, now)
+    ids = _integrate(store, facts, llm, now)
+    store.sweep(now)  # end of day: archive what has faded (moved, not deleted)
+    return ids
 
 
 def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimTime) -> list[str]:

@@ -26,7 +26,6 @@ import numpy as np
 
 from robochar.clock import SimTime
 from robochar.embeddings import MiniLMEmbeddingFunction, get_embedder
-from robochar.memory import retrieval
 from robochar.memory.config import MemoryConfig
 from robochar.memory.records import (
     Episode,
@@ -103,7 +102,9 @@ class MemoryStore:
         self._cache: dict[str, dict] = {}  # id -> scoring fields (see recall.score_rows)
         self._pending: dict[tuple[str, str], dict] = {}  # (collection, id) -> refreshed fields not yet written
         atexit.register(self._flush_at_exit)
-        self._reconcile_archive()
+        from robochar.memory.archive import reconcile
+
+        reconcile(self)
 
     # ------------------------------------------------------------------------------------------------ low level
     def collection(self, kind: str):
@@ -380,43 +381,15 @@ class MemoryStore:
 
     def archive(self, ids: Sequence[str]) -> list[str]:
         """Move live records to the archive collection (metadata ``archived=True``); returns the ids moved."""
-        self.flush()
-        moved = []
-        for kind in ("episodic", "semantic"):
-            got = self._cols[kind].get(ids=list(ids), include=["documents", "metadatas", "embeddings"])
-            if not got["ids"]:
-                continue
-            metas = [dict(decode_metadata(m), archived=True) for m in got["metadatas"]]
-            self._cols["archived"].upsert(ids=got["ids"], documents=got["documents"],
-                                          metadatas=[validate_metadata(m) for m in metas],
-                                          embeddings=np.asarray(got["embeddings"], dtype=np.float32))
-            self._confirm("archived", got["ids"], "archive")
-            self._delete(kind, got["ids"])  # only after the archive copy is confirmed
-            moved.extend(got["ids"])
-        return moved
+        from robochar.memory.archive import archive
+
+        return archive(self, ids)
 
     def sweep(self, now: SimTime) -> list[str]:
         """Archive every live memory whose retention is below the threshold (a full scan; end of day, not per turn)."""
-        faded = []
-        self.flush()
-        for kind in ("episodic", "semantic"):
-            got = self._cols[kind].get(include=["metadatas"])
-            if not got["ids"]:
-                continue
-            last = np.array([m["last_access_hours"] for m in got["metadatas"]])
-            strength = np.array([m["strength"] for m in got["metadatas"]])
-            r = retrieval.retention(last, now.hours, strength)
-            faded.extend(i for i, x in zip(got["ids"], r) if x < self.config.retention_threshold)
-        return self.archive(faded) if faded else []
+        from robochar.memory.archive import sweep
 
-    def _reconcile_archive(self) -> None:
-        """Finish a move interrupted by a crash: a record both archived and live is deleted from the live side."""
-        archived = self._cols["archived"].get(include=[])["ids"]
-        if archived:
-            for kind in ("episodic", "semantic"):
-                dup = self._cols[kind].get(ids=archived, include=[])["ids"]
-                if dup:
-                    self._delete(kind, dup)
+        return sweep(self, now)
 
     # ------------------------------------------------------------------------------------------------ higher level
     def reflect(self, day: int, llm: Any, now: SimTime) -> list[str]:
