@@ -47,6 +47,14 @@ from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 
 
+def part_of_day(hour: float) -> str:
+    """A name for the simulated hour of the day: night, morning, afternoon or evening."""
+    for end, name in ((5.0, "night"), (12.0, "morning"), (17.0, "afternoon"), (22.0, "evening")):
+        if hour < end:
+            return name
+    return "night"
+
+
 @dataclass(frozen=True)
 class CharacterConfig:
     """Switches and settings of the pipeline.
@@ -110,6 +118,7 @@ class Character:
         self._perception = perception
         self._last_hours: float | None = None
         self._speakers: set[str] = set()
+        self._last_meaning: dict[str, str] = {}  # speaker -> what the last turn with them was about
         self.steps = 0
 
     @property
@@ -161,6 +170,22 @@ class Character:
         lines += [f"Speaking style: {p.speaking_style}"] if p.speaking_style else []
         return "\n".join(lines)
 
+    def _retrieval_query(self, percept: Percept, features) -> str:
+        """The memory query: the percept plus the situation the robot is in.
+
+        A bare utterance ("OK, I guess it's time to go...") says little; the part of the day, the person's perceived
+        emotion and what the last turn with them was about (the exam) are what bring up the memory that matters
+        (last semester's forgotten student ID).
+        """
+        if features is None:
+            parts = [f'{percept.speaker}: "{percept.utterance}"']
+        else:
+            parts = [percept.describe(), f"{percept.speaker} seems {features.emotion}."]
+        parts.append(f"{part_of_day(percept.time.hour).capitalize()} in the {percept.location}.")
+        if percept.speaker in self._last_meaning:
+            parts.append(f"Last time: {self._last_meaning[percept.speaker]}")
+        return " ".join(parts)
+
     def _memories_text(self, retrieved: list[RetrievedMemory]) -> str:
         if not retrieved:
             return "(nothing)"
@@ -203,7 +228,7 @@ class Character:
 
         retrieved, raw_hits = [], []
         if self.memory is not None:
-            query = percept.describe() if cfg.emotion else f'{percept.speaker}: "{percept.utterance}"'
+            query = self._retrieval_query(percept, features if cfg.emotion else None)
             raw_hits = self.memory.retrieve(query, now=now, k=cfg.retrieve_k)
             retrieved = [RetrievedMemory.from_retrieved(r) for r in raw_hits]
         memory_ids = [r.id for r in retrieved]
@@ -255,6 +280,7 @@ class Character:
             self.mood = mood_after
         self._last_hours = max(now.hours, self._last_hours or 0.0)
         self._speakers.add(percept.speaker)
+        self._last_meaning[percept.speaker] = appraisal.intended_meaning or appraisal.literal_meaning
         total = time.perf_counter() - t0
         llm_s = sum(c["latency_s"] for c in calls)
         trace = StepTrace(
