@@ -43,6 +43,7 @@ from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, m
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
+from robochar.expression import TextGuardConfig, compose_speech, compose_thought, meaning_from_perception, unusable_reason
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 
@@ -255,6 +256,12 @@ class Character:
         except LLMOutputError as err:
             appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
             notes += appraisal.notes
+        if features is not None:
+            bad = unusable_reason(appraisal.intended_meaning, _prompt_text(messages), MEANING_GUARD)
+            if bad:
+                appraisal.intended_meaning = meaning_from_perception(percept.speaker, percept.utterance,
+                                                                     appraisal.human_emotion, appraisal.sarcasm)
+                notes.append(f"intended meaning read from perception: the LLM's {bad}")
 
         # ---- emotion and mood (no LLM)
         emotion = mood_after = None
@@ -353,9 +360,27 @@ class Character:
                 choice = ActionChoice(FALLBACK_ACTION, {}, fallback_reason=reason)
                 notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
         thought, speech = tidy_text(thought), tidy_text(speech)
-        if not speech:
-            notes.append("no valid speech in the reply; the robot stays silent")
+        prompt = system + "\n" + human
+        bad = unusable_reason(speech, prompt)
+        if bad:
+            speech = compose_speech(percept.speaker, emotion.name if emotion else None, choice.name, choice.args,
+                                    self.rng, literal=not cfg.emotion)
+            notes.append(f"speech composed from structure: the LLM's {bad}")
+        bad = unusable_reason(thought, prompt)
+        if bad:
+            thought = compose_thought(
+                percept.speaker, appraisal.human_emotion, appraisal.sarcasm, appraisal.intended_meaning,
+                emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
+                space.actions[choice.name].description, self._defining_trait(), literal=not cfg.emotion,
+                literal_meaning=appraisal.literal_meaning)
+            notes.append(f"thought composed from structure: the LLM's {bad}")
         return choice, thought[: cfg.max_thought_chars], speech[: cfg.max_speech_chars]
+
+    def _defining_trait(self) -> tuple[str, str] | None:
+        """The trait furthest from Medium, as (trait, level label); None for an all-Medium (neutral) profile."""
+        labels = self.profile.traits.as_labels()
+        trait, unit = max(self.traits.items(), key=lambda kv: abs(kv[1] - 0.5))
+        return None if abs(unit - 0.5) < 1e-9 else (trait, labels[trait])
 
     def _store(self, percept, appraisal, emotion, choice, speech) -> str:
         objects = [v for v in choice.args.values() if isinstance(v, str) and v in self.action_space.objects]
@@ -399,6 +424,14 @@ class Character:
 
 
 _CLAUSE = re.compile(r"[^.!?,;]+[.!?,;]*")
+
+
+#: An intended meaning may be a single word ("tired"); speech and thought need a few.
+MEANING_GUARD = TextGuardConfig(min_words=1)
+
+
+def _prompt_text(messages) -> str:
+    return "\n".join(str(m.content) for m in messages)
 
 
 def tidy_text(text: str) -> str:

@@ -162,7 +162,9 @@ def test_invalid_action_is_repaired_or_falls_back_and_never_reaches_the_arm(bell
     ch4 = Character(bella, scripted(appraisal_reply(), "I will dance forever", max_repairs=0),
                     config=CharacterConfig(memory=False), perception=perception)
     t4 = ch4.step(percept())
-    assert t4.action.name == "speak_only" and t4.speech == "" and t4.action.fallback_reason
+    # the raw reply never becomes content: the speech is composed from structure, and the trace says so
+    assert t4.action.name == "speak_only" and t4.action.fallback_reason
+    assert "dance forever" not in t4.speech and any(n.startswith("speech composed") for n in t4.notes)
 
 
 def test_invalid_appraisal_falls_back_to_perception(bella, perception):

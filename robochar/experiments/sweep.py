@@ -3,7 +3,7 @@
 Resumable: a grid point whose run folder is finished (``metrics.json`` + ``DONE``) is skipped; any other folder is
 cleared and redone. Parallel: ``workers > 1`` uses a ``concurrent.futures.ProcessPoolExecutor``; ``dask_address``
 uses a Dask distributed scheduler through its ``concurrent.futures`` executor (``Client.get_executor()``). With one
-worker and no scheduler the runs execute one after the other in this process. The executed notebooks are kept in
+worker and no scheduler the notebooks execute one after the other from this process. The executed notebooks are kept in
 ``<runs_dir>/_notebooks/``.
 """
 
@@ -13,7 +13,8 @@ import itertools
 import shutil
 import time
 import traceback
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from collections.abc import Iterable, Iterator
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -122,27 +123,37 @@ def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], ker
     return output
 
 
-class _InlineExecutor(Executor):
-    """Runs each submitted call at once in this process (the one-worker case; still a concurrent.futures Executor)."""
-
-    def submit(self, fn, /, *args, **kwargs) -> Future:  # noqa: D102
-        fut: Future = Future()
-        try:
-            fut.set_result(fn(*args, **kwargs))
-        except BaseException as exc:  # noqa: BLE001 - handed to the caller through the future
-            fut.set_exception(exc)
-        return fut
-
-
 def _executor(cfg: SweepConfig) -> tuple[Executor, Any]:
     if cfg.dask_address:
         from distributed import Client
 
         client = Client(cfg.dask_address)
         return client.get_executor(), client
-    if cfg.workers > 1:
-        return ProcessPoolExecutor(max_workers=cfg.workers), None
-    return _InlineExecutor(), None
+    return ProcessPoolExecutor(max_workers=cfg.workers), None
+
+
+def _outcomes(cfg: SweepConfig, todo: list[RunConfig], executed: Path) -> Iterator[tuple[RunConfig, BaseException | None]]:
+    """Run the notebooks, yielding (run, exception or None) as each finishes: one after the other in this process
+    with one worker, else through the executor."""
+    jobs = [(rc, str(executed / f"{Path(rc.run_dir).name}.ipynb")) for rc in todo]
+    if cfg.workers <= 1 and not cfg.dask_address:
+        for rc, out in jobs:
+            try:
+                execute_notebook(INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel)
+                yield rc, None
+            except Exception as exc:  # noqa: BLE001 - reported per run, the sweep goes on
+                yield rc, exc
+        return
+    executor, client = _executor(cfg)
+    try:
+        futures = {executor.submit(execute_notebook, INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel): rc
+                   for rc, out in jobs}
+        for fut in as_completed(futures):
+            yield futures[fut], fut.exception()
+    finally:
+        executor.shutdown(wait=True)
+        if client is not None:
+            client.close()
 
 
 def plan(cfg: SweepConfig) -> tuple[list[RunConfig], list[RunConfig]]:
@@ -188,32 +199,18 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
     runs_dir = resolve_path(cfg.runs_dir)
     executed = runs_dir / EXECUTED_DIR
     done, failed = [], {}
-    if todo:
-        executor, client = _executor(cfg)
-        try:
-            futures = {}
-            for rc in todo:
-                out = str(executed / f"{Path(rc.run_dir).name}.ipynb")
-                futures[executor.submit(execute_notebook, INTERACTION_NOTEBOOK, out, notebook_parameters(rc),
-                                        cfg.kernel)] = rc
-            iterator = as_completed(futures)
-            if cfg.progress:
-                from tqdm.auto import tqdm
+    outcomes: Iterable = _outcomes(cfg, todo, executed)
+    if cfg.progress and todo:
+        from tqdm.auto import tqdm
 
-                iterator = tqdm(iterator, total=len(futures), desc=f"runs ({len(skip)} skipped)", unit="run")
-            for fut in iterator:
-                rc = futures[fut]
-                run_id = Path(rc.run_dir).name
-                exc = fut.exception()
-                if exc is None and rf.is_finished(Path(rc.run_dir)):
-                    done.append(run_id)
-                else:
-                    failed[run_id] = "".join(traceback.format_exception_only(type(exc), exc)).strip() if exc else \
-                        "notebook finished without a finished run folder"
-        finally:
-            executor.shutdown(wait=True)
-            if client is not None:
-                client.close()
+        outcomes = tqdm(outcomes, total=len(todo), desc=f"runs ({len(skip)} skipped)", unit="run")
+    for rc, exc in outcomes:
+        run_id = Path(rc.run_dir).name
+        if exc is None and rf.is_finished(Path(rc.run_dir)):
+            done.append(run_id)
+        else:
+            failed[run_id] = ("".join(traceback.format_exception_only(type(exc), exc)).strip() if exc else
+                              "notebook finished without a finished run folder")
     figures = []
     if cfg.figures:
         for nb in FIGURE_NOTEBOOKS:
