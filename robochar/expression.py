@@ -19,6 +19,7 @@ from robochar import DATA_DIR
 
 EXPRESSION_FILE = DATA_DIR / "expression.yaml"
 _WORD = re.compile(r"[a-z0-9']+")
+_PROSE_TOKEN = re.compile(r"^\W*[A-Za-z][A-Za-z'\u2019-]*\W*$")
 
 
 @dataclass(frozen=True)
@@ -29,12 +30,14 @@ class TextGuardConfig:
         ngram: Length of the word n-grams compared with the prompt.
         max_echo_fraction: Reject when at least this fraction of the text's n-grams occur in the prompt.
         min_words: Reject texts with fewer words.
+        min_prose_fraction: Reject when fewer of the whitespace tokens are words (file names, numbers, code).
         instruction_markers: Phrases that only an echoed instruction contains.
     """
 
     ngram: int = 4
     max_echo_fraction: float = 0.34
     min_words: int = 2
+    min_prose_fraction: float = 0.6
     instruction_markers: tuple[str, ...] = ("reply with", "your thought process", "what you say to", "in your speaking style",
                                             "one to three short sentences", "two or three short sentences",
                                             "the schema", "json", "procedural log in", "really means, using")
@@ -68,6 +71,10 @@ def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardC
         return f"too short ({len(_words(stripped))} words < {config.min_words})"
     if any(ch in stripped for ch in "{}[]"):
         return "contains JSON debris"
+    tokens = stripped.split()
+    prose = sum(bool(_PROSE_TOKEN.match(t)) for t in tokens) / len(tokens)
+    if prose < config.min_prose_fraction:
+        return f"is not prose ({prose:.0%} of its tokens are words)"
     low = stripped.lower()
     marker = next((m for m in config.instruction_markers if m in low), None)
     if marker:

@@ -19,6 +19,7 @@ ECHOES = [
     "Your thought process in the first person, two or three short sentences: what you detect in Ella.",
     "Reply with {",
     "}\n}\n\nThe most task-relevant first operation is to fetch a dish",
+    "1082974356-jenkins.jpg",
 ]
 REAL_SPEECH = [
     "Fluids is tough, but Mike's questions have patterns. You eat first.",
