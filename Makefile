@@ -20,11 +20,12 @@ PYTEST_ARGS ?=
 # Options for the paper sweep, e.g. `make paper PAPER_ARGS="--workers 2"`.
 PAPER_ARGS ?=
 
-.PHONY: help venv system test test-fast paper lab bench clean-venv
+.PHONY: help venv system test test-fast paper fig7 lab bench clean-venv
 
 help:
 	@echo "make paper   run the paper's experiments on the embedded LLM (builds .venv first)"
 	@echo "make test    run the whole test suite (builds .venv first)"
+	@echo "make fig7    render Fig. 7 and every arm skill (notebooks/04_arm_actions.ipynb)"
 	@echo "make lab     open JupyterLab on notebooks/ with the robochar kernel"
 	@echo "make bench   run the benchmarks (print numbers)"
 
@@ -61,6 +62,11 @@ test-fast: $(STAMP)
 
 paper: $(STAMP)
 	$(BIN)/python -m robochar.experiments $(PAPER_ARGS)
+
+# Fig. 7 (Making Tea, Holding a Flower, Sway and Twirl) and every arm skill, rendered from a run of the arm notebook.
+fig7: $(STAMP)
+	mkdir -p runs/arm_actions
+	$(BIN)/python -m papermill -k $(KERNEL) notebooks/04_arm_actions.ipynb runs/arm_actions/04_arm_actions.ipynb --cwd . -p out_dir runs/arm_actions
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=notebooks --MappingKernelManager.default_kernel_name=$(KERNEL)

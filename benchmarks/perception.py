@@ -31,6 +31,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rows", action="store_true", help="print one line per cue")
     parser.add_argument("--json", help="also write the numbers to this file")
+    parser.add_argument("--quick", action="store_true", help="accepted for `make bench`; the full set is already quick")
     args = parser.parse_args()
     items = load_appendix_cues()
     t0 = time.perf_counter()

@@ -56,7 +56,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--skills", default=",".join(DEFAULT_SKILLS), help="comma-separated actions to time")
     parser.add_argument("--frames", type=int, default=60, help="frames rendered for the frames/s figure")
+    parser.add_argument("--quick", action="store_true", help="two skills and 10 frames (CI)")
     args = parser.parse_args()
+    if args.quick:
+        args.skills, args.frames = ",".join(list(DEFAULT_SKILLS)[:2]), 10
     arm = KitchenArm(seed=0)
     summary = {"gl_backend": GL_BACKEND, "timestep_s": arm.model.opt.timestep, "skills": {}}
     for action in args.skills.split(","):

@@ -56,7 +56,10 @@ def main() -> None:
     parser.add_argument("--turns", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", help="also write the numbers to this file")
+    parser.add_argument("--quick", action="store_true", help="one turn (CI)")
     args = parser.parse_args()
+    if args.quick:
+        args.turns = 1
 
     chat = make_chat_model()
     load_s = warm_up(chat)
