@@ -165,7 +165,7 @@ def plan(cfg: SweepConfig) -> tuple[list[RunConfig], list[RunConfig]]:
 
 
 #: What a recorded run keeps (``data/recorded/<run id>/``): enough to replay it and to check the replay.
-RECORDED_FILES = (rf.CALLS_FILE, rf.TRACE_FILE, rf.CONFIG_FILE, rf.METRICS_FILE, rf.REFLECTIONS_FILE, "seed", "git_sha")
+RECORDED_FILES = (rf.DONE_MARKER, rf.CALLS_FILE, rf.TRACE_FILE, rf.CONFIG_FILE, rf.METRICS_FILE, rf.REFLECTIONS_FILE, "seed", "git_sha")
 
 
 def record_runs(runs: list[RunConfig], dest: str | Path) -> list[Path]:
