@@ -87,7 +87,14 @@ def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardC
 
 @lru_cache(maxsize=4)
 def load_phrases(path: Path = EXPRESSION_FILE) -> dict:
-    """The phrase file, validated: every action and emotion family used must have a line."""
+    """The phrase file, checked for its three top-level fields (openers, actions, literal).
+
+    Raises:
+        ValueError: a top-level field is missing; the message names it and the required fields.
+
+    That every action of the action space and every emotion family has a line is asserted by
+    ``tests/test_expression.py``; a missing one falls back to the ``speak_only`` / ``neutral`` line.
+    """
     data = yaml.safe_load(Path(path).read_text())
     for key in ("openers", "actions", "literal"):
         if key not in data:
