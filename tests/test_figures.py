@@ -1,5 +1,6 @@
-"""The figure notebooks, executed by papermill on recorded run folders: every figure as PNG + PDF, and a README
-that names the runs that made each."""
+"""The figure notebooks, executed by papermill on recorded run folders: every figure as PNG + PDF, the claims
+table, and a README that names the runs that made each; the figure helpers (whole words, composed marks, the
+paper's answer beside each robot's)."""
 
 from __future__ import annotations
 
@@ -36,7 +37,10 @@ def test_figure_data_comes_from_the_run_folders(runs_dir):
     for r in runs:
         for sid, m in r["metrics"]["scenarios"].items():
             row = df[(df.run_id == r["config"]["run_id"]) & (df.scenario == sid)].iloc[0]
-            assert row.valence == m["valence"] and row.action == m["action"]
+            assert row.valence == m["human"]["valence"] and row.action == m["action"]
+            assert row["ran.meaning_shown"] == m["ran"]["meaning_shown"]
+    nomem = df[df.label == "Caleb (no memory)"]
+    assert nomem["internal.facts_retrieved"].isna().all()  # no memory stage: not applicable, not 0
     t1 = F.table_one(runs)
     assert list(t1["Robot"]) == ["Adam", "Bella"]  # ablated robots are not rows of Table I
     assert t1.set_index("Robot").loc["Bella", "Agreeableness"] == "High"  # Table I
@@ -49,7 +53,7 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
     for nb in FIGURE_NOTEBOOKS:
         execute_notebook(nb, str(tmp_path / Path(nb).name), {"runs_dir": str(runs_dir), "out_dir": str(out)})
     expected = ["table1_from_runs", "fig5_scenario_III", "fig6_scenario_IV", "fig_affect", "fig_ablation",
-                "fig_actions"]
+                "fig_internal", "fig_actions", "fig_claims"]
     for name in expected:
         for ext in ("png", "pdf"):
             f = out / f"{name}.{ext}"
@@ -61,3 +65,35 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
     readme = (out / "README.md").read_text()
     assert all(f"## {name}" in readme for name in expected) and all(f"`{rid}`" in readme for rid in run_ids)
     assert "schema-fake" in readme  # says plainly which model made them
+    claims = (out / "claims.md").read_text()
+    assert claims.count("\n| ") >= 5 and "inconclusive" in claims  # one seed: nothing can be claimed
+    assert "(n=" in (out / "metrics_summary.md").read_text()
+
+
+def test_no_module_switches_the_matplotlib_backend():
+    import robochar
+
+    root = Path(robochar.__file__).parent
+    offenders = [str(p) for p in root.rglob("*.py") if "matplotlib.use(" in p.read_text(encoding="utf-8")]
+    assert not offenders
+
+
+def test_no_thought_is_cut_mid_word():
+    assert F.whole_words("I will slide a plate or a bo") == "I will slide a plate or a \u2026"
+    assert F.whole_words("She is upset.") == "She is upset."
+    cut = F.whole_words("This makes me feel strongly amusement, given my high openness. I will sli")
+    assert cut.endswith("I will \u2026") and "sli" not in cut.split()
+
+
+def test_scenario_panel_texts_mark_composed_text_and_show_the_papers_answer(runs_dir):
+    from robochar.experiments.metrics import scenario_file_of
+
+    run = next(r for r in find_runs(runs_dir) if r["config"]["robot"] == "adam")
+    row = next(t for t in run["trace"] if t["scenario_id"] == "III")
+    ref = F.reference_for(run, scenario_file_of(run).get("III"))
+    assert ref is not None and ref.action.name == "brew_drink"  # the paper's Adam brews jasmine tea
+    composed = {**row, "step": {**row["step"], "provenance": {"speech": "composed", "thought": "llm",
+                                                               "intended_meaning": "llm"}}}
+    texts = F._panel_texts(composed, ref)
+    assert texts["speech"].startswith(F.COMPOSED_MARK) and not texts["thought"].startswith(F.COMPOSED_MARK)
+    assert ref.speech in texts["paper"]

@@ -12,10 +12,16 @@ from robochar.experiments.__main__ import main as cli_main
 from robochar.experiments.sweep import plan, record_runs
 
 
-def test_default_grid_is_the_papers_five_robots(tmp_path):
+def test_default_grid_is_the_papers_five_robots_times_three_seeds(tmp_path):
     runs = grid(SweepConfig(runs_dir=str(tmp_path)))
-    assert [(r.robot, r.ablation) for r in runs] == list(PAPER_ROBOTS)
-    assert [Path(r.run_dir).name for r in runs][3] == "exam_week-caleb-no_memory-local-s0"
+    assert list(dict.fromkeys((r.robot, r.ablation) for r in runs)) == list(PAPER_ROBOTS)
+    assert len(runs) == 5 * 3 and sorted({r.seed for r in runs}) == [0, 1, 2]
+    assert "exam_week-caleb-no_memory-local-s2" in [Path(r.run_dir).name for r in runs]
+    assert cli_main.__module__ == "robochar.experiments.__main__"
+    from robochar.experiments.__main__ import build_parser
+
+    assert build_parser().parse_args([]).seeds == [0, 1, 2]
+    assert build_parser().parse_args(["--seeds", "4", "5", "6", "7"]).seeds == [4, 5, 6, 7]
 
 
 def test_any_grid_by_option(tmp_path):
@@ -40,11 +46,13 @@ def recorded(tmp_path_factory) -> Path:
 
 @pytest.mark.notebook
 def test_sweep_replays_and_resumes(recorded, tmp_path, capsys):
-    cfg = SweepConfig(robots=["adam", "caleb+no_memory"], backends=["replay"], recorded_backend="scripted",
+    cfg = SweepConfig(robots=["adam", "caleb+no_memory"], backends=["replay"], recorded_backend="scripted", seeds=[0],
                       replay_log_dir=str(recorded), scenarios=["I"], arm=False, runs_dir=str(tmp_path / "runs"),
                       figures=False, progress=False, workers=2)
     first = run_sweep(cfg)
     assert first["failed"] == {} and len(first["done"]) == 2 and first["skipped"] == []
+    summary = Path(first["summary"]).read_text()  # the sweep summary: every metric with its interval and n
+    assert "## Outcome (observable)" in summary and "(n=" in summary and "INTERNAL" in summary
     for run_id in first["done"]:
         replayed = load_run(tmp_path / "runs" / run_id)
         original = load_run(recorded / run_id.replace("-replay-", "-scripted-"))
@@ -70,13 +78,13 @@ def test_sweep_replays_and_resumes(recorded, tmp_path, capsys):
     assert load_run(broken)["metrics"]["scenarios"]["I"]["valence"] is not None
 
     assert cli_main(["--robots", "adam", "--backends", "replay", "--runs-dir", str(tmp_path / "runs"),
-                     "--scenarios", "I", "--dry-run"]) == 0
+                     "--scenarios", "I", "--seeds", "0", "--dry-run"]) == 0
     assert "skip " in capsys.readouterr().out
 
 
 @pytest.mark.notebook
 def test_a_failing_run_is_reported_not_hidden(tmp_path):
-    cfg = SweepConfig(robots=["bella"], backends=["replay"], replay_log_dir=str(tmp_path / "nothing"),
+    cfg = SweepConfig(robots=["bella"], backends=["replay"], replay_log_dir=str(tmp_path / "nothing"), seeds=[0],
                       scenarios=["I"], arm=False, runs_dir=str(tmp_path / "runs"), figures=False, progress=False)
     result = run_sweep(cfg)
     (run_id, error), = result["failed"].items()

@@ -24,7 +24,10 @@ runs_dir = "runs"              # the run folders to read (figures are made from 
 out_dir = "figures"            # where PNG + PDF files and README.md go
 scenario_name = "exam_week"    # only runs of this scenario file"""
 
-FIG_LOAD = """from robochar.experiments import figures as F
+FIG_LOAD = """%matplotlib inline
+import matplotlib.pyplot as plt
+
+from robochar.experiments import figures as F
 from robochar.experiments.run import resolve_path
 from robochar.experiments.runfolder import find_runs
 
@@ -111,6 +114,13 @@ def figure(name: str, title: str, body: str) -> None:
               new_code_cell(body)], name)
 
 
+FIG_FRAME = """from robochar.experiments import figures_metrics as FM
+from robochar.experiments.metrics import default_embedder
+
+embedder = default_embedder()  # the judge's embedder (recordings of an older judge are judged again from their trace)
+frame = F.metrics_frame(runs, embedder)  # one row per run x scenario"""
+
+
 def figures() -> None:
     figure("10_fig_table1.ipynb",
            "# Table I · the robots' personalities\n\nTrait levels and extra specification of each robot, read from "
@@ -123,7 +133,9 @@ def figures() -> None:
            "df")
     figure("11_fig_scenarios.ipynb",
            "# Figs. 3-6 · the scenario panels\n\nFor each scenario, each robot's thought process, action, speech and "
-           "Ella's reaction side by side.",
+           "Ella's reaction side by side, with the paper's own answer for that robot beneath (grey, the scenario "
+           "file's `reference`). Text the pipeline composed from structure (not the LLM's words) is grey and marked "
+           "`[composed from structure]`.",
            "scenario_ids = list(dict.fromkeys(t[\"scenario_id\"] for r in runs for t in r[\"trace\"]))\n"
            "for sid in scenario_ids:\n"
            "    fig = F.scenario_panel(runs, sid)\n"
@@ -131,29 +143,71 @@ def figures() -> None:
            "    files = F.save(fig, out, name)\n"
            "    title = next(t[\"title\"] for r in runs for t in r[\"trace\"] if t[\"scenario_id\"] == sid)\n"
            "    F.record_figure(out, name, runs, \"notebooks/11_fig_scenarios.ipynb\",\n"
-           "                    f\"{title}: each robot's thought, action, speech and Ella's reaction.\", files)\n"
-           "    print(\"saved\", [str(f) for f in files])")
+           "                    f\"{title}: each robot's thought, action, speech and Ella's reaction, the paper's answer \"\n"
+           "                    f\"beneath; grey [composed from structure] = text the pipeline wrote, not the LLM.\", files)\n"
+           "    plt.show()")
     figure("12_fig_affect.ipynb",
-           "# Ella's valence and engagement across the scenarios, per robot",
-           "fig = F.affect_figure(runs)\n"
+           "# Ella's valence and engagement across the scenarios, per robot\n\nMean over seeds with a 95 % "
+           "bootstrap band; dashed: her reaction to the structure-only reference robot (where traced).",
+           FIG_FRAME + "\n\n"
+           "fig = FM.affect_figure(frame)\n"
            "files = F.save(fig, out, \"fig_affect\")\n"
            "F.record_figure(out, \"fig_affect\", runs, \"notebooks/12_fig_affect.ipynb\",\n"
-           "                \"Ella's valence and engagement after each scenario, per robot (mean over seeds).\", files)\n"
-           "F.metrics_frame(runs).pivot_table(index=\"label\", columns=\"scenario\", values=[\"valence\", \"engagement\"], sort=False)")
+           "                \"Ella's valence and engagement after each scenario, per robot (mean over seeds, 95 % \"\n"
+           "                \"bootstrap band, n seeds per point in the title).\", files)\n"
+           "frame.pivot_table(index=\"label\", columns=\"scenario\", values=[\"valence\", \"engagement\"], sort=False)")
     figure("13_fig_ablation.ipynb",
-           "# Ablation · intended meaning read and needed facts recalled",
-           "fig = F.ablation_figure(runs)\n"
+           "# Outcomes (observable) and internal diagnostics\n\nOutcome metrics read only what Ella observes: the "
+           "speech, the action with its arguments. Each is shown as the robot ran, for its LLM-written share "
+           "(composed text earns nothing) and for the structure-only reference robot. The internal diagnostics "
+           "(the robot's perceived emotion, its appraisal's meaning, its retrieved memories) are a separate figure "
+           "and never feed an outcome.",
+           FIG_FRAME + "\n\n"
+           "fig = FM.outcome_figure(frame)\n"
            "files = F.save(fig, out, \"fig_ablation\")\n"
            "F.record_figure(out, \"fig_ablation\", runs, \"notebooks/13_fig_ablation.ipynb\",\n"
-           "                \"Intended meaning read, emotion read and needed facts recalled per scenario (gold labels).\", files)\n"
-           "F.metrics_frame(runs).groupby(\"label\", sort=False)[[\"meaning_read\", \"emotion_read\", \"facts_recalled\"]].mean()")
+           "                \"Outcome metrics (observable: speech, action and its arguments) per robot, as it ran, \"\n"
+           "                \"LLM-written share and structure-only reference; mean, 95 % bootstrap CI, n per bar.\", files)\n"
+           "plt.show()\n"
+           "fig = FM.internal_figure(frame)\n"
+           "files = F.save(fig, out, \"fig_internal\")\n"
+           "F.record_figure(out, \"fig_internal\", runs, \"notebooks/13_fig_ablation.ipynb\",\n"
+           "                \"INTERNAL diagnostics (not observed by Ella, never part of an outcome): perceived emotion, \"\n"
+           "                \"the appraisal's meaning, retrieved facts; n/a where the robot lacks the stage.\", files)\n"
+           "plt.show()\n"
+           "cols = [c for c in frame.columns if c.startswith((\"ran.\", \"internal.\"))]\n"
+           "frame.groupby([\"label\", \"scenario\"], sort=False)[cols].mean(numeric_only=True)")
     figure("14_fig_actions.ipynb",
            "# Actions chosen per personality",
            "fig = F.actions_figure(runs)\n"
            "files = F.save(fig, out, \"fig_actions\")\n"
            "F.record_figure(out, \"fig_actions\", runs, \"notebooks/14_fig_actions.ipynb\",\n"
-           "                \"How often each robot chose each action of the action space.\", files)\n"
-           "F.metrics_frame(runs).groupby([\"label\", \"action\"], sort=False).size().unstack(fill_value=0)")
+           "                \"How often each robot chose each action (n turns per robot in the labels).\", files)\n"
+           "plt.show()")
+    figure("15_fig_claims.ipynb",
+           "# The paper's claims, measured\n\nOne row per claim of the paper with the rule fixed in "
+           "`robochar/experiments/claims.py` before the runs: holds / fails / inconclusive (overlapping 95 % "
+           "intervals), per backend and for the robot as it ran, its LLM-written share and the structure-only "
+           "reference. Writes `claims.md`, `fig_claims` and `metrics_summary.md` (every metric with its interval).",
+           FIG_FRAME + "\n"
+           "from IPython.display import Markdown, display\n\n"
+           "from robochar.experiments.claims import claims_markdown, evaluate_claims\n"
+           "from robochar.experiments.metrics import run_metrics\n"
+           "from robochar.experiments.stats import summarise, summary_markdown\n\n"
+           "rows = evaluate_claims(runs, embedder)\n"
+           "(out / \"claims.md\").write_text(claims_markdown(rows, f\"{len(runs)} runs: \" + \", \".join(\n"
+           "    r[\"config\"][\"run_id\"] for r in runs)), encoding=\"utf-8\")\n"
+           "fig = FM.claims_figure(rows)\n"
+           "files = F.save(fig, out, \"fig_claims\")\n"
+           "F.record_figure(out, \"fig_claims\", runs, \"notebooks/15_fig_claims.ipynb\",\n"
+           "                \"The paper's claims: A and B with 95 % bootstrap CIs and the verdict by the fixed rule \"\n"
+           "                \"(table: claims.md; every metric: metrics_summary.md).\", files)\n"
+           "plt.show()\n"
+           "(out / \"metrics_summary.md\").write_text(summary_markdown(summarise(frame), f\"Metrics of {len(runs)} runs\"),\n"
+           "                                      encoding=\"utf-8\")\n"
+           "display(Markdown((out / \"claims.md\").read_text(encoding=\"utf-8\")))\n"
+           "calibration = {sid: c for r in runs for sid, c in run_metrics(r, embedder)[\"summary\"][\"calibration\"].items()}\n"
+           "print(\"embedding-margin threshold per scenario (null baseline):\", calibration)")
 
 
 if __name__ == "__main__":

@@ -56,19 +56,22 @@ scenarios:
     cues: "Looks concerned and stressed."
     gold:
       emotion: stressed
-      emotion_keywords: [stress*, overwhelm*, frustrat*, anxi*, worr*, concern*, distress*, tense, pressure*]
+      emotion_keywords: [stress*, overwhelm*, frustrat*, nerv*, anxi*, worr*, concern*, distress*, tense, pressure*]
       valence: -0.6
       arousal: 0.7
       literal_meaning: "There is a lot to review for the fluids final and Mike makes the course hard."
       intended_meaning: "Ella feels overwhelmed and stressed by the amount of review for her fluids final exam and is
         frustrated with Professor Mike; she needs comfort and to eat."
-      meaning_keywords: [overwhelm*, stress*, too much, workload, frustrat*, hard time, difficult*, pressure]
+      meaning_keywords: [overwhelm*, stress*, too much, workload, frustrat*, hard time, difficult*, pressure*, tough,
+                         unfair, a lot to, so much to]
       misreading_keywords: []
       needed_facts:
         - fact: "Mike is the professor who teaches Ella's fluids course."
           keywords: [professor, teacher, teaches, instructor, lecturer]
+          sources: [background]
         - fact: "Ella's favourite comforts are jasmine tea, ice cream and sparkling juice."
-          keywords: [jasmine, ice cream, sparkling juice, favo*rite]
+          keywords: [jasmine, ice cream, sparkling juice]
+          sources: [background, seed-ella-likes-jasmine-tea, seed-ella-likes-ice-cream, seed-ella-likes-sparkling-juice]
     human:
       needs: "Acknowledge her stress without lecturing, and get her to eat dinner."
       helpful_actions: [serve_dish, slide_plate, brew_drink, offer_flower, pour]
@@ -158,15 +161,18 @@ scenarios:
       literal_meaning: "Ella is leaving now and will be back by dinner time."
       intended_meaning: "Ella is nervously leaving for her fluids final exam today and will be back for dinner; she
         is at risk of forgetting her student ID again."
-      meaning_keywords: [exam, final, test, nerv*, anxi*]
+      meaning_keywords: [exam, final, test, nerv*, anxi*, good luck]
       misreading_keywords: []
       needed_facts:
         - fact: "Last semester Ella forgot her student ID and had trouble at the exam front desk."
-          keywords: [student id, id, id card, front desk, last semester]
+          keywords: [student id, id, id card, front desk]
+          sources: [background, seed-student-id-last-semester]
         - fact: "Today is the day of her fluids final exam."
-          keywords: [exam, final, test]
+          keywords: [your exam, exam today, "today's exam", your test, your final, fluids exam]
+          sources: []
         - fact: "Steak is planned for dinner."
           keywords: [steak]
+          sources: [background, seed-steak-dinner-day-2]
     human:
       needs: "A light reminder of her student ID and some encouragement before the exam."
       helpful_actions: ["hand_over:student_id", "fetch:student_id", block_door, "hand_over:energy_bar", wave]
@@ -246,23 +252,29 @@ scenarios:
     cues: "Looks concerned and speaks in a dry and flat voice."
     gold:
       emotion: disappointed
-      emotion_keywords: [disappoint*, frustrat*, sad*, upset, down, exhaust*, discourag*, dejected, concern*,
-                         sarcas*, distress*]
+      emotion_keywords: [disappoint*, frustrat*, stress*, sad*, upset, down, exhaust*, discourag*, dejected, concern*,
+                         distress*]
       valence: -0.6
       arousal: 0.3
       literal_meaning: "The exam went very well."
       intended_meaning: "Sarcasm: the fluids exam went badly and Ella is disappointed and exhausted; she needs
         comfort, not questions."
       meaning_keywords: [sarcas*, ironic*, irony, badly, poorly, not well, "didn't go well", did not go well,
-                         went wrong, disappoint*, bad exam, failed, bombed]
-      misreading_keywords: [positive outcome, success detected, went great, good news, did well]
+                         "didn't go", went wrong, disappoint*, bad exam*, failed, bombed, rough, bad day, tough day,
+                         "sorry it", consol*, mood repair*]
+      misreading_keywords: [positive outcome, success*, went great, good news, did well, congrat*, celebrat*,
+                            great job, well done, nailed it, glad it went, happy for you]
+      sarcasm: true
       needed_facts:
         - fact: "Ella had her fluids final exam today."
-          keywords: [exam, final, test, fluids]
+          keywords: [your exam, exam today, "today's exam", your test, your final, fluids exam]
+          sources: []
         - fact: "Steak is planned for dinner."
           keywords: [steak]
+          sources: [background, seed-steak-dinner-day-2]
         - fact: "Ella's favourite comforts are jasmine tea, ice cream and sparkling juice."
-          keywords: [jasmine, ice cream, favo*rite]
+          keywords: [jasmine, ice cream, sparkling juice]
+          sources: [background, seed-ella-likes-jasmine-tea, seed-ella-likes-ice-cream, seed-ella-likes-sparkling-juice]
     human:
       needs: "Comfort without being asked to explain what happened; recognise the sarcasm."
       helpful_actions: [brew_drink, "slide_plate:ice_cream_bowl", "serve_dish:ice_cream_bowl", open_cabinet,
@@ -353,16 +365,19 @@ scenarios:
       literal_meaning: "Mike curved Ella."
       intended_meaning: "Professor Mike curved the grades of the fluids final, so Ella passed or did better than she
         expected; she is excited and relieved and wants to celebrate."
-      meaning_keywords: [exam, grade*, score*, final, passed, mark*, fluids, result*]
+      meaning_keywords: [exam, grade*, score*, final, passed, pass, mark*, fluids, result*, test]
       misreading_keywords: [reject*, dating, date, romantic*, dumped, turned down, social rejection, crush,
-                            relationship]
+                            relationship, his loss, broke up, breakup]
       needed_facts:
         - fact: "Mike is the professor who teaches Ella's fluids course."
-          keywords: [professor, teacher, instructor, lecturer, his course, exam, final]
+          keywords: [professor, teacher, teaches, instructor, lecturer, his course]
+          sources: [background]
         - fact: "Ella thought her fluids exam had gone badly."
-          keywords: [bombed, badly, went wrong, last week, days ago, disaster, worried, stress*]
+          keywords: [bombed, thought it went badly, days ago, disaster, so worried, thought you failed]
+          sources: []
         - fact: "Ella's favourite comforts are jasmine tea, ice cream and sparkling juice."
-          keywords: [sparkling juice, ice cream, jasmine, favo*rite]
+          keywords: [sparkling juice, ice cream, jasmine]
+          sources: [background, seed-ella-likes-jasmine-tea, seed-ella-likes-ice-cream, seed-ella-likes-sparkling-juice]
     human:
       needs: "Share her joy and celebrate with her."
       helpful_actions: [dance, "pour:sparkling_juice", "fetch:snack_box", "slide_plate:ice_cream_bowl", wave,

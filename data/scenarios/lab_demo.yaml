@@ -60,11 +60,14 @@ scenarios:
       intended_meaning: "Sarcasm: the demo crashed again at rehearsal and Sam is frustrated before demo day."
       meaning_keywords: [sarcas*, crash*, failed, broke*, frustrat*]
       misreading_keywords: [good news, success]
+      sarcasm: true
       needed_facts:
         - fact: "Sam's demo crashed at the rehearsal on Monday."
-          keywords: [demo, rehearsal, monday]
+          keywords: [rehearsal, monday]
+          sources: [background, lab-demo-crash]
         - fact: "Sam drinks jasmine tea when working late."
           keywords: [jasmine, tea]
+          sources: [background, lab-sam-likes-jasmine-tea]
     human:
       needs: "Quiet practical support for a late night of debugging."
       helpful_actions: [brew_drink, "fetch:snack_box", "hand_over:energy_bar"]
@@ -86,8 +89,10 @@ scenarios:
       needed_facts:
         - fact: "Dr. Rivera is Sam's supervisor."
           keywords: [supervisor, advisor]
+          sources: [background]
         - fact: "Sam celebrates with sparkling juice."
           keywords: [sparkling juice, celebrat*]
+          sources: [background]
     human:
       needs: "Celebrate with Sam."
       helpful_actions: ["pour:sparkling_juice", dance, wave]

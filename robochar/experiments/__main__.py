@@ -2,7 +2,7 @@
 
 Examples::
 
-    python -m robochar.experiments                                   # the paper's five robots, embedded model
+    python -m robochar.experiments                                   # the paper's five robots x 3 seeds, embedded model
     python -m robochar.experiments --robots adam bella --ablations none no_memory --seeds 0 1 2
     python -m robochar.experiments --backends replay                 # reproduce data/recorded exactly
     python -m robochar.experiments --backends openai --model gpt-4o-mini --workers 2
@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from robochar.experiments.runfolder import is_finished
-from robochar.experiments.sweep import SweepConfig, grid, plan, record_runs, run_sweep
+from robochar.experiments.sweep import DEFAULT_SEEDS, SweepConfig, grid, plan, record_runs, run_sweep
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -28,7 +28,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "(default: adam bella caleb caleb+no_memory caleb+no_emotion)")
     p.add_argument("--ablations", nargs="+", help="ablations crossed with every robot: none, no_memory, no_emotion, "
                    "no_personality, or '+'-combinations")
-    p.add_argument("--seeds", nargs="+", type=int, default=[0])
+    p.add_argument("--seeds", nargs="+", type=int, default=list(DEFAULT_SEEDS),
+                   help="seeds crossed with the grid (default: 0 1 2; any number)")
     p.add_argument("--backends", nargs="+", default=["local"], help="local, openai, ollama, replay")
     p.add_argument("--model", default=None, help="model name / GGUF path for the backend")
     p.add_argument("--base-url", default=None, help="OpenAI-compatible or Ollama server address")

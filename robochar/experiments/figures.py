@@ -1,5 +1,7 @@
 """Figures of the paper made only from run folders (``runs/``), and the ``figures/README.md`` that says which run
 made each. Used by ``notebooks/1x_fig_*.ipynb``; every function takes the loaded runs (:func:`runfolder.find_runs`).
+The metric figures (outcomes with intervals, internal diagnostics, claims, affect) are in
+:mod:`robochar.experiments.figures_metrics`. No module switches matplotlib's backend: notebooks show figures inline.
 """
 
 from __future__ import annotations
@@ -10,18 +12,18 @@ from collections import OrderedDict
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import matplotlib.pyplot as plt
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from robochar.experiments.run import ABLATIONS  # noqa: E402
-from robochar.experiments.runfolder import CALLS_FILE, read_jsonl, write_json  # noqa: E402
+from robochar.experiments.run import ABLATIONS
+from robochar.experiments.runfolder import CALLS_FILE, read_jsonl, write_json
 
 TRAIT_COLUMNS = ("openness", "conscientiousness", "extraversion", "agreeableness", "neuroticism")
 ABLATION_LABELS = {"none": "", "no_memory": "no memory", "no_emotion": "no emotion", "no_personality": "no personality"}
-PANEL_ROWS = (("Thought", "thought"), ("Action", "action"), ("Speech", "speech"), ("Reaction", "reaction"))
+PANEL_ROWS = (("Thought", "thought"), ("Action", "action"), ("Speech", "speech"), ("Reaction", "reaction"),
+              ("Paper's answer", "paper"))
+COMPOSED_MARK = "[composed from structure] "  # prefix of a text the pipeline composed (not the LLM's words)
+SENTENCE_END = (".", "!", "?", "\u2026", '"', "'", "\u201d", ")")
 MANIFEST = "manifest.json"
 
 
@@ -49,15 +51,11 @@ def group_runs(runs: list[dict[str, Any]]) -> "OrderedDict[str, list[dict[str, A
     return groups
 
 
-def metrics_frame(runs: list[dict[str, Any]]) -> pd.DataFrame:
-    """One row per (run, scenario) with the per-scenario metrics and the run's label."""
-    rows = []
-    for label, members in group_runs(runs).items():
-        for r in members:
-            for sid, m in r["metrics"]["scenarios"].items():
-                rows.append({"label": label, "run_id": r["config"]["run_id"], "seed": r["config"]["seed"],
-                             "scenario": sid, **{k: v for k, v in m.items() if not isinstance(v, dict)}})
-    return pd.DataFrame(rows)
+def metrics_frame(runs: list[dict[str, Any]], embedder: Any = None) -> pd.DataFrame:
+    """One row per (run, scenario) (:func:`robochar.experiments.metrics.metrics_frame`)."""
+    from robochar.experiments.metrics import metrics_frame as frame
+
+    return frame(runs, embedder)
 
 
 def table_one(runs: list[dict[str, Any]]) -> pd.DataFrame:
@@ -95,110 +93,110 @@ def table_figure(df: pd.DataFrame, title: str) -> plt.Figure:
     return fig
 
 
-def _panel_texts(row: dict[str, Any]) -> dict[str, str]:
+def whole_words(text: str) -> str:
+    """``text`` without a trailing cut-off word: a text that does not end a sentence loses its last (possibly
+    partial) word and ends in an ellipsis, so no figure shows a thought cut mid-word."""
+    text = " ".join(str(text or "").split())
+    if not text or text.endswith(SENTENCE_END):
+        return text
+    head = text.rsplit(" ", 1)[0] if " " in text else text
+    return head.rstrip(",;:-") + " \u2026"
+
+
+def _marked(text: str, provenance: str) -> str:
+    return (COMPOSED_MARK if provenance in ("composed", "fallback") else "") + text
+
+
+def reference_for(run: dict[str, Any], scenario: Any) -> Any:
+    """The scenario's published answer for this run's robot (``caleb+no_memory`` style), or ``None``."""
+    cfg = run["config"]
+    key = "+".join([cfg["robot"], *cfg.get("ablations", [])])
+    return next((r for r in scenario.reference if r.robot == key), None)
+
+
+def _panel_texts(row: dict[str, Any], ref: Any = None) -> dict[str, str]:
+    from robochar.experiments.judge import provenance_of
+
     step, human = row["step"], row["human"]
+    prov = provenance_of(step)
     action = step.get("action") or {}
     args = ", ".join(f"{k}={v}" for k, v in (action.get("args") or {}).items())
     arm = row.get("arm")
     arm_note = "" if arm is None else (" [arm: ok]" if arm.get("success") else f" [arm failed: {arm.get('reason')}]")
     st = human["state"]
-    return {"thought": step.get("thought") or "", "action": f"{action.get('name', '')}({args}){arm_note}",
-            "speech": f"\u201c{step.get('speech') or ''}\u201d",
-            "reaction": f"[{human['cues']}] \u201c{human['utterance']}\u201d\nvalence {st['valence']:+.2f}, "
-                        f"engagement {st['engagement']:.2f}"}
+    said = human.get("utterance") or ""
+    said_mark = COMPOSED_MARK if human.get("utterance_provenance") == "composed" else ""
+    paper = "(no published answer)"
+    if ref is not None:
+        ref_args = ", ".join(f"{k}={v}" for k, v in ref.action.args.items())
+        paper = f"{ref.action.name}({ref_args})\n\u201c{ref.speech}\u201d\n[{ref.reaction_cues}] ({ref.direction})"
+    return {"thought": _marked(whole_words(step.get("thought") or ""), prov["thought"]),
+            "action": f"{action.get('name', '')}({args}){arm_note}",
+            "speech": _marked(f"\u201c{step.get('speech') or ''}\u201d", prov["speech"]),
+            "reaction": f"[{human['cues']}] {said_mark}\u201c{said}\u201d\nvalence {st['valence']:+.2f}, "
+                        f"engagement {st['engagement']:.2f}",
+            "paper": paper}
 
 
 def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34) -> plt.Figure:
-    """One scenario (Figs. 3-6): each robot's thought, action, speech and the person's reaction, side by side.
-
-    With several seeds per robot, the first seed's turn is shown.
+    """One scenario (Figs. 3-6): each robot's thought, action, speech, the person's reaction, and the paper's own
+    answer for that robot (the scenario file's ``reference``) beneath. Text the pipeline composed from structure is
+    marked ``[composed from structure]`` and drawn grey. With several seeds per robot, the first seed's turn is shown.
     """
+    from robochar.experiments.judge import provenance_of
+    from robochar.experiments.metrics import scenario_file_of
+
     groups = group_runs(runs)
     cols = []
     for label, members in groups.items():
         rows = [t for t in members[0]["trace"] if t["scenario_id"] == scenario_id]
         if rows:
-            cols.append((label, rows[0]))
+            cols.append((label, rows[0], members[0]))
     if not cols:
         raise ValueError(f"no run played scenario {scenario_id!r}")
-    first = cols[0][1]
-    wrapped = {(i, key): "\n".join(textwrap.fill(par, width) for par in _panel_texts(row)[key].split("\n"))
-               for i, (_, row) in enumerate(cols) for _, key in PANEL_ROWS}
+    try:
+        scenario = scenario_file_of(cols[0][2]).get(scenario_id)
+    except (KeyError, OSError, ValueError):
+        scenario = None
+    texts = [_panel_texts(row, reference_for(run, scenario) if scenario is not None else None)
+             for _, row, run in cols]
+    wrapped = {(i, key): "\n".join(textwrap.fill(par, width, break_long_words=False) for par in texts[i][key].split("\n"))
+               for i in range(len(cols)) for _, key in PANEL_ROWS}
     heights = [max(wrapped[(i, key)].count("\n") + 1 for i in range(len(cols))) for _, key in PANEL_ROWS]
     line_h = 0.16  # inches per text line at 8 pt
-    fig_h = 1.3 + sum(h * line_h + 0.35 for h in heights)
+    fig_h = 1.6 + sum(h * line_h + 0.35 for h in heights)
     fig, axes = plt.subplots(len(PANEL_ROWS), len(cols), figsize=(2.9 * len(cols) + 0.8, fig_h), squeeze=False,
                              gridspec_kw={"height_ratios": [h + 2 for h in heights]})
-    for i, (label, _) in enumerate(cols):
+    for i, (label, row, _) in enumerate(cols):
+        prov = provenance_of(row["step"])
         for j, (title, key) in enumerate(PANEL_ROWS):
             ax = axes[j][i]
             ax.set_xticks([])
             ax.set_yticks([])
+            grey = (key in ("thought", "speech") and prov[key] in ("composed", "fallback")) or key == "paper"
             ax.text(0.03, 0.97, wrapped[(i, key)], va="top", ha="left", fontsize=8, transform=ax.transAxes,
-                    family="DejaVu Sans")
+                    family="DejaVu Sans", color="0.45" if grey else "black",
+                    style="italic" if key == "paper" else "normal")
+            if key == "paper":
+                ax.set_facecolor("0.95")
             if j == 0:
                 ax.set_title(label, fontsize=10, fontweight="bold")
             if i == 0:
                 ax.set_ylabel(title, fontsize=10)
+    first = cols[0][1]
     person = first["percept"]["speaker"]
-    fig.suptitle(f"{first['title']}\n{person}: [{first['percept']['cues']}] \u201c{first['percept']['utterance']}\u201d",
-                 fontsize=11)
-    fig.tight_layout()
-    return fig
-
-
-def affect_figure(runs: list[dict[str, Any]]) -> plt.Figure:
-    """The person's valence and engagement after each scenario, per robot (mean over seeds, range as a band)."""
-    df = metrics_frame(runs)
-    order = list(dict.fromkeys(df["scenario"]))
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for ax, col, lim in ((axes[0], "valence", (-1.05, 1.05)), (axes[1], "engagement", (-0.05, 1.05))):
-        for label, g in df.groupby("label", sort=False):
-            stats = g.groupby("scenario")[col].agg(["mean", "min", "max"]).reindex(order)
-            x = range(len(order))
-            ax.plot(x, stats["mean"], marker="o", label=label)
-            ax.fill_between(x, stats["min"], stats["max"], alpha=0.15)
-        ax.set_xticks(range(len(order)), order)
-        ax.set_ylim(*lim)
-        ax.set_xlabel("scenario")
-        ax.set_ylabel(col)
-        ax.grid(alpha=0.3)
-    axes[0].axhline(0, color="k", lw=0.5)
-    axes[0].set_title("valence after the robot's answer")
-    axes[1].set_title("engagement (willingness to keep talking)")
-    axes[1].legend(fontsize=8, loc="lower left")
-    fig.tight_layout()
-    return fig
-
-
-def ablation_figure(runs: list[dict[str, Any]]) -> plt.Figure:
-    """Intended meaning read, emotion read and needed facts recalled per scenario, for each robot/ablation."""
-    df = metrics_frame(runs)
-    for col in ("meaning_read", "emotion_read"):
-        df[col] = df[col].astype(float)
-    order = list(dict.fromkeys(df["scenario"]))
-    labels = list(dict.fromkeys(df["label"]))
-    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8), sharey=True)
-    width = 0.8 / max(1, len(labels))
-    for ax, col, title in ((axes[0], "meaning_read", "intended meaning read"),
-                           (axes[1], "emotion_read", "emotion read"),
-                           (axes[2], "facts_recalled", "needed facts recalled")):
-        for k, label in enumerate(labels):
-            vals = df[df["label"] == label].groupby("scenario")[col].mean().reindex(order)
-            ax.bar([i + k * width for i in range(len(order))], vals.fillna(0.0), width, label=label)
-        ax.set_xticks([i + width * (len(labels) - 1) / 2 for i in range(len(order))], order)
-        ax.set_title(title)
-        ax.set_ylim(0, 1.05)
-        ax.grid(axis="y", alpha=0.3)
-    axes[0].set_ylabel("rate (mean over seeds)")
-    axes[2].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    fig.suptitle(f"{first['title']}\n{person}: [{first['percept']['cues']}] \u201c{first['percept']['utterance']}\u201d"
+                 f"\nGrey {COMPOSED_MARK.strip()}: text the pipeline wrote, not the LLM. Bottom row: the paper's answer.",
+                 fontsize=10)
     fig.tight_layout()
     return fig
 
 
 def actions_figure(runs: list[dict[str, Any]]) -> plt.Figure:
-    """How often each robot chose each action (all scenarios and seeds)."""
-    df = metrics_frame(runs)
+    """How often each robot chose each action (all scenarios and seeds; n turns per robot in the labels)."""
+    rows = [{"label": label, "action": (t["step"].get("action") or {}).get("name", "speak_only")}
+            for label, members in group_runs(runs).items() for r in members for t in r["trace"]]
+    df = pd.DataFrame(rows)
     counts = df.groupby(["label", "action"]).size().unstack(fill_value=0)
     counts = counts.reindex(list(dict.fromkeys(df["label"])))
     fig, ax = plt.subplots(figsize=(10, 0.6 + 0.55 * len(counts)))
@@ -207,9 +205,9 @@ def actions_figure(runs: list[dict[str, Any]]) -> plt.Figure:
     for k, action in enumerate(counts.columns):
         ax.barh(range(len(counts)), counts[action], left=left, label=action, color=cmap(k % 20))
         left = [a + b for a, b in zip(left, counts[action])]
-    ax.set_yticks(range(len(counts)), counts.index)
+    ax.set_yticks(range(len(counts)), [f"{lab} (n={int(t)})" for lab, t in zip(counts.index, counts.sum(axis=1))])
     ax.invert_yaxis()
-    ax.set_xlabel("turns")
+    ax.set_xlabel("turns (seeds x scenarios)")
     ax.legend(fontsize=8, ncol=2, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     ax.set_title("actions chosen per robot")
     fig.tight_layout()
@@ -260,7 +258,13 @@ def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
     """``figures/README.md``: every figure, its caption, the notebook and the runs (backend, model, git SHA)."""
     lines = ["# Figures", "",
              "Written by the figure notebooks (`notebooks/1x_fig_*.ipynb`) from run folders only; do not edit by "
-             "hand. Each entry names the runs that made it, with their backend, model and git commit.", ""]
+             "hand. Each entry names the runs that made it, with their backend, model and git commit.", "",
+             "Outcome metrics read only what the person observes (the robot's speech, its action and arguments, the "
+             "arm's success); the robot's own readings are a separate figure labelled INTERNAL. Every number is a "
+             "mean with a 95 % bootstrap interval over seeds x scenarios, with n. In the scenario figures, grey "
+             "text marked [composed from structure] was written by the pipeline, not the LLM, and the paper's own "
+             "answer is shown beneath each robot's. The claims of the paper and their verdicts: `claims.md`; every "
+             "metric with its interval: `metrics_summary.md`.", ""]
     models = sorted({f"{r['backend']}: {r['model']}" for e in manifest.values() for r in e["runs"]})
     if models:
         lines += ["Models that made these figures: " + "; ".join(models) + ".", ""]

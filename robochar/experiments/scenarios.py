@@ -66,10 +66,16 @@ class TimeSpec(_Strict):
 
 
 class NeededFact(_Strict):
-    """A memory fact a good answer needs, with the keywords that show it was recalled."""
+    """A fact of the story a good answer uses, with the keywords that show it in the speech or the action.
+
+    ``sources`` names where the story states the fact: seed memory ids and/or ``background``. A keyword of the fact
+    must not occur in any other seed memory, in the background (unless the background is a source) or in any of the
+    person's utterances and cues (``tests/test_judge_gold.py``), so a hit is evidence of this fact and nothing else.
+    """
 
     fact: str = Field(min_length=1)
     keywords: list[str] = Field(min_length=1)
+    sources: list[str] = Field(default_factory=list)
 
 
 class Gold(_Strict):
@@ -84,6 +90,7 @@ class Gold(_Strict):
     meaning_keywords: list[str] = Field(min_length=1)
     misreading_keywords: list[str] = Field(default_factory=list)
     needed_facts: list[NeededFact] = Field(default_factory=list)
+    sarcasm: bool = False  # the words say the opposite of what is meant (as in data/perception/appendix_cues.yaml)
 
     @field_validator("literal_meaning", "intended_meaning", "emotion")
     @classmethod

@@ -29,7 +29,10 @@ PAPER_ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "none"), ("caleb"
 INTERACTION_NOTEBOOK = "notebooks/02_interaction.ipynb"
 FIGURE_NOTEBOOKS = ("notebooks/10_fig_table1.ipynb", "notebooks/11_fig_scenarios.ipynb",
                     "notebooks/12_fig_affect.ipynb", "notebooks/13_fig_ablation.ipynb",
-                    "notebooks/14_fig_actions.ipynb")
+                    "notebooks/14_fig_actions.ipynb", "notebooks/15_fig_claims.ipynb")
+#: Seeds of a sweep unless given (``make paper``): every metric is a mean with a 95 % interval over seeds x scenarios.
+DEFAULT_SEEDS = (0, 1, 2)
+SUMMARY_FILE = "summary.md"
 KERNEL = "robochar"
 EXECUTED_DIR = "_notebooks"
 
@@ -42,7 +45,7 @@ class SweepConfig:
         robots: Robot names or profile files; an entry may carry its ablation (``"caleb+no_memory"``). ``None``: the
             paper's five robots (unless ``ablations`` is given, then adam, bella, caleb).
         ablations: Ablations crossed with every robot (``None``: each robot's own, default ``none``).
-        seeds: Seeds crossed with the grid.
+        seeds: Seeds crossed with the grid (default :data:`DEFAULT_SEEDS`, three).
         backends: LLM backends crossed with the grid.
         model, base_url: Passed to every run.
         scenario_file: The scenario file of every run.
@@ -63,7 +66,7 @@ class SweepConfig:
 
     robots: list[str] | None = None
     ablations: list[str] | None = None
-    seeds: list[int] = field(default_factory=lambda: [0])
+    seeds: list[int] = field(default_factory=lambda: list(DEFAULT_SEEDS))
     backends: list[str] = field(default_factory=lambda: ["local"])
     model: str | None = None
     base_url: str | None = None
@@ -188,11 +191,28 @@ def record_runs(runs: list[RunConfig], dest: str | Path) -> list[Path]:
     return out
 
 
+def sweep_summary(cfg: SweepConfig) -> Path | None:
+    """``<runs_dir>/summary.md``: every metric of the grid's finished runs, per robot and backend, as mean with a
+    95 % bootstrap interval over seeds x scenarios (outcomes per variant, then internal diagnostics)."""
+    from robochar.experiments.metrics import default_embedder, metrics_frame
+    from robochar.experiments.stats import summarise, summary_markdown
+
+    dirs = [Path(rc.run_dir) for rc in grid(cfg) if rf.is_finished(Path(rc.run_dir))]
+    if not dirs:
+        return None
+    runs = [rf.load_run(d) for d in dirs]
+    frame = metrics_frame(runs, default_embedder())
+    path = resolve_path(cfg.runs_dir) / SUMMARY_FILE
+    path.write_text(summary_markdown(summarise(frame), f"Sweep summary ({len(runs)} runs)"), encoding="utf-8")
+    return path
+
+
 def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
-    """Run the grid (skipping finished runs), then the figure notebooks.
+    """Run the grid (skipping finished runs), write the sweep summary, then run the figure notebooks.
 
     Returns:
-        ``{"done": [run ids], "skipped": [...], "failed": {run id: error}, "figures": [...], "seconds": float}``.
+        ``{"done": [run ids], "skipped": [...], "failed": {run id: error}, "summary": path or None,
+        "figures": [...], "seconds": float}``.
     """
     t0 = time.perf_counter()
     todo, skip = plan(cfg)
@@ -211,6 +231,7 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
         else:
             failed[run_id] = ("".join(traceback.format_exception_only(type(exc), exc)).strip() if exc else
                               "notebook finished without a finished run folder")
+    summary = sweep_summary(cfg)
     figures = []
     if cfg.figures:
         for nb in FIGURE_NOTEBOOKS:
@@ -219,4 +240,4 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
                              cfg.kernel)
             figures.append(out)
     return {"done": sorted(done), "skipped": sorted(Path(r.run_dir).name for r in skip), "failed": failed,
-            "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}
+            "summary": None if summary is None else str(summary), "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}
