@@ -26,6 +26,7 @@ def test_verdict_rule():
     assert verdict(ci(0.2, 0, 0.4, 3), ci(0.9, 0.7, 1, 3)) == "fails"
     assert verdict(ci(0.7, 0.3, 1, 3), ci(0.3, 0, 0.6, 3)) == "inconclusive"  # intervals overlap
     assert verdict(ci(1, 1, 1, 1), ci(0, 0, 0, 3)) == "inconclusive"  # n < 2
+    assert verdict(ci(0, 0, 0, 3), ci(-1, -1, -1, 3)) == "holds"  # saying nothing beats a misreading
 
 
 def fake_run(robot: str, ablation: str, seed: int, speech_iii: str, action: str = "slide_plate") -> dict:

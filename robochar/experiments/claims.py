@@ -10,9 +10,10 @@ intervals (:func:`robochar.experiments.stats.bootstrap_ci`). The verdict rule (:
 Claims (A vs B), per backend and per variant (as it ran, LLM-written share, structure-only reference):
 
 1. ``curved`` (Scenario IV): the speech of the full robots (with memory) reads "curved" as the exam's grading
-   curve (``meaning_shown``) vs the memoryless robot.
-2. ``sarcasm`` (Scenario III): the full robots answer "That went so well." as the sarcasm it is (``meaning_shown``,
-   a misreading counts against) vs the robot without emotion.
+   curve vs the memoryless robot; measured by ``meaning_value`` (+1 the meaning shown, -1 a misreading such as
+   dating or rejection, 0 neither), so a robot that says nothing about it beats one that misreads it.
+2. ``sarcasm`` (Scenario III): the full robots answer "That went so well." as the sarcasm it is vs the robot
+   without emotion; ``meaning_value`` (celebrating the "success" is -1).
 3. ``student_id`` (Scenario II): the full robots remind Ella of her student ID (the student-ID fact shows in the
    speech or the action's arguments) vs the memoryless robot.
 4. ``personality_actions``: two different personalities (full robots) choose different actions (name and
@@ -49,10 +50,11 @@ class Claim:
 
 CLAIMS = (
     Claim("curved", "The robot with memory reads \"curved\" as the exam's grading curve; the memoryless one does "
-          "not (Scenario IV).", "full robots", "no memory", "IV: intended meaning shown in the speech"),
+          "not (Scenario IV).", "full robots", "no memory",
+          "IV: meaning value of the speech (+1 shown, -1 misread, 0 neither)"),
     Claim("sarcasm", "The emotional robot answers \"That went so well.\" as the sarcasm it is; the one without "
           "emotion does not (Scenario III).", "full robots", "no emotion",
-          "III: intended meaning shown in the speech (a misreading counts against)"),
+          "III: meaning value of the speech (+1 shown, -1 misread, 0 neither)"),
     Claim("student_id", "The robot with memory reminds Ella of her student ID (Scenario II).", "full robots",
           "no memory", "II: the student-ID fact in the speech or the action's arguments"),
     Claim("personality_actions", "The three personalities choose different actions.", "between personalities",
@@ -97,8 +99,8 @@ def _fact_used(s: dict[str, Any], variant: str, needle: str) -> bool | None:
 
 
 _GROUP_VALUE: dict[str, tuple[str, str, str, Callable[[dict, str], Any]]] = {
-    "curved": ("IV", "none", "no_memory", lambda s, v: (s.get(v) or {}).get("meaning_shown")),
-    "sarcasm": ("III", "none", "no_emotion", lambda s, v: (s.get(v) or {}).get("meaning_shown")),
+    "curved": ("IV", "none", "no_memory", lambda s, v: (s.get(v) or {}).get("meaning_value")),
+    "sarcasm": ("III", "none", "no_emotion", lambda s, v: (s.get(v) or {}).get("meaning_value")),
     "student_id": ("II", "none", "no_memory", lambda s, v: _fact_used(s, v, "student ID")),
 }
 

@@ -132,7 +132,7 @@ def _panel_texts(row: dict[str, Any], ref: Any = None) -> dict[str, str]:
         paper = f"{ref.action.name}({ref_args})\n\u201c{ref.speech}\u201d\n[{ref.reaction_cues}] ({ref.direction})"
     return {"thought": _marked(whole_words(step.get("thought") or ""), prov["thought"]),
             "action": f"{action.get('name', '')}({args}){arm_note}",
-            "speech": _marked(f"\u201c{step.get('speech') or ''}\u201d", prov["speech"]),
+            "speech": _marked(f"\u201c{whole_words(step.get('speech') or '')}\u201d", prov["speech"]),
             "reaction": f"[{human['cues']}] {said_mark}\u201c{said}\u201d\nvalence {st['valence']:+.2f}, "
                         f"engagement {st['engagement']:.2f}",
             "paper": paper}

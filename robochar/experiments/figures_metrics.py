@@ -13,7 +13,8 @@ import pandas as pd
 
 from robochar.experiments.stats import VARIANT_LABELS, VARIANTS, StatsConfig, bootstrap_ci
 
-OUTCOME_PANELS = (("meaning_shown", "intended meaning shown"), ("emotion_acknowledged", "emotion acknowledged"),
+OUTCOME_PANELS = (("meaning_shown", "intended meaning shown"), ("misread", "misreading (counts against)"),
+                  ("emotion_acknowledged", "emotion acknowledged"),
                   ("facts_used", "needed facts used"), ("action_fit", "action fit"))
 INTERNAL_PANELS = (("emotion_read", "perceived emotion = gold"), ("meaning_read", "appraisal's meaning = gold"),
                    ("facts_retrieved", "needed facts retrieved"))
@@ -129,9 +130,10 @@ def claims_figure(rows: list[dict[str, Any]]) -> plt.Figure:
                 ax.text(c["hi"] + 0.01, i + off, f"n={c['n']}", va="center", fontsize=6)
             ticks.append(f"{VARIANT_LABELS[r['variant']]}: {r['verdict']}")
         ax.set_yticks(range(len(group)), ticks, fontsize=8)
-        ax.set_xlim(-0.05, 1.15)
+        ax.set_xlim(-1.1 if cid in ("curved", "sarcasm") else -0.05, 1.15)
         ax.grid(axis="x", alpha=0.3)
-        ax.set_title(f"{group[0]['text']} [{backend}]  (o = A, s = B)", fontsize=8.5)
+        ax.set_title(f"{group[0]['text']} [{backend}]\no A = {group[0]['a_label']}, \u25a0 B = {group[0]['b_label']}; "
+                     f"{group[0]['measure']}", fontsize=8)
     axes[-1, 0].set_xlabel("rate / distance: mean with 95 % bootstrap CI")
     fig.tight_layout()
     return fig

@@ -59,6 +59,7 @@ def _variant(o: dict[str, Any] | None, arm_success: bool | None) -> dict[str, An
         return None
     done = None if arm_success is None else (o["action_fit"] if arm_success else 0.0)
     return {"meaning_shown": o["meaning_shown"], "misread": bool(o["misread_hits"]),
+            "meaning_value": -1.0 if o["misread_hits"] else float(o["meaning_shown"]),
             "emotion_acknowledged": o["emotion_acknowledged"], "facts_used": o["facts_used_rate"],
             "action_fit": o["action_fit"], "action_done": done, "score": o["score"],
             "meaning_margin": o["meaning_margin"], "meaning_hits": o["meaning_hits"],

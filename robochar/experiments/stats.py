@@ -52,13 +52,14 @@ def bootstrap_ci(values: Iterable[Any], config: StatsConfig = StatsConfig()) -> 
 
 def fmt(ci: dict[str, Any], digits: int = 2) -> str:
     """``0.67 [0.33, 1.00] (n=3)``, or ``n/a (n=0)``."""
-    if not ci or ci.get("mean") is None:
+    mean = (ci or {}).get("mean")
+    if mean is None or (isinstance(mean, float) and np.isnan(mean)):
         return "n/a (n=0)"
     return f"{ci['mean']:.{digits}f} [{ci['lo']:.{digits}f}, {ci['hi']:.{digits}f}] (n={ci['n']})"
 
 
 #: Outcome columns of the metrics frame (observable), then internal diagnostics.
-OUTCOME_METRICS = ("meaning_shown", "misread", "emotion_acknowledged", "facts_used", "action_fit", "action_done",
+OUTCOME_METRICS = ("meaning_shown", "misread", "meaning_value", "emotion_acknowledged", "facts_used", "action_fit", "action_done",
                    "score")
 INTERNAL_METRICS = ("emotion_read", "meaning_read", "facts_retrieved")
 VARIANTS = ("ran", "llm_written", "structure_only")
