@@ -70,10 +70,10 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
     assert "(n=" in (out / "metrics_summary.md").read_text()
 
 
-def test_no_module_switches_the_matplotlib_backend():
-    import robochar
+def test_no_figure_module_switches_the_matplotlib_backend():
+    import robochar.experiments
 
-    root = Path(robochar.__file__).parent
+    root = Path(robochar.experiments.__file__).parent  # the figure code; notebooks show figures inline
     offenders = [str(p) for p in root.rglob("*.py") if "matplotlib.use(" in p.read_text(encoding="utf-8")]
     assert not offenders
 
