@@ -75,7 +75,7 @@ def test_sweep_replays_and_resumes(recorded, tmp_path, capsys):
     assert [Path(r.run_dir).name for r in todo] == [broken.name]
     third = run_sweep(SweepConfig(**{**cfg.__dict__, "workers": 1}))
     assert third["done"] == [broken.name] and third["skipped"] == [first["done"][1]]
-    assert load_run(broken)["metrics"]["scenarios"]["I"]["valence"] is not None
+    assert load_run(broken)["metrics"]["scenarios"]["I"]["human"]["valence"] is not None
 
     assert cli_main(["--robots", "adam", "--backends", "replay", "--runs-dir", str(tmp_path / "runs"),
                      "--scenarios", "I", "--seeds", "0", "--dry-run"]) == 0

@@ -103,9 +103,9 @@ def interaction() -> None:
                       "    \"valence\": t[\"human\"][\"state\"][\"valence\"], \"engagement\": t[\"human\"][\"state\"][\"engagement\"],\n"
                       "} for t in run[\"trace\"]])"),
         new_markdown_cell("## Metrics (also in `metrics.json`)"),
-        new_code_cell("import json\n\nprint(json.dumps(run[\"metrics\"][\"summary\"], indent=2))\n"
-                      "pd.DataFrame(run[\"metrics\"][\"scenarios\"]).T[[\"meaning_read\", \"emotion_read\", "
-                      "\"facts_recalled\", \"valence\", \"engagement\", \"action\", \"llm_calls\", \"llm_seconds\"]]"),
+        new_code_cell("import json\n\nfrom robochar.experiments.metrics import scenario_table\n\n"
+                      "print(json.dumps(run[\"metrics\"][\"summary\"], indent=2))\n"
+                      "scenario_table(run[\"metrics\"])"),
     ], "02_interaction.ipynb")
 
 

@@ -22,7 +22,8 @@ from robochar.experiments.scenarios import ScenarioFile
 from robochar.experiments.stats import OUTCOME_METRICS, VARIANTS, StatsConfig, bootstrap_ci
 
 __all__ = ["Embedder", "Internal", "JUDGE_VERSION", "JudgeConfig", "Judgement", "Outcome", "RobotTurn",
-           "compute_run_metrics", "default_embedder", "judge_turn", "metrics_frame", "run_metrics", "scenario_file_of"]
+           "compute_run_metrics", "default_embedder", "judge_turn", "metrics_frame", "run_metrics", "scenario_file_of",
+           "scenario_table"]
 
 #: Version of the judgement/metrics format (metrics.json ``judge_version``); older files are recomputed.
 JUDGE_VERSION = 2
@@ -193,6 +194,28 @@ def run_metrics(run: dict[str, Any], embedder: Embedder | None = None) -> dict[s
     use = embedder if run["config"].get("judge_embeddings", True) else None
     return compute_run_metrics(run["trace"], run.get("reflections"), {k: m.get(k) for k in keep if k in m},
                                sfile=scenario_file_of(run), embedder=use)
+
+
+def scenario_table(metrics: dict[str, Any]) -> Any:
+    """One run's per-scenario metrics as a DataFrame (what ``02_interaction`` shows): the outcome as it ran, the
+    LLM-written and structure-only scores, the internal diagnostics, the speech's provenance, Ella's state, cost."""
+    import pandas as pd
+
+    rows = {}
+    for sid, s in metrics["scenarios"].items():
+        ran = s.get("ran") or {}
+        rows[sid] = {"action": s.get("action"), "arm_success": s.get("arm_success"),
+                     **{m: ran.get(m) for m in ("meaning_shown", "misread", "emotion_acknowledged", "facts_used",
+                                                "action_fit", "score")},
+                     "llm_written.score": (s.get("llm_written") or {}).get("score"),
+                     "structure_only.score": (s.get("structure_only") or {}).get("score"),
+                     **{f"internal.{k}": (s.get("internal") or {}).get(k)
+                        for k in ("emotion_read", "meaning_read", "facts_retrieved")},
+                     "speech provenance": (s.get("provenance") or {}).get("speech"),
+                     "valence": (s.get("human") or {}).get("valence"),
+                     "engagement": (s.get("human") or {}).get("engagement"),
+                     "llm_calls": s.get("llm_calls"), "llm_seconds": s.get("llm_seconds")}
+    return pd.DataFrame(rows).T
 
 
 def metrics_frame(runs: list[dict[str, Any]], embedder: Embedder | None = None) -> Any:
