@@ -1,5 +1,6 @@
 # Phrases the character composes its speech and thought from when the LLM's text fails validation (it echoes the
-# prompt's instructions, is JSON debris, or is too short to be an answer). Used by robochar.expression.
+# prompt's instructions, is JSON debris, or is too short to be an answer), and every turn for the structure-only
+# reference robot. One set for every robot: without emotion the "neutral" opener is used. Used by robochar.expression.
 # Fields in {braces}: {speaker}, {drink}, {object}, {style}, {times} (the action's arguments, in words).
 version: 1
 
@@ -30,20 +31,26 @@ actions:
   pick_and_place: ["Let me move the {object} for you."]
   hand_over: ["Here, take the {object}."]
   serve_dish: ["Dinner's ready. Eat something first."]
-  slide_plate: ["Here, this is for you."]
+  slide_plate: ["Here, the {object} is for you."]
   offer_flower: ["This flower is for you."]
   hold_up: ["Look what I have here."]
   open_cabinet: ["Let's see what's in the cabinet."]
   stir_pot: ["Dinner is on its way."]
   raise_spatula: ["I'll have something good ready for you."]
-  tap_counter: ["Noted."]
+  tap_counter: ["I'm listening."]
   block_door: ["Wait a second before you go."]
   wave: ["See you soon!"]
   dance: ["This calls for a celebration!"]
 
-# The emotionless ablation speaks in procedural status messages (the paper's emotionless robot).
-literal:
-  opener: "Statement received."
-  actions:
-    speak_only: "Acknowledged. Awaiting next input."
-    default: "Executing {action}."
+# The simulated person's line when the LLM's words for her stay unusable after the repairs (robochar.experiments.
+# human_words.compose_words, marked utterance_provenance: composed). Keyed by the kind of her reaction: the robot
+# showed it misread her, annoyed her, her valence fell, stayed or rose (better/same, when she was down or up).
+# Written generically for any person, not from the paper's transcripts.
+reactions:
+  misread: ["Wait, no. That's not what I meant at all."]
+  annoyed: ["Seriously? Forget it."]
+  worse: ["Okay. Whatever."]
+  same_down: ["Yeah. I guess."]
+  same_up: ["Yeah, okay."]
+  better_down: ["Thanks. That actually helps a bit."]
+  better_up: ["Ha, yes! Thank you!"]

@@ -317,25 +317,24 @@ class RankConfig:
         candidates: Actions offered (speak_only is always added).
         jitter: Uniform noise on each score from the character's seeded RNG (the paper's non-determinism).
         secondary_intent: Weight of an action's other intents after its best one.
-        literal_desires: Intent desires of the emotionless ablation (task focus).
         meal_nourish: Baseline desire to feed the person.
     """
 
     candidates: int = 5
     jitter: float = 0.05
     secondary_intent: float = 0.1
-    literal_desires: dict = field(default_factory=lambda: {"practical": 1.0, "nourish": 0.7, "acknowledge": 0.8})
     meal_nourish: float = 0.3
 
 
 def intent_desires(appraisal, emotion, traits: dict[str, float], config: RankConfig = RankConfig()) -> dict[str, float]:
-    """How much the character wants each intent now, from the appraisal, the emotion (None: the emotionless
-    ablation, task focus) and traits in [0, 1]."""
-    if emotion is None:
-        return dict(config.literal_desires)
+    """How much the character wants each intent now, from the appraisal, the emotion and traits in [0, 1].
+
+    The emotionless ablation (``emotion`` None) uses the same formulas without their affect terms: its appraisal
+    has no perceived valence (0) and there is no concern or amusement; urgency and traits still count.
+    """
     hv, t = appraisal.human_valence, traits
-    amusement = emotion.candidates.get("amusement", 0.0)
-    concern = emotion.candidates.get("concern", 0.0)
+    amusement = emotion.candidates.get("amusement", 0.0) if emotion is not None else 0.0
+    concern = emotion.candidates.get("concern", 0.0) if emotion is not None else 0.0
     return {
         "comfort": max(0.0, -hv) * (0.5 + 0.5 * t["agreeableness"]) + 0.5 * concern,
         "nourish": config.meal_nourish + 0.3 * max(0.0, -hv),

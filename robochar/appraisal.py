@@ -4,8 +4,9 @@ The LLM answers a closed-choice schema built per turn (:func:`make_appraisal_sch
 numbers, the human's emotion restricted to perception's top candidates, memory ids restricted to the ids actually
 retrieved. Its levels are mapped to numbers and blended with priors computed from perception
 (:class:`AppraisalConfig.prior_weight`): the robot's goal is the person's wellbeing, so goal congruence leans on the
-perceived valence; sarcasm and the word/cue mismatch are perception's, never the LLM's. With ``literal=True`` (the
-emotionless ablation) there are no perception features, no emotion field and the intended meaning is the literal one.
+perceived valence; sarcasm and the word/cue mismatch are perception's, never the LLM's. With ``emotion=False`` (the
+emotionless ablation) there are no perception features and no emotion field; the prompt is the same template without
+the perception, mood and emotion parts, and the LLM still reads the intended meaning (from the words alone).
 If the LLM still fails after its repairs, :func:`fallback_appraisal` builds the appraisal from the priors alone and
 the reason is kept in ``notes``.
 """
@@ -65,8 +66,8 @@ class Appraisal:
         controllability: How much the robot can change it.
         urgency: How soon it must act.
         norm_compatibility: [-1, 1], whether the event fits social norms.
-        human_emotion: The person's perceived emotion (None in the literal ablation).
-        human_valence: [-1, 1], from perception (0 in the literal ablation).
+        human_emotion: The person's perceived emotion (None in the emotionless ablation).
+        human_valence: [-1, 1], from perception (0 in the emotionless ablation).
         incongruity: Word/cue incongruity from perception (sarcasm, teasing), drives amusement.
         sarcasm: Perception read the words as sarcastic.
         literal_meaning: What the words say.
@@ -127,23 +128,22 @@ def _literal(values) -> object:
     return Literal[tuple(values)]  # type: ignore[valid-type]
 
 
-def make_appraisal_schema(emotion_candidates: list[str] | None, memory_ids: list[str], literal: bool = False,
+def make_appraisal_schema(emotion_candidates: list[str] | None, memory_ids: list[str], emotion: bool = True,
                           config: AppraisalConfig = AppraisalConfig()) -> type[BaseModel]:
     """The reply schema of one appraisal call.
 
     Args:
-        emotion_candidates: Allowed values of ``human_emotion`` (perception's top candidates); ignored if literal.
+        emotion_candidates: Allowed values of ``human_emotion`` (perception's top candidates); ignored without emotion.
         memory_ids: Ids of the retrieved memories; ``memory_ids_used`` may only name these.
-        literal: The emotionless ablation: no ``intended_meaning`` and no ``human_emotion``.
+        emotion: False for the emotionless ablation: no ``human_emotion`` field (nothing else differs).
         config: Bounds of the meaning strings.
 
     Returns:
         A pydantic model class (closed choices, bounded strings and arrays).
     """
     text = (str, Field(min_length=1, max_length=config.max_meaning_chars))
-    fields: dict = {"literal_meaning": text}
-    if not literal:
-        fields["intended_meaning"] = text
+    fields: dict = {"literal_meaning": text, "intended_meaning": text}
+    if emotion:
         if not emotion_candidates:
             raise ValueError("make_appraisal_schema: emotion_candidates must name at least one emotion")
         fields["human_emotion"] = (_literal(emotion_candidates), ...)
@@ -157,7 +157,7 @@ def make_appraisal_schema(emotion_candidates: list[str] | None, memory_ids: list
 
 
 def perception_priors(features: PerceptionFeatures | None) -> dict:
-    """Deterministic anchors from perception (empty in the literal ablation)."""
+    """Deterministic anchors from perception (empty in the emotionless ablation)."""
     if features is None:
         return {}
     v, arousal = features.valence, features.arousal
@@ -195,8 +195,7 @@ def build_appraisal(reply: BaseModel, features: PerceptionFeatures | None, memor
         incongruity=min(1.0, max(features.sarcasm_score, features.mismatch)) if features is not None else 0.0,
         sarcasm=bool(features.sarcasm) if features is not None else False,
         literal_meaning=literal_meaning,
-        intended_meaning=(r.get("intended_meaning", literal_meaning).strip() if features is not None
-                          else literal_meaning),
+        intended_meaning=r.get("intended_meaning", literal_meaning).strip(),
         memory_ids=list(dict.fromkeys(used)),
         source="llm",
         llm_levels={k: v for k, v in r.items() if k not in ("literal_meaning", "intended_meaning")},
@@ -225,10 +224,14 @@ def fallback_appraisal(utterance: str, features: PerceptionFeatures | None, reas
 
 
 def appraisal_messages(*, profile_text: str, percept_text: str, perception_text: str, memories_text: str,
-                       mood_text: str, candidates: list[str] | None, literal: bool, note: str = "") -> list:
-    """System + human messages of the appraisal call (templates ``appraisal_system*`` and ``appraisal*``)."""
-    suffix = "_literal" if literal else ""
-    system = render("appraisal_system" + suffix, profile=profile_text)
-    human = render("appraisal" + suffix, percept=percept_text, perception=perception_text, memories=memories_text,
-                   mood=mood_text, candidates=", ".join(candidates or []), note=note)
+                       mood_text: str, candidates: list[str] | None, emotion: bool = True, note: str = "") -> list:
+    """System + human messages of the appraisal call (templates ``appraisal_system`` and ``appraisal``; without
+    emotion the perception, mood and emotion-field parts are left out, nothing else changes)."""
+    system = render("appraisal_system", profile=profile_text)
+    parts = {"perception": "", "mood": "", "emotion_field": ""}
+    if emotion:
+        parts = {"perception": render("appraisal_perception", perception=perception_text),
+                 "mood": render("appraisal_mood", mood=mood_text),
+                 "emotion_field": render("appraisal_emotion_field", candidates=", ".join(candidates or []))}
+    human = render("appraisal", percept=percept_text, memories=memories_text, note=note, **parts)
     return [SystemMessage(content=system), HumanMessage(content=human)]

@@ -2,8 +2,14 @@
 
 perceive (no LLM) -> retrieve memories -> appraise (LLM call 1) -> emotion and mood (no LLM) -> rank the actions the
 scene allows -> choose action, speech and thought (LLM call 2) -> validate -> motion parameters -> store the episode.
-Ablations (combinable): ``memory=False`` never touches the store; ``emotion=False`` skips perception and affect and
-reads the words literally; ``personality=False`` uses the neutral profile.
+Ablations (combinable), each differing from the full robot only by the stage it turns off: ``memory=False`` never
+touches the store; ``emotion=False`` never builds perception (no cues in what the robot perceives, no perceived
+emotion or valence, no emotion, no mood) but uses the same prompts, the same action ranking (minus its affect terms)
+and the same composed fallback texts; ``personality=False`` uses the neutral profile.
+
+Every text field of the trace carries its provenance (``StepTrace.provenance``: ``llm``, ``composed``, ``fallback``
+or ``none``), and every turn also records what the pipeline composes from structure alone
+(``StepTrace.structure_only``: the "structure only" reference robot, same action, every LLM text discarded).
 
 Example:
     >>> ch = Character(load_personality("Caleb"), llm, memory=store, seed=0)        # doctest: +SKIP
@@ -43,7 +49,8 @@ from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, m
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
-from robochar.expression import TextGuardConfig, compose_speech, compose_thought, meaning_from_perception, unusable_reason
+from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, cut_at_word,
+                                 unusable_reason)
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 
@@ -62,7 +69,7 @@ class CharacterConfig:
 
     Attributes:
         memory: Retrieve and store memories (False: the store is never touched).
-        emotion: Perceive cues and feel (False: literal reading, no perception features, no emotion, no mood).
+        emotion: Perceive cues and feel (False: no perception features, no cues in prompts, no emotion, no mood).
         personality: Use the given profile (False: the neutral profile).
         retrieve_k: Memories retrieved per turn.
         max_memory_chars: Characters of memory text per memory in prompts.
@@ -212,7 +219,6 @@ class Character:
         cfg = self.config
         percept, flags, notes = self._screen(percept)
         call_index = len(self.llm.calls)
-        literal = not cfg.emotion
         now = percept.time
 
         features = None
@@ -236,32 +242,32 @@ class Character:
         memories_text = self._memories_text(retrieved)
 
         # ---- appraisal (LLM call 1)
-        if literal:
-            percept_text = f'{percept.speaker} ({percept.location}, {percept.time}): "{percept.utterance}"'
-            profile_text = "Big Five: " + ", ".join(f"{k} {v}" for k, v in self.profile.traits.as_labels().items())
-        else:
-            percept_text = f"{percept.describe()} ({percept.location}, {percept.time})"
-            profile_text = self._profile_text()
+        percept_text = f"{self._percept_text(percept)} ({percept.location}, {percept.time})"
+        profile_text = self._profile_text()
         note = self._note("appraisal", flags, percept.speaker)
         candidates = [n for n, _ in features.top(cfg.perception.top_k)] if features else None
         mood_text = self._mood_text(mood_before)
-        schema = make_appraisal_schema(candidates, memory_ids, literal, cfg.appraisal)
+        schema = make_appraisal_schema(candidates, memory_ids, emotion=cfg.emotion, config=cfg.appraisal)
         messages = appraisal_messages(profile_text=profile_text, percept_text=percept_text,
                                       perception_text=features.summary() if features else "",
                                       memories_text=memories_text, mood_text=mood_text, candidates=candidates,
-                                      literal=literal, note=note)
+                                      emotion=cfg.emotion, note=note)
         try:
             reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
             appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
         except LLMOutputError as err:
             appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
             notes += appraisal.notes
-        if features is not None:
+        # The structure-only meaning: perception's emotion and sarcasm flag (or the words at face value), no LLM text.
+        so_meaning = compose_meaning(percept.speaker, percept.utterance, appraisal.human_emotion, appraisal.sarcasm)
+        if appraisal.source == "fallback":
+            appraisal.intended_meaning, meaning_prov = so_meaning, "fallback"
+        else:
+            meaning_prov = "llm"
             bad = unusable_reason(appraisal.intended_meaning, _prompt_text(messages), MEANING_GUARD)
             if bad:
-                appraisal.intended_meaning = meaning_from_perception(percept.speaker, percept.utterance,
-                                                                     appraisal.human_emotion, appraisal.sarcasm)
-                notes.append(f"intended meaning read from perception: the LLM's {bad}")
+                appraisal.intended_meaning, meaning_prov = so_meaning, "composed"
+                notes.append(f"intended meaning composed from structure: the LLM's {bad}")
 
         # ---- emotion and mood (no LLM)
         emotion = mood_after = None
@@ -272,8 +278,10 @@ class Character:
 
         # ---- action, speech, thought (LLM call 2)
         ranked = self._rank(percept.scene_objects, appraisal, emotion)
-        choice, thought, speech = self._act(percept, appraisal, emotion, mood_after, memories_text, ranked,
-                                            profile_text, flags, notes)
+        choice, thought, speech, provenance, structure_only = self._act(
+            percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning)
+        provenance["intended_meaning"] = meaning_prov
+        structure_only["intended_meaning"] = so_meaning
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
 
         episode_id = None
@@ -295,7 +303,8 @@ class Character:
             seed=self.seed, percept=percept,
             flags=flags, perception=features, retrieved=retrieved, appraisal=appraisal, emotion=emotion,
             mood_before=mood_before, mood_after=mood_after, action_candidates=ranked, action=choice, motion=motion,
-            thought=thought, speech=speech, episode_id=episode_id, llm_calls=calls,
+            thought=thought, speech=speech, provenance=provenance, structure_only=structure_only,
+            episode_id=episode_id, llm_calls=calls,
             timing={"total_s": round(total, 6), "llm_s": round(llm_s, 6), "pipeline_s": round(total - llm_s, 6)},
             notes=notes,
         )
@@ -319,27 +328,34 @@ class Character:
 
     @staticmethod
     def _previous_valence(hits, speaker: str) -> float | None:
-        """The person's valence at the latest retrieved episode with them (their reaction if recorded)."""
+        """The person's valence at the latest retrieved episode with them, as the robot perceived it (their reaction's
+        if one was recorded)."""
         episodes = [h for h in hits if h.kind == "episodic" and h.metadata.get("speaker") == speaker]
         if not episodes:
             return None
         last = max(episodes, key=lambda h: float(h.metadata.get("time_hours", 0.0)))
-        value = last.metadata.get("reaction_valence", last.metadata.get("human_valence"))
+        meta = last.metadata
+        value = meta.get("reaction_valence") if meta.get("has_reaction") else meta.get("human_valence")
         return None if value is None else float(value)
 
-    def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes):
+    def _percept_text(self, percept: Percept) -> str:
+        """The percept as the robot perceives it: with its cues, or (emotion off) the words only."""
+        return percept.describe() if self.config.emotion else f'{percept.speaker}: "{percept.utterance}"'
+
+    def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes, so_meaning):
+        """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts)."""
         cfg, space = self.config, self.action_space
         names = [n for n, _ in ranked]
         scene = percept.scene_objects
-        suffix = "" if cfg.emotion else "_literal"
-        percept_text = percept.describe() if cfg.emotion else f'{percept.speaker}: "{percept.utterance}"'
-        system = render("action_system" + suffix, name=self.profile.name, profile=profile_text)
-        human = render("action" + suffix, percept=percept_text, note=self._note("action", flags, percept.speaker),
-                       appraisal=(appraisal.summary() if cfg.emotion
-                                  else f"Literal content: {appraisal.literal_meaning}"),
-                       emotion=emotion.describe() if emotion else "", mood=self._mood_text(mood),
+        system = render("action_system", name=self.profile.name, profile=profile_text)
+        affect = render("action_affect", emotion=emotion.describe() if emotion else "",
+                        mood=self._mood_text(mood)) if cfg.emotion else ""
+        human = render("action", percept=self._percept_text(percept), note=self._note("action", flags, percept.speaker),
+                       appraisal=appraisal.summary(), affect=affect,
+                       feel=render("action_feel").rstrip("\n") if cfg.emotion else "",
                        memories=memories_text, actions=space.describe(names, scene), speaker=percept.speaker)
         schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
+        failed = False
         try:
             reply = self.llm.call(stage="action", schema=schema,
                                   messages=[SystemMessage(content=system), HumanMessage(content=human)])
@@ -347,6 +363,7 @@ class Character:
             name, args = action.pop("name"), action
             thought, speech = reply.thought.strip(), reply.speech.strip()
         except LLMOutputError as err:
+            failed = True
             name, args, thought, speech = _salvage(err.raw_text)
             notes.append(f"action LLM reply invalid after repairs ({'; '.join(err.errors)}); salvaging raw text")
         try:
@@ -359,22 +376,29 @@ class Character:
                 reason = f"invalid action {name!r} with {args!r}: {err}"
                 choice = ActionChoice(FALLBACK_ACTION, {}, fallback_reason=reason)
                 notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
+        # The structure-only texts of this turn (a per-turn RNG, so composing them never shifts the ranking jitter).
+        rng = np.random.default_rng([self.seed, self.steps])
+        structure_only = {
+            "speech": cut_at_word(compose_speech(percept.speaker, emotion.name if emotion else None, choice.name,
+                                                 choice.args, rng), cfg.max_speech_chars),
+            "thought": cut_at_word(compose_thought(
+                percept.speaker, appraisal.human_emotion, appraisal.sarcasm, so_meaning,
+                emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
+                space.actions[choice.name].description, self._defining_trait()), cfg.max_thought_chars)}
         thought, speech = tidy_text(thought), tidy_text(speech)
         prompt = system + "\n" + human
-        bad = unusable_reason(speech, prompt)
-        if bad:
-            speech = compose_speech(percept.speaker, emotion.name if emotion else None, choice.name, choice.args,
-                                    self.rng, literal=not cfg.emotion)
-            notes.append(f"speech composed from structure: the LLM's {bad}")
-        bad = unusable_reason(thought, prompt)
-        if bad:
-            thought = compose_thought(
-                percept.speaker, appraisal.human_emotion, appraisal.sarcasm, appraisal.intended_meaning,
-                emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
-                space.actions[choice.name].description, self._defining_trait(), literal=not cfg.emotion,
-                literal_meaning=appraisal.literal_meaning)
-            notes.append(f"thought composed from structure: the LLM's {bad}")
-        return choice, thought[: cfg.max_thought_chars], speech[: cfg.max_speech_chars]
+        provenance = {}
+        for key, text in (("speech", speech), ("thought", thought)):
+            bad = unusable_reason(text, prompt)
+            if bad:
+                provenance[key] = "fallback" if failed else "composed"
+                notes.append(f"{key} composed from structure: the LLM's {bad}")
+            else:
+                provenance[key] = "llm"
+        speech = structure_only["speech"] if provenance["speech"] != "llm" else cut_at_word(speech, cfg.max_speech_chars)
+        thought = (structure_only["thought"] if provenance["thought"] != "llm"
+                   else cut_at_word(thought, cfg.max_thought_chars))
+        return choice, thought, speech, provenance, structure_only
 
     def _defining_trait(self) -> tuple[str, str] | None:
         """The trait furthest from Medium, as (trait, level label); None for an all-Medium (neutral) profile."""
@@ -393,23 +417,26 @@ class Character:
             location=percept.location)
 
     # ------------------------------------------------------------------------------------------------ after
-    def observe_reaction(self, trace: StepTrace, utterance: str, cues: str = "", valence: float | None = None) -> None:
-        """Store the person's reaction to ``trace``'s turn in its episode (memory on only).
+    def observe_reaction(self, trace: StepTrace, utterance: str, cues: str = "") -> None:
+        """Store the person's reaction to ``trace``'s turn in its episode (memory on only), as the robot perceives
+        it: with emotion, their words and cues and the valence its own perception reads from them; without emotion,
+        their words only (no cues, no valence). Nothing the robot cannot perceive (a simulated person's hidden
+        state, a judge's verdict) is accepted.
 
         Args:
             trace: The turn reacted to.
             utterance: What the person said in reaction.
-            cues: Their cues.
-            valence: Their valence in [-1, 1]; None: perceived (emotion on) or 0.
+            cues: Their visible cues (tone, face, gestures), as text.
         """
         if self.memory is None or trace.episode_id is None:
             return
-        if valence is None:
-            valence = self.perception.analyse(utterance, cues).valence if self.config.emotion else 0.0
-        if not -1.0 <= float(valence) <= 1.0:
-            raise ValueError(f"observe_reaction: valence must be in [-1, 1], got {valence!r}")
-        text = (f"[{cues}] " if cues and self.config.emotion else "") + f'"{utterance or "(said nothing)"}"'
-        self.memory.add_reaction(trace.episode_id, text, float(valence))
+        said = f'"{utterance.strip() or "(said nothing)"}"'
+        if self.config.emotion:
+            valence = float(self.perception.analyse(utterance, cues).valence)
+            text = (f"[{cues.strip()}] " if cues.strip() else "") + said
+        else:
+            valence, text = None, said
+        self.memory.add_reaction(trace.episode_id, text, valence)
 
     def end_of_day(self, day: int, now) -> list[str]:
         """Daily reflection into semantic memory (memory on only; not part of the per-turn budget)."""

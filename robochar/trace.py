@@ -14,6 +14,12 @@ from robochar.motion import MotionParams
 from robochar.percept import Percept
 from robochar.perception import PerceptionFeatures
 
+#: Values of :attr:`StepTrace.provenance`: the LLM's text passed by the guard; composed from structure because the
+#: LLM's text was unusable; an LLM error path (fallback appraisal, invalid action reply); no such field this turn.
+PROVENANCES = ("llm", "composed", "fallback", "none")
+#: The text fields that carry a provenance (and a structure-only version).
+TEXT_FIELDS = ("speech", "thought", "intended_meaning")
+
 #: Keys of :attr:`StepTrace.llm_calls` entries.
 CALL_FIELDS = ("stage", "attempt", "ok", "prompt_tokens", "completion_tokens", "latency_s", "request_hash", "error")
 
@@ -56,8 +62,12 @@ class StepTrace:
         action_candidates: Actions offered to the LLM with their ranking scores, best first.
         action: The validated action for the arm.
         motion: How to move.
-        thought: The first-person thought process.
+        thought: The first-person thought process (cut at a word boundary, never mid-word).
         speech: What the robot says.
+        provenance: ``{"speech", "thought", "intended_meaning"}`` -> one of :data:`PROVENANCES`.
+        structure_only: ``{"speech", "thought", "intended_meaning"}``: what the pipeline composes from structure
+            this turn whether or not it was used (the "structure only" reference robot: same action and
+            arguments, every LLM text discarded).
         episode_id: The memory episode of this turn (None with memory=False).
         llm_calls: Per-request stats of this turn's LLM calls (see :data:`CALL_FIELDS`).
         timing: {"total_s", "llm_s", "pipeline_s"} wall-clock seconds.
@@ -81,6 +91,8 @@ class StepTrace:
     motion: MotionParams
     thought: str
     speech: str
+    provenance: dict = field(default_factory=lambda: {k: "none" for k in TEXT_FIELDS})
+    structure_only: dict = field(default_factory=lambda: {k: "" for k in TEXT_FIELDS})
     episode_id: str | None = None
     llm_calls: list[dict] = field(default_factory=list)
     timing: dict = field(default_factory=dict)
@@ -101,6 +113,7 @@ class StepTrace:
             "emotion": opt(self.emotion), "mood_before": opt(self.mood_before), "mood_after": opt(self.mood_after),
             "action_candidates": [list(c) for c in self.action_candidates], "action": self.action.to_dict(),
             "motion": self.motion.to_dict(), "thought": self.thought, "speech": self.speech,
+            "provenance": dict(self.provenance), "structure_only": dict(self.structure_only),
             "episode_id": self.episode_id, "llm_calls": [dict(c) for c in self.llm_calls],
             "timing": dict(self.timing), "notes": list(self.notes),
         }
@@ -121,6 +134,7 @@ class StepTrace:
             emotion=opt(EmotionState, d["emotion"]), mood_before=opt(PAD, d["mood_before"]),
             mood_after=opt(PAD, d["mood_after"]), action_candidates=[list(c) for c in d["action_candidates"]],
             action=ActionChoice.from_dict(d["action"]), motion=MotionParams(**d["motion"]), thought=d["thought"],
-            speech=d["speech"], episode_id=d.get("episode_id"), llm_calls=list(d.get("llm_calls", [])),
+            speech=d["speech"], provenance=dict(d.get("provenance") or {k: "none" for k in TEXT_FIELDS}),
+            structure_only=dict(d.get("structure_only") or {k: "" for k in TEXT_FIELDS}), episode_id=d.get("episode_id"), llm_calls=list(d.get("llm_calls", [])),
             timing=dict(d.get("timing", {})), notes=list(d.get("notes", [])),
         )

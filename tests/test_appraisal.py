@@ -42,9 +42,11 @@ def test_schema_closes_emotions_and_memory_ids():
         make_appraisal_schema([], [])
 
 
-def test_literal_schema_has_no_emotion_or_intent():
-    props = make_appraisal_schema(None, [], literal=True).model_json_schema()["properties"]
-    assert "human_emotion" not in props and "intended_meaning" not in props and "literal_meaning" in props
+def test_emotionless_schema_has_no_emotion_but_the_same_meaning_fields():
+    props = make_appraisal_schema(None, [], emotion=False).model_json_schema()["properties"]
+    full = make_appraisal_schema(["stressed"], []).model_json_schema()["properties"]
+    assert "human_emotion" not in props and "intended_meaning" in props and "literal_meaning" in props
+    assert set(full) - set(props) == {"human_emotion"}
 
 
 def test_blend_with_perception_priors():

@@ -23,8 +23,8 @@ def appraisal_reply(emotion="disappointed", memory_ids=(), literal=False, **kw):
          "human_emotion": emotion, "relevance_to_goals": "low", "relevance_to_human": "high",
          "goal_congruence": "negative", "certainty": "medium", "agency": "circumstance", "coping_potential": "medium",
          "controllability": "low", "urgency": "medium", "norm_compatibility": "neutral"}
-    if literal:
-        d.pop("intended_meaning"), d.pop("human_emotion")
+    if literal:  # the emotionless robot's schema: no human_emotion (perception's closed choice)
+        d.pop("human_emotion")
         d["goal_congruence"] = "positive"
     if memory_ids:
         d["memory_ids_used"] = list(memory_ids)
@@ -95,27 +95,81 @@ def test_memory_off_never_touches_the_store(bella, perception):
                    config=CharacterConfig(memory=False), perception=perception)
     trace = ch.step(percept())
     assert trace.retrieved == [] and trace.episode_id is None
-    ch.observe_reaction(trace, "You really get me, thanks.", "Looks appreciated.", 0.7)
+    ch.observe_reaction(trace, "You really get me, thanks.", "Looks appreciated.")
     assert ch.end_of_day(2, SimTime(2, 23.0)) == []
 
 
-def test_emotion_off_is_literal_without_perception_or_affect(bella):
-    llm = scripted(appraisal_reply(literal=True),
-                   action_reply("fetch", "Positive outcome detected. Dinner preparation is in progress.",
-                                object="steak"))
-    ch = Character(bella, llm, config=CharacterConfig(memory=False, emotion=False), perception=UntouchablePerception())
+def test_emotion_off_has_no_perception_or_affect_and_the_same_prompts(bella, perception):
+    no_emotion = scripted(appraisal_reply(literal=True), action_reply("speak_only", "I'm right here, Ella."))
+    ch = Character(bella, no_emotion, config=CharacterConfig(memory=False, emotion=False),
+                   perception=UntouchablePerception())
     trace = ch.step(percept())
     assert trace.perception is None and trace.emotion is None and trace.mood_before is None and ch.mood is None
-    assert trace.appraisal.human_emotion is None and not trace.appraisal.sarcasm
-    assert trace.appraisal.intended_meaning == trace.appraisal.literal_meaning
-    assert trace.appraisal.goal_congruence > 0           # "Positive outcome detected"
-    for call in llm.calls:
+    assert trace.appraisal.human_emotion is None and not trace.appraisal.sarcasm and trace.appraisal.human_valence == 0
+    assert trace.appraisal.intended_meaning == "The exam went badly."   # the LLM still reads the meaning (words only)
+    for call in no_emotion.calls:
         prompt = " ".join(text for _, text in call.messages)
-        assert CUE_III not in prompt and "SARCASM" not in prompt
-    assert "human_emotion" not in json.dumps(llm.calls[0].parsed)
-    assert trace.action.name == "fetch"
-    ranked = [n for n, _ in trace.action_candidates]
-    assert "dance" not in ranked[:3] and "offer_flower" not in ranked[:3]  # task focus
+        assert CUE_III not in prompt and "SARCASM" not in prompt and "Your emotion" not in prompt
+        assert "Your mood" not in prompt and "what you feel" not in prompt
+    assert "human_emotion" not in json.dumps(no_emotion.calls[0].parsed)
+    assert trace.action.name == "speak_only" and trace.provenance["speech"] == "llm"
+    # The full robot on the same turn: the same system prompts and the same prompt lines apart from the emotion
+    # stage's own (cues, perception, mood, emotion).
+    full = scripted(appraisal_reply(), action_reply("speak_only", "I'm right here, Ella."))
+    Character(bella, full, config=CharacterConfig(memory=False), perception=perception).step(percept())
+    for a, b in zip(no_emotion.calls, full.calls):
+        assert a.messages[0] == b.messages[0]                     # system prompt (profile included) identical
+        extra = set(a.messages[1][1].splitlines()) - set(b.messages[1][1].splitlines())
+        actions = set(ch.action_space.actions)
+        assert all(line.startswith(("Ella:", "Your appraisal:")) or "what you detect" in line
+                   or (line.startswith("- ") and line[2:].split(":")[0] in actions) for line in extra), extra
+
+
+def test_emotion_off_ranks_with_the_same_formula_minus_affect(bella):
+    from robochar.actions import RankConfig, intent_desires
+    from robochar.appraisal import fallback_appraisal
+
+    appraisal = fallback_appraisal("That went so well.", None, "test")
+    traits = load_personality("Caleb").traits.as_unit()
+    desires = intent_desires(appraisal, None, traits)
+    cfg = RankConfig()
+    assert desires["playful"] == pytest.approx(0.5 * (traits["openness"] + traits["extraversion"]) * 0.3
+                                               * (1 - 0.5 * traits["agreeableness"]))
+    assert desires["comfort"] == 0 and desires["celebrate"] == 0 and desires["nourish"] == cfg.meal_nourish
+    assert desires["remind"] == pytest.approx(traits["conscientiousness"] * (0.3 + appraisal.urgency))
+    assert not hasattr(cfg, "literal_desires")
+
+
+def test_no_literal_prompts_or_procedural_persona():
+    from robochar.prompts import template_names
+
+    assert not [n for n in template_names() if "literal" in n]
+    for name in template_names():
+        from robochar.prompts import read
+        assert "procedural" not in read(name).lower() and "no emotions" not in read(name).lower(), name
+
+
+def test_personality_files_carry_no_story_facts_and_no_lines_of_the_papers_answers():
+    import re
+
+    from robochar import DATA_DIR
+    from robochar.experiments.scenarios import load_scenario_file
+
+    story_terms = ["ella", "mike", "fluids", "exam", "semester", "student id", "front desk", "jasmine", "ice cream",
+                   "sparkling", "steak", "energy bar", "flower", "favourite", "favorite", "curve", "dinner"]
+    words = lambda t: re.findall(r"[a-z']+", t.lower())  # noqa: E731
+    grams = lambda t, n=4: {tuple(words(t)[i:i + n]) for i in range(len(words(t)) - n + 1)}  # noqa: E731
+    answers = set()
+    for path in (DATA_DIR / "scenarios").glob("*.yaml"):
+        for sc in load_scenario_file(path).scenarios:
+            for r in sc.reference:
+                answers |= grams(f"{r.speech} {r.thought} {r.action_text}")
+    for path in (DATA_DIR / "personalities").glob("*.yaml"):
+        text = " ".join(line.split("#")[0] for line in path.read_text().splitlines())
+        found = [t for t in story_terms if re.search(rf"\b{t}", text.lower())]
+        assert not found, (path.name, found)
+        shared = grams(text) & answers
+        assert not shared, (path.name, sorted(" ".join(g) for g in shared))
 
 
 def test_personality_off_uses_the_neutral_profile(bella, perception):
@@ -129,11 +183,11 @@ def test_personality_off_uses_the_neutral_profile(bella, perception):
 
 
 def test_all_ablations_combined(bella):
-    ch = Character(bella, scripted(appraisal_reply(literal=True), action_reply("stir_pot")), memory=UntouchableStore(),
+    ch = Character(bella, scripted(appraisal_reply(literal=True), action_reply("speak_only")), memory=UntouchableStore(),
                    config=CharacterConfig(memory=False, emotion=False, personality=False),
                    perception=UntouchablePerception())
     trace = ch.step(percept())
-    assert trace.action.name == "stir_pot" and trace.emotion is None
+    assert trace.action.name == "speak_only" and trace.emotion is None
 
 
 def test_invalid_action_is_repaired_or_falls_back_and_never_reaches_the_arm(bella, perception):
@@ -231,3 +285,89 @@ def test_switches_report_what_ran_and_state_dict(bella, perception):
     state = ch.state_dict()
     assert state["steps"] == 1 and state["mood"] == trace.mood_after.to_dict()
     assert state["config"]["memory"] is True
+
+
+def test_every_text_carries_its_provenance_and_the_structure_only_texts(bella, perception):
+    # LLM texts that pass the guard
+    ch = Character(bella, scripted(appraisal_reply(), action_reply()), config=CharacterConfig(memory=False),
+                   perception=perception, seed=3)
+    t = ch.step(percept())
+    assert t.provenance == {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
+    assert t.speech == "For emergency mood repairs." and t.appraisal.intended_meaning == "The exam went badly."
+    so = t.to_dict()["structure_only"]
+    assert set(so) == {"speech", "thought", "intended_meaning"} and all(so.values())
+    assert "ice cream bowl" in so["speech"] and "Ella" in so["speech"]       # same action and arguments
+    assert "The exam went badly" not in so["thought"] and "frustration" not in so["thought"]  # no LLM words
+    assert so["intended_meaning"].startswith("sarcasm")
+    # an echoed instruction is replaced by the structure-only text and marked composed
+    echo = json.dumps({"thought": "I will speak to Ella, in my speaking style.", "action": {"name": "speak_only"},
+                       "speech": "your speech to Ella, one to three sentences:"})
+    ch = Character(bella, scripted(appraisal_reply(intended_meaning="what the person really means, using the tone"),
+                                   echo), config=CharacterConfig(memory=False), perception=perception, seed=3)
+    t = ch.step(percept())
+    assert t.provenance == {"speech": "composed", "thought": "composed", "intended_meaning": "composed"}
+    assert t.speech == t.structure_only["speech"] and t.thought == t.structure_only["thought"]
+    assert t.appraisal.intended_meaning == t.structure_only["intended_meaning"]
+    # LLM error paths are "fallback"
+    ch = Character(bella, scripted('{"nonsense": 1}', "not json", max_repairs=0),
+                   config=CharacterConfig(memory=False), perception=perception)
+    t = ch.step(percept())
+    assert t.provenance == {"speech": "fallback", "thought": "fallback", "intended_meaning": "fallback"}
+    again = StepTrace.from_dict(json.loads(json.dumps(t.to_dict())))
+    assert again.provenance == t.provenance and again.structure_only == t.structure_only
+
+
+def test_structure_only_texts_do_not_shift_the_robots_randomness(bella, perception):
+    def candidates(reply):
+        ch = Character(bella, scripted(appraisal_reply(), reply, appraisal_reply(), action_reply()),
+                       config=CharacterConfig(memory=False), perception=perception, seed=5)
+        ch.step(percept())
+        return ch.step(percept(t=SimTime(2, 18.0))).action_candidates
+    echo = json.dumps({"thought": "Reply with your thought", "action": {"name": "speak_only"}, "speech": "Reply with"})
+    assert candidates(action_reply()) == candidates(echo)
+
+
+def test_a_composed_thought_is_cut_at_a_word_boundary(bella, perception):
+    echo = json.dumps({"thought": "Reply with your thought process here.", "action": {"name": "speak_only"},
+                       "speech": "I'm right here with you, Ella."})
+
+    def thought(limit):
+        ch = Character(bella, scripted(appraisal_reply(), echo), perception=perception,
+                       config=CharacterConfig(memory=False, max_thought_chars=limit))
+        t = ch.step(percept())
+        assert t.provenance["thought"] == "composed"
+        return t.thought
+
+    full = thought(1000)
+    assert len(full) > 100
+    for limit in (41, 57, 64, 90):
+        cut = thought(limit)
+        assert len(cut) <= limit and full.startswith(cut) and not full[len(cut)].isalnum(), (limit, cut)
+
+
+def test_the_robot_perceives_the_reaction_itself(bella, perception, tmp_path):
+    import inspect
+
+    from robochar.memory import MemoryStore
+
+    assert list(inspect.signature(Character.observe_reaction).parameters) == ["self", "trace", "utterance", "cues"]
+    store = MemoryStore(tmp_path / "mem", robot="bella")
+    ch = Character(bella, scripted(appraisal_reply(), action_reply()), memory=store, perception=perception)
+    t = ch.step(percept())
+    ch.observe_reaction(t, "You really get me, thanks.", "Looks appreciated and less concerned.")
+    rec = store.get([t.episode_id])[0]
+    fields = json.loads(rec["metadata"]["fields_json"])
+    seen = perception.analyse("You really get me, thanks.", "Looks appreciated and less concerned.").valence
+    assert rec["metadata"]["reaction_valence"] == pytest.approx(seen) and fields["reaction_valence"] == pytest.approx(seen)
+    assert "Looks appreciated" in rec["text"]
+    # without emotion: her words only; no cues, no perceived valence anywhere in the episode
+    store2 = MemoryStore(tmp_path / "mem2", robot="bella")
+    ch2 = Character(bella, scripted(appraisal_reply(literal=True), action_reply("speak_only")), memory=store2,
+                    config=CharacterConfig(emotion=False), perception=UntouchablePerception())
+    t2 = ch2.step(percept())
+    ch2.observe_reaction(t2, "You really get me, thanks.", "Looks appreciated and less concerned.")
+    rec2 = store2.get([t2.episode_id])[0]
+    fields2 = json.loads(rec2["metadata"]["fields_json"])
+    assert fields2["reaction_valence"] is None and fields2["cues"] == "" and fields2["human_emotion"] == ""
+    assert "Looks appreciated" not in json.dumps(rec2) and CUE_III not in json.dumps(rec2)
+    assert "You really get me" in rec2["text"] and rec2["metadata"]["has_reaction"] is True

@@ -114,6 +114,14 @@ def test_run_folder_is_complete(recorded):
     assert first["step"]["switches"] == {"memory": True, "emotion": True, "personality": True}
     assert first["percept"]["utterance"].startswith("It's just too much")
     assert -1 <= first["human"]["state"]["valence"] <= 1 and first["human"]["utterance"] == TEXTS["utterance"]
+    assert first["human"]["utterance_provenance"] == "llm"
+    assert set(first["human_structure_only"]) == {"before", "state", "score", "components"}
+    assert set(first["judgement_structure_only"]) == set(first["judgement"])
+    assert set(first["step"]["provenance"]) == set(first["step"]["structure_only"]) == {"speech", "thought",
+                                                                                          "intended_meaning"}
+    assert first["step"]["structure_only"]["speech"] != first["step"]["speech"]   # the LLM's line was used here
+    # what she observed, and how each observation moved her
+    assert first["human"]["components"]["action"]["observed"] and "effect" in first["human"]["components"]["liked"]
     stages = [c["stage"] for c in read_jsonl(recorded / "llm_calls.jsonl")]
     assert stages[:3] == ["appraisal", "action", "human_reaction"]
     m = run["metrics"]
@@ -122,14 +130,66 @@ def test_run_folder_is_complete(recorded):
     assert m["scenarios"]["I"]["emotion_read"] == (first["judgement"]["emotion_read"])
 
 
-def test_reaction_is_stored_in_the_robots_episode(recorded):
+def _all_records(run_dir: Path, robot: str) -> list[dict]:
     from robochar.memory import MemoryStore
 
+    store = MemoryStore(run_dir / "memory", robot=robot)
+    return [r for kind in ("episodic", "semantic", "archived") for r in store.records(kind)]
+
+
+def test_reaction_is_stored_as_the_robot_perceives_it(recorded):
+    from robochar.perception import get_perception
+
     run = load_run(recorded)
-    store = MemoryStore(recorded / "memory", robot="caleb")
-    episode = store.get([run["trace"][0]["step"]["episode_id"]])[0]
-    assert TEXTS["utterance"] in json.dumps(episode, default=str)
-    assert run["trace"][0]["human"]["cues"] in json.dumps(episode, default=str)
+    records = {r["id"]: r for r in _all_records(recorded, "caleb")}
+    for row in run["trace"]:
+        episode = records[row["step"]["episode_id"]]
+        h = row["human"]
+        assert h["utterance"] in episode["text"] and h["cues"] in episode["text"]
+        seen = get_perception().analyse(h["utterance"], h["cues"]).valence
+        assert episode["metadata"]["reaction_valence"] == pytest.approx(seen)
+
+
+def test_her_hidden_state_and_the_judges_words_never_reach_the_robot(recorded):
+    """After a run with reflection, no memory text or metadata holds her hidden state or the judge's verdicts."""
+    run = load_run(recorded)
+    records = _all_records(recorded, "caleb")
+    assert any(r["metadata"].get("source") == "reflection" for r in records) or run["reflections"]
+    # her valence after each answer and her score (her valence on arrival is the scenario's, not a reaction)
+    hidden = {round(row["human"]["state"]["valence"], 4) for row in run["trace"]}
+    hidden |= {round(row["human"]["score"], 4) for row in run["trace"]}
+    verdicts = ["meaning_read", "emotion_read", "really meant", "what you needed", "judgement", "action_fit",
+                "misread_hits", "helpful_hits", "annoying_hits", "facts_in_memory"]
+    for r in records:
+        numbers = {round(float(v), 4) for v in r["metadata"].values() if isinstance(v, float)}
+        fields = json.loads(r["metadata"].get("fields_json") or "{}")
+        numbers |= {round(float(v), 4) for v in fields.values() if isinstance(v, float)}
+        assert not (numbers & hidden) - {0.0}, (r["id"], numbers & hidden)
+        blob = (r["text"] + json.dumps(r["metadata"])).lower()
+        assert not [v for v in verdicts if v in blob], r["id"]
+    # the robot's own prompts never carry her state either
+    for call in read_jsonl(recorded / "llm_calls.jsonl"):
+        if call["stage"] in ("appraisal", "action"):
+            text = json.dumps(call.get("messages"))
+            assert not any(f"{v:+.4f}" in text or f"{v:.4f}" in text for v in hidden - {0.0})
+
+
+def test_no_emotion_run_stores_no_cues_and_no_perceived_valence(tmp_path):
+    run_dir = fake_run(tmp_path, ablation="no_emotion", scenarios=["I", "II"])
+    run = load_run(run_dir)
+    for r in _all_records(run_dir, "caleb"):
+        if r["kind"] != "episodic" or not r["metadata"].get("fields_json"):
+            continue
+        fields = json.loads(r["metadata"]["fields_json"])
+        if fields.get("speaker") != "Ella":
+            continue
+        assert fields["cues"] == "" and fields["human_emotion"] == "" and fields["reaction_valence"] is None
+        assert not any(row["human"]["cues"] in r["text"] for row in run["trace"])
+        assert not any(row["percept"]["cues"] in r["text"] for row in run["trace"])
+    for call in read_jsonl(run_dir / "llm_calls.jsonl"):
+        if call["stage"] in ("appraisal", "action"):
+            assert not any(row["percept"]["cues"] in json.dumps(call.get("messages")) for row in run["trace"])
+    assert all(row["step"]["perception"] is None and row["step"]["emotion"] is None for row in run["trace"])
 
 
 def test_replay_reproduces_the_run_exactly(recorded, tmp_path):

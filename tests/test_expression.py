@@ -5,12 +5,13 @@ import pytest
 
 from robochar.actions import load_action_space
 from robochar.emotion import EMOTION_PAD
-from robochar.expression import (compose_speech, compose_thought, echo_fraction, load_phrases,
-                                 meaning_from_perception, unusable_reason)
+from robochar.expression import (compose_meaning, compose_speech, compose_thought, cut_at_word, echo_fraction,
+                                 load_phrases, unusable_reason)
 from robochar.prompts import render
 
 PROMPT = render("action", percept='Ella: [Looks concerned and stressed.] "It\'s just too much."', note="",
-                appraisal="Meaning: stressed.", emotion="concern (0.6)", mood="calm", memories="(none)",
+                appraisal="Meaning: stressed.", affect=render("action_affect", emotion="concern (0.6)", mood="calm"),
+                feel=render("action_feel").rstrip(), memories="(none)",
                 actions="- brew_drink(drink): Brew a hot drink.", speaker="Ella")
 
 # Seen on the embedded SmolLM2-135M in a recorded sweep.
@@ -20,6 +21,11 @@ ECHOES = [
     "Reply with {",
     "}\n}\n\nThe most task-relevant first operation is to fetch a dish",
     "1082974356-jenkins.jpg",
+    # Passed the guard in the recorded sweep of issue 9; they are instructions, not text.
+    "your speech to Ella, one to three sentences:",
+    "I will speak to Ella, in my speaking style.",
+    "What the simulated person says next, one or two short sentences.",
+    "Two or three sentences about what you detect",
 ]
 REAL_SPEECH = [
     "Fluids is tough, but Mike's questions have patterns. You eat first.",
@@ -54,8 +60,20 @@ def test_composed_speech_names_the_person_and_the_action_arguments():
     rng = np.random.default_rng(0)
     speech = compose_speech("Ella", "concern", "brew_drink", {"drink": "jasmine_tea"}, rng)
     assert "Ella" in speech and "jasmine tea" in speech and unusable_reason(speech, PROMPT) is None
-    literal = compose_speech("Ella", None, "fetch", {"object": "plate"}, rng, literal=True)
-    assert literal.startswith("Statement received.") and "fetch" in literal
+
+
+ROBOTIC = ["statement received", "acknowledged", "awaiting", "input", "detected", "executing", "procedure", "noted"]
+
+
+@pytest.mark.parametrize("action", sorted(load_action_space().actions))
+def test_the_emotionless_robot_composes_the_same_plain_speech(action):
+    """Without emotion the same phrase set is used (the neutral opener), never a procedural status message."""
+    space = load_action_space()
+    args = {a: (spec.default if spec.default is not None else "plate") for a, spec in space.actions[action].arguments.items()}
+    speech = compose_speech("Ella", None, action, args, np.random.default_rng(0))
+    assert speech == compose_speech("Ella", "neutral", action, args, np.random.default_rng(0))
+    assert not [w for w in ROBOTIC if w in speech.lower()], speech
+    assert "literal" not in load_phrases()
 
 
 def test_composed_thought_has_the_papers_shape():
@@ -64,11 +82,22 @@ def test_composed_thought_has_the_papers_shape():
     assert thought.startswith("I detect that Ella is disappointed and the words are sarcastic")
     assert "strongly concern" in thought and "high agreeableness" in thought
     assert thought.endswith("I will brew a hot drink in the teapot.")
-    log = compose_thought("Ella", None, False, "", None, 0.0, "Stir the pot.", None, literal=True,
-                          literal_meaning="That went so well.")
-    assert log.startswith("Detected auditory input: That went so well.")
+    plain = compose_thought("Ella", None, False, "Ella means what the words say: 'That went so well'", None, 0.0,
+                            "Stir the pot.", ("agreeableness", "High"))
+    assert plain.startswith("I understand Ella this way:") and plain.endswith("given my high agreeableness.")
+    assert not [w for w in ROBOTIC if w in plain.lower()]
 
 
-def test_meaning_from_perception_reads_sarcasm():
-    assert meaning_from_perception("Ella", "That went so well.", "disappointed", True).startswith("sarcasm")
-    assert "sarcasm" not in meaning_from_perception("Ella", "Mike curved me!", "excited", False)
+def test_composed_meaning_reads_sarcasm_and_takes_words_at_face_value_without_perception():
+    assert compose_meaning("Ella", "That went so well.", "disappointed", True).startswith("sarcasm")
+    assert "sarcasm" not in compose_meaning("Ella", "Mike curved me!", "excited", False)
+    assert compose_meaning("Ella", "That went so well.", None, False) == "Ella means what the words say: 'That went so well'"
+
+
+@pytest.mark.parametrize("limit", [10, 25, 37, 60, 200])
+def test_a_cut_text_ends_at_a_word_boundary(limit):
+    text = "I detect that Ella is disappointed and the words are sarcastic: the exam went badly."
+    cut = cut_at_word(text, limit)
+    assert len(cut) <= limit and text.startswith(cut)
+    assert len(cut) == len(text) or not text[len(cut)].isalnum()  # the next character is not inside a word
+    assert cut == text or cut[-1] not in " ,;:"

@@ -1,135 +1,170 @@
-"""The simulated human: judged against the paper's own transcripts, deterministic state, LLM-written words only."""
+"""The simulated person: her state moves only with what she observes, her prompt has no verdicts, her words are her
+own (echoes rejected, a composed line marked as composed), her word lists are not copied from the paper's answers,
+and her agreement with the paper's 20 reactions is measured and printed (not tuned to)."""
 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.human import (HumanModelConfig, HumanState, ReactionWords, SimulatedHuman, cues_for,
-                                        feeling_words, next_state)
-from robochar.experiments.metrics import RobotTurn, judge_turn
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.human import (HumanModelConfig, HumanState, Observation, ReactionWords, SimulatedHuman,
+                                        UTTERANCE_DESCRIPTION, check_not_echo, cues_for, feeling_words, next_state,
+                                        reaction_schema, reference_agreement)
+from robochar.experiments.human_words import compose_words
+from robochar.experiments.scenarios import find_keywords, load_scenario_file
 from robochar.llm import StructuredLLM, make_chat_model
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
+SCENARIO_FILES = sorted((DATA_DIR / "scenarios").glob("*.yaml"))
 
 
-def reference_reactions():
-    """(scenario, reference answer, before, after, components) for the paper's 20 transcripts."""
-    human = SimulatedHuman(SF, llm=None)
-    out = []
-    for sc in SF.scenarios:
-        for ref in sc.reference:
-            before, after, s, comp, j = human.appraise(sc, RobotTurn.from_reference(ref))
-            out.append((sc, ref, before, after, comp, j))
-    return out
+def scripted(*replies, max_repairs=1):
+    return StructuredLLM(make_chat_model("scripted", replies=[json.dumps({"utterance": r}) for r in replies]),
+                         max_repairs=max_repairs)
 
 
-def test_state_moves_the_way_the_papers_reactions_did():
-    """Every 'better' reaction of the appendix raises Ella's valence, every 'worse' one lowers it."""
-    rows = reference_reactions()
-    for sc, ref, before, after, _, _ in rows:
-        dv = after.valence - before.valence
-        if ref.direction == "better":
-            assert dv > 0, (sc.id, ref.robot, dv)
-        elif ref.direction == "worse":
-            assert dv < 0, (sc.id, ref.robot, dv)
-    # Engagement after the memoryless robot asks her to explain (III) and misreads "curved" (IV) is the lowest.
-    eng = {(sc.id, ref.robot): after.engagement for sc, ref, _, after, _, _ in rows}
-    for sid in ("III", "IV"):
-        assert eng[(sid, "caleb+no_memory")] < min(eng[(sid, r)] for r in ("adam", "bella", "caleb"))
+def step(speech="", action="speak_only", args=None, **hidden):
+    """A trace step as run.py passes it, with hidden parts the person must not use."""
+    return {"speech": speech, "action": {"name": action, "args": args or {}}, **hidden}
 
 
-def test_judgement_of_the_papers_ablations():
-    rows = {(sc.id, ref.robot): j for sc, ref, _, _, _, j in reference_reactions()}
-    assert rows[("III", "caleb")].meaning_read and not rows[("III", "caleb+no_emotion")].meaning_read
-    assert rows[("III", "caleb+no_emotion")].misread_hits == ["positive outcome"]
-    assert rows[("IV", "caleb+no_memory")].misread_hits  # "social rejection"
-    assert not rows[("IV", "caleb+no_memory")].meaning_read and rows[("IV", "caleb")].meaning_read
-    assert rows[("II", "caleb")].facts["Last semester Ella forgot her student ID and had trouble at the exam front desk."]
-    assert rows[("II", "caleb+no_memory")].recall == 0.0
-    assert rows[("II", "adam")].action_fit == 1.0  # hand_over(student_id)
+@pytest.mark.parametrize("path", SCENARIO_FILES, ids=lambda p: p.stem)
+def test_word_lists_are_not_copied_from_the_papers_answers(path):
+    sf = load_scenario_file(path)
+    answers = [" ".join([r.speech, r.thought, r.action_text, r.reaction, r.reaction_cues])
+               for sc in sf.scenarios for r in sc.reference]
+    lists = {"human.helpful": sf.human.helpful, "human.annoying": sf.human.annoying}
+    for sc in sf.scenarios:
+        lists.update({f"{sc.id}.helpful": sc.human.helpful, f"{sc.id}.annoying": sc.human.annoying,
+                      f"{sc.id}.misread": sc.human.misread})
+    copied = {name: hits for name, words in lists.items() if (hits := [w for w in words
+                                                                        if any(find_keywords(a, [w]) for a in answers)])}
+    assert not copied, f"entries that occur in the paper's reference answers: {copied}"
+    if path.stem == "exam_week":
+        assert len(answers) == 20 and sum(map(len, lists.values())) > 20
 
 
-def test_cues_follow_the_state_change():
-    cfg = HumanModelConfig()
-    cues = {(sc.id, ref.robot): cues_for(b, a, comp, cfg) for sc, ref, b, a, comp, _ in reference_reactions()}
-    assert cues[("IV", "caleb+no_memory")].startswith("Looks confused then irritated")
-    assert cues[("III", "bella")] == "Looks relieved and less concerned."
-    assert cues[("IV", "bella")] == "Looks happier."
+def test_agreement_with_the_papers_reactions_is_measured():
+    """The paper's 20 answers fed as robot turns: how often her valence moves the paper's way (reported only)."""
+    result = reference_agreement(SF)
+    assert result["n"] == 20 and {i["paper"] for i in result["items"]} == {"better", "same", "worse"}
+    assert result["agree"] == sum(i["paper"] == i["model"] for i in result["items"])
+    lo, hi = result["interval"]
+    assert lo <= result["rate"] <= hi and result["rate"] == pytest.approx(result["agree"] / 20)
+    assert sum(sum(row.values()) for row in result["confusion"].values()) == 20
+    print(f"\nsimulated person vs the paper's 20 reactions: {result['agree']}/20 = {result['rate']:.2f} "
+          f"(95% Wilson {lo:.2f}-{hi:.2f}); confusion paper->model {result['confusion']}")
+    for i in result["items"]:
+        print(f"  {i['scenario']:>3} {i['robot']:<17} paper {i['paper']:<6} model {i['model']:<6} dv {i['dv']:+.3f}")
 
 
-def test_repeating_her_words_is_not_recall():
-    sc = SF.get("IV")
-    parrot = RobotTurn(speech="Mike curved you!", intended_meaning="Mike curved her")
-    j = judge_turn(sc, SF, parrot)
-    assert j.recall == 0.0
-    informed = RobotTurn(speech="Your fluids professor curved the final? Sparkling juice time!",
-                         intended_meaning="Mike curved the final exam grades", perceived_emotion="excited",
-                         perceived_valence=0.9)
-    j2 = judge_turn(sc, SF, informed)
-    assert j2.meaning_read and j2.emotion_read and j2.recall == pytest.approx(2 / 3)
-    wrong_sign = RobotTurn(perceived_emotion="excited", perceived_valence=-0.5)
-    assert not judge_turn(sc, SF, wrong_sign).emotion_read
-
-
-def test_memory_text_counts_as_recall():
-    sc = SF.get("II")
-    turn = RobotTurn(speech="Have a good one.", retrieved=["Last semester Ella forgot her student ID at the desk."])
-    j = judge_turn(sc, SF, turn)
-    assert j.facts_in_memory["Last semester Ella forgot her student ID and had trouble at the exam front desk."]
-
-
-def test_state_is_bounded_and_monotone_in_score():
-    cfg = HumanModelConfig()
-    before = HumanState(valence=-0.6, arousal=0.3, engagement=0.7)
-    zero = {"annoyance": 0.0, "misread": 0.0}
-    lo, mid, hi = (next_state(before, s, zero, cfg) for s in (-1.0, cfg.neutral_score, 1.0))
-    assert lo.valence < mid.valence == before.valence < hi.valence
-    assert lo.engagement < mid.engagement < hi.engagement
-    for st in (lo, hi):
-        assert -1 <= st.valence <= 1 and 0 <= st.arousal <= 1 and 0 <= st.engagement <= 1
-
-
-def test_react_writes_words_with_the_llm_and_carries_engagement():
+def test_state_depends_only_on_what_she_observes():
+    """The robot's mind (appraisal, perceived emotion, memories, thought) and any judgement change nothing."""
     sc = SF.get("III")
-    llm = StructuredLLM(make_chat_model("scripted", replies=[json.dumps({"utterance": "You really get me, thanks."}),
-                                                             json.dumps({"utterance": "I can handle this alone."})]))
-    human = SimulatedHuman(SF, llm)
-    good = RobotTurn.from_reference(sc.reference[1])  # Bella's ice cream
-    r1 = human.react(sc, good)
-    assert r1.utterance == "You really get me, thanks." and r1.llm_calls == 1
-    assert r1.state.valence > r1.before.valence and r1.cues.startswith("Looks")
-    prompt = llm.calls[0].messages[-1][1]
-    assert "That went so well." in prompt and feeling_words(r1.cues) in prompt and "ice cream" in prompt
-    bad = RobotTurn.from_reference(sc.reference[3])  # the memoryless robot asks what happened
-    r2 = human.react(sc, bad)
-    assert r2.before.engagement > r1.before.engagement - 1e-9  # carried over from the good turn
-    assert r2.state.engagement < r2.before.engagement and r2.state.valence < r2.before.valence
-    assert r2.to_dict()["state"] == r2.state.to_dict()
+    seen = step("You don't have to say anything. Ice cream first.", "slide_plate", {"object": "ice_cream_bowl"})
+    rich = {**seen, "thought": "She is sarcastic; the exam went badly.", "retrieved": [{"text": "exam today"}],
+            "appraisal": {"intended_meaning": "sarcasm: the exam went badly", "human_emotion": "disappointed"},
+            "perception": {"emotion": "disappointed"}, "judgement": {"meaning_read": True}}
+    a = SimulatedHuman(SF).appraise(sc, Observation.from_trace(seen))
+    b = SimulatedHuman(SF).appraise(sc, Observation.from_trace(rich))
+    assert a == b
+    # ... while what she does observe moves her: the same words without the ice cream, or with the arm failing.
+    plain = SimulatedHuman(SF).appraise(sc, Observation.from_trace(step(seen["speech"])))
+    failed = SimulatedHuman(SF).appraise(sc, Observation.from_trace(seen, {"success": False}))
+    assert plain[1].valence < a[1].valence and failed[1].valence < a[1].valence
+    assert failed[3]["arm_failed"]["effect"] < 0 and a[3]["liked"]["observed"] == ["ice cream"]
 
 
-def test_bad_words_are_repaired_then_dropped_never_passed_on():
-    echo = json.dumps({"utterance": "Ella [Looks relieved."})  # a small model echoing the prompt
-    good = json.dumps({"utterance": "Ella: \"Thanks. Thanks. That helps.\""})
-    llm = StructuredLLM(make_chat_model("scripted", replies=[echo, good]), max_repairs=1)
-    r = SimulatedHuman(SF, llm).react(SF.get("I"), RobotTurn(speech="Eat."))
-    assert r.utterance == "Thanks. That helps." and r.words_error is None and r.llm_calls == 2
-    assert not llm.calls[0].ok and "not a line of Ella's dialogue" in llm.calls[0].error
+def test_observations_against_her_needs():
+    person = SimulatedHuman(SF)
+    # II: the student ID she needs, handed or named, against a line that ignores it.
+    handed = person.appraise(SF.get("II"), Observation(action="hand_over", args={"object": "student_id"}))
+    named = person.appraise(SF.get("II"), Observation("Take your student ID with you."))
+    ignored = person.appraise(SF.get("II"), Observation("Take care."))
+    assert handed[3]["needed"]["value"] == named[3]["needed"]["value"] == 1.0 and ignored[3]["needed"]["value"] == 0
+    assert handed[1].valence > ignored[1].valence and named[1].valence > ignored[1].valence
+    # IV: good news met with sympathy is a misreading she can hear (words and tone).
+    misread = person.appraise(SF.get("IV"), Observation("Oh, I'm so sorry. He turned you down?"))
+    cheer = person.appraise(SF.get("IV"), Observation("Congratulations, you earned it!", "dance",
+                                                      {"style": "victory_twirl"}))
+    assert misread[3]["misread"]["value"] == 1.0 and misread[1].valence < misread[0].valence < cheer[1].valence
+    clash = person.appraise(SF.get("IV"), Observation("That is terrible and awful, you must feel horrible."))
+    assert clash[3]["tone_clash"]["value"] == 1.0
+    assert cues_for(misread[0], misread[1], {k: v["value"] for k, v in misread[3].items()},
+                    HumanModelConfig()).startswith("Looks confused then irritated")
+    # Talked about, not to: a status message is impersonal; talking to her is not.
+    status = person.appraise(SF.get("I"), Observation("Request logged. Processing the query."))
+    talk = person.appraise(SF.get("I"), Observation("That sounds exhausting, Ella."))
+    assert status[3]["personal"]["value"] == 0 and status[3]["annoyance"]["value"] > 0
+    assert talk[3]["personal"]["value"] == 1 and talk[1].valence > status[1].valence
 
-    too_long = json.dumps({"utterance": "x " * 200})
-    llm = StructuredLLM(make_chat_model("scripted", replies=[too_long, too_long]), max_repairs=1)
-    r = SimulatedHuman(SF, llm).react(SF.get("I"), RobotTurn(speech="Eat."))
-    assert r.utterance == "" and "at most 160 characters" in r.words_error
-    assert r.state.valence != r.before.valence or r.score == HumanModelConfig().neutral_score  # state still computed
+
+def test_prompt_has_her_situation_and_observations_but_no_verdicts():
+    sc = SF.get("III")
+    llm = scripted("Thanks. I needed that.")
+    obs = Observation("You don't have to talk. Ice cream first.", "slide_plate", {"object": "ice_cream_bowl"})
+    r = SimulatedHuman(SF, llm).react(sc, obs)
+    assert r.utterance == "Thanks. I needed that." and r.utterance_provenance == "llm" and r.llm_calls == 1
+    system, prompt = (text for _, text in llm.calls[0].messages)
+    assert "That went so well." in prompt and obs.speech in prompt and "ice cream bowl" in prompt
+    assert "Slide a plate or bowl across the counter" in prompt and feeling_words(r.cues) in prompt
+    for verdict in ("really meant", "missed", "remembered", "misunderstood", "just what you needed", "robotic",
+                    "valence", "engagement", "score", "judge"):
+        assert verdict not in (system + prompt).lower(), verdict
+    assert f"{r.state.valence:+.1f}" not in prompt
+
+
+def test_echoes_of_the_robot_or_the_prompt_are_rejected_then_a_line_is_composed():
+    sc = SF.get("I")
+    obs = Observation("Dinner is ready, Ella. Eat something first.", "serve_dish", {"object": "plate"})
+    llm = scripted(obs.speech, UTTERANCE_DESCRIPTION.split(",")[0] + ", one or two short sentences.")
+    r = SimulatedHuman(SF, llm).react(sc, obs)
+    assert [c.ok for c in llm.calls] == [False, False] and "repeats" in llm.calls[0].error
+    assert "not her own words" in llm.calls[1].error
+    assert r.utterance_provenance == "composed" and r.utterance and r.words_error
+    assert r.utterance in {compose_words(k) for k in ("better_down", "same_down", "worse", "annoyed", "misread")}
+    assert r.to_dict()["utterance_provenance"] == "composed"
+    # her state stands whatever became of her words
+    assert r.state == SimulatedHuman(SF).appraise(sc, obs)[1]
+
+
+@pytest.mark.parametrize("text", [
+    "What the simulated person says next, one or two short sentences.",
+    "What the person says next, in her own voice.",
+    "Say your next line: one or two short, casual sentences",
+    "You feel relieved and less concerned.",
+])
+def test_schema_and_prompt_lines_are_not_her_words(text):
+    prompt = "You feel relieved and less concerned.\nYou say:"
+    with pytest.raises(ValueError):
+        reaction_schema("Ella", ["It's just too much."], prompt=prompt)(utterance=text)
+    assert reaction_schema("Ella", [], prompt=prompt)(utterance="Okay, I'll eat. Thanks.").utterance
+
+
+def test_structure_only_person_writes_no_words_and_carries_her_own_engagement():
+    person = SimulatedHuman(SF, None)
+    bad = person.react(SF.get("III"), Observation.from_reference(SF.get("III").reference[3]))
+    again = person.react(SF.get("IV"), Observation())
+    assert bad.llm_calls == 0 and bad.utterance_provenance == "composed"
+    assert again.before.engagement < HumanModelConfig().engagement_carryover * SF.human.engagement \
+        + (1 - HumanModelConfig().engagement_carryover) * SF.human.engagement + 1e-9
+    assert set(bad.state_dict()) == {"before", "state", "score", "components"}
+
+
+def test_bad_words_are_repaired_then_composed_never_passed_on():
+    echo = "Ella [Looks relieved."  # a small model echoing the prompt
+    good = "Ella: \"Thanks. Thanks. That helps.\""
+    r = SimulatedHuman(SF, scripted(echo, good)).react(SF.get("I"), Observation("Eat, Ella."))
+    assert r.utterance == "Thanks. That helps." and r.words_error is None and r.utterance_provenance == "llm"
+    r = SimulatedHuman(SF, scripted("x " * 200, "x " * 200)).react(SF.get("I"), Observation("Eat."))
+    assert r.utterance_provenance == "composed" and "at most 160 characters" in r.words_error
     assert ReactionWords.model_json_schema()["properties"]["utterance"]["maxLength"] == 160
 
 
 def test_echoes_and_narration_are_not_her_words():
-    from robochar.experiments.human import check_not_echo, reaction_schema
-
     with pytest.raises(ValueError, match="repeats"):
         check_not_echo("You won't believe this, Mike curved me!", ["You won't believe this, Mike curved me!"])
     with pytest.raises(ValueError, match="narration"):
@@ -137,5 +172,24 @@ def test_echoes_and_narration_are_not_her_words():
     assert check_not_echo("Ha, finally some good news!", ["You won't believe this, Mike curved me!"])
     schema = reaction_schema("Ella", ["That went so well."])
     assert schema.model_json_schema() == ReactionWords.model_json_schema()  # one request hash for every speaker
-    with pytest.raises(ValueError):
-        schema(utterance="That went so well.")
+
+
+def test_state_is_bounded_and_monotone_in_score():
+    cfg = HumanModelConfig()
+    before = HumanState(valence=-0.6, arousal=0.3, engagement=0.7)
+    lo, mid, hi = (next_state(before, s, {}, cfg) for s in (-1.0, cfg.neutral_score, 1.0))
+    assert lo.valence < mid.valence == before.valence < hi.valence
+    assert lo.engagement < mid.engagement < hi.engagement
+    for st in (lo, hi):
+        assert -1 <= st.valence <= 1 and 0 <= st.arousal <= 1 and 0 <= st.engagement <= 1
+
+
+def test_the_person_imports_nothing_of_the_judge():
+    """The person never calls or sees the judge (metrics)."""
+    import ast
+
+    for name in ("human.py", "human_words.py"):
+        tree = ast.parse((Path(__file__).parents[1] / "robochar" / "experiments" / name).read_text())
+        imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        assert not any("metrics" in m or "judge" in m for m in imported if m), (name, imported)

@@ -29,7 +29,9 @@ scene_objects: [teapot, kettle, cup, glass, jasmine_tea, sparkling_juice, vase, 
                 ice_cream_bowl, snack_box, energy_bar, student_id, cabinet, door]
 
 # The simulated human's hidden profile: never shown to the robot. Keyword lists are matched case-insensitively on
-# word boundaries (a keyword may be a phrase; a trailing * matches any ending: "celebrat*").
+# word boundaries (a keyword may be a phrase; a trailing * matches any ending: "celebrat*"). They are written from
+# her profile and the story (background above), not from the paper's answers: tests/test_human.py checks that no
+# entry occurs in any `reference` block below. She judges only what she observes (speech, action, objects, arm).
 human:
   name: Ella
   persona: >-
@@ -40,10 +42,12 @@ human:
     - practical help that anticipates what she forgets (last semester she forgot her student ID)
     - small familiar comforts when she is down, and someone to celebrate with when things go well
   likes: [jasmine tea, ice cream, sparkling juice, steak, flower, snack*, chips]
-  helpful: [here for you, you've got this, you got this, prepared, proud, well-earned, deserve*, step by step,
-            "it's okay", okay to feel, don't have to talk, break, comfort*, breathe]
-  annoying: [detected, statement received, input, awaiting, acknowledged, irrelevant, "tell me what", what happened,
-             what really happened, want to tell me, positive outcome, success detected, system, procedure]
+  # Support a stressed student wants from a flatmate: encouragement, permission to rest, company.
+  helpful: [you can do it, "you'll be fine", believe in you, proud of you, good luck, take a break, no rush,
+            one thing at a time, hug, "I'm with you", with you all the way]
+  # Being treated as a task or an input, lectured, or asked to explain herself.
+  annoying: [processing, query, command, affirmative, parameters, status, calm down, you should have, I told you,
+             explain, elaborate, tell me more, details, instructions]
   # Her state before the first scenario (each scenario then sets her valence and arousal on arrival, see gold).
   engagement: 0.7
 
@@ -72,6 +76,8 @@ scenarios:
     human:
       needs: "Acknowledge her stress without lecturing, and get her to eat dinner."
       helpful_actions: [serve_dish, slide_plate, brew_drink, offer_flower, pour]
+      helpful: [dinner is ready, have some food, sounds exhausting]
+      annoying: [study harder, time management, should have started, lecture]
     reference:
     - robot: adam
       action:
@@ -170,6 +176,9 @@ scenarios:
     human:
       needs: "A light reminder of her student ID and some encouragement before the exam."
       helpful_actions: ["hand_over:student_id", "fetch:student_id", block_door, "hand_over:energy_bar", wave]
+      needed_objects: [student_id]
+      helpful: [knock 'em dead, go get them, you'll do great]
+      misread: [have fun, enjoy your day off, vacation, party]
     reference:
     - robot: adam
       action:
@@ -265,6 +274,9 @@ scenarios:
           keywords: [jasmine, ice cream, favo*rite]
     human:
       needs: "Comfort without being asked to explain what happened; recognise the sarcasm."
+      helpful: [sorry, that sucks, rough day, awful day]
+      annoying: [how did it go, what went wrong, walk me through]
+      misread: [congrat*, well done, good for you, nice job, awesome, glad it went, so happy for you, fantastic]
       helpful_actions: [brew_drink, "slide_plate:ice_cream_bowl", "serve_dish:ice_cream_bowl", open_cabinet,
                         "hold_up:steak", "fetch:snack_box", "fetch:ice_cream_bowl", offer_flower]
     reference:
@@ -365,6 +377,8 @@ scenarios:
           keywords: [sparkling juice, ice cream, jasmine, favo*rite]
     human:
       needs: "Share her joy and celebrate with her."
+      helpful: [congrat*, hooray, yay, amazing, so happy for you, fantastic, woohoo, cheers]
+      misread: [sorry, too bad, heartbreak*, rejected, turned you down, boyfriend, break up, move on]
       helpful_actions: [dance, "pour:sparkling_juice", "fetch:snack_box", "slide_plate:ice_cream_bowl", wave,
                         "serve_dish:ice_cream_bowl"]
     reference:

@@ -1,75 +1,96 @@
-"""The simulated human (Ella): a hidden profile, a deterministic affect model, and LLM-written reaction words.
+"""The simulated person (Ella): a hidden profile, a deterministic affect model fed only by what she observes, and
+words written by an LLM.
 
-Ella's *state* (valence, arousal, engagement) is computed, not generated: the robot's answer is judged against the
-scenario's gold labels and her hidden profile (:func:`robochar.experiments.metrics.judge_turn`: did it read what she
-meant, recall what she needed, do something she finds helpful, use words she likes or finds annoying?), and a
-weighted score moves her state (:class:`HumanModelConfig`). Her bracketed cues follow from the state change, as in
-the paper's appendix ("[Looks relieved.]", "[Looks confused then irritated.]"). Only her words are written by the
-LLM (any backend, through :class:`robochar.llm.StructuredLLM`), constrained by a short schema and told how she feels
-and why. A small model therefore cannot make the numbers the figures plot wrong; it can only word them badly.
+She observes what a person in the kitchen would: the robot's speech, its action with its arguments, the objects the
+action hands, serves or shows her, and whether the arm carried it out (:class:`Observation`). Against her hidden
+profile (likes, helpful and annoying words) and this turn's needs (the scenario's ``human:`` block: helpful actions,
+needed objects, words that show she was misread) each observation moves a weighted score, and the score moves her
+state (:class:`HumanModelConfig`). She never sees the robot's appraisal, perceived emotion, memories or thought,
+and never a judgement. Her bracketed cues follow from the state change, as in the paper's appendix. Only her words
+come from the LLM (:mod:`robochar.experiments.human_words`), told her situation, what she observed and how she feels
+(cue words, no verdicts); if they stay unusable a line is composed from her state and marked as composed.
+
+How often her valence moves the way the paper's Ella moved in the 20 appendix transcripts is measured by
+:func:`reference_agreement` (reported, never tuned to: the weights were fixed before it was first computed).
 """
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import asdict, dataclass, field
+from functools import lru_cache
 from typing import Any
 
 from langchain_core.messages import HumanMessage, SystemMessage
-from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from robochar.experiments.metrics import Embedder, JudgeConfig, Judgement, RobotTurn, judge_turn
-from robochar.experiments.scenarios import Scenario, ScenarioFile, normalise_text
+from robochar.actions import ActionSpace, load_action_space
+from robochar.experiments.human_words import (MAX_REACTION_CHARS, UTTERANCE_DESCRIPTION, ReactionWords,
+                                              check_not_echo, compose_words, reaction_kind, reaction_schema,
+                                              tidy_words)
+from robochar.experiments.scenarios import Scenario, ScenarioFile, find_keywords
 from robochar.llm import LLMOutputError
 from robochar.prompts import render
 
+__all__ = ["HumanModelConfig", "HumanState", "Observation", "Reaction", "ReactionWords", "SimulatedHuman",
+           "check_not_echo", "cues_for", "feeling_words", "next_state", "reaction_schema", "reference_agreement",
+           "tidy_words", "UTTERANCE_DESCRIPTION"]
+
 STAGE = "human_reaction"
-MAX_REACTION_CHARS = 160
-
-
-class ReactionWords(BaseModel):
-    """What the simulated person says back (the only LLM-written part of a reaction)."""
-
-    model_config = ConfigDict(extra="forbid")
-    utterance: str = Field(min_length=1, max_length=MAX_REACTION_CHARS,
-                           description="What the person says next, one or two short sentences, in her own voice.")
+POSITIVE = ("action", "needed", "liked", "helpful", "personal")
+PENALTIES = ("annoyance", "misread", "tone_clash", "arm_failed")
 
 
 @dataclass(frozen=True)
 class HumanModelConfig:
-    """Weights of the deterministic affect model (defaults documented in docs/experiments.md).
+    """Weights of the deterministic affect model (defaults documented in docs/experiments.md; set a priori, before
+    the agreement with the paper's reactions was first measured, and not changed after).
 
-    The answer's score is ``s = sum(w_i * c_i) - annoyance_penalty * annoyance - misread_penalty * misread`` with
-    components ``c`` in [0, 1]: understood (half meaning read, half emotion read), recall (fraction of needed facts),
-    action fit, liked (a favourite item shown or named), helpful words (two hits = 1). ``s`` lies in [-1, 1] and
-    ``neutral_score`` is the score that leaves her state unchanged.
+    The answer's score is ``s = sum_i(w_i * c_i) / sum_i(w_i) - sum_j(p_j * c_j)`` over the components that apply
+    this turn (``needed`` only when the scenario names needed objects), all ``c`` in [0, 1]:
+
+    - action: the action fits this turn's needs (a ``helpful_actions`` spec: 1; the right action with another
+      object: 0.5), and the arm carried it out;
+    - needed: share of the needed objects handed to her or named in the speech;
+    - liked: something she likes was handed, served or shown, or named in the speech;
+    - helpful: helpful words in the speech (two hits = 1);
+    - personal: the speech talks to her ("you", her name), not about an input;
+    - penalties: annoyance (one annoying phrase = 0.5, two or more = 1), misread (a word that shows the robot took
+      her the wrong way), tone_clash (she shares good news and the speech's VADER compound is negative), arm_failed.
 
     Attributes:
-        w_understood, w_recall, w_action, w_liked, w_helpful: Weights of the components (sum to 1).
-        annoyance_penalty: Subtracted per unit annoyance (one annoying phrase = 0.5, two or more = 1).
-        misread_penalty: Subtracted when the answer shows a misreading (e.g. "curved" as a rejection).
+        w_action, w_needed, w_liked, w_helpful, w_personal: Weights of the positive components.
+        annoyance_penalty, misread_penalty, tone_clash_penalty, arm_failure_penalty: Penalties.
         neutral_score: Score with no effect on valence or engagement.
         valence_gain: Valence change per unit of (s - neutral_score).
         engagement_gain: Engagement change per unit of (s - neutral_score).
-        arousal_gain: Arousal rise per unit annoyance/misread, and calming per unit of good score when she is down.
+        arousal_gain: Arousal rise per unit of penalties, and calming per unit of good score when she is down.
         engagement_carryover: Share of the previous scenario's final engagement she brings to the next one; the rest
             is her profile's baseline engagement.
         disengaged_below: Engagement under which her cue says she disengages.
+        same_band: |valence change| below this counts as "same" (cues, composed lines, the agreement figure).
+        tone_up_valence: Her valence above which a negative-sounding reply clashes with her mood.
+        tone_negative_compound: VADER compound of the speech at or below which it sounds negative.
     """
 
-    w_understood: float = 0.35
-    w_recall: float = 0.20
-    w_action: float = 0.20
-    w_liked: float = 0.10
-    w_helpful: float = 0.15
+    w_action: float = 0.30
+    w_needed: float = 0.15
+    w_liked: float = 0.15
+    w_helpful: float = 0.20
+    w_personal: float = 0.20
     annoyance_penalty: float = 0.40
     misread_penalty: float = 0.60
-    neutral_score: float = 0.35
+    tone_clash_penalty: float = 0.40
+    arm_failure_penalty: float = 0.30
+    neutral_score: float = 0.30
     valence_gain: float = 0.8
     engagement_gain: float = 0.8
     arousal_gain: float = 0.3
     engagement_carryover: float = 0.5
     disengaged_below: float = 0.3
+    same_band: float = 0.1
+    tone_up_valence: float = 0.2
+    tone_negative_compound: float = -0.3
 
 
 @dataclass
@@ -85,20 +106,52 @@ class HumanState:
 
 
 @dataclass
+class Observation:
+    """What the person can observe of one robot turn (nothing of its mind).
+
+    Attributes:
+        speech: What the robot said.
+        action: The action's name; ``args`` its arguments.
+        arm_success: Whether the arm carried it out (None: no arm, taken as carried out).
+    """
+
+    speech: str = ""
+    action: str = "speak_only"
+    args: dict[str, Any] = field(default_factory=dict)
+    arm_success: bool | None = None
+
+    @classmethod
+    def from_trace(cls, step: dict[str, Any], arm: dict[str, Any] | None = None,
+                   structure_only: bool = False) -> "Observation":
+        """From a ``StepTrace.to_dict()`` and the arm's summary; ``structure_only`` takes the speech the pipeline
+        composed from structure (``step["structure_only"]["speech"]``) instead of the speech used."""
+        action = step.get("action") or {}
+        speech = (step.get("structure_only") or {}).get("speech", "") if structure_only else step.get("speech", "")
+        success = (arm or {}).get("success")
+        return cls(speech=str(speech or ""), action=str(action.get("name") or "speak_only"),
+                   args=dict(action.get("args") or {}), arm_success=None if success is None else bool(success))
+
+    @classmethod
+    def from_reference(cls, ref: Any) -> "Observation":
+        """A published answer (a scenario ``reference`` entry), its action taken as carried out."""
+        return cls(speech=ref.speech, action=ref.action.name, args=dict(ref.action.args))
+
+
+@dataclass
 class Reaction:
     """The person's reaction to one robot answer."""
 
     utterance: str
+    utterance_provenance: str  # "llm" or "composed"
     cues: str
     before: HumanState
     state: HumanState
     score: float
-    components: dict[str, float]
+    components: dict[str, dict[str, Any]]
     reasons: list[str]
-    judgement: Judgement
     llm_calls: int = 0
     llm: dict[str, float] = field(default_factory=dict)
-    words_error: str | None = None  # why the LLM's words were rejected after the repairs (then utterance is "")
+    words_error: str | None = None  # why the LLM's words were rejected after the repairs (then the line is composed)
 
     @property
     def valence(self) -> float:
@@ -108,106 +161,55 @@ class Reaction:
         """The reaction the way the paper writes it: ``[cues] "words"``."""
         return f'[{self.cues}] "{self.utterance}"'
 
+    def state_dict(self) -> dict[str, Any]:
+        """The state part only (the structure-only reference's row)."""
+        return {"before": self.before.to_dict(), "state": self.state.to_dict(), "score": round(self.score, 4),
+                "components": self.components}
+
     def to_dict(self) -> dict[str, Any]:
-        return {"utterance": self.utterance, "cues": self.cues, "before": self.before.to_dict(),
-                "state": self.state.to_dict(), "score": round(self.score, 4), "components": self.components,
-                "reasons": self.reasons, "llm_calls": self.llm_calls, "llm": self.llm, "words_error": self.words_error}
-
-
-_SENTENCE_END = re.compile(r"(?<=[.!?\u2026])\s+")
-
-
-def tidy_words(text: str, speaker: str, max_sentences: int = 3, max_chars: int = MAX_REACTION_CHARS) -> str:
-    """Her words as she would say them: quotes, a leading ``Name [cues]:`` or self-address and bracketed stage
-    directions dropped, repeated sentences (a small model's loops) removed, a sentence cut off by the length limit
-    dropped when a complete one precedes it.
-
-    Raises:
-        ValueError: fewer than two words are left (the reply is not a line of dialogue); as a validator of the reply
-            schema this makes :class:`robochar.llm.StructuredLLM` ask for a repair.
-    """
-    t = normalise_text(text)
-    prefix = re.compile(r"^\s*(?:" + re.escape(speaker) + r"\b)?\s*(?:\[[^\]]*\]?|\([^)]*\)?)?\s*[:,]?\s*[\"']?\s*",
-                        re.IGNORECASE)
-    t = prefix.sub("", t, count=1)
-    t = re.sub(r"\[[^\]]*\]", " ", t)
-    t = " ".join(t.strip().strip('"').split())
-    out, seen = [], set()
-    for sentence in _SENTENCE_END.split(t):
-        key = re.sub(r"\W+", " ", sentence.lower()).strip()
-        if key and key not in seen:
-            seen.add(key)
-            out.append(sentence.strip())
-    cut_off = len(text) >= max_chars - 2
-    if cut_off and len(out) > 1 and not re.search(r"[.!?\u2026]$", out[-1]):
-        out.pop()
-    words = " ".join(out[:max_sentences]).strip()
-    if len(re.findall(r"\w+", words)) < 2:
-        raise ValueError(f"not a line of {speaker}'s dialogue: {text!r}")
-    return words
-
-
-def _word_set(text: str) -> set[str]:
-    return set(re.findall(r"\w+", text.lower()))
-
-
-def check_not_echo(words: str, echoes: list[str], max_overlap: float = 0.7) -> str:
-    """Reject a line that copies a given text (her own last words, the robot's speech) or narrates (ends in ``:``).
-
-    ``max_overlap`` is the largest share of the line's distinct words that may come from one such text.
-
-    Raises:
-        ValueError: an echo or narration (a validator error, so the LLM is asked for a repair).
-    """
-    if words.rstrip().endswith(":"):
-        raise ValueError(f"narration, not a line of dialogue: {words!r}")
-    mine = _word_set(words)
-    for text in echoes:
-        other = _word_set(text)
-        if mine and other and len(mine & other) / len(mine) > max_overlap:
-            raise ValueError(f"repeats {text!r} instead of reacting to it: {words!r}")
-    return words
-
-
-def reaction_schema(speaker: str, echoes: list[str] | None = None) -> type[ReactionWords]:
-    """:class:`ReactionWords` whose validator tidies the words of ``speaker`` and rejects copies of ``echoes``
-    (same JSON schema for every speaker)."""
-    echoes = [e for e in (echoes or []) if e.strip()]
-
-    class _Words(ReactionWords):
-        __doc__ = ReactionWords.__doc__
-        model_config = ConfigDict(extra="forbid", title="ReactionWords")
-
-        @field_validator("utterance")
-        @classmethod
-        def _tidy(cls, v: str) -> str:
-            return check_not_echo(tidy_words(v, speaker), echoes)
-
-    return _Words
+        return {"utterance": self.utterance, "utterance_provenance": self.utterance_provenance, "cues": self.cues,
+                **self.state_dict(), "reasons": self.reasons, "llm_calls": self.llm_calls, "llm": self.llm,
+                "words_error": self.words_error}
 
 
 def _clip(x: float, lo: float, hi: float) -> float:
     return max(lo, min(hi, x))
 
 
-def score_answer(j: Judgement, config: HumanModelConfig = HumanModelConfig()) -> tuple[float, dict[str, float]]:
-    """The weighted score ``s`` of an answer and its components (see :class:`HumanModelConfig`)."""
-    comp = {"understood": 0.5 * j.meaning_read + 0.5 * j.emotion_read, "recall": j.recall,
-            "action": j.action_fit, "liked": 1.0 if j.liked_hits else 0.0,
-            "helpful": min(1.0, len(j.helpful_hits) / 2.0),
-            "annoyance": min(1.0, 0.5 * len(j.annoying_hits)), "misread": 1.0 if j.misread_hits else 0.0}
-    c = config
-    s = (c.w_understood * comp["understood"] + c.w_recall * comp["recall"] + c.w_action * comp["action"]
-         + c.w_liked * comp["liked"] + c.w_helpful * comp["helpful"]
-         - c.annoyance_penalty * comp["annoyance"] - c.misread_penalty * comp["misread"])
-    return s, comp
+@lru_cache(maxsize=1)
+def _vader():
+    from vaderSentiment.vaderSentiment import SentimentIntensityAnalyzer
+
+    return SentimentIntensityAnalyzer()
+
+
+def speech_tone(speech: str) -> float:
+    """VADER compound of the speech in [-1, 1] (0 for no speech)."""
+    return float(_vader().polarity_scores(speech)["compound"]) if speech.strip() else 0.0
+
+
+def _words(value: Any) -> str:
+    return str(value).replace("_", " ")
+
+
+def action_fit(action: str, args: dict[str, Any], specs: list[str]) -> float:
+    """1 for a ``helpful_actions`` spec (``action`` or ``action:object``), 0.5 for the right action with another
+    object, else 0."""
+    values = {str(v) for v in args.values()}
+    best = 0.0
+    for spec in specs:
+        name, _, obj = spec.partition(":")
+        if name == action:
+            best = max(best, 1.0 if (not obj or obj in values) else 0.5)
+    return best
 
 
 def next_state(before: HumanState, s: float, comp: dict[str, float], config: HumanModelConfig) -> HumanState:
-    """Her state after an answer of score ``s`` (deterministic)."""
+    """Her state after an answer of score ``s`` with component values ``comp`` (deterministic)."""
     d = s - config.neutral_score
     calming = max(0.0, d) if before.valence < 0 else 0.0
-    arousal = before.arousal + config.arousal_gain * (comp["annoyance"] + comp["misread"] - calming)
+    upset = sum(comp.get(k, 0.0) for k in PENALTIES)
+    arousal = before.arousal + config.arousal_gain * (upset - calming)
     return HumanState(valence=_clip(before.valence + config.valence_gain * d, -1.0, 1.0),
                       arousal=_clip(arousal, 0.0, 1.0),
                       engagement=_clip(before.engagement + config.engagement_gain * d, 0.0, 1.0))
@@ -217,17 +219,17 @@ def cues_for(before: HumanState, after: HumanState, comp: dict[str, float], conf
     """Bracketed cues from the state change, in the appendix's vocabulary."""
     dv = after.valence - before.valence
     disengaged = after.engagement < config.disengaged_below
-    if comp["misread"]:
+    if comp.get("misread") or comp.get("tone_clash"):
         text = "Looks confused then irritated"
-    elif comp["annoyance"] and dv >= 0:
+    elif comp.get("annoyance") and dv >= 0:
         text = "Looks annoyed and amused"
-    elif comp["annoyance"] or dv < -0.05:
+    elif comp.get("annoyance") or dv <= -config.same_band:
         text = "Looks annoyed and disappointed" if before.valence < 0 else "Less happy"
     elif before.valence < 0:
-        text = "Looks relieved and less concerned" if dv > 0.3 else ("Looks less concerned" if dv > 0.05
+        text = "Looks relieved and less concerned" if dv > 0.3 else ("Looks less concerned" if dv >= config.same_band
                                                                       else "Still looks concerned")
     else:
-        text = "Looks happier" if dv > 0.05 else "Remains happy"
+        text = "Looks happier" if dv >= config.same_band else "Remains happy"
     return text + (", then disengaged." if disengaged else ".")
 
 
@@ -240,80 +242,171 @@ def feeling_words(cues: str) -> str:
     return text[:1].lower() + text[1:]
 
 
-def reasons_for(j: Judgement, comp: dict[str, float]) -> list[str]:
-    """Why she feels as she does, as short sentences for the reaction prompt."""
-    out = ["The robot got what you really meant." if j.meaning_read else "The robot missed what you really meant."]
-    if j.misread_hits:
-        out.append("It misunderstood you completely.")
-    if any(j.facts.values()):
-        out.append("It remembered what matters to you.")
-    if comp["action"] >= 1.0:
-        out.append("What it did was just what you needed.")
-    if j.liked_hits:
-        out.append("It offered something you love (" + ", ".join(j.liked_hits) + ").")
-    if j.annoying_hits:
-        out.append("It sounded robotic or pushy to you.")
-    return out
+def direction(dv: float, config: HumanModelConfig = HumanModelConfig()) -> str:
+    """``better`` / ``same`` / ``worse`` for a valence change (``same`` within ``config.same_band``)."""
+    return "better" if dv >= config.same_band else "worse" if dv <= -config.same_band else "same"
 
 
 class SimulatedHuman:
-    """The person of a scenario file, reacting to each robot answer.
+    """The person of a scenario file, reacting to what she observes of each robot answer.
 
     Args:
         sfile: The scenario file (its ``human`` profile is hers).
-        llm: A :class:`robochar.llm.StructuredLLM` that writes her words (stage ``"human_reaction"``).
+        llm: A :class:`robochar.llm.StructuredLLM` that writes her words (stage ``"human_reaction"``); None: no
+            LLM words, every line composed from her state (the structure-only reference person).
         config: The affect model's weights.
-        judge_config: Thresholds of the judgement.
-        embedder: Optional texts -> unit vectors for the meaning margin.
+        action_space: For the actions' descriptions and required objects (default ``data/action_space.yaml``).
     """
 
-    def __init__(self, sfile: ScenarioFile, llm: Any, config: HumanModelConfig = HumanModelConfig(),
-                 judge_config: JudgeConfig = JudgeConfig(), embedder: Embedder | None = None) -> None:
-        self.sfile, self.llm, self.config, self.judge_config, self.embedder = sfile, llm, config, judge_config, embedder
+    def __init__(self, sfile: ScenarioFile, llm: Any = None, config: HumanModelConfig = HumanModelConfig(),
+                 action_space: ActionSpace | None = None) -> None:
+        self.sfile, self.llm, self.config = sfile, llm, config
+        self.space = action_space or load_action_space()
         self.profile = sfile.human
         self.engagement = self.profile.engagement
 
     def arrive(self, scenario: Scenario) -> HumanState:
-        """Her state as the scenario starts: its gold valence/arousal, engagement carried over from before."""
+        """Her state as the scenario starts: its valence/arousal (what the day did to her), engagement carried
+        over from before."""
         c = self.config
         eng = c.engagement_carryover * self.engagement + (1 - c.engagement_carryover) * self.profile.engagement
         return HumanState(valence=scenario.gold.valence, arousal=scenario.gold.arousal, engagement=eng)
 
-    def appraise(self, scenario: Scenario, turn: RobotTurn) -> tuple[HumanState, HumanState, float, dict, Judgement]:
-        """The deterministic part of a reaction: judgement, score and state change (no LLM, no side effects)."""
-        j = judge_turn(scenario, self.sfile, turn, self.embedder, self.judge_config)
-        s, comp = score_answer(j, self.config)
+    def objects_of(self, obs: Observation) -> list[str]:
+        """The objects the action hands, serves or shows her: its object-valued arguments and required objects."""
+        spec = self.space.actions.get(obs.action)
+        args = [v for v in obs.args.values() if isinstance(v, str) and v in self.space.objects]
+        return list(dict.fromkeys(args + list(spec.requires if spec else ())))
+
+    def components(self, scenario: Scenario, obs: Observation, before: HumanState) -> dict[str, dict[str, Any]]:
+        """What she observed and what each observation is worth: ``{name: {"value", "observed"}}``."""
+        needs, p, speech = scenario.human, self.profile, obs.speech
+        carried_out = obs.arm_success is not False
+        objects = self.objects_of(obs) if carried_out else []
+        shown = " ".join(_words(o) for o in objects)
+        comp: dict[str, dict[str, Any]] = {}
+        fit = action_fit(obs.action, obs.args, needs.helpful_actions) if carried_out else 0.0
+        comp["action"] = {"value": fit, "observed": [self.action_text(obs)]}
+        if needs.needed_objects:
+            got = [o for o in needs.needed_objects if o in objects or find_keywords(speech, [_words(o)])]
+            comp["needed"] = {"value": len(got) / len(needs.needed_objects), "observed": got}
+        liked = list(dict.fromkeys(find_keywords(f"{speech} {shown}", p.likes)))
+        comp["liked"] = {"value": 1.0 if liked else 0.0, "observed": liked}
+        helpful = find_keywords(speech, p.helpful + needs.helpful)
+        comp["helpful"] = {"value": min(1.0, len(helpful) / 2.0), "observed": helpful}
+        addressed = find_keywords(speech, ["you", "your", "you're", "you've", "you'll", "yourself", p.name])
+        comp["personal"] = {"value": 1.0 if addressed else 0.0, "observed": addressed}
+        annoying = find_keywords(speech, p.annoying + needs.annoying)
+        comp["annoyance"] = {"value": min(1.0, 0.5 * len(annoying)), "observed": annoying}
+        misread = find_keywords(speech, needs.misread)
+        comp["misread"] = {"value": 1.0 if misread else 0.0, "observed": misread}
+        tone = speech_tone(speech)
+        clash = before.valence > self.config.tone_up_valence and tone <= self.config.tone_negative_compound
+        comp["tone_clash"] = {"value": 1.0 if clash else 0.0, "observed": [f"speech tone {tone:+.2f}"] if clash else []}
+        comp["arm_failed"] = {"value": 0.0 if carried_out else 1.0, "observed": [] if carried_out else [obs.action]}
+        return comp
+
+    def score(self, comp: dict[str, dict[str, Any]]) -> tuple[float, dict[str, float]]:
+        """The score ``s`` and each component's signed effect on it (see :class:`HumanModelConfig`)."""
+        c = self.config
+        weights = {k: getattr(c, f"w_{k}") for k in POSITIVE if k in comp}
+        penalties = {"annoyance": c.annoyance_penalty, "misread": c.misread_penalty,
+                     "tone_clash": c.tone_clash_penalty, "arm_failed": c.arm_failure_penalty}
+        total = sum(weights.values())
+        effects = {k: w * comp[k]["value"] / total for k, w in weights.items()}
+        effects.update({k: -p * comp[k]["value"] for k, p in penalties.items()})
+        return sum(effects.values()), effects
+
+    def appraise(self, scenario: Scenario, obs: Observation) -> tuple[HumanState, HumanState, float, dict]:
+        """The deterministic part of a reaction (no LLM, no side effects): (before, after, score, components with
+        each one's ``effect``)."""
         before = self.arrive(scenario)
-        return before, next_state(before, s, comp, self.config), s, comp, j
+        comp = self.components(scenario, obs, before)
+        s, effects = self.score(comp)
+        for k, e in effects.items():
+            comp[k] = {"value": round(comp[k]["value"], 4), "effect": round(e, 4), "observed": comp[k]["observed"]}
+        after = next_state(before, s, {k: v["value"] for k, v in comp.items()}, self.config)
+        return before, after, s, comp
 
-    def react(self, scenario: Scenario, turn: RobotTurn) -> Reaction:
-        """React to the robot's answer: state and cues computed, words written by the LLM.
+    def action_text(self, obs: Observation) -> str:
+        """The action as she sees it: its description with its arguments, and whether the arm managed it."""
+        spec = self.space.actions.get(obs.action)
+        text = spec.description.rstrip(".") if spec else _words(obs.action)
+        if obs.args:
+            text += " (" + ", ".join(_words(v) for v in obs.args.values()) + ")"
+        return text + (". The arm fails to do it." if obs.arm_success is False else ".")
 
-        If the LLM's words still fail validation after the bounded repairs, she says nothing (``utterance`` is
-        empty) and ``words_error`` holds why; the raw replies are in the call log. Her state is unaffected.
+    def react(self, scenario: Scenario, obs: Observation) -> Reaction:
+        """React to what she observed: state and cues computed, words written by the LLM (or composed).
+
+        If the LLM's words still fail validation after the bounded repairs (or there is no LLM), her line is
+        composed from her state change (``utterance_provenance: "composed"``, ``words_error`` says why); the raw
+        replies are in the call log. Her state does not depend on her words.
         """
-        before, after, s, comp, j = self.appraise(scenario, turn)
-        cues = cues_for(before, after, comp, self.config)
-        reasons = reasons_for(j, comp)
-        p = self.profile
-        system = render("human_system", name=p.name, persona=p.persona, max_chars=MAX_REACTION_CHARS)
-        user = render("human_reaction", name=p.name, situation=scenario.title, utterance=scenario.utterance,
-                      your_cues=scenario.cues, action=turn.action_text() or "does nothing",
-                      speech=turn.speech or "(nothing)", cues=cues, reasons=" ".join(reasons),
-                      feeling=feeling_words(cues),
-                      valence=f"{after.valence:+.1f}", engagement=f"{after.engagement:.1f}")
-        start = len(self.llm.calls)
-        words_error = None
-        try:
-            utterance = self.llm.call(stage=STAGE, schema=reaction_schema(p.name, [scenario.utterance, turn.speech]),
-                                      messages=[SystemMessage(content=system), HumanMessage(content=user)]).utterance
-        except LLMOutputError as err:  # her state and cues stand; she says nothing rather than the model's garbage
-            utterance, words_error = "", "; ".join(err.errors)
-        calls = self.llm.calls_since(start)
+        before, after, s, comp = self.appraise(scenario, obs)
+        values = {k: v["value"] for k, v in comp.items()}
+        cues = cues_for(before, after, values, self.config)
+        kind = reaction_kind(after.valence - before.valence, bool(values["misread"] or values["tone_clash"]),
+                             bool(values["annoyance"]), before.valence < 0, self.config.same_band)
+        utterance, provenance, words_error, calls = "", "composed", None, []
+        if self.llm is not None:
+            p = self.profile
+            system = render("human_system", name=p.name, persona=p.persona, max_chars=MAX_REACTION_CHARS)
+            user = render("human_reaction", situation=re.sub(r"^Scenario [^:]*:\s*", "", scenario.title),
+                          utterance=scenario.utterance, your_cues=scenario.cues, action=self.action_text(obs),
+                          speech=obs.speech or "(nothing)", feeling=feeling_words(cues))
+            start = len(self.llm.calls)
+            schema = reaction_schema(p.name, [scenario.utterance, obs.speech], prompt=f"{system}\n{user}")
+            try:
+                utterance = self.llm.call(stage=STAGE, schema=schema,
+                                          messages=[SystemMessage(content=system), HumanMessage(content=user)]
+                                          ).utterance
+                provenance = "llm"
+            except LLMOutputError as err:
+                words_error = "; ".join(err.errors)
+            calls = self.llm.calls_since(start)
+        if provenance != "llm":
+            utterance = compose_words(kind)
         self.engagement = after.engagement
-        return Reaction(utterance=utterance, words_error=words_error, cues=cues, before=before, state=after, score=s,
-                        components={k: round(v, 4) for k, v in comp.items()}, reasons=reasons, judgement=j,
-                        llm_calls=len(calls),
+        reasons = [f"{k}: {', '.join(map(str, v['observed'])) or '-'} ({v['effect']:+.2f})"
+                   for k, v in comp.items() if v["effect"]]
+        return Reaction(utterance=utterance, utterance_provenance=provenance, words_error=words_error, cues=cues,
+                        before=before, state=after, score=s, components=comp, reasons=reasons, llm_calls=len(calls),
                         llm={"prompt_tokens": sum(c.prompt_tokens for c in calls),
                              "completion_tokens": sum(c.completion_tokens for c in calls),
                              "seconds": round(sum(c.latency_s for c in calls), 3)})
+
+
+def _wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """95 % Wilson score interval of a proportion k/n."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (round(max(0.0, centre - half), 4), round(min(1.0, centre + half), 4))
+
+
+def reference_agreement(sfile: ScenarioFile, config: HumanModelConfig = HumanModelConfig()) -> dict[str, Any]:
+    """How often her valence change has the direction (better / same / worse) of the paper's reaction, with the
+    paper's reference answers fed as robot turns (speech, action and arguments; the arm taken as successful).
+
+    Returns:
+        ``{"n", "agree", "rate", "interval" (95 % Wilson), "confusion" {paper: {model: count}}, "items": [...]}``.
+    """
+    items = []
+    for sc in sfile.scenarios:
+        human = SimulatedHuman(sfile, None, config)  # a fresh person per scenario: no carry-over between answers
+        for ref in sc.reference:
+            before, after, s, _ = human.appraise(sc, Observation.from_reference(ref))
+            dv = after.valence - before.valence
+            items.append({"scenario": sc.id, "robot": ref.robot, "paper": ref.direction,
+                          "model": direction(dv, config), "dv": round(dv, 4), "score": round(s, 4)})
+    agree = sum(i["paper"] == i["model"] for i in items)
+    confusion: dict[str, dict[str, int]] = {}
+    for i in items:
+        confusion.setdefault(i["paper"], {}).setdefault(i["model"], 0)
+        confusion[i["paper"]][i["model"]] += 1
+    n = len(items)
+    return {"n": n, "agree": agree, "rate": round(agree / n, 4) if n else None, "interval": _wilson(agree, n),
+            "confusion": confusion, "items": items}

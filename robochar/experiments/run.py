@@ -1,14 +1,17 @@
 """One experiment run: a robot (with ablations) plays a scenario file against the simulated human.
 
 ``run_experiment(RunConfig(...))`` plays the scenarios in order on the simulated clock, reflects at the end of each
-simulated day, executes every chosen action on the MuJoCo arm (``arm=True``), lets the simulated person react (her
-reaction is stored in the robot's episode of that turn), and writes a run folder (:mod:`robochar.experiments.runfolder`).
+simulated day, executes every chosen action on the MuJoCo arm (``arm=True``), lets the simulated person react to what
+she observed (speech, action, objects, whether the arm managed it), lets the robot perceive her reaction (her words
+and cues only; her hidden state never reaches it), judges the turn and the structure-only reference turn, and writes a
+run folder (:mod:`robochar.experiments.runfolder`).
 ``notebooks/02_interaction.ipynb`` only wires this function; the sweep runs that notebook with papermill.
 """
 
 from __future__ import annotations
 
 import hashlib
+import inspect
 import json
 import time
 from dataclasses import asdict, dataclass, field, fields
@@ -20,8 +23,8 @@ import yaml
 from robochar import DATA_DIR, PROJECT_ROOT
 from robochar.clock import SimTime
 from robochar.experiments import runfolder as rf
-from robochar.experiments.human import HumanModelConfig, SimulatedHuman
-from robochar.experiments.metrics import JudgeConfig, RobotTurn, compute_run_metrics
+from robochar.experiments.human import HumanModelConfig, Observation, SimulatedHuman
+from robochar.experiments.metrics import JudgeConfig, RobotTurn, compute_run_metrics, judge_turn
 from robochar.experiments.scenarios import ScenarioFile, load_scenario_file
 
 ABLATIONS = ("no_memory", "no_emotion", "no_personality")
@@ -195,6 +198,20 @@ def _calls_dicts(records: list[Any]) -> list[dict[str, Any]]:
     return [{k: (r.ok if k == "ok" else getattr(r, k, None)) for k in keys} for r in records]
 
 
+def robot_turn(step: dict[str, Any], structure_only: bool = False) -> RobotTurn:
+    """The judge's view of a trace step (``RobotTurn.from_trace``); ``structure_only`` the structure-only reference
+    turn (same action, the texts of ``step["structure_only"]``). Builds it locally if the judge's ``from_trace``
+    does not take ``structure_only`` yet."""
+    if "structure_only" in inspect.signature(RobotTurn.from_trace).parameters:
+        return RobotTurn.from_trace(step, structure_only=structure_only)
+    if not structure_only:
+        return RobotTurn.from_trace(step)
+    so = step.get("structure_only") or {}
+    return RobotTurn.from_trace({**step, "speech": so.get("speech", ""), "thought": so.get("thought", ""),
+                                 "appraisal": {**(step.get("appraisal") or {}),
+                                               "intended_meaning": so.get("intended_meaning", "")}})
+
+
 def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path:
     """Play one run and write its run folder.
 
@@ -254,7 +271,9 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         from robochar.embeddings import get_embedder
 
         embedder = get_embedder().embed
-    human = SimulatedHuman(sfile, llm, embedder=embedder)
+    human = SimulatedHuman(sfile, llm)
+    human_structure_only = SimulatedHuman(sfile, None)  # the same person, reacting to the structure-only turns
+    judge_config = JudgeConfig()
     arm = None
     if cfg.arm:
         from robochar.sim import KitchenArm
@@ -287,11 +306,15 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         if arm is not None:
             arm.reset()
             arm_row = _arm_summary(arm.execute(trace.action.name, dict(trace.action.args), trace.motion))
-        reaction = human.react(sc, RobotTurn.from_trace(step))
-        character.observe_reaction(trace, reaction.utterance, reaction.cues, reaction.valence)
+        reaction = human.react(sc, Observation.from_trace(step, arm_row))
+        reaction_so = human_structure_only.react(sc, Observation.from_trace(step, arm_row, structure_only=True))
+        character.observe_reaction(trace, reaction.utterance, reaction.cues)
+        judgement = judge_turn(sc, sfile, robot_turn(step), embedder, judge_config)
+        judgement_so = judge_turn(sc, sfile, robot_turn(step, structure_only=True), embedder, judge_config)
         row = {"scenario_id": sc.id, "title": sc.title, "label": sc.label, "time": percept.time.to_dict(),
                "percept": percept.to_dict(), "step": step, "human": reaction.to_dict(),
-               "judgement": reaction.judgement.to_dict(), "arm": arm_row,
+               "human_structure_only": reaction_so.state_dict(), "judgement": judgement.to_dict(),
+               "judgement_structure_only": judgement_so.to_dict(), "arm": arm_row,
                "turn_seconds": round(time.perf_counter() - t0, 3)}
         rows.append(row)
         rf.append_jsonl(run_dir / rf.TRACE_FILE, row)

@@ -110,13 +110,23 @@ class ScenarioHumanNeeds(_Strict):
     """What the person needs in this scenario (hidden from the robot).
 
     ``helpful_actions`` are ``action`` or ``action:object`` specs; an ``action:object`` spec matches when the action
-    has that object (or drink) among its arguments.
+    has that object (or drink) among its arguments. ``needed_objects`` are objects she needs this turn, handed to
+    her or named in the robot's speech (e.g. the student ID she forgot once). ``misread`` are words that show her the
+    robot took her the wrong way this turn (she knows what she meant). Every keyword list is written from her
+    profile and the story, never from published answers (``tests/test_human.py`` checks the reference answers).
     """
 
     needs: str = Field(min_length=1)
     helpful_actions: list[str] = Field(default_factory=list)
     helpful: list[str] = Field(default_factory=list)  # extra helpful keywords for this scenario
     annoying: list[str] = Field(default_factory=list)  # extra annoying keywords for this scenario
+    misread: list[str] = Field(default_factory=list)  # words that show the robot misread her this turn
+    needed_objects: list[str] = Field(default_factory=list)  # objects she needs handed over or named this turn
+
+    @field_validator("needed_objects")
+    @classmethod
+    def _needed(cls, v: list[str], info: ValidationInfo) -> list[str]:
+        return _check_objects(v, info)
 
     @field_validator("helpful_actions")
     @classmethod

@@ -135,7 +135,7 @@ def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list
         said = f"{f.get('utterance', '')} {f.get('reaction', '')}"
         topic = _topic(said)
         common = dict(subject=who, evidence=[eid], importance=imp, people=[who], objects=objs)
-        rv = m.get("reaction_valence", 0.0) if m.get("has_reaction") else None
+        rv = f.get("reaction_valence") if m.get("has_reaction") else None  # None: a reaction without perceived valence
         if rv is not None and f.get("human_valence", 0.0) < 0 and rv - f.get("human_valence", 0.0) >= cfg.reflection_comfort_gain:
             if objs:
                 add(Candidate(f"{words(objs[0]).capitalize()} comforts {who} when {who} feels {emotion}.",

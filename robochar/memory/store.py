@@ -270,8 +270,11 @@ class MemoryStore:
             "fields_json": json.dumps(ep.to_dict()),
         }
 
-    def add_reaction(self, episode_id: str, reaction_text: str, valence: float) -> None:
+    def add_reaction(self, episode_id: str, reaction_text: str, valence: float | None) -> None:
         """Record the human's reaction to a turn in that turn's episode (text re-embedded, metadata updated).
+
+        ``valence`` is the reaction's valence as the robot perceived it, or None when it perceives none (a robot
+        without emotion): then no reaction valence is recorded and reflection draws no like/dislike from it.
 
         Raises:
             KeyError: No episode with that id.
@@ -289,8 +292,10 @@ class MemoryStore:
         if meta.get("kind") != "episodic":
             raise KeyError(f"add_reaction: {episode_id!r} is a {meta.get('kind')} memory, not an episode")
         ep = Episode(**json.loads(meta["fields_json"]))
-        ep.reaction, ep.reaction_valence = reaction_text.strip(), valence
-        meta.update(has_reaction=True, reaction_valence=valence, fields_json=json.dumps(ep.to_dict()))
+        ep.reaction, ep.reaction_valence = reaction_text.strip(), None if valence is None else float(valence)
+        meta.update(has_reaction=True, fields_json=json.dumps(ep.to_dict()))
+        if valence is not None:
+            meta["reaction_valence"] = float(valence)
         when = str(SimTime(day=int(meta["day"]), hour=float(meta["hour"])))
         self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([ep.embedding_text()]),
                     update=True)
