@@ -195,12 +195,16 @@ meaning_from_perception = compose_meaning
 
 
 def cut_at_word(text: str, max_chars: int) -> str:
-    """``text`` shortened to at most ``max_chars`` characters at a word boundary, never mid-word (a trailing comma,
-    semicolon, colon or dash is dropped). A single word longer than the limit is the only case that is cut hard."""
+    """``text`` shortened to at most ``max_chars`` characters, never mid-word: at the last sentence end if one lies
+    in the second half of the limit, else at the last word boundary (a trailing comma, semicolon, colon or dash is
+    dropped). A single word longer than the limit is the only case that is cut hard."""
     text = (text or "").strip()
     if len(text) <= max_chars:
         return text
     head = text[: max_chars + 1]
+    sentence = max(head.rfind(f"{p} ") for p in ".!?")
+    if sentence >= max_chars // 2:
+        return head[: sentence + 1]
     cut = head.rfind(" ")
     if cut <= 0:
         return text[:max_chars]
