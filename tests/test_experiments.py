@@ -127,7 +127,8 @@ def test_run_folder_is_complete(recorded):
     m = run["metrics"]
     assert set(m["scenarios"]) == {"I", "II"} and m["robot"] == "caleb" and m["ablation"] == "none"
     assert m["summary"]["llm_calls_per_turn"] == 3  # appraisal, action + speech + thought, the human's words
-    assert m["scenarios"]["I"]["emotion_read"] == (first["judgement"]["emotion_read"])
+    assert m["scenarios"]["I"]["internal"]["emotion_read"] == first["judgement"]["internal"]["emotion_read"]
+    assert m["scenarios"]["I"]["ran"]["meaning_shown"] == first["judgement"]["outcome"]["meaning_shown"]
 
 
 def _all_records(run_dir: Path, robot: str) -> list[dict]:
@@ -208,7 +209,7 @@ def test_no_memory_ablation_has_no_store(tmp_path):
     assert not (run_dir / "memory").exists()
     step = run["trace"][0]["step"]
     assert step["switches"]["memory"] is False and step["retrieved"] == [] and step["episode_id"] is None
-    assert not any(run["trace"][0]["judgement"]["facts_in_memory"].values())
+    assert run["trace"][0]["judgement"]["internal"]["facts_retrieved"] is None  # n/a: no store, not "0 retrieved"
     assert run["reflections"][0]["result"] == [] and run["reflections"][0]["llm_calls"] == 0
 
 
