@@ -32,6 +32,7 @@ def archive(store: "MemoryStore", ids: Sequence[str]) -> list[str]:
                                       metadatas=[validate_metadata(m) for m in metas],
                                       embeddings=np.asarray(got["embeddings"], dtype=np.float32))
         store._confirm("archived", got["ids"], "archive")
+        store._index("archived", got["ids"], got["documents"], [validate_metadata(m) for m in metas])
         store._delete(kind, got["ids"])  # only after the archive copy is confirmed
         moved.extend(got["ids"])
     return moved

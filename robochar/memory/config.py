@@ -16,11 +16,23 @@ def _check_range(owner: str, name: str, value: float, low: float, high: float, *
         raise ValueError(f"{owner}.{name} must be a number in {bracket}{low}, {high}], got {value!r}")
 
 
+FORGETTING = ("demote", "hide")
+FUSIONS = ("rrf", "weighted", "cosine", "bm25")
+
+
 @dataclass(frozen=True)
 class RetrievalWeights:
-    """Weights of the three min-max normalised retrieval components.
+    """Weights of the retrieval components.
 
-    score = recency * recency_norm + importance * importance_norm + relevance * relevance_norm.
+    score = recency * recency_norm + importance * importance_norm + relevance * relevance_norm
+            + retention * R + speaker * speaker_match + date * in_window
+
+    recency, importance and relevance are min-max normalised over the candidates; relevance is the fused lexical and
+    semantic evidence (``MemoryConfig.fusion``). R = exp(-t / S) in [0, 1] is MemoryBank's retention: a faded memory
+    loses up to ``retention`` points but stays a candidate (``MemoryConfig.forgetting = "demote"``).
+    speaker_match is 1 when the memory's speaker (or a fact's subject) is a name the query mentions, 0.5 when the
+    memory only mentions that person; in_window is 1 when the memory's time lies in the window the query names
+    ("last week", "on 8 May"; :mod:`robochar.memory.query`).
 
     Park et al. write 1, 1, 1 in the paper; the Generative Agents code ships recency 0.5, relevance 3, importance 2.
     Defaults here: recency 0.5, importance 1, relevance 3. Relevance dominates so an answer fits the question; with
@@ -34,9 +46,12 @@ class RetrievalWeights:
     recency: float = 0.5
     importance: float = 1.0
     relevance: float = 3.0
+    retention: float = 0.5
+    speaker: float = 0.5
+    date: float = 1.0
 
     def __post_init__(self) -> None:
-        for name in ("recency", "importance", "relevance"):
+        for name in ("recency", "importance", "relevance", "retention", "speaker", "date"):
             _check_range("RetrievalWeights", name, getattr(self, name), 0.0, 100.0)
         if self.recency + self.importance + self.relevance <= 0:
             raise ValueError("RetrievalWeights: at least one of recency, importance, relevance must be > 0")
@@ -60,8 +75,10 @@ class MemoryConfig:
         strength_per_importance_days: Extra initial strength per importance point (days): importance 10 -> S = 6 days.
         semantic_initial_strength_days: Initial S of a reflected semantic memory (days); facts last longer than events.
         strength_increment_days: S += this on every retrieval (MemoryBank's S += 1, in days).
-        retention_threshold: A memory whose retention R = exp(-t_days / S) falls below this is archived (moved to the
-            archive collection, never deleted, not retrieved by default). 0.05 means about 3 S days without recall.
+        retention_threshold: A memory whose retention R = exp(-t_days / S) falls below this is moved to the archive
+            collection by ``sweep`` (never deleted; 0.05 is about 3 S days without recall). With ``forgetting="demote"``
+            the archive is still searched on every query (the move only keeps the live collections small); with
+            ``"hide"`` archived memories are not retrieved by default.
         merge_cosine: A new semantic memory at least this similar to a live one merges into it (strength up, evidence
             union) instead of being stored twice.
         contradiction_cosine: A live semantic memory about the same subject, at least this similar to a new one (but
@@ -82,7 +99,20 @@ class MemoryConfig:
         reflection_max_people: Most people whose relation to the speaker is asked in one reflection.
         describe_max_semantic: Most semantic memories in ``describe()``.
         describe_max_episodes: Most episodes in ``describe()``.
-    """
+        forgetting: ``demote`` (default): retention only lowers the score (``RetrievalWeights.retention``); archived
+            memories stay candidates, so one that clearly answers is still found. ``hide``: MemoryBank as published,
+            a faded candidate is archived and no longer retrieved unless ``include_archived=True``.
+        fusion: How relevance combines the evidence: ``rrf`` (reciprocal rank fusion of the cosine ranking and the
+            BM25 ranking), ``weighted`` (``1 - lexical_weight`` x min-max cosine + ``lexical_weight`` x min-max BM25),
+            ``cosine`` (embedding only, the store before issue 10) or ``bm25`` (lexical only).
+        rrf_k: The constant of reciprocal rank fusion, 1 / (rrf_k + rank) (60 as in Cormack et al. 2009).
+        lexical_weight: Share of BM25 in ``weighted`` fusion.
+        lexical_candidates: Records fetched from the BM25 index per query (besides ``candidates_per_kind`` nearest
+            neighbours of each collection).
+        day1_date: ISO calendar date of Day 1 ("2023-05-08"), so queries can name absolute dates and weekdays;
+            "" = unknown (relative dates such as "yesterday" still work).
+        embed_speaker: Embed an episode as "speaker: content" instead of its content alone (see docs/memory.md for
+            the measurement that chose the default).
 
     weights: RetrievalWeights = field(default_factory=RetrievalWeights)
     recency_decay_per_hour: float = 0.995
@@ -107,8 +137,29 @@ class MemoryConfig:
     reflection_max_people: int = 4
     describe_max_semantic: int = 12
     describe_max_episodes: int = 5
+    forgetting: str = "demote"
+    fusion: str = "rrf"
+    rrf_k: int = 60
+    lexical_weight: float = 0.5
+    lexical_candidates: int = 50
+    day1_date: str = ""
+    embed_speaker: bool = False
 
     def __post_init__(self) -> None:
+        for name, allowed in (("forgetting", FORGETTING), ("fusion", FUSIONS)):
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"MemoryConfig.{name} must be one of {list(allowed)}, got {getattr(self, name)!r}")
+        _check_range("MemoryConfig", "lexical_weight", self.lexical_weight, 0.0, 1.0)
+        if not isinstance(self.embed_speaker, bool):
+            raise ValueError(f"MemoryConfig.embed_speaker must be a bool, got {self.embed_speaker!r}")
+        if self.day1_date:
+            import datetime
+
+            try:
+                datetime.date.fromisoformat(self.day1_date)
+            except (TypeError, ValueError):
+                raise ValueError(f"MemoryConfig.day1_date must be an ISO date like '2023-05-08' or '', "
+                                 f"got {self.day1_date!r}") from None
         if not isinstance(self.weights, RetrievalWeights):
             raise ValueError(f"MemoryConfig.weights must be a RetrievalWeights, got {type(self.weights).__name__}")
         _check_range("MemoryConfig", "recency_decay_per_hour", self.recency_decay_per_hour, 0.0, 1.0, low_open=True)
@@ -125,7 +176,7 @@ class MemoryConfig:
         _check_range("MemoryConfig", "reflection_dislike_valence", self.reflection_dislike_valence, -1.0, 1.0)
         _check_range("MemoryConfig", "reflection_comfort_gain", self.reflection_comfort_gain, 0.0, 2.0)
         for name in ("candidates_per_kind", "hnsw_ef_construction", "hnsw_ef_search", "hnsw_max_neighbors",
-                     "reflection_max_candidates", "reflection_max_people",
+                     "reflection_max_candidates", "rrf_k", "lexical_candidates", "reflection_max_people",
                      "describe_max_semantic", "describe_max_episodes"):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < 1:

@@ -1,9 +1,10 @@
 """Recall: candidate gathering, scoring and the refresh of what was recalled (``MemoryStore.retrieve``).
 
 Hot path per query: one query embedding, one HNSW query per collection returning ids and distances only (fetching
-metadata for 50 candidates costs ~10x more in chromadb), the scoring fields of candidates from an in-process cache
-(filled from chromadb on first sight, invalidated by every write of this process), full records for the top k only,
-and the refresh (last access, strength) kept pending until the next write, read or :func:`flush`.
+metadata for 50 candidates costs ~10x more in chromadb), the BM25 index beside the collections
+(:mod:`robochar.memory.lexical`), the stored vectors of lexical-only candidates, the scoring fields of candidates from
+an in-process cache (filled from chromadb on first sight, invalidated by every write of this process), full records
+for the top k only, and the refresh (last access, strength) kept pending until the next write, read or :func:`flush`.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import numpy as np
 
 from robochar.clock import SimTime
 from robochar.memory import retrieval
+from robochar.memory.query import parse_query
 from robochar.memory.records import MemoryWriteError, decode_metadata
 from robochar.memory.retrieval import Retrieved
 
@@ -28,44 +30,83 @@ def retrieve(store: "MemoryStore", query: str, now: SimTime, k: int = 5, *, incl
         raise ValueError(f"retrieve: 'now' must be a robochar.clock.SimTime, got {type(now).__name__}")
     if not isinstance(k, int) or k < 1:
         raise ValueError(f"retrieve: 'k' must be an integer >= 1, got {k!r}")
+    if not isinstance(query, str) or not query.strip():
+        raise ValueError(f"retrieve: 'query' must be a non-empty string, got {query!r}")
+    cfg = store.config
+    demote = cfg.forgetting == "demote"
+    kinds = ["episodic", "semantic"] + (["archived"] if demote or include_archived else [])
+    store.flush()
+    index = store.lexical_index()
     qvec = store._embedder.embed([query])
-    found: list[tuple[str, str, float]] = []  # (id, collection, cosine)
-    for kind in ["episodic", "semantic"] + (["archived"] if include_archived else []):
-        res = store._cols[kind].query(query_embeddings=qvec, n_results=store.config.candidates_per_kind,
-                                     include=["distances"])
-        found += [(i, kind, 1.0 - float(d)) for i, d in zip(res["ids"][0], res["distances"][0])]
-    rows = score_rows(store, [(i, kind) for i, kind, _ in found])
-    cands = [(i, kind, cos, rows[i]) for i, kind, cos in found
-             if i in rows and (include_superseded or not rows[i]["superseded"])]
-    if not cands:
+    cosine: dict[str, float] = {}
+    where: dict[str, str] = {}  # id -> collection
+    if cfg.fusion != "bm25":
+        for kind in kinds:
+            res = store._cols[kind].query(query_embeddings=qvec, n_results=cfg.candidates_per_kind,
+                                         include=["distances"])
+            for i, d in zip(res["ids"][0], res["distances"][0]):
+                cosine[i], where[i] = 1.0 - float(d), kind
+    lexical = {}
+    if cfg.fusion != "cosine":
+        for i, kind, s in index.search(query, cfg.lexical_candidates, kinds):
+            lexical[i], where[i] = s, kind
+    rows = score_rows(store, list(where.items()))
+    ids = [i for i in where if i in rows and (include_superseded or not rows[i]["superseded"])]
+    if not ids:
         return []
-    last = np.array([c[3]["last_access_hours"] for c in cands])
-    ret = retrieval.retention(last, now.hours, np.array([c[3]["strength"] for c in cands]))
-    faded = [n for n, c in enumerate(cands) if c[1] != "archived" and ret[n] < store.config.retention_threshold]
-    if faded:
-        store.archive([cands[n][0] for n in faded])
-        keep = [n for n in range(len(cands)) if n not in set(faded)]
-        cands, last, ret = [cands[n] for n in keep], last[keep], ret[keep]
-        if not cands:
-            return []
-    rec = retrieval.recency(last, now.hours, store.config.recency_decay_per_hour)
-    imp = np.array([c[3]["importance"] for c in cands])
-    cos = np.array([c[2] for c in cands])
-    total, rn, im, rl = retrieval.score(rec, imp, cos, store.config.weights)
-    order = retrieval.rank(total, [c[3]["kind"] for c in cands], store.config.tie_tolerance)[:k]
-    full = {r["id"]: r for r in get_from(store, [(cands[j][0], cands[j][1]) for j in order])}
+    missing = [i for i in ids if i not in cosine]
+    if missing:  # lexical-only candidates: their exact cosine from the stored vectors
+        cosine.update(cosines(store, [(i, where[i]) for i in missing], qvec[0]))
+    last = np.array([rows[i]["last_access_hours"] for i in ids])
+    ret = retrieval.retention(last, now.hours, np.array([rows[i]["strength"] for i in ids]))
+    if not demote:  # MemoryBank as published: a faded live memory is archived and no longer found
+        faded = [n for n, i in enumerate(ids) if where[i] != "archived" and ret[n] < cfg.retention_threshold]
+        if faded:
+            store.archive([ids[n] for n in faded])
+            keep = [n for n in range(len(ids)) if n not in set(faded)]
+            ids, last, ret = [ids[n] for n in keep], last[keep], ret[keep]
+            if not ids:
+                return []
+    cos = np.array([cosine.get(i, 0.0) for i in ids])
+    lex = np.array([lexical.get(i, 0.0) for i in ids])
+    rel = retrieval.fuse(cos, lex, cfg.fusion, cfg.rrf_k, cfg.lexical_weight)
+    hints = parse_query(query, now, index.names, cfg.day1_date)
+    speaker = retrieval.speaker_match([rows[i] for i in ids], hints.names)
+    in_window = retrieval.in_window(np.array([rows[i]["time_hours"] for i in ids]), hints.window)
+    rec = retrieval.recency(last, now.hours, cfg.recency_decay_per_hour)
+    imp = np.array([rows[i]["importance"] for i in ids])
+    total, rn, im, rl = retrieval.score(rec, imp, rel, cfg.weights)
+    w = cfg.weights
+    total = total + w.retention * ret + w.speaker * speaker + w.date * in_window
+    order = retrieval.rank(total, [rows[i]["kind"] for i in ids], cfg.tie_tolerance)[:k]
+    full = {r["id"]: r for r in get_from(store, [(ids[j], where[ids[j]]) for j in order])}
     hits = []
     for j in order:
-        rid, kind = cands[j][0], cands[j][1]
-        meta = dict(full[rid]["metadata"], last_access_hours=cands[j][3]["last_access_hours"],
-                    strength=cands[j][3]["strength"])
+        rid = ids[j]
+        meta = dict(full[rid]["metadata"], last_access_hours=rows[rid]["last_access_hours"],
+                    strength=rows[rid]["strength"])
         hits.append(Retrieved(id=rid, text=full[rid]["text"], kind=meta["kind"], score=float(total[j]),
                               recency=float(rn[j]), importance=float(im[j]), relevance=float(rl[j]),
                               metadata=meta, cosine=float(cos[j]), recency_raw=float(rec[j]),
-                              retention=float(ret[j])))
+                              retention=float(ret[j]), lexical=float(lex[j]), speaker_match=float(speaker[j]),
+                              in_window=bool(in_window[j])))
     if refresh:
-        refresh_recalled(store, [(cands[j][1], cands[j][0]) for j in order], now)
+        refresh_recalled(store, [(where[ids[j]], ids[j]) for j in order], now)
     return hits
+
+
+def cosines(store: "MemoryStore", items: list[tuple[str, str]], qvec: np.ndarray) -> dict[str, float]:
+    """Cosine of the query and stored vectors of (id, collection) pairs (vectors are unit norm)."""
+    out: dict[str, float] = {}
+    by_kind: dict[str, list[str]] = {}
+    for rid, kind in items:
+        by_kind.setdefault(kind, []).append(rid)
+    for kind, ids in by_kind.items():
+        got = store._cols[kind].get(ids=ids, include=["embeddings"])
+        if len(got["ids"]):
+            vecs = np.asarray(got["embeddings"], dtype=np.float32)  # (n, 384)
+            out.update(zip(got["ids"], (vecs @ qvec).astype(float).tolist()))
+    return out
 
 
 def score_rows(store: "MemoryStore", items: list[tuple[str, str]]) -> dict[str, dict]:
@@ -79,7 +120,10 @@ def score_rows(store: "MemoryStore", items: list[tuple[str, str]]) -> dict[str, 
         for rid, m in zip(got["ids"], got["metadatas"]):
             store._cache[rid] = {"kind": m["kind"], "importance": float(m["importance"]),
                                 "last_access_hours": float(m["last_access_hours"]),
-                                "strength": float(m["strength"]), "superseded": bool(m.get("superseded_by"))}
+                                "strength": float(m["strength"]), "superseded": bool(m.get("superseded_by")),
+                                "time_hours": float(m.get("time_hours", 0.0)),
+                                "speaker": m.get("speaker", "") or m.get("subject", ""),
+                                "people": decode_metadata(m)["people"]}
     return {rid: store._cache[rid] for rid, _ in items if rid in store._cache}
 
 

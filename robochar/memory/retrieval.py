@@ -38,6 +38,9 @@ class Retrieved:
         cosine: Raw cosine similarity to the query.
         recency_raw: Raw recency decay ** hours, in (0, 1].
         retention: MemoryBank retention exp(-t_days / S) before the refresh.
+        lexical: Raw BM25 score (0 when no query word matches).
+        speaker_match: 1 if the memory's speaker is named in the query, 0.5 if it only mentions them, else 0.
+        in_window: The memory's time lies in the time window the query names.
     """
 
     id: str
@@ -51,6 +54,9 @@ class Retrieved:
     cosine: float = 0.0
     recency_raw: float = 0.0
     retention: float = 1.0
+    lexical: float = 0.0
+    speaker_match: float = 0.0
+    in_window: bool = False
 
     def to_dict(self) -> dict:
         """JSON-ready dict (for traces)."""
@@ -93,10 +99,64 @@ def min_max(values: np.ndarray) -> np.ndarray:
     return (values - low) / (high - low)
 
 
+def ranks(values: np.ndarray, present: np.ndarray) -> np.ndarray:
+    """1-based rank of each value, best (largest) first; entries not ``present`` get rank inf."""
+    out = np.full(values.shape, np.inf)
+    idx = np.flatnonzero(present)
+    order = idx[np.argsort(-values[idx], kind="stable")]
+    out[order] = np.arange(1, order.size + 1)
+    return out
+
+
+def fuse(cosine: np.ndarray, lexical: np.ndarray, method: str, rrf_k: int = 60, lexical_weight: float = 0.5
+         ) -> np.ndarray:
+    """Relevance of each candidate from its cosine and BM25 score.
+
+    Args:
+        cosine: (n,) cosine similarity to the query.
+        lexical: (n,) BM25 score, 0 when no query word occurs in the memory.
+        method: ``rrf``: sum of 1 / (rrf_k + rank) over the cosine ranking and the BM25 ranking (a memory without a
+            query word has no BM25 rank); ``weighted``: (1 - w) min-max(cosine) + w min-max(BM25); ``cosine`` or
+            ``bm25``: one of them alone.
+
+    Returns:
+        (n,) relevance, larger is more relevant (min-max normalised later by :func:`score`).
+    """
+    cosine, lexical = np.asarray(cosine, dtype=np.float64), np.asarray(lexical, dtype=np.float64)
+    if method == "cosine":
+        return cosine
+    if method == "bm25":
+        return lexical
+    if method == "weighted":
+        return (1.0 - lexical_weight) * min_max(cosine) + lexical_weight * min_max(lexical)
+    if method != "rrf":
+        raise ValueError(f"fusion must be one of ['rrf', 'weighted', 'cosine', 'bm25'], got {method!r}")
+    rc = ranks(cosine, np.ones(cosine.shape, dtype=bool))
+    rl = ranks(lexical, lexical > 0)
+    return 1.0 / (rrf_k + rc) + 1.0 / (rrf_k + rl)
+
+
+def speaker_match(rows: list[dict], names: list[str]) -> np.ndarray:
+    """1 where the memory's speaker (a fact's subject) is one of ``names``, 0.5 where it only mentions one, else 0."""
+    if not names:
+        return np.zeros(len(rows))
+    low = {n.lower() for n in names}
+    return np.array([1.0 if r["speaker"].lower() in low else 0.5 if low & {p.lower() for p in r["people"]} else 0.0
+                     for r in rows])
+
+
+def in_window(time_hours: np.ndarray, window: tuple[float, float] | None) -> np.ndarray:
+    """1.0 where start <= time < end, else 0.0 (all 0 without a window)."""
+    t = np.asarray(time_hours, dtype=np.float64)
+    if window is None:
+        return np.zeros(t.shape)
+    return ((t >= window[0]) & (t < window[1])).astype(np.float64)
+
+
 def score(
     recency_raw: np.ndarray, importance_raw: np.ndarray, cosine: np.ndarray, weights: RetrievalWeights
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Weighted sum of the min-max normalised components.
+    """Weighted sum of the min-max normalised components (``cosine`` is the fused relevance in retrieval).
 
     Returns:
         (score, recency_norm, importance_norm, relevance_norm), each (n,).

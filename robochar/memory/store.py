@@ -27,6 +27,8 @@ import numpy as np
 from robochar.clock import SimTime
 from robochar.embeddings import MiniLMEmbeddingFunction, get_embedder
 from robochar.memory.config import MemoryConfig
+from robochar.memory.lexical import LexicalIndex, index_records
+from robochar.memory.lexical import build as build_lexical
 from robochar.memory.records import (
     Episode,
     MemoryWriteError,
@@ -100,6 +102,7 @@ class MemoryStore:
             for kind in KIND_COLLECTIONS
         }
         self._cache: dict[str, dict] = {}  # id -> scoring fields (see recall.score_rows)
+        self._lex: LexicalIndex | None = None  # BM25 beside the collections, built on first use (lexical_index)
         self._pending: dict[tuple[str, str], dict] = {}  # (collection, id) -> refreshed fields not yet written
         atexit.register(self._flush_at_exit)
         from robochar.memory.archive import reconcile
@@ -119,6 +122,18 @@ class MemoryStore:
         if missing:
             raise MemoryWriteError(f"{what}: the {kind} collection did not take {len(missing)} record(s): {missing[:5]}")
 
+    def lexical_index(self) -> LexicalIndex:
+        """The BM25 index of every record (live and archived); built from chromadb on first use, then kept in step
+        with every write, delete and archive move of this store (:mod:`robochar.memory.lexical`)."""
+        if self._lex is None:
+            self._lex = build_lexical(self)
+        return self._lex
+
+    def _index(self, kind: str, ids: Sequence[str], texts: Sequence[str], encoded: Sequence[dict]) -> None:
+        """Keep the BM25 index in step with a confirmed write (nothing to do before the index is first built)."""
+        if self._lex is not None:
+            index_records(self._lex, kind, ids, texts, encoded)
+
     def _write(self, kind: str, ids: list[str], texts: list[str], metas: list[dict], embeddings: np.ndarray | None = None,
                *, update: bool = False) -> None:
         """Validate, embed and add (or update) records, then confirm them. Validation happens before any write."""
@@ -135,6 +150,7 @@ class MemoryStore:
                 raise ValueError(f"ids already stored in {kind}: {taken[:5]}")
             col.add(ids=ids, documents=texts, metadatas=encoded, embeddings=vectors)
         self._confirm(kind, ids, "update" if update else "add")
+        self._index(kind, ids, texts, encoded)
 
     def add_many(self, kind: str, ids: Sequence[str], texts: Sequence[str], metadatas: Sequence[dict],
                  embeddings: np.ndarray | None = None) -> int:
@@ -171,6 +187,9 @@ class MemoryStore:
         for i, m in zip(ids, encoded):
             if i not in stored or any(stored[i].get(key) != value for key, value in m.items()):
                 raise MemoryWriteError(f"metadata update of {i!r} in {kind} was not taken")
+
+    def _exists(self, rid: str) -> bool:
+        return any(self._cols[k].get(ids=[rid], include=[])["ids"] for k in KIND_COLLECTIONS)
 
     def _unique_id(self, kind: str, base: str) -> str:
         candidate, n = base, 1
@@ -239,6 +258,23 @@ class MemoryStore:
             ValueError: A field out of range (names the field); nothing is written.
             MemoryWriteError: The store did not take the write.
         """
+        ep, meta, base = self._prepare_episode(
+            time=time, speaker=speaker, utterance=utterance, cues=cues, human_emotion=human_emotion,
+            human_valence=human_valence, appraisal_summary=appraisal_summary, robot_emotion=robot_emotion,
+            action=action, speech=speech, importance=importance, people=people, objects=objects, location=location)
+        eid = self._unique_id("episodic", base)
+        self._write("episodic", [eid], [ep.text(str(time))], [meta], self._embedder.embed([self._embed_text(ep)]))
+        return eid
+
+    def _embed_text(self, ep: Episode) -> str:
+        """What is embedded for an episode (``MemoryConfig.embed_speaker``)."""
+        return f"{ep.speaker}: {ep.embedding_text()}" if self.config.embed_speaker else ep.embedding_text()
+
+    def _prepare_episode(self, time: SimTime, speaker: str, utterance: str, cues: str = "", human_emotion: str = "",
+                         human_valence: float = 0.0, appraisal_summary: str = "", robot_emotion: str = "",
+                         action: Any = "", speech: str = "", importance: float = 5.0, people: Sequence[str] = (),
+                         objects: Sequence[str] = (), location: str = "") -> tuple[Episode, dict, str]:
+        """Validate one turn: (episode, metadata, id before de-duplication); raises ValueError naming the field."""
         if not isinstance(time, SimTime):
             raise ValueError(f"add_episode: 'time' must be a robochar.clock.SimTime, got {type(time).__name__}")
         for name, value in (("speaker", speaker), ("utterance", utterance)):
@@ -254,10 +290,53 @@ class MemoryStore:
                      location=location or "", people=list(people), objects=list(objects))
         meta = self._episode_meta(ep, time, importance)
         validate_metadata(meta)  # raises before an id is allocated
-        eid = self._unique_id("episodic", f"ep-d{time.day}-{int(time.hour):02d}{int(round(time.hour % 1 * 60)) % 60:02d}-"
-                              f"{short_hash(self.robot, time.hours, speaker, utterance, ep.speech)}")
-        self._write("episodic", [eid], [ep.text(str(time))], [meta], self._embedder.embed([ep.embedding_text()]))
-        return eid
+        base = (f"ep-d{time.day}-{int(time.hour):02d}{int(round(time.hour % 1 * 60)) % 60:02d}-"
+                f"{short_hash(self.robot, time.hours, speaker, utterance, ep.speech)}")
+        return ep, meta, base
+
+    def add_episodes(self, turns: Sequence[dict]) -> list[str]:
+        """Bulk import of a history: many turns at once, the same records as :meth:`add_episode` one by one.
+
+        Every turn is validated before anything is written; the texts are embedded in batches and written in chunks,
+        each confirmed. Ids, documents and metadata are exactly those ``add_episode`` would give the same turns in
+        the same order (``tests/test_memory_bulk.py`` compares them).
+
+        Args:
+            turns: Dicts with the keyword arguments of :meth:`add_episode` (``time`` a SimTime, ``speaker``,
+                ``utterance`` required; ``cues``, ``speech``, ``importance``, ``people``, ... optional).
+
+        Returns:
+            The episode ids, in the order of ``turns``.
+
+        Raises:
+            ValueError: A bad turn (names its index and the field); nothing is written.
+        """
+        prepared = []
+        for n, turn in enumerate(turns):
+            if not isinstance(turn, dict):
+                raise ValueError(f"add_episodes: turns[{n}] must be a dict of add_episode arguments")
+            try:
+                prepared.append(self._prepare_episode(**turn))
+            except TypeError as err:
+                raise ValueError(f"add_episodes: turns[{n}]: {err}") from None
+            except ValueError as err:
+                raise ValueError(f"add_episodes: turns[{n}]: {err}") from None
+        taken = set()
+        bases = sorted({p[2] for p in prepared})
+        for kind in ("episodic", "archived"):
+            taken |= set(self._cols[kind].get(ids=bases, include=[])["ids"]) if bases else set()
+        ids = []
+        for _, _, base in prepared:
+            candidate, k = base, 1
+            while candidate in taken or (candidate != base and self._exists(candidate)):
+                k += 1
+                candidate = f"{base}-{k}"
+            taken.add(candidate)
+            ids.append(candidate)
+        texts = [ep.text(str(turn["time"])) for (ep, _, _), turn in zip(prepared, turns)]
+        vectors = self._embedder.embed([self._embed_text(ep) for ep, _, _ in prepared])
+        self.add_many("episodic", ids, texts, [meta for _, meta, _ in prepared], vectors)
+        return ids
 
     def _episode_meta(self, ep: Episode, time: SimTime, importance: float) -> dict:
         return {
@@ -292,7 +371,7 @@ class MemoryStore:
         ep.reaction, ep.reaction_valence = reaction_text.strip(), valence
         meta.update(has_reaction=True, reaction_valence=valence, fields_json=json.dumps(ep.to_dict()))
         when = str(SimTime(day=int(meta["day"]), hour=float(meta["hour"])))
-        self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([ep.embedding_text()]),
+        self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([self._embed_text(ep)]),
                     update=True)
 
     def add_fact(self, text: str, now: SimTime, *, subject: str = "", relation: str = "fact", obj: str = "",
@@ -378,6 +457,8 @@ class MemoryStore:
         left = self._cols[kind].get(ids=list(ids), include=[])["ids"]
         if left:
             raise MemoryWriteError(f"delete from {kind} was not taken for {left[:5]}")
+        if self._lex is not None:
+            self._lex.remove(ids, kind)
 
     def archive(self, ids: Sequence[str]) -> list[str]:
         """Move live records to the archive collection (metadata ``archived=True``); returns the ids moved."""
