@@ -111,7 +111,7 @@ def store_configs(day1: str) -> dict[str, MemoryConfig]:
         "store default": default,
         "store relevance-only": replace(default, weights=RetrievalWeights(0.0, 0.0, 1.0, 0.0, 0.0, 0.0)),
         "store cosine-only fusion": replace(default, fusion="cosine"),
-        "store weighted fusion": replace(default, fusion="weighted"),
+        "store RRF fusion": replace(default, fusion="rrf"),
         "store default + day1_date": replace(default, day1_date=day1),
         "store before issue 10": replace(default, fusion="cosine", forgetting="hide",
                                          weights=RetrievalWeights(0.5, 1.0, 3.0, 0.0, 0.0, 0.0)),

@@ -6,8 +6,9 @@ Usage:
 
 What is measured:
 - embeddings/s: ``get_embedder().embed`` on real sentences (int8 ONNX, ``intra_op_threads`` from EmbedderConfig).
-- insert rate: ``add_episode`` one turn at a time (embedding + validated write + read-back confirmation), and
-  ``add_many`` in bulk with precomputed vectors.
+- insert rate: ``add_episode`` one turn at a time (embedding + validated write + read-back confirmation),
+  ``add_episodes`` (bulk import of turns: the same records, batched embedding and writes) and ``add_many`` in bulk
+  with precomputed vectors.
 - retrieval latency: ``MemoryStore.retrieve(query, now, k=5)`` end to end (query embedding, two HNSW queries of
   ``candidates_per_kind`` each, scoring in Python, refresh of the 5 returned records with confirmation). The store
   is filled with SYNTHETIC records for scale: random unit vectors (the worst case for HNSW) and random metadata;
@@ -106,7 +107,7 @@ def bench_embeddings(n: int) -> dict:
     return {"embeddings_per_s": n / dt, "n": n}
 
 
-def bench_insert(root: Path, n_single: int, n_bulk: int) -> dict:
+def bench_insert(root: Path, n_single: int, n_bulk: int, n_import: int) -> dict:
     store = MemoryStore(root / "insert", robot="bench")
     rng = np.random.default_rng(2)
     texts = distractors(n_single, rng)
@@ -115,6 +116,12 @@ def bench_insert(root: Path, n_single: int, n_bulk: int) -> dict:
         store.add_episode(time=SimTime.from_hours(1.0 + i * 0.1), speaker="Ella", utterance=u, human_emotion=emo,
                           human_valence=val, importance=int(rng.integers(1, 11)))
     single = n_single / (time.perf_counter() - t0)
+    turns = [dict(time=SimTime.from_hours(50.0 + i * 0.1), speaker="Ella", utterance=u, human_emotion=emo,
+                  human_valence=val, importance=int(rng.integers(1, 11)))
+             for i, (u, emo, val) in enumerate(distractors(n_import, rng))]
+    t0 = time.perf_counter()
+    store.add_episodes(turns)
+    imported = n_import / (time.perf_counter() - t0)
     vecs = _unit(rng.standard_normal((n_bulk, EMBEDDING_DIM)))
     cfg = store.config
     metas = [_meta("episodic", SimTime.from_hours(100.0 + i * 0.01), 5, 0.0, "", cfg) for i in range(n_bulk)]
@@ -122,8 +129,9 @@ def bench_insert(root: Path, n_single: int, n_bulk: int) -> dict:
     store.add_many("episodic", [f"bulk-{i}" for i in range(n_bulk)], [f"synthetic {i}" for i in range(n_bulk)],
                    metas, vecs)
     bulk = n_bulk / (time.perf_counter() - t0)
-    assert store.count() == n_single + n_bulk
-    return {"add_episode_per_s": single, "add_many_per_s": bulk, "n_single": n_single, "n_bulk": n_bulk}
+    assert store.count() == n_single + n_bulk + n_import
+    return {"add_episode_per_s": single, "add_episodes_per_s": imported, "add_many_per_s": bulk,
+            "n_single": n_single, "n_import": n_import, "n_bulk": n_bulk}
 
 
 def _unit(x: np.ndarray) -> np.ndarray:
@@ -188,7 +196,7 @@ def bench_recall(root: Path, n_distractors: int) -> dict:
     t0 = time.perf_counter()
     vecs = get_embedder().embed(embed_texts)
     out["embed_s"] = time.perf_counter() - t0
-    weights = {"default": RetrievalWeights(), "relevance_only": RetrievalWeights(0.0, 0.0, 1.0),
+    weights = {"default": RetrievalWeights(), "relevance_only": RetrievalWeights(0.0, 0.0, 1.0, 0.0, 0.0, 0.0),
                "paper_1_1_1": RetrievalWeights(1.0, 1.0, 1.0), "ga_code_0.5_2_3": RetrievalWeights(0.5, 2.0, 3.0),
                "0.5_1_3": RetrievalWeights(0.5, 1.0, 3.0)}
     store = MemoryStore(root / "recall", robot="bench")
@@ -216,9 +224,13 @@ def main() -> None:
     try:
         results["embeddings"] = bench_embeddings(128 if args.quick else 1024)
         print(f"embeddings/s: {results['embeddings']['embeddings_per_s']:.0f}", flush=True)
-        results["insert"] = bench_insert(root, 30 if args.quick else 200, 2000 if args.quick else 5000)
-        print(f"insert: add_episode {results['insert']['add_episode_per_s']:.1f}/s (embedding + confirmed write), "
-              f"add_many {results['insert']['add_many_per_s']:.0f}/s (precomputed vectors)", flush=True)
+        results["insert"] = bench_insert(root, 30 if args.quick else 200, 2000 if args.quick else 5000,
+                                         300 if args.quick else 2000)
+        ins = results["insert"]
+        print(f"insert: add_episode {ins['add_episode_per_s']:.1f}/s one by one (embedding + confirmed write), "
+              f"add_episodes {ins['add_episodes_per_s']:.1f}/s bulk import of turns (batched embedding, "
+              f"{ins['add_episodes_per_s'] / ins['add_episode_per_s']:.1f}x), add_many "
+              f"{ins['add_many_per_s']:.0f}/s (precomputed vectors)", flush=True)
         results["latency"] = []
         for size in sizes:
             r = bench_latency(root, size, 40 if args.quick else 200)

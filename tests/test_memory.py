@@ -77,7 +77,8 @@ def test_relevance_finds_the_matching_memory(store):
     assert store.retrieve("her exam and the professor", SimTime(1, 12.0), k=1, refresh=False)[0].id == exam
     w = store.config.weights
     assert hits[0].score == pytest.approx(
-        w.recency * hits[0].recency + w.importance * hits[0].importance + w.relevance * hits[0].relevance)
+        w.recency * hits[0].recency + w.importance * hits[0].importance + w.relevance * hits[0].relevance
+        + w.retention * hits[0].retention + w.speaker * hits[0].speaker_match)
 
 
 def test_semantic_wins_ties(store, tmp_path):
@@ -115,7 +116,10 @@ def test_decay_lowers_recency_over_simulated_time(store):
     assert r1 == pytest.approx(0.995) and r2 == pytest.approx(0.995**25) and r2 < r1
 
 
-def test_faded_memory_is_archived_not_deleted(store):
+def test_faded_memory_is_archived_not_deleted(tmp_path):
+    """MemoryBank's hiding (``forgetting="hide"``): a faded candidate is archived and not retrieved by default.
+    (The default, ``demote``, keeps archived memories as candidates: tests/test_memory_retrieval.py.)"""
+    store = MemoryStore(tmp_path / "mem", robot="caleb", config=MemoryConfig(forgetting="hide"))
     weak = episode(store, SimTime(1, 9.0), "We talked about the weather.", importance=1)  # S = 1.5 days
     strong = episode(store, SimTime(1, 9.5), FLUIDS, importance=10)  # S = 6 days
     now = SimTime(8, 9.0)  # 7 days later: R(weak) = exp(-7/1.5) < 0.05 < R(strong) = exp(-7/6)

@@ -9,7 +9,10 @@
 #     day, hour   simulated time it is dated at (Day 1 00:00 = start of the scenario; older memories sit there too)
 #     importance  1-10        valence  -1..1        emotion  a label
 #     people, objects         lists of names (no commas)
-#     strength    MemoryBank strength S in days (retention exp(-t/S)); long-held memories are strong
+#     strength    optional MemoryBank strength S in days (retention exp(-t/S)); default: as for a new memory
+#                 (semantic 10 days, episodic 1 + 0.5 x importance). None is set here: with forgetting "demote"
+#                 (MemoryConfig) a faded memory only scores lower, so the seeds are still found when they answer
+#                 (tests/test_memory_exam_week.py checks it after the exam week's simulated days).
 #     semantic only: subject, relation (likes | dislikes | comforted_by | teacher | friend | family | classmate |
 #                    colleague | person | concern | event | fact), object, polarity (-1, 0, 1)
 memories:
@@ -24,7 +27,6 @@ memories:
     speaker: Ella
     people: [Ella]
     objects: [student_id]
-    strength: 120
   - id: seed-bad-exams-dont-define-you
     kind: episodic
     text: >-
@@ -36,7 +38,6 @@ memories:
     speaker: Ella
     people: [Ella]
     objects: [jasmine_tea]
-    strength: 90
   - id: seed-ella-likes-jasmine-tea
     kind: semantic
     text: Ella's favourite tea is jasmine tea; a warm cup calms her when she is stressed.
@@ -47,7 +48,6 @@ memories:
     importance: 6
     people: [Ella]
     objects: [jasmine_tea]
-    strength: 120
   - id: seed-ella-likes-ice-cream
     kind: semantic
     text: Ella's favourite comfort food is ice cream; a small bowl is her emergency mood repair after a bad day.
@@ -58,7 +58,6 @@ memories:
     importance: 5
     people: [Ella]
     objects: [ice_cream_bowl]
-    strength: 120
   - id: seed-ella-likes-sparkling-juice
     kind: semantic
     text: Ella's favourite drink for celebrating is sparkling juice.
@@ -69,7 +68,6 @@ memories:
     importance: 5
     people: [Ella]
     objects: [sparkling_juice]
-    strength: 120
   - id: seed-ella-student-exam-week
     kind: semantic
     text: Ella is a university student; this is exam week, the last week of the term.
@@ -79,7 +77,6 @@ memories:
     polarity: 0
     importance: 6
     people: [Ella]
-    strength: 30
   - id: seed-steak-dinner-day-2
     kind: semantic
     text: Steak is defrosting in the fridge for dinner on Day 2, to celebrate the end of the term.
@@ -92,4 +89,3 @@ memories:
     hour: 0.0
     people: [Ella]
     objects: [steak]
-    strength: 10

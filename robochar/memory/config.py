@@ -113,6 +113,7 @@ class MemoryConfig:
             "" = unknown (relative dates such as "yesterday" still work).
         embed_speaker: Embed an episode as "speaker: content" instead of its content alone (see docs/memory.md for
             the measurement that chose the default).
+    """
 
     weights: RetrievalWeights = field(default_factory=RetrievalWeights)
     recency_decay_per_hour: float = 0.995
@@ -138,12 +139,12 @@ class MemoryConfig:
     describe_max_semantic: int = 12
     describe_max_episodes: int = 5
     forgetting: str = "demote"
-    fusion: str = "rrf"
+    fusion: str = "weighted"
     rrf_k: int = 60
     lexical_weight: float = 0.5
     lexical_candidates: int = 50
     day1_date: str = ""
-    embed_speaker: bool = False
+    embed_speaker: bool = True
 
     def __post_init__(self) -> None:
         for name, allowed in (("forgetting", FORGETTING), ("fusion", FUSIONS)):

@@ -35,7 +35,6 @@ def retrieve(store: "MemoryStore", query: str, now: SimTime, k: int = 5, *, incl
     cfg = store.config
     demote = cfg.forgetting == "demote"
     kinds = ["episodic", "semantic"] + (["archived"] if demote or include_archived else [])
-    store.flush()
     index = store.lexical_index()
     qvec = store._embedder.embed([query])
     cosine: dict[str, float] = {}

@@ -17,7 +17,7 @@ KINDS = ("episodic", "semantic")
 SOURCES = ("turn", "seed", "reflection", "manual")
 #: Relations a semantic memory can state (subject -relation-> object). ``fact`` is free text.
 RELATIONS = ("likes", "dislikes", "comforted_by", "teacher", "friend", "family", "classmate", "colleague", "person",
-             "concern", "event", "fact")
+             "concern", "event", "routine", "fact")
 LIST_FIELDS = ("people", "objects", "evidence")
 LIST_SEPARATOR = ","
 

@@ -29,6 +29,7 @@ from pydantic import BaseModel, Field, create_model
 
 from robochar.clock import SimTime
 from robochar.memory.records import decode_metadata, words_of
+from robochar.memory.statements import statements
 from robochar.prompts import render
 
 if TYPE_CHECKING:
@@ -38,9 +39,8 @@ MAX_CALLS = 3
 _TOPIC = re.compile(r"\b([A-Za-z][A-Za-z-]{2,20})\s+(final|exam|midterm|test|quiz|course|class|interview|deadline)s?\b",
                     re.IGNORECASE)
 _TOPIC_STOP = {"the", "my", "a", "an", "this", "that", "our", "your", "his", "her", "their", "next", "last", "big"}
-_STATED = re.compile(r"\bI\s+(really\s+)?(love|like|adore|enjoy|hate|dislike|can't stand)\s+([A-Za-z][\w' -]{1,40}?)"
-                     r"(?=[.!?,;]|$| when| because| but| and)", re.IGNORECASE)
-_NEGATIVE_VERBS = {"hate", "dislike", "can't stand"}
+_HELPED = re.compile(r"\b(helps?|helped|better|calm(s|er|ed)?|cheers? me|perfect|exactly what I needed)\b", re.IGNORECASE)
+_BRACKETS = re.compile(r"\[[^\]]*\]")
 PERSON_RELATIONS = ("teacher", "friend", "family", "classmate", "colleague", "other")
 
 EpisodeId = Annotated[str, Field(max_length=48)]
@@ -105,6 +105,14 @@ def _topic(text: str) -> str:
     return ""
 
 
+def comfort(obj: str, who: str, feeling: str, common: dict) -> Candidate:
+    """ "Jasmine tea comforts Ella when Ella feels stressed." (the feeling as the robot perceived it, if negative)."""
+    negative = feeling and feeling.lower() not in ("neutral", "happy", "joy", "excited", "relaxed", "calm")
+    when = f" when {who} feels {feeling}" if negative else ""
+    return Candidate(f"{words(obj).capitalize()} comforts {who}{when}.", relation="comforted_by", obj=obj, polarity=1,
+                     **common)
+
+
 def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list[Candidate], dict[str, dict]]:
     """Deterministic candidate facts from episodes (decoded records), and person -> context for call 2.
 
@@ -115,6 +123,7 @@ def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list
     cfg = store.config
     found: dict[tuple[str, str, str], Candidate] = {}
     people_ctx: dict[str, dict] = {}
+    resolved: set[str] = set()  # people whose relation the words already state (no LLM call for them)
 
     def add(c: Candidate) -> None:
         if c.key in found:
@@ -132,38 +141,40 @@ def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list
         who, imp = f["speaker"], float(m["importance"])
         emotion = f.get("human_emotion") or "upset"
         objs, act = list(f.get("objects") or []), words(f.get("action") or "")
-        said = f"{f.get('utterance', '')} {f.get('reaction', '')}"
+        reaction_words = _BRACKETS.sub(" ", f.get("reaction") or "").replace('"', " ").strip()
+        said = f"{f.get('utterance', '')} {reaction_words}"
         topic = _topic(said)
         common = dict(subject=who, evidence=[eid], importance=imp, people=[who], objects=objs)
-        rv = m.get("reaction_valence", 0.0) if m.get("has_reaction") else None
-        if rv is not None and f.get("human_valence", 0.0) < 0 and rv - f.get("human_valence", 0.0) >= cfg.reflection_comfort_gain:
+        feeling = f.get("human_emotion") or ""  # the robot's perception of her emotion at that turn
+        # what she said, in words: preferences, routines, people, concerns, events (robochar.memory.statements)
+        for st in statements(f.get("utterance", ""), who) + statements(reaction_words, who):
+            add(Candidate(st.text, subject=st.subject, relation=st.relation, obj=st.obj, polarity=st.polarity,
+                          evidence=[eid], importance=imp, people=list(st.people or (who,)), objects=objs))
+            if st.relation in PERSON_RELATIONS[:5] or st.relation == "person":
+                resolved.add(st.subject)
+        # what she said after what I did: an object I brought that she says helped
+        if objs and reaction_words and _HELPED.search(reaction_words):
+            add(comfort(objs[0], who, feeling, common))
+        rv = f.get("reaction_valence") if f.get("reaction") else None  # perceived from her reaction; None: unknown
+        hv = f.get("human_valence", 0.0)
+        if rv is not None and hv < 0 and rv - hv >= cfg.reflection_comfort_gain:
             if objs:
-                add(Candidate(f"{words(objs[0]).capitalize()} comforts {who} when {who} feels {emotion}.",
-                              relation="comforted_by", obj=objs[0], polarity=1, **common))
+                add(comfort(objs[0], who, feeling, common))
             elif act:
                 add(Candidate(f"When {who} feels {emotion}, it helps when I {act}.", relation="comforted_by",
                               obj=f.get("action", ""), polarity=1, **common))
         if rv is not None and rv >= cfg.reflection_like_valence:
             for o in objs:
                 add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
-            if not objs and act:
-                add(Candidate(f"{who} enjoyed it when I did: {act}.", relation="likes", obj=f["action"], polarity=1,
-                              **common))
-        if rv is not None and rv <= cfg.reflection_dislike_valence and (objs or act):
-            target = objs[0] if objs else f["action"]
-            add(Candidate(f"{who} did not like it when I did: {act or words(target)}.", relation="dislikes",
-                          obj=target, polarity=-1, **common))
-        for sm in _STATED.finditer(said):
-            verb, thing = sm.group(2).lower(), sm.group(3).strip().lower()
-            neg = verb in _NEGATIVE_VERBS
-            add(Candidate(f"{who} {'dislikes' if neg else 'likes'} {thing}.", relation="dislikes" if neg else "likes",
-                          obj=thing.replace(" ", "_"), polarity=-1 if neg else 1, **common))
+        if rv is not None and rv <= cfg.reflection_dislike_valence and objs:
+            add(Candidate(f"{who} did not like the {words(objs[0])} I offered.", relation="dislikes", obj=objs[0],
+                          polarity=-1, **common))
         if topic:
-            feeling = f" and feels {emotion} about it" if f.get("human_valence", 0.0) < 0 else ""
-            add(Candidate(f"{who} has a {topic}{feeling}.", relation="concern" if feeling else "event",
+            feeling_txt = f" and feels {emotion} about it" if hv < 0 else ""
+            add(Candidate(f"{who} has a {topic}{feeling_txt}.", relation="concern" if feeling_txt else "event",
                           obj=topic.replace(" ", "_"), polarity=0, **common))
         for p in f.get("people") or []:
-            if p != who and p.lower() not in (store.robot, "i", "me"):
+            if p != who and p not in resolved and p.lower() not in (store.robot, "i", "me"):
                 ctx = people_ctx.setdefault(p, {"topic": "", "evidence": [], "lines": [], "speaker": who,
                                                 "importance": imp})
                 ctx["topic"] = ctx["topic"] or topic
@@ -171,6 +182,7 @@ def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list
                 ctx["lines"].append(f.get("utterance", ""))
                 ctx["importance"] = max(ctx["importance"], imp)
     ranked = sorted(found.values(), key=lambda c: (-c.importance, -len(c.evidence), c.text))
+    people_ctx = {p: c for p, c in people_ctx.items() if p not in resolved}
     return ranked[: cfg.reflection_max_candidates], dict(list(people_ctx.items())[: cfg.reflection_max_people])
 
 

@@ -99,12 +99,13 @@ def min_max(values: np.ndarray) -> np.ndarray:
     return (values - low) / (high - low)
 
 
-def ranks(values: np.ndarray, present: np.ndarray) -> np.ndarray:
-    """1-based rank of each value, best (largest) first; entries not ``present`` get rank inf."""
-    out = np.full(values.shape, np.inf)
-    idx = np.flatnonzero(present)
-    order = idx[np.argsort(-values[idx], kind="stable")]
-    out[order] = np.arange(1, order.size + 1)
+def ranks(values: np.ndarray, present: np.ndarray, decimals: int = 6) -> np.ndarray:
+    """1-based competition rank of each value, best (largest) first; equal values (to ``decimals``) share a rank;
+    entries not ``present`` get rank inf."""
+    v = np.round(np.asarray(values, dtype=np.float64), decimals)
+    out = np.full(v.shape, np.inf)
+    pv = v[present]
+    out[present] = 1.0 + (pv[None, :] > pv[:, None]).sum(axis=1)  # (n,) how many present values are larger
     return out
 
 
@@ -116,8 +117,9 @@ def fuse(cosine: np.ndarray, lexical: np.ndarray, method: str, rrf_k: int = 60, 
         cosine: (n,) cosine similarity to the query.
         lexical: (n,) BM25 score, 0 when no query word occurs in the memory.
         method: ``rrf``: sum of 1 / (rrf_k + rank) over the cosine ranking and the BM25 ranking (a memory without a
-            query word has no BM25 rank); ``weighted``: (1 - w) min-max(cosine) + w min-max(BM25); ``cosine`` or
-            ``bm25``: one of them alone.
+            query word has no BM25 rank); ``weighted``: (1 - w) cosine + w BM25 / max BM25 of the candidates (both
+            in [0, 1] and kept in proportion: a memory half as good by words gets half the lexical share);
+            ``cosine`` or ``bm25``: one of them alone.
 
     Returns:
         (n,) relevance, larger is more relevant (min-max normalised later by :func:`score`).
@@ -128,7 +130,8 @@ def fuse(cosine: np.ndarray, lexical: np.ndarray, method: str, rrf_k: int = 60, 
     if method == "bm25":
         return lexical
     if method == "weighted":
-        return (1.0 - lexical_weight) * min_max(cosine) + lexical_weight * min_max(lexical)
+        top = float(lexical.max()) if lexical.size else 0.0
+        return (1.0 - lexical_weight) * cosine + lexical_weight * (lexical / top if top > 0 else lexical)
     if method != "rrf":
         raise ValueError(f"fusion must be one of ['rrf', 'weighted', 'cosine', 'bm25'], got {method!r}")
     rc = ranks(cosine, np.ones(cosine.shape, dtype=bool))

@@ -349,8 +349,11 @@ class MemoryStore:
             "fields_json": json.dumps(ep.to_dict()),
         }
 
-    def add_reaction(self, episode_id: str, reaction_text: str, valence: float) -> None:
+    def add_reaction(self, episode_id: str, reaction_text: str, valence: float | None = None) -> None:
         """Record the human's reaction to a turn in that turn's episode (text re-embedded, metadata updated).
+
+        ``reaction_text`` is what the robot perceived (her words, and her cues if it saw them); ``valence`` is the
+        robot's perception of it in [-1, 1], or ``None`` when it has none (reflection then works from the words).
 
         Raises:
             KeyError: No episode with that id.
@@ -369,7 +372,8 @@ class MemoryStore:
             raise KeyError(f"add_reaction: {episode_id!r} is a {meta.get('kind')} memory, not an episode")
         ep = Episode(**json.loads(meta["fields_json"]))
         ep.reaction, ep.reaction_valence = reaction_text.strip(), valence
-        meta.update(has_reaction=True, reaction_valence=valence, fields_json=json.dumps(ep.to_dict()))
+        meta.update(has_reaction=True, reaction_valence=0.0 if valence is None else valence,
+                    fields_json=json.dumps(ep.to_dict()))
         when = str(SimTime(day=int(meta["day"]), hour=float(meta["hour"])))
         self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([self._embed_text(ep)]),
                     update=True)
