@@ -188,7 +188,8 @@ def bench_recall(root: Path, n_distractors: int) -> dict:
         t = SimTime.from_hours(float(h))
         ep = Episode(speaker="Ella", utterance=u, human_emotion=emo, human_valence=val)
         texts.append(ep.text(str(t)))
-        embed_texts.append(ep.embedding_text())  # what add_episode embeds
+        embed_texts.append(f"{ep.speaker}: {ep.embedding_text()}" if cfg.embed_speaker
+                           else ep.embedding_text())  # what add_episode embeds
         m = _meta("episodic", t, int(imp), val, emo, cfg)
         m["strength"] = 1000.0
         metas.append(m)
@@ -197,13 +198,16 @@ def bench_recall(root: Path, n_distractors: int) -> dict:
     vecs = get_embedder().embed(embed_texts)
     out["embed_s"] = time.perf_counter() - t0
     weights = {"default": RetrievalWeights(), "relevance_only": RetrievalWeights(0.0, 0.0, 1.0, 0.0, 0.0, 0.0),
+               "before_issue_10": None,
                "paper_1_1_1": RetrievalWeights(1.0, 1.0, 1.0), "ga_code_0.5_2_3": RetrievalWeights(0.5, 2.0, 3.0),
                "0.5_1_3": RetrievalWeights(0.5, 1.0, 3.0)}
     store = MemoryStore(root / "recall", robot="bench")
     store.add_many("episodic", ids, texts, metas, vecs)
     now = SimTime.from_hours(horizon + 1.0)
     for name, w in weights.items():
-        store.config = MemoryConfig(weights=w)  # same records, other weights
+        # same records, other weights; "before_issue_10" = cosine only, MemoryBank hiding, the three-term score
+        store.config = (MemoryConfig(weights=w) if w is not None else
+                        MemoryConfig(fusion="cosine", forgetting="hide", weights=RetrievalWeights(0.5, 1, 3, 0, 0, 0)))
         found = 0
         for j, (_, question) in enumerate(PLANTED):
             hits = store.retrieve(question, now, k=5, refresh=False)
@@ -245,7 +249,8 @@ def main() -> None:
         print(f"recall@5 of {len(PLANTED)} planted facts among {rc['n_distractors']:,} real-embedded distractors: "
               f"default weights {rc['recall@5_default']:.2f}, relevance only {rc['recall@5_relevance_only']:.2f}, "
               f"paper 1/1/1 {rc['recall@5_paper_1_1_1']:.2f}, Generative Agents code (rec 0.5, imp 2, rel 3) "
-              f"{rc['recall@5_ga_code_0.5_2_3']:.2f}, (0.5, 1, 3) {rc['recall@5_0.5_1_3']:.2f}", flush=True)
+              f"{rc['recall@5_ga_code_0.5_2_3']:.2f}, (0.5, 1, 3) {rc['recall@5_0.5_1_3']:.2f}, store before issue 10 "
+              f"(cosine only) {rc['recall@5_before_issue_10']:.2f}", flush=True)
     finally:
         shutil.rmtree(root, ignore_errors=True)
     if args.out:

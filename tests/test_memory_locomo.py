@@ -14,7 +14,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(os.environ.get("ROBOCHAR_LOCOMO", ROOT.parent / "shared" / "data" / "locomo"))
-CONVERSATION = "conv-30.json"  # the shortest of the five (369 turns, 105 questions of categories 1-4)
+CONVERSATION = "conv-30.json"  # the shortest of the five (369 turns, 81 questions of categories 1-4)
 # floors from the first honest run of this test's conversation (see docs/memory.md), a few points below it
 FLOORS = {"turn_r10": 0.0, "session_r10": 0.0}
 

@@ -12,7 +12,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 DAYS = ROOT / "data" / "memories" / "reflection_eval" / "nora_days.yaml"
 # floors from the first honest run (benchmarks/reflection.py, structure backend), a few points below it
-FLOORS = {"precision": 0.0, "recall": 0.0}
+FLOORS = {"precision": 0.65, "recall": 0.55}  # first run: 0.74 (n=34), 0.65 (n=34)
 
 
 def _bench():
