@@ -1,7 +1,8 @@
 """LoCoMo retrieval benchmark: long conversations fed through ``MemoryStore.add_episode``, questions by ``retrieve``.
 
 Usage:
-    python benchmarks/locomo.py                       # every conv-*.json in --data (default ../shared/data/locomo)
+    python benchmarks/locomo.py                       # every conv-*.json in --data (default: shared/data/locomo
+                                                      # beside the checkout or a parent of it; or ROBOCHAR_LOCOMO)
     python benchmarks/locomo.py --quick               # one conversation
     python benchmarks/locomo.py --data DIR --out results.json
 
@@ -49,7 +50,9 @@ from robochar.memory.lexical import LexicalIndex
 
 CATEGORIES = (1, 2, 3, 4)
 CATEGORY_NAMES = {1: "multi-hop", 2: "temporal", 3: "open-domain", 4: "single-hop"}
-DEFAULT_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "locomo"
+_FOUND = [p / "shared" / "data" / "locomo" for p in Path(__file__).resolve().parents[1].parents
+          if (p / "shared" / "data" / "locomo").is_dir()]
+DEFAULT_DATA = _FOUND[0] if _FOUND else Path("shared") / "data" / "locomo"  # beside the checkout or a parent of it
 _EVIDENCE = re.compile(r"D:?(\d+):(\d+)")
 
 

@@ -1,7 +1,8 @@
 """One LoCoMo conversation through the public API (``benchmarks/locomo.py``), on a real chromadb: the default store
 must reach the recall floors set from the first honest run, and not fall below the fused baseline of the same run.
 
-The data is the development copy of LoCoMo (``../shared/data/locomo`` next to the checkout, or ``ROBOCHAR_LOCOMO``);
+The data is the development copy of LoCoMo (``shared/data/locomo`` beside the checkout or one of its parent folders, or
+``ROBOCHAR_LOCOMO``);
 the test is skipped where it is absent."""
 
 from __future__ import annotations
@@ -13,7 +14,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("ROBOCHAR_LOCOMO", ROOT.parent / "shared" / "data" / "locomo"))
+_FOUND = [p / "shared" / "data" / "locomo" for p in ROOT.parents if (p / "shared" / "data" / "locomo").is_dir()]
+DATA = Path(os.environ.get("ROBOCHAR_LOCOMO") or (_FOUND[0] if _FOUND else ROOT.parent / "shared" / "data" / "locomo"))
 CONVERSATION = "conv-30.json"  # the shortest of the five (369 turns, 81 questions of categories 1-4)
 # floors from the first honest run of this test's conversation (see docs/memory.md), a few points below it
 FLOORS = {"turn_r10": 0.0, "session_r10": 0.0}

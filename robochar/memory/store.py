@@ -27,6 +27,7 @@ import numpy as np
 from robochar.clock import SimTime
 from robochar.embeddings import MiniLMEmbeddingFunction, get_embedder
 from robochar.memory.config import MemoryConfig
+from robochar.memory.episodes import add_episodes, prepare_episode
 from robochar.memory.lexical import LexicalIndex, index_records
 from robochar.memory.lexical import build as build_lexical
 from robochar.memory.records import (
@@ -41,19 +42,6 @@ from robochar.memory.retrieval import Retrieved
 
 KIND_COLLECTIONS = ("episodic", "semantic", "archived")
 _ROBOT_NAME = re.compile(r"^[a-z0-9][a-z0-9_-]{0,62}$")
-
-
-def _action_text(action: Any) -> str:
-    """An action as text: a string as is, an object with ``name``/``args`` (e.g. ActionChoice) as name(k=v, ...)."""
-    if action is None:
-        return ""
-    if isinstance(action, str):
-        return action
-    name = getattr(action, "name", None)
-    if name is None:
-        raise ValueError(f"add_episode: 'action' must be a str or have .name/.args, got {type(action).__name__}")
-    args = getattr(action, "args", {}) or {}
-    return f"{name}(" + ", ".join(f"{k}={v}" for k, v in dict(args).items()) + ")"
 
 
 class MemoryStore:
@@ -258,8 +246,8 @@ class MemoryStore:
             ValueError: A field out of range (names the field); nothing is written.
             MemoryWriteError: The store did not take the write.
         """
-        ep, meta, base = self._prepare_episode(
-            time=time, speaker=speaker, utterance=utterance, cues=cues, human_emotion=human_emotion,
+        ep, meta, base = prepare_episode(
+            self, time=time, speaker=speaker, utterance=utterance, cues=cues, human_emotion=human_emotion,
             human_valence=human_valence, appraisal_summary=appraisal_summary, robot_emotion=robot_emotion,
             action=action, speech=speech, importance=importance, people=people, objects=objects, location=location)
         eid = self._unique_id("episodic", base)
@@ -270,84 +258,10 @@ class MemoryStore:
         """What is embedded for an episode (``MemoryConfig.embed_speaker``)."""
         return f"{ep.speaker}: {ep.embedding_text()}" if self.config.embed_speaker else ep.embedding_text()
 
-    def _prepare_episode(self, time: SimTime, speaker: str, utterance: str, cues: str = "", human_emotion: str = "",
-                         human_valence: float = 0.0, appraisal_summary: str = "", robot_emotion: str = "",
-                         action: Any = "", speech: str = "", importance: float = 5.0, people: Sequence[str] = (),
-                         objects: Sequence[str] = (), location: str = "") -> tuple[Episode, dict, str]:
-        """Validate one turn: (episode, metadata, id before de-duplication); raises ValueError naming the field."""
-        if not isinstance(time, SimTime):
-            raise ValueError(f"add_episode: 'time' must be a robochar.clock.SimTime, got {type(time).__name__}")
-        for name, value in (("speaker", speaker), ("utterance", utterance)):
-            if not isinstance(value, str) or not value.strip():
-                raise ValueError(f"add_episode: '{name}' must be a non-empty string, got {value!r}")
-        for name, value in (("people", people), ("objects", objects)):
-            if isinstance(value, str) or not isinstance(value, (list, tuple)):
-                raise ValueError(f"add_episode: '{name}' must be a list of strings, got {type(value).__name__} {value!r}")
-        people = [speaker.strip()] + [p for p in people if p != speaker.strip()]
-        ep = Episode(speaker=speaker.strip(), utterance=utterance, cues=cues or "", human_emotion=human_emotion or "",
-                     human_valence=human_valence, appraisal_summary=appraisal_summary or "",
-                     robot_emotion=robot_emotion or "", action=_action_text(action), speech=speech or "",
-                     location=location or "", people=list(people), objects=list(objects))
-        meta = self._episode_meta(ep, time, importance)
-        validate_metadata(meta)  # raises before an id is allocated
-        base = (f"ep-d{time.day}-{int(time.hour):02d}{int(round(time.hour % 1 * 60)) % 60:02d}-"
-                f"{short_hash(self.robot, time.hours, speaker, utterance, ep.speech)}")
-        return ep, meta, base
-
     def add_episodes(self, turns: Sequence[dict]) -> list[str]:
-        """Bulk import of a history: many turns at once, the same records as :meth:`add_episode` one by one.
-
-        Every turn is validated before anything is written; the texts are embedded in batches and written in chunks,
-        each confirmed. Ids, documents and metadata are exactly those ``add_episode`` would give the same turns in
-        the same order (``tests/test_memory_bulk.py`` compares them).
-
-        Args:
-            turns: Dicts with the keyword arguments of :meth:`add_episode` (``time`` a SimTime, ``speaker``,
-                ``utterance`` required; ``cues``, ``speech``, ``importance``, ``people``, ... optional).
-
-        Returns:
-            The episode ids, in the order of ``turns``.
-
-        Raises:
-            ValueError: A bad turn (names its index and the field); nothing is written.
-        """
-        prepared = []
-        for n, turn in enumerate(turns):
-            if not isinstance(turn, dict):
-                raise ValueError(f"add_episodes: turns[{n}] must be a dict of add_episode arguments")
-            try:
-                prepared.append(self._prepare_episode(**turn))
-            except TypeError as err:
-                raise ValueError(f"add_episodes: turns[{n}]: {err}") from None
-            except ValueError as err:
-                raise ValueError(f"add_episodes: turns[{n}]: {err}") from None
-        taken = set()
-        bases = sorted({p[2] for p in prepared})
-        for kind in ("episodic", "archived"):
-            taken |= set(self._cols[kind].get(ids=bases, include=[])["ids"]) if bases else set()
-        ids = []
-        for _, _, base in prepared:
-            candidate, k = base, 1
-            while candidate in taken or (candidate != base and self._exists(candidate)):
-                k += 1
-                candidate = f"{base}-{k}"
-            taken.add(candidate)
-            ids.append(candidate)
-        texts = [ep.text(str(turn["time"])) for (ep, _, _), turn in zip(prepared, turns)]
-        vectors = self._embedder.embed([self._embed_text(ep) for ep, _, _ in prepared])
-        self.add_many("episodic", ids, texts, [meta for _, meta, _ in prepared], vectors)
-        return ids
-
-    def _episode_meta(self, ep: Episode, time: SimTime, importance: float) -> dict:
-        return {
-            "kind": "episodic", "source": "turn", "day": time.day, "hour": float(time.hour), "time_hours": time.hours,
-            "importance": importance, "valence": ep.human_valence, "emotion": ep.human_emotion,
-            "speaker": ep.speaker, "subject": ep.speaker, "people": ep.people, "objects": ep.objects,
-            "strength": self.config.initial_strength(importance) if isinstance(importance, (int, float)) else 1.0,
-            "last_access_hours": time.hours, "valid_from": time.hours, "human_emotion": ep.human_emotion,
-            "human_valence": ep.human_valence, "robot_emotion": ep.robot_emotion, "action": ep.action[:200],
-            "fields_json": json.dumps(ep.to_dict()),
-        }
+        """Bulk import of turns: the same records as :meth:`add_episode` one by one, batched; see
+        :func:`robochar.memory.episodes.add_episodes`."""
+        return add_episodes(self, turns)
 
     def add_reaction(self, episode_id: str, reaction_text: str, valence: float | None = None) -> None:
         """Record the human's reaction to a turn in that turn's episode (text re-embedded, metadata updated).
