@@ -138,15 +138,16 @@ def run_conversation(conv: dict, root: Path, k_max: int = 10) -> dict:
     insert_s = time.perf_counter() - t0
     now = conv["turns"][-1]["time"].plus(24.0)
     out: dict = {"n_turns": len(conv["turns"]), "n_questions": len(valid), "insert_s": insert_s,
-                 "archived_after_ingest": store.count("archived"), "methods": {}, "latency_s": []}
+                 "archived_after_ingest": store.count("archived"), "methods": {}, "latency_s": [], "cpu_s": []}
     for name, cfg in store_configs(conv["day1"]).items():
         store.config = cfg
         rows = []
         for q in valid:
-            t1 = time.perf_counter()
+            t1, c1 = time.perf_counter(), time.process_time()
             hits = store.retrieve(q["question"], now=now, k=k_max, refresh=False)
             if name == "store default":
                 out["latency_s"].append(time.perf_counter() - t1)
+                out["cpu_s"].append(time.process_time() - c1)  # CPU of this process: less load-dependent
             ranked = [id_to_dia[h.id] for h in hits if h.id in id_to_dia]
             rows.append([*recall(ranked, q["evidence"], session_of, 5), *recall(ranked, q["evidence"], session_of, 10)])
         out["methods"][name] = rows
@@ -205,9 +206,12 @@ def report(results: list[dict], seed: int) -> dict:
                                                                               "session_r10"], per[c]))
                                                   for c in CATEGORIES}}
     lat = np.concatenate([np.array(r["latency_s"]) for r in results]) * 1000.0
+    cpu = np.concatenate([np.array(r.get("cpu_s", [])) for r in results]) * 1000.0
     ins = sum(r["n_turns"] for r in results) / sum(r["insert_s"] for r in results)
     summary.update(insert_per_s=ins, retrieve_p50_ms=float(np.percentile(lat, 50)),
                    retrieve_p95_ms=float(np.percentile(lat, 95)), n_latency=int(lat.size),
+                   retrieve_cpu_p50_ms=float(np.percentile(cpu, 50)) if cpu.size else None,
+                   retrieve_cpu_p95_ms=float(np.percentile(cpu, 95)) if cpu.size else None,
                    archived_after_ingest=sum(r["archived_after_ingest"] for r in results),
                    load_average_1min=os.getloadavg()[0])
     print(f"add_episode insert rate {ins:.1f} turns/s over {summary['n_turns']} turns "
@@ -215,7 +219,8 @@ def report(results: list[dict], seed: int) -> dict:
           f"{summary['archived_after_ingest']} turns archived by the sweeps")
     print(f"retrieve k=10 (store default): p50 {summary['retrieve_p50_ms']:.1f} ms, p95 "
           f"{summary['retrieve_p95_ms']:.1f} ms wall over {lat.size} queries (load average "
-          f"{summary['load_average_1min']:.1f})")
+          f"{summary['load_average_1min']:.1f})" + (f"; CPU p50 {summary['retrieve_cpu_p50_ms']:.1f} ms, p95 "
+                                                    f"{summary['retrieve_cpu_p95_ms']:.1f} ms" if cpu.size else ""))
     return summary
 
 

@@ -18,7 +18,7 @@ _FOUND = [p / "shared" / "data" / "locomo" for p in ROOT.parents if (p / "shared
 DATA = Path(os.environ.get("ROBOCHAR_LOCOMO") or (_FOUND[0] if _FOUND else ROOT.parent / "shared" / "data" / "locomo"))
 CONVERSATION = "conv-30.json"  # the shortest of the five (369 turns, 81 questions of categories 1-4)
 # floors from the first honest run of this test's conversation (see docs/memory.md), a few points below it
-FLOORS = {"turn_r10": 0.0, "session_r10": 0.0}
+FLOORS = {"turn_r10": 0.60, "session_r10": 0.83}  # first run (2026-12-16): 0.64, 0.87 (n=81)
 
 
 def _bench():
