@@ -27,6 +27,9 @@ import numpy as np
 from robochar.clock import SimTime
 from robochar.embeddings import MiniLMEmbeddingFunction, get_embedder
 from robochar.memory.config import MemoryConfig
+from robochar.memory.episodes import add_episodes, prepare_episode
+from robochar.memory.lexical import LexicalIndex, index_records
+from robochar.memory.lexical import build as build_lexical
 from robochar.memory.records import (
     Episode,
     MemoryWriteError,
@@ -39,19 +42,6 @@ from robochar.memory.retrieval import Retrieved
 
 KIND_COLLECTIONS = ("episodic", "semantic", "archived")
 _ROBOT_NAME = re.compile(r"^[a-z0-9][a-z0-9_-]{0,62}$")
-
-
-def _action_text(action: Any) -> str:
-    """An action as text: a string as is, an object with ``name``/``args`` (e.g. ActionChoice) as name(k=v, ...)."""
-    if action is None:
-        return ""
-    if isinstance(action, str):
-        return action
-    name = getattr(action, "name", None)
-    if name is None:
-        raise ValueError(f"add_episode: 'action' must be a str or have .name/.args, got {type(action).__name__}")
-    args = getattr(action, "args", {}) or {}
-    return f"{name}(" + ", ".join(f"{k}={v}" for k, v in dict(args).items()) + ")"
 
 
 class MemoryStore:
@@ -100,6 +90,7 @@ class MemoryStore:
             for kind in KIND_COLLECTIONS
         }
         self._cache: dict[str, dict] = {}  # id -> scoring fields (see recall.score_rows)
+        self._lex: LexicalIndex | None = None  # BM25 beside the collections, built on first use (lexical_index)
         self._pending: dict[tuple[str, str], dict] = {}  # (collection, id) -> refreshed fields not yet written
         atexit.register(self._flush_at_exit)
         from robochar.memory.archive import reconcile
@@ -119,6 +110,18 @@ class MemoryStore:
         if missing:
             raise MemoryWriteError(f"{what}: the {kind} collection did not take {len(missing)} record(s): {missing[:5]}")
 
+    def lexical_index(self) -> LexicalIndex:
+        """The BM25 index of every record (live and archived); built from chromadb on first use, then kept in step
+        with every write, delete and archive move of this store (:mod:`robochar.memory.lexical`)."""
+        if self._lex is None:
+            self._lex = build_lexical(self)
+        return self._lex
+
+    def _index(self, kind: str, ids: Sequence[str], texts: Sequence[str], encoded: Sequence[dict]) -> None:
+        """Keep the BM25 index in step with a confirmed write (nothing to do before the index is first built)."""
+        if self._lex is not None:
+            index_records(self._lex, kind, ids, texts, encoded)
+
     def _write(self, kind: str, ids: list[str], texts: list[str], metas: list[dict], embeddings: np.ndarray | None = None,
                *, update: bool = False) -> None:
         """Validate, embed and add (or update) records, then confirm them. Validation happens before any write."""
@@ -135,6 +138,7 @@ class MemoryStore:
                 raise ValueError(f"ids already stored in {kind}: {taken[:5]}")
             col.add(ids=ids, documents=texts, metadatas=encoded, embeddings=vectors)
         self._confirm(kind, ids, "update" if update else "add")
+        self._index(kind, ids, texts, encoded)
 
     def add_many(self, kind: str, ids: Sequence[str], texts: Sequence[str], metadatas: Sequence[dict],
                  embeddings: np.ndarray | None = None) -> int:
@@ -171,6 +175,9 @@ class MemoryStore:
         for i, m in zip(ids, encoded):
             if i not in stored or any(stored[i].get(key) != value for key, value in m.items()):
                 raise MemoryWriteError(f"metadata update of {i!r} in {kind} was not taken")
+
+    def _exists(self, rid: str) -> bool:
+        return any(self._cols[k].get(ids=[rid], include=[])["ids"] for k in KIND_COLLECTIONS)
 
     def _unique_id(self, kind: str, base: str) -> str:
         candidate, n = base, 1
@@ -239,42 +246,28 @@ class MemoryStore:
             ValueError: A field out of range (names the field); nothing is written.
             MemoryWriteError: The store did not take the write.
         """
-        if not isinstance(time, SimTime):
-            raise ValueError(f"add_episode: 'time' must be a robochar.clock.SimTime, got {type(time).__name__}")
-        for name, value in (("speaker", speaker), ("utterance", utterance)):
-            if not isinstance(value, str) or not value.strip():
-                raise ValueError(f"add_episode: '{name}' must be a non-empty string, got {value!r}")
-        for name, value in (("people", people), ("objects", objects)):
-            if isinstance(value, str) or not isinstance(value, (list, tuple)):
-                raise ValueError(f"add_episode: '{name}' must be a list of strings, got {type(value).__name__} {value!r}")
-        people = [speaker.strip()] + [p for p in people if p != speaker.strip()]
-        ep = Episode(speaker=speaker.strip(), utterance=utterance, cues=cues or "", human_emotion=human_emotion or "",
-                     human_valence=human_valence, appraisal_summary=appraisal_summary or "",
-                     robot_emotion=robot_emotion or "", action=_action_text(action), speech=speech or "",
-                     location=location or "", people=list(people), objects=list(objects))
-        meta = self._episode_meta(ep, time, importance)
-        validate_metadata(meta)  # raises before an id is allocated
-        eid = self._unique_id("episodic", f"ep-d{time.day}-{int(time.hour):02d}{int(round(time.hour % 1 * 60)) % 60:02d}-"
-                              f"{short_hash(self.robot, time.hours, speaker, utterance, ep.speech)}")
-        self._write("episodic", [eid], [ep.text(str(time))], [meta], self._embedder.embed([ep.embedding_text()]))
+        ep, meta, base = prepare_episode(
+            self, time=time, speaker=speaker, utterance=utterance, cues=cues, human_emotion=human_emotion,
+            human_valence=human_valence, appraisal_summary=appraisal_summary, robot_emotion=robot_emotion,
+            action=action, speech=speech, importance=importance, people=people, objects=objects, location=location)
+        eid = self._unique_id("episodic", base)
+        self._write("episodic", [eid], [ep.text(str(time))], [meta], self._embedder.embed([self._embed_text(ep)]))
         return eid
 
-    def _episode_meta(self, ep: Episode, time: SimTime, importance: float) -> dict:
-        return {
-            "kind": "episodic", "source": "turn", "day": time.day, "hour": float(time.hour), "time_hours": time.hours,
-            "importance": importance, "valence": ep.human_valence, "emotion": ep.human_emotion,
-            "speaker": ep.speaker, "subject": ep.speaker, "people": ep.people, "objects": ep.objects,
-            "strength": self.config.initial_strength(importance) if isinstance(importance, (int, float)) else 1.0,
-            "last_access_hours": time.hours, "valid_from": time.hours, "human_emotion": ep.human_emotion,
-            "human_valence": ep.human_valence, "robot_emotion": ep.robot_emotion, "action": ep.action[:200],
-            "fields_json": json.dumps(ep.to_dict()),
-        }
+    def _embed_text(self, ep: Episode) -> str:
+        """What is embedded for an episode (``MemoryConfig.embed_speaker``)."""
+        return f"{ep.speaker}: {ep.embedding_text()}" if self.config.embed_speaker else ep.embedding_text()
 
-    def add_reaction(self, episode_id: str, reaction_text: str, valence: float | None) -> None:
+    def add_episodes(self, turns: Sequence[dict]) -> list[str]:
+        """Bulk import of turns: the same records as :meth:`add_episode` one by one, batched; see
+        :func:`robochar.memory.episodes.add_episodes`."""
+        return add_episodes(self, turns)
+
+    def add_reaction(self, episode_id: str, reaction_text: str, valence: float | None = None) -> None:
         """Record the human's reaction to a turn in that turn's episode (text re-embedded, metadata updated).
 
-        ``valence`` is the reaction's valence as the robot perceived it, or None when it perceives none (a robot
-        without emotion): then no reaction valence is recorded and reflection draws no like/dislike from it.
+        ``reaction_text`` is what the robot perceived (her words, and her cues if it saw them); ``valence`` is the
+        robot's perception of it in [-1, 1], or ``None`` when it has none (reflection then works from the words).
 
         Raises:
             KeyError: No episode with that id.
@@ -297,7 +290,7 @@ class MemoryStore:
         if valence is not None:
             meta["reaction_valence"] = float(valence)
         when = str(SimTime(day=int(meta["day"]), hour=float(meta["hour"])))
-        self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([ep.embedding_text()]),
+        self._write(kind, [episode_id], [ep.text(when)], [meta], self._embedder.embed([self._embed_text(ep)]),
                     update=True)
 
     def add_fact(self, text: str, now: SimTime, *, subject: str = "", relation: str = "fact", obj: str = "",
@@ -383,6 +376,8 @@ class MemoryStore:
         left = self._cols[kind].get(ids=list(ids), include=[])["ids"]
         if left:
             raise MemoryWriteError(f"delete from {kind} was not taken for {left[:5]}")
+        if self._lex is not None:
+            self._lex.remove(ids, kind)
 
     def archive(self, ids: Sequence[str]) -> list[str]:
         """Move live records to the archive collection (metadata ``archived=True``); returns the ids moved."""
