@@ -24,6 +24,7 @@ from pydantic import BaseModel, Field
 
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.llm.local import get_llama, loaded_models
+from robochar.llm.local_pool import perf_counters
 
 PEOPLE = ["Ella", "Mike", "Nora", "Omar", "Pia", "Quinn", "Rosa", "Sam"]
 
@@ -37,10 +38,37 @@ class Appraisal(BaseModel):
 
 
 def _perf(llama) -> tuple[float, int, float, int]:
+    return perf_counters(llama)
+
+
+RATE_TEXT = " ".join(f"Note {i}: the kitchen robot brewed tea for {PEOPLE[i % 8]} at {i % 12 + 1} o'clock." for i in range(400))
+
+
+def raw_rates(llama, prompt_tokens: int = 512, decode_tokens: int = 32) -> dict[str, float]:
+    """The model's unconstrained speed on ``llama``: a batched prompt evaluation from an empty KV cache, then
+    single-token decodes after it (no sampling, no grammar), timed by llama.cpp's counters.
+
+    Args:
+        llama: A ``llama_cpp.Llama`` (its KV cache is cleared; use a context that serves no calls).
+        prompt_tokens: Tokens evaluated as a prompt (in the context's ``n_batch`` chunks).
+        decode_tokens: Tokens decoded one at a time after the prompt.
+
+    Returns:
+        ``{"prompt_tps", "decode_tps"}``: tokens per second.
+    """
     import llama_cpp
 
-    data = llama_cpp.llama_perf_context(llama.ctx)
-    return data.t_p_eval_ms, data.n_p_eval, data.t_eval_ms, data.n_eval
+    tokens = llama.tokenize(RATE_TEXT.encode("utf-8"))[: prompt_tokens + decode_tokens]
+    if len(tokens) < prompt_tokens + decode_tokens:
+        raise ValueError(f"RATE_TEXT has only {len(tokens)} tokens")
+    llama.reset()
+    llama_cpp.llama_perf_context_reset(llama.ctx)
+    llama.eval(tokens[:prompt_tokens])
+    for token in tokens[prompt_tokens:]:
+        llama.eval([token])
+    t_p, n_p, t_e, n_e = perf_counters(llama)
+    llama.reset()
+    return {"prompt_tps": n_p / (t_p / 1000.0), "decode_tps": n_e / (t_e / 1000.0)}
 
 
 def _messages(person: str) -> list:

@@ -1,0 +1,194 @@
+"""A small pool of llama.cpp contexts over one GGUF model, so that each kind of prompt keeps its prefix cached.
+
+llama-cpp-python reuses the KV cache of the longest common token prefix between a request and the previous request
+*of the same context*. With one context, the appraisal, action, reaction and reflection prompts of a turn evict each
+other (their first tokens already differ), so every call evaluates its whole prompt again. The pool keeps
+``n_slots`` contexts (each a ``llama_cpp.Llama``; the weights are memory-mapped once by the OS) and sends a request
+to the context whose last request shares the longest text prefix with it: the appraisal prompt of turn 2 lands in
+the context that holds the appraisal prompt of turn 1, and only the part after the stable prefix (system prompt,
+profile, instructions) is evaluated. A request that shares less than ``min_reuse_chars`` with every context goes
+to the least recently used one. Reuse does not change the output: llama.cpp computes each token's KV from the
+tokens before it only (``tests/test_llm_local_cache.py`` checks identical replies cold and warm).
+
+Per-call counters come from llama.cpp (``llama_perf_context``): prompt tokens evaluated and their time, decoded
+tokens and their time; the rest of the call's wall time is sampling, the JSON-schema grammar and Python.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "perf_counters"]
+
+#: OpenMP threads that sleep instead of spinning while waiting. llama.cpp's OpenMP build spins by default, which
+#: on a shared 2-core machine slowed decoding ~15x (0.8 vs 12.8 tokens/s measured); set before llama_cpp loads.
+OMP_WAIT_POLICY = "PASSIVE"
+
+
+@dataclass(frozen=True)
+class PoolKey:
+    """What identifies a pool: one model file with one context configuration.
+
+    Attributes:
+        model_path: Resolved GGUF path.
+        n_ctx: Context window per context, tokens.
+        n_threads: CPU threads (decode and batch).
+        n_batch: Logical batch size of prompt evaluation, tokens.
+        n_ubatch: Physical batch size, tokens.
+        flash_attn: Use llama.cpp's flash attention.
+    """
+
+    model_path: str
+    n_ctx: int
+    n_threads: int
+    n_batch: int = 512
+    n_ubatch: int = 512
+    flash_attn: bool = False
+
+
+@dataclass
+class CallStats:
+    """What one local call cost, from llama.cpp's counters and the wall clock.
+
+    Attributes:
+        slot: Index of the context that served the call.
+        prompt_tokens: Tokens of the rendered prompt.
+        evaluated_tokens: Prompt tokens llama.cpp evaluated (the rest came from the KV cache).
+        reused_tokens: ``prompt_tokens - evaluated_tokens``.
+        prompt_s: llama.cpp's prompt-evaluation time, seconds.
+        completion_tokens: Tokens generated.
+        decode_s: llama.cpp's time decoding the generated tokens, seconds.
+        total_s: Wall time of the whole call, seconds.
+        other_s: ``total_s - prompt_s - decode_s``: sampling, the grammar, tokenising, the chat template, Python.
+    """
+
+    slot: int
+    prompt_tokens: int
+    evaluated_tokens: int
+    reused_tokens: int
+    prompt_s: float
+    completion_tokens: int
+    decode_s: float
+    total_s: float
+    other_s: float = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.other_s = max(0.0, self.total_s - self.prompt_s - self.decode_s)
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def common_prefix_len(a: str, b: str) -> int:
+    """Length of the longest common prefix of two strings (characters)."""
+    n = min(len(a), len(b))
+    if a[:n] == b[:n]:
+        return n
+    lo, hi = 0, n  # a[:lo] == b[:lo], a[:hi] != b[:hi]
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if a[:mid] == b[:mid]:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def perf_counters(llama: Any) -> tuple[float, int, float, int]:
+    """llama.cpp's counters of a context: (prompt ms, prompt tokens, decode ms, decoded tokens)."""
+    import llama_cpp
+
+    data = llama_cpp.llama_perf_context(llama.ctx)
+    return float(data.t_p_eval_ms), int(data.n_p_eval), float(data.t_eval_ms), int(data.n_eval)
+
+
+@dataclass
+class _Slot:
+    llama: Any
+    text: str = ""  # the last request of this context, as serialised messages
+    tick: int = 0  # when it was last used (0: never)
+
+
+class ContextPool:
+    """Up to ``n_slots`` llama.cpp contexts of one model; a request goes to the one with the longest common prefix.
+
+    Args:
+        key: Model file and context configuration.
+        n_slots: Contexts kept (created on first need; 1 reproduces a single shared context).
+        min_reuse_chars: A shorter common prefix does not count as a match (the least recently used context is taken).
+    """
+
+    def __init__(self, key: PoolKey, n_slots: int = 4, min_reuse_chars: int = 64) -> None:
+        if n_slots < 1:
+            raise ValueError(f"n_slots must be >= 1, got {n_slots}")
+        self.key, self.n_slots, self.min_reuse_chars = key, int(n_slots), int(min_reuse_chars)
+        self.lock = threading.Lock()  # one call at a time: the CPU is the bottleneck anyway
+        self.slots: list[_Slot] = []
+        self._tick = 0
+
+    def load_context(self) -> Any:
+        """A new ``llama_cpp.Llama`` with the pool's configuration (not part of the pool)."""
+        os.environ.setdefault("OMP_WAIT_POLICY", OMP_WAIT_POLICY)
+        from llama_cpp import Llama  # heavy import, only when a local model is first used
+
+        k = self.key
+        if not Path(k.model_path).is_file():
+            raise FileNotFoundError(f"model file not found: {k.model_path}")
+        return Llama(model_path=k.model_path, n_ctx=k.n_ctx, n_threads=k.n_threads, n_threads_batch=k.n_threads,
+                     n_batch=k.n_batch, n_ubatch=k.n_ubatch, flash_attn=k.flash_attn, verbose=False)
+
+    def first(self) -> Any:
+        """The first context (loaded if needed): for callers that want a ``Llama`` (tokenizer, benchmarks)."""
+        if not self.slots:
+            self.slots.append(_Slot(self.load_context()))
+        return self.slots[0].llama
+
+    def choose(self, text: str) -> int:
+        """Index of the context for a request whose serialised messages are ``text`` (creates one if needed)."""
+        best, best_len = -1, -1
+        for i, slot in enumerate(self.slots):
+            n = common_prefix_len(slot.text, text)
+            if n > best_len:
+                best, best_len = i, n
+        if best_len >= self.min_reuse_chars:
+            return best
+        if len(self.slots) < self.n_slots:
+            self.slots.append(_Slot(self.load_context()))
+            return len(self.slots) - 1
+        return min(range(len(self.slots)), key=lambda i: self.slots[i].tick)
+
+    @contextmanager
+    def use(self, text: str) -> Iterator[tuple[int, Any]]:
+        """Hold the pool's lock and the context chosen for ``text``; its perf counters are reset on entry.
+
+        Args:
+            text: The request's serialised messages (the prefix key).
+
+        Yields:
+            ``(slot index, llama_cpp.Llama)``.
+        """
+        import llama_cpp
+
+        with self.lock:
+            index = self.choose(text)
+            slot = self.slots[index]
+            self._tick += 1
+            slot.text, slot.tick = text, self._tick
+            llama_cpp.llama_perf_context_reset(slot.llama.ctx)
+            yield index, slot.llama
+
+
+def call_stats(slot: int, llama: Any, usage: dict[str, Any] | None, total_s: float) -> CallStats:
+    """The :class:`CallStats` of a call that just ran on ``llama`` (counters reset by :meth:`ContextPool.use`)."""
+    t_p, n_p, t_e, n_e = perf_counters(llama)
+    usage = usage or {}
+    prompt = int(usage.get("prompt_tokens", n_p))
+    return CallStats(slot=slot, prompt_tokens=prompt, evaluated_tokens=n_p, reused_tokens=max(0, prompt - n_p),
+                     prompt_s=t_p / 1000.0, completion_tokens=int(usage.get("completion_tokens", n_e)),
+                     decode_s=t_e / 1000.0, total_s=total_s)
