@@ -149,6 +149,13 @@ class ContextPool:
             self.slots.append(_Slot(self.load_context()))
         return self.slots[0].llama
 
+    def clear(self) -> None:
+        """Forget every context's KV cache (the next calls start cold); the contexts stay loaded."""
+        with self.lock:
+            for slot in self.slots:
+                slot.llama.reset()
+                slot.text, slot.tick = "", 0
+
     def choose(self, text: str) -> int:
         """Index of the context for a request whose serialised messages are ``text`` (creates one if needed)."""
         best, best_len = -1, -1
