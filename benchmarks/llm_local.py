@@ -2,12 +2,14 @@
 
 Measures, in one fresh process:
 - cold load: the first ``get_llama`` (import of llama_cpp + reading the GGUF);
+- raw prompt tokens/s and decode tokens/s (batched evaluation, then single-token decodes, no sampling: the limit a
+  call can reach; ``--repeats`` times, medians);
 - prompt tokens/s and completion tokens/s, from llama.cpp's own perf counters (free-text generation);
 - latency of one structured call (``StructuredLLM.call`` with a schema-constrained reply), first vs later calls,
   with different prompts so that llama.cpp's prefix reuse does not flatter the later calls; a reload would show
   up as a later call as slow as the first and as a second entry in ``loaded_models()``.
 
-Usage: ``python benchmarks/llm_local.py [--quick] [--threads N]``
+Usage: ``python benchmarks/llm_local.py [--quick] [--threads N] [--n-batch 512] [--flash-attn] [--repeats 3]``
 """
 
 from __future__ import annotations
@@ -81,14 +83,20 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer tokens and calls (CI)")
     parser.add_argument("--threads", type=int, default=2, help="llama.cpp threads (default 2)")
+    parser.add_argument("--n-batch", type=int, default=512, help="prompt batch (n_batch = n_ubatch), tokens")
+    parser.add_argument("--flash-attn", action="store_true")
+    parser.add_argument("--repeats", type=int, default=3, help="raw-rate measurements (medians reported)")
     args = parser.parse_args()
     free_tokens = 32 if args.quick else 128
     later_calls = 2 if args.quick else 5
 
-    chat = make_chat_model("local", n_threads=args.threads, seed=0)
+    levers = {"n_batch": args.n_batch, "n_ubatch": args.n_batch, "flash_attn": args.flash_attn}
+    chat = make_chat_model("local", n_threads=args.threads, seed=0).model_copy(update=levers)
     start = time.perf_counter()
-    llama, _ = get_llama(chat.model_path, chat.n_ctx, chat.n_threads)
+    llama, _ = get_llama(chat.model_path, chat.n_ctx, chat.n_threads, **levers)
     cold_load_s = time.perf_counter() - start
+    meter = chat.pool().load_context()  # a context of its own: the raw rates do not evict the calls' prefixes
+    samples = [raw_rates(meter, 128 if args.quick else 512, 16 if args.quick else 32) for _ in range(args.repeats)]
 
     import llama_cpp
 
@@ -100,7 +108,7 @@ def main() -> None:
 
     llm = StructuredLLM(chat)
     # first structured call in a fresh chat model vs later ones (different people: no prefix reuse)
-    fresh = StructuredLLM(make_chat_model("local", n_threads=args.threads, seed=1))
+    fresh = StructuredLLM(make_chat_model("local", n_threads=args.threads, seed=1).model_copy(update=levers))
     start = time.perf_counter()
     fresh.call("benchmark", Appraisal, _messages(PEOPLE[0]))
     first_s = time.perf_counter() - start
@@ -112,7 +120,10 @@ def main() -> None:
     structured = llm.calls[-1]
 
     results = {
-        "threads": args.threads,
+        "threads": args.threads, **levers,
+        "raw_prompt_tps_median": round(statistics.median(x["prompt_tps"] for x in samples), 1),
+        "raw_decode_tps_median": round(statistics.median(x["decode_tps"] for x in samples), 1),
+        "raw_rate_samples": len(samples),
         "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY"),
         "cold_load_s": round(cold_load_s, 3),
         "prompt_tokens": n_prompt,
