@@ -104,6 +104,7 @@ def perf_counters(llama: Any) -> tuple[float, int, float, int]:
     """llama.cpp's counters of a context: (prompt ms, prompt tokens, decode ms, decoded tokens)."""
     import llama_cpp
 
+    llama_cpp.llama_synchronize(llama.ctx)  # decoding is asynchronous; the timings are added on synchronisation
     data = llama_cpp.llama_perf_context(llama.ctx)
     return float(data.t_p_eval_ms), int(data.n_p_eval), float(data.t_eval_ms), int(data.n_eval)
 
