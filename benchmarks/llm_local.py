@@ -66,8 +66,10 @@ def raw_rates(llama, prompt_tokens: int = 512, decode_tokens: int = 32) -> dict[
     llama.reset()
     llama_cpp.llama_perf_context_reset(llama.ctx)
     llama.eval(tokens[:prompt_tokens])
+    llama_cpp.llama_synchronize(llama.ctx)  # llama.cpp books queued tokens as one batch when it synchronises
     for token in tokens[prompt_tokens:]:
         llama.eval([token])
+        llama_cpp.llama_synchronize(llama.ctx)
     t_p, n_p, t_e, n_e = perf_counters(llama)
     llama.reset()
     return {"prompt_tps": n_p / (t_p / 1000.0), "decode_tps": n_e / (t_e / 1000.0)}
