@@ -49,3 +49,37 @@ def test_kv_reuse_does_not_change_replies():
     stats = chat.call_stats[-1]
     assert stats.reused_tokens > 50 and stats.evaluated_tokens < stats.prompt_tokens
     assert warm == cold
+
+
+@pytest.mark.embedded
+@pytest.mark.slow
+def test_character_turn_same_seed_cold_and_warm_cache_identical():
+    """A Character turn (memory off) with the same seed gives the same replies from a cold pool and from a pool
+    warmed by a different turn and by the same turn: the KV-cache reuse never changes what the robot says."""
+    from robochar.character import Character, CharacterConfig
+    from robochar.clock import SimTime
+    from robochar.llm import StructuredLLM, make_chat_model
+    from robochar.percept import Percept
+    from robochar.personality import load_personality
+
+    scene = ["teapot", "cup", "jasmine_tea", "plate", "cabinet", "door"]
+    other = Percept("Ella", "Good morning!", "Smiles.", time=SimTime(1, 8.0), scene_objects=scene)
+    percept = Percept("Ella", "That went so well.", "Looks concerned and speaks in a dry and flat voice.",
+                      time=SimTime(2, 15.0), scene_objects=scene)
+
+    def turn(warm_with=None):
+        chat = make_chat_model("local", seed=0)
+        if warm_with is not None:
+            Character(load_personality("Caleb"), StructuredLLM(chat), config=CharacterConfig(memory=False),
+                      seed=0).step(warm_with)
+        llm = StructuredLLM(chat)
+        Character(load_personality("Caleb"), llm, config=CharacterConfig(memory=False), seed=0).step(percept)
+        return [c.raw for c in llm.calls], chat.call_stats[-len(llm.calls):]
+
+    make_chat_model("local").pool().clear()
+    cold, cold_stats = turn()
+    warm, warm_stats = turn(warm_with=other)
+    again, again_stats = turn(warm_with=percept)
+    assert cold == warm == again
+    assert sum(s.reused_tokens for s in warm_stats) > sum(s.reused_tokens for s in cold_stats)
+    assert sum(s.reused_tokens for s in again_stats) > sum(s.reused_tokens for s in warm_stats)
