@@ -7,10 +7,16 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.robochar-stamp
 KERNEL := robochar
 # llama-cpp-python is an sdist, compiled here. A native build (-DGGML_NATIVE=ON) segfaults in the AMX kernel on this
-# machine family, so the instruction sets are named: AVX2/FMA/F16C everywhere (any x86-64 with AVX2), plus AVX-512
-# (F, CD, VL, DQ, BW; never AMX) when /proc/cpuinfo lists all five. `make venv LLAMA_AVX512=OFF` forces the AVX2 set.
-LLAMA_AVX512 ?= $(shell f=$$(grep -m1 '^flags' /proc/cpuinfo 2>/dev/null); ok=ON; \
+# machine family, so the instruction sets are named: AVX2/FMA/F16C, which runs on any x86-64 with AVX2. AVX-512
+# (F, CD, VL, DQ, BW; never AMX) is opt-in: `make venv LLAMA_AVX512=auto` turns it on when /proc/cpuinfo lists all
+# five, `LLAMA_AVX512=ON` forces it. It is off by default because, measured here (benchmarks/turn.py notes in
+# docs/llm.md), it was not faster on the Q4_1 model and its greedy output differs from the AVX2 build's, so replies
+# would no longer match the recorded sweep.
+LLAMA_AVX512 ?= OFF
+ifeq ($(LLAMA_AVX512),auto)
+override LLAMA_AVX512 := $(shell f=$$(grep -m1 '^flags' /proc/cpuinfo 2>/dev/null); ok=ON; \
     for x in avx512f avx512cd avx512vl avx512dq avx512bw; do echo " $$f " | grep -q " $$x " || ok=OFF; done; echo $$ok)
+endif
 LLAMA_CMAKE_ARGS := -DGGML_NATIVE=OFF -DGGML_AVX=ON -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON \
     -DGGML_AVX512=$(LLAMA_AVX512) -DGGML_AVX512_VBMI=OFF -DGGML_AVX512_VNNI=OFF -DGGML_AVX512_BF16=OFF \
     -DGGML_AVX_VNNI=OFF -DGGML_AMX_TILE=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_BF16=OFF
