@@ -228,10 +228,12 @@ def appraisal_messages(*, profile_text: str, percept_text: str, perception_text:
     """System + human messages of the appraisal call (templates ``appraisal_system`` and ``appraisal``; without
     emotion the perception, mood and emotion-field parts are left out, nothing else changes)."""
     system = render("appraisal_system", profile=profile_text)
-    parts = {"perception": "", "mood": "", "emotion_field": ""}
+    # The stable instructions come first and the turn's variable part last, so a cached prompt prefix is reused.
+    parts = {"perception": "", "mood": "", "emotion_field": "", "candidates": ""}
     if emotion:
         parts = {"perception": render("appraisal_perception", perception=perception_text),
                  "mood": render("appraisal_mood", mood=mood_text),
-                 "emotion_field": render("appraisal_emotion_field", candidates=", ".join(candidates or []))}
+                 "emotion_field": render("appraisal_emotion_field"),
+                 "candidates": render("appraisal_candidates", candidates=", ".join(candidates or []))}
     human = render("appraisal", percept=percept_text, memories=memories_text, note=note, **parts)
     return [SystemMessage(content=system), HumanMessage(content=human)]

@@ -1,0 +1,85 @@
+"""The local backend's context pool: prefix choice (logic) and, on the embedded model, that reusing the KV cache of a
+prompt prefix changes nothing in the replies (cold vs warm, same seed)."""
+
+from __future__ import annotations
+
+import pytest
+
+from robochar.llm.local_pool import ContextPool, PoolKey, _Slot, common_prefix_len
+
+
+def test_common_prefix_len():
+    assert common_prefix_len("abcdef", "abcxyz") == 3
+    assert common_prefix_len("abc", "abcdef") == 3
+    assert common_prefix_len("", "abc") == 0
+    assert common_prefix_len("x" * 1000 + "a", "x" * 1000 + "b") == 1000
+
+
+def test_pool_prefers_longest_prefix_then_least_recently_used():
+    pool = ContextPool(PoolKey("unused.gguf", 512, 1), n_slots=3, min_reuse_chars=10)
+    pool.slots = [_Slot(None, "system: appraise" + "x" * 50, tick=1), _Slot(None, "system: act" + "y" * 50, tick=2),
+                  _Slot(None, "system: reflect" + "z" * 50, tick=3)]
+    pool._tick = 3
+    assert pool.choose("system: act" + "y" * 50 + " turn 2") == 1
+    assert pool.choose("system: appraise" + "x" * 50 + " turn 2") == 0
+    # nothing long enough in common: the least recently used context is taken (no new one: the pool is full)
+    assert pool.choose("something else entirely") == 0
+    with pytest.raises(ValueError, match="n_slots"):
+        ContextPool(PoolKey("unused.gguf", 512, 1), n_slots=0)
+
+
+@pytest.mark.embedded
+def test_kv_reuse_does_not_change_replies():
+    """The same request answered from a cold pool and after a request sharing its prefix gives the same reply
+    (same seed), and the warm call really reused the prefix."""
+    from langchain_core.messages import HumanMessage, SystemMessage
+
+    from robochar.llm import make_chat_model
+
+    system = SystemMessage("You are a kitchen robot with a calm personality. " * 8)
+    first = [system, HumanMessage("Ella says: 'I failed my exam.' Reply in one sentence.")]
+    second = [system, HumanMessage("Ella says: 'I passed my exam!' Reply in one sentence.")]
+    chat = make_chat_model("local", seed=3).model_copy(update={"n_slots": 1, "max_tokens": 24})
+    chat.pool().clear()
+    cold = chat.invoke(second).content
+    assert chat.call_stats[-1].reused_tokens == 0
+    chat.pool().clear()
+    chat.invoke(first)
+    warm = chat.invoke(second).content
+    stats = chat.call_stats[-1]
+    assert stats.reused_tokens > 50 and stats.evaluated_tokens < stats.prompt_tokens
+    assert warm == cold
+
+
+@pytest.mark.embedded
+@pytest.mark.slow
+def test_character_turn_same_seed_cold_and_warm_cache_identical():
+    """A Character turn (memory off) with the same seed gives the same replies from a cold pool and from a pool
+    warmed by a different turn and by the same turn: the KV-cache reuse never changes what the robot says."""
+    from robochar.character import Character, CharacterConfig
+    from robochar.clock import SimTime
+    from robochar.llm import StructuredLLM, make_chat_model
+    from robochar.percept import Percept
+    from robochar.personality import load_personality
+
+    scene = ["teapot", "cup", "jasmine_tea", "plate", "cabinet", "door"]
+    other = Percept("Ella", "Good morning!", "Smiles.", time=SimTime(1, 8.0), scene_objects=scene)
+    percept = Percept("Ella", "That went so well.", "Looks concerned and speaks in a dry and flat voice.",
+                      time=SimTime(2, 15.0), scene_objects=scene)
+
+    def turn(warm_with=None):
+        chat = make_chat_model("local", seed=0)
+        if warm_with is not None:
+            Character(load_personality("Caleb"), StructuredLLM(chat), config=CharacterConfig(memory=False),
+                      seed=0).step(warm_with)
+        llm = StructuredLLM(chat)
+        Character(load_personality("Caleb"), llm, config=CharacterConfig(memory=False), seed=0).step(percept)
+        return [c.raw for c in llm.calls], chat.call_stats[-len(llm.calls):]
+
+    make_chat_model("local").pool().clear()
+    cold, cold_stats = turn()
+    warm, warm_stats = turn(warm_with=other)
+    again, again_stats = turn(warm_with=percept)
+    assert cold == warm == again
+    assert sum(s.reused_tokens for s in warm_stats) > sum(s.reused_tokens for s in cold_stats)
+    assert sum(s.reused_tokens for s in again_stats) > sum(s.reused_tokens for s in warm_stats)
