@@ -15,7 +15,7 @@ import json
 import time
 from dataclasses import replace
 
-from robochar.perception import Perception, evaluate, load_appendix_cues, valence_class
+from robochar.perception import Perception, evaluate, load_appendix_cues, load_cue_testset, valence_class
 
 
 def vader_only(perception: Perception, items: list[dict]) -> float:
@@ -58,14 +58,20 @@ def main() -> None:
     print(f"sarcasm detected in: {report['sarcasm_detected']} (gold: "
           f"{[i['id'] for i in items if i['sarcasm']]})")
     print(f"time: init {init_s:.2f} s (embedder + prototypes), {per_item_ms:.1f} ms per percept")
+    held_out = load_cue_testset()
+    cue_report = evaluate(full, held_out)
+    print(f"held-out cue test set (data/perception/cue_testset.yaml, cues only): n={cue_report['n']} "
+          f"emotion {cue_report['emotion_acc']:.3f}, top-3 {cue_report['emotion_top3_acc']:.3f}, "
+          f"valence {cue_report['valence_acc']:.3f}")
     if args.rows:
-        for r in report["rows"]:
+        for r in report["rows"] + cue_report["rows"]:
             mark = "ok " if r["emotion_ok"] and r["valence_ok"] else "ERR"
             print(f"  {mark} {r['id']:3s} {r['emotion']:13s} {r['valence']:+.2f} {'sarcasm' if r['sarcasm'] else '':7s} "
                   f"gold {r['gold']}  [{r['cues']}]")
     if args.json:
         out = {name: {k: v for k, v in r.items() if k != "rows"} for name, r in variants.items()}
         out["vader_words_valence_acc"] = vader_only(full, items)
+        out["cue_testset"] = {k: v for k, v in cue_report.items() if k != "rows"}
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(out, fh, indent=2)
 

@@ -380,6 +380,13 @@ def load_appendix_cues(path: Path | None = None) -> list[dict]:
     return list(_load_yaml(str(path or PERCEPTION_DIR / "appendix_cues.yaml"))["cues"])
 
 
+def load_cue_testset(path: Path | None = None) -> list[dict]:
+    """The held-out cue test set (``data/perception/cue_testset.yaml``): cue descriptions written from the emotion
+    categories' definitions, never from the paper's cues; utterance empty, no sarcasm, in :func:`evaluate`'s format."""
+    items = _load_yaml(str(path or PERCEPTION_DIR / "cue_testset.yaml"))["cues"]
+    return [{"utterance": "", "sarcasm": False} | dict(item) for item in items]
+
+
 def evaluate(perception: Perception, items: list[dict] | None = None) -> dict:
     """Accuracy of ``perception`` on gold-labelled cues.
 
