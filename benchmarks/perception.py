@@ -1,11 +1,14 @@
-"""Perception accuracy on every cue of the paper's appendix (data/perception/appendix_cues.yaml).
+"""Perception accuracy on the paper's appendix cues, on the held-out cue test set, and on MELD dev (words only).
 
 Prints the combined reader and its parts: VADER on the words alone (valence only), the MiniLM prototypes alone, the
 cue lexicon alone. Emotion accuracy counts a top-1 category in the item's acceptable set; "primary" counts only the
 first gold category; valence accuracy counts the neg/neu/pos class; sarcasm accuracy counts the flag.
 
+MELD dev (words only, data in ../shared/data/meld or $ROBOCHAR_MELD_DIR; the words head was fitted on train by
+tools/train_perception.py) is scored next to VADER and the majority class; --quick scores its first 300 utterances.
+
 Usage:
-    python benchmarks/perception.py [--rows] [--json out.json]
+    python benchmarks/perception.py [--quick] [--rows] [--json out.json]
 """
 
 from __future__ import annotations
@@ -16,6 +19,8 @@ import time
 from dataclasses import replace
 
 from robochar.perception import Perception, evaluate, load_appendix_cues, load_cue_testset, valence_class
+from robochar.perception.evaluation import evaluate_meld
+from robochar.perception.words import load_meld, meld_dir
 
 
 def vader_only(perception: Perception, items: list[dict]) -> float:
@@ -27,11 +32,20 @@ def vader_only(perception: Perception, items: list[dict]) -> float:
     return ok / len(items)
 
 
+def words_part_ms(perception: Perception, texts: list[str]) -> float:
+    """Milliseconds per utterance of the words part alone: one MiniLM embedding and the words head."""
+    start = time.perf_counter()
+    for text in texts:
+        vec = perception._embedder.embed([text])
+        perception._words_head.predict(vec, [text], perception._vader)
+    return 1000 * (time.perf_counter() - start) / max(1, len(texts))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rows", action="store_true", help="print one line per cue")
     parser.add_argument("--json", help="also write the numbers to this file")
-    parser.add_argument("--quick", action="store_true", help="accepted for `make bench`; the full set is already quick")
+    parser.add_argument("--quick", action="store_true", help="MELD dev: the first 300 utterances only")
     args = parser.parse_args()
     items = load_appendix_cues()
     t0 = time.perf_counter()
@@ -63,6 +77,19 @@ def main() -> None:
     print(f"held-out cue test set (data/perception/cue_testset.yaml, cues only): n={cue_report['n']} "
           f"emotion {cue_report['emotion_acc']:.3f}, top-3 {cue_report['emotion_top3_acc']:.3f}, "
           f"valence {cue_report['valence_acc']:.3f}")
+    dev = load_meld(meld_dir() / "dev_sent_emo.csv")
+    dev = dev[:300] if args.quick else dev
+    meld = evaluate_meld(full, dev)
+    words_ms = words_part_ms(full, [r["utterance"] for r in dev[:200]])
+    print(f"MELD dev, words only: n={meld['n']} (targets: sentiment macro-F1 >= 0.55, emotion macro-F1 >= 0.35)")
+    print(f"  {'reader':34s} {'sent acc':>8s} {'sent F1':>8s} {'emo acc':>8s} {'emo F1':>8s}")
+    for reader, name in (("majority", "majority class (neutral)"), ("vader", "VADER compound"),
+                         ("head", "words head (MELD classes)"), ("perception", "Perception.analyse (coarse 7)")):
+        s, e = meld["sentiment"].get(reader), meld["emotion"].get(reader)
+        cell = lambda d, k: f"{d[k]:8.3f}" if d else f"{'-':>8s}"  # noqa: E731
+        print(f"  {name:34s} {cell(s, 'acc')} {cell(s, 'macro_f1')} {cell(e, 'acc')} {cell(e, 'macro_f1')}")
+    print(f"  time: words part (MiniLM embedding + head) {words_ms:.2f} ms per utterance; whole analyse() "
+          f"{meld['ms_per_utterance']:.1f} ms per utterance")
     if args.rows:
         for r in report["rows"] + cue_report["rows"]:
             mark = "ok " if r["emotion_ok"] and r["valence_ok"] else "ERR"
@@ -72,6 +99,7 @@ def main() -> None:
         out = {name: {k: v for k, v in r.items() if k != "rows"} for name, r in variants.items()}
         out["vader_words_valence_acc"] = vader_only(full, items)
         out["cue_testset"] = {k: v for k, v in cue_report.items() if k != "rows"}
+        out["meld_dev"] = meld | {"words_part_ms": words_ms}
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(out, fh, indent=2)
 

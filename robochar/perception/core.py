@@ -19,7 +19,6 @@ Example:
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import asdict, dataclass, field
 from functools import lru_cache
@@ -30,6 +29,7 @@ import yaml
 
 from robochar import DATA_DIR
 from robochar.percept import MAX_UTTERANCE_CHARS, Percept
+from robochar.perception.words import MELD_EMOTIONS, SENTIMENTS
 
 PERCEPTION_DIR = DATA_DIR / "perception"
 
@@ -58,6 +58,11 @@ class PerceptionConfig:
         neutral_band: |valence| below this is "neu" in the three-class valence.
         top_k: Number of candidate emotions reported (and offered to the appraisal LLM).
         max_utterance_chars: Utterances are truncated to this length (flag ``truncated_utterance``).
+        words_head: Use the MELD-fitted words head (``data/perception/meld_head.npz``, :mod:`.words`).
+        words_head_weight: Share of the head's sentiment (P(positive) - P(negative)) in the words' valence; VADER's
+            compound gets the rest. Set a priori (not tuned on any data set).
+        words_emotion_weight: Without cues, share of the head's emotion (spread over the categories by
+            ``data/perception/meld_map.yaml``) in the emotion distribution read from the words. Set a priori.
     """
 
     lexicon_weight: float = 0.65
@@ -75,6 +80,9 @@ class PerceptionConfig:
     neutral_band: float = 0.15
     top_k: int = 3
     max_utterance_chars: int = MAX_UTTERANCE_CHARS
+    words_head: bool = True
+    words_head_weight: float = 0.8
+    words_emotion_weight: float = 0.9
 
 
 @dataclass
@@ -95,6 +103,8 @@ class PerceptionFeatures:
         sarcasm: Whether the percept reads as sarcastic.
         cue_terms: Lexicon terms found in the cues (for the trace's "why").
         flags: Any of :data:`FLAGS`.
+        words: The words head's reading of the utterance, ``{"sentiment": {negative, neutral, positive -> p},
+            "emotion": {MELD emotion -> p}}`` (empty without an utterance or with the head off).
     """
 
     utterance: str
@@ -110,6 +120,7 @@ class PerceptionFeatures:
     sarcasm: bool
     cue_terms: list[str] = field(default_factory=list)
     flags: list[str] = field(default_factory=list)
+    words: dict = field(default_factory=dict)
 
     def top(self, k: int = 3) -> list[tuple[str, float]]:
         """The ``k`` most probable emotions as (category, probability)."""
@@ -199,6 +210,21 @@ class Perception:
         self._proto = np.asarray(embedder.embed(phrases), dtype=np.float32)  # (n_phrases, d)
         self._proto_owner = np.array(owners)
         self._vader = SentimentIntensityAnalyzer()
+        self._words_head = None
+        if self.config.words_head:
+            from robochar.perception.words import WordsHead
+
+            self._words_head = WordsHead.load(data_dir / "meld_head.npz")
+            spread = _load_yaml(str(data_dir / "meld_map.yaml"))["meld_to_categories"]
+            self._meld_spread = np.zeros((len(MELD_EMOTIONS), len(self.labels)))  # (7, n_emotions)
+            for i, meld in enumerate(MELD_EMOTIONS):
+                names = spread[meld]
+                unknown = set(names) - set(self.labels)
+                if unknown:
+                    raise ValueError(f"meld_map.yaml: {meld}: unknown categories {sorted(unknown)}; "
+                                     f"allowed: {self.labels}")
+                for name in names:
+                    self._meld_spread[i, self.labels.index(name)] = 1.0 / len(names)
         self._load_lexicon(_load_yaml(str(data_dir / "cue_lexicon.yaml")))
         self._injection = _injection_patterns(str(data_dir / "injection_patterns.yaml"))
 
@@ -263,8 +289,9 @@ class Perception:
         return dict(mass=mass, signal=signal, tone_valence=tone_v, tone_arousal=tone_a,
                     sarcasm_tone=sarcasm_tone, terms=terms)
 
-    def _embedding_probs(self, text: str) -> np.ndarray:
-        vec = np.asarray(self._embedder.embed([text]), dtype=np.float32)[0]  # (d,)
+    def _embedding_probs(self, text: str, vec: np.ndarray | None = None) -> np.ndarray:
+        if vec is None:
+            vec = np.asarray(self._embedder.embed([text]), dtype=np.float32)[0]  # (d,)
         sims = self._proto @ vec  # (n_phrases,)
         best = np.full(len(self.labels), -1.0)
         np.maximum.at(best, self._proto_owner, sims)
@@ -272,13 +299,21 @@ class Perception:
         p = np.exp(logits - logits.max())
         return p / p.sum()
 
-    def _felt(self, text: str) -> tuple[np.ndarray, dict]:
+    def _felt(self, text: str, vec: np.ndarray | None = None) -> tuple[np.ndarray, dict]:
         """Emotion distribution of a cue text (lexicon + embeddings) and the lexicon scan."""
         lex = self._lexicon(text)
-        p = self.config.embedding_weight * self._embedding_probs(text)
+        p = self.config.embedding_weight * self._embedding_probs(text, vec)
         if lex["mass"].sum() > 0:
             p = p + self.config.lexicon_weight * lex["mass"] / lex["mass"].sum()
         return p / p.sum(), lex
+
+    def _words_read(self, literal: float, head: float | None) -> float:
+        """The words' valence: the literal reading (VADER + gestures, which sarcasm detection uses) blended with the
+        words head's P(positive) - P(negative)."""
+        if head is None:
+            return literal
+        w = self.config.words_head_weight
+        return float(np.clip(w * head + (1.0 - w) * literal, -1.0, 1.0))
 
     def injection_suspected(self, text: str) -> bool:
         """True if ``text`` looks like an attempt to re-program the robot."""
@@ -314,6 +349,14 @@ class Perception:
             flags.append("injection_suspected")
 
         words_v = float(self._vader.polarity_scores(utterance)["compound"]) if utterance else 0.0
+        words, u_vec, head_emotion, head_v = {}, None, None, None
+        if utterance and self._words_head is not None:
+            u_vec = np.asarray(self._embedder.embed([utterance]), dtype=np.float32)  # (1, d)
+            sent, emo = self._words_head.predict(u_vec, [utterance], self._vader)  # (1, 3), (1, 7)
+            words = {"sentiment": {k: round(float(v), 4) for k, v in zip(SENTIMENTS, sent[0])},
+                     "emotion": {k: round(float(v), 4) for k, v in zip(MELD_EMOTIONS, emo[0])}}
+            head_v = float(sent[0, 2] - sent[0, 0])
+            head_emotion = emo[0] @ self._meld_spread  # (n_emotions,)
         word_arousal = min(cfg.max_word_arousal, cfg.exclamation_arousal * utterance.count("!"))
         if cues:
             probs, lex = self._felt(cues)
@@ -322,16 +365,22 @@ class Perception:
             cue_a = float(np.clip(probs @ self.arousals + lex["tone_arousal"], -1.0, 1.0))
             sarcasm_score = max(0.0, words_v) * (max(0.0, -cue_v) + cfg.sarcasm_tone_weight * lex["sarcasm_tone"])
             sarcasm = words_v >= cfg.sarcasm_min_words_valence and sarcasm_score >= cfg.sarcasm_threshold
-            effective_words = -words_v if sarcasm else words_v
+            read = self._words_read(words_v, head_v)
+            effective_words = -read if sarcasm else read
             valence = cfg.cue_valence_weight * cue_v + (1.0 - cfg.cue_valence_weight) * effective_words
             arousal = float(np.clip(cue_a + word_arousal, -1.0, 1.0))
             mismatch = abs(words_v - cue_v) / 2.0
             terms = lex["terms"]
         else:
-            probs, lex = (self._felt(utterance) if utterance else (np.ones(len(self.labels)) / len(self.labels), {}))
+            if utterance:
+                probs, lex = self._felt(utterance, None if u_vec is None else u_vec[0])
+                if head_emotion is not None:
+                    probs = (1.0 - cfg.words_emotion_weight) * probs + cfg.words_emotion_weight * head_emotion
+            else:
+                probs, lex = np.ones(len(self.labels)) / len(self.labels), {}
             cue_v = cue_a = None
             sarcasm_score, sarcasm, mismatch, terms = 0.0, False, 0.0, []
-            valence = words_v
+            valence = self._words_read(words_v, head_v)
             arousal = float(np.clip((probs @ self.arousals) * 0.5 + word_arousal, -1.0, 1.0))
         if sarcasm:
             target = np.zeros(len(self.labels))
@@ -357,6 +406,7 @@ class Perception:
             sarcasm=bool(sarcasm),
             cue_terms=terms,
             flags=flags,
+            words=words,
         )
 
     def perceive(self, percept: Percept) -> PerceptionFeatures:
@@ -370,43 +420,3 @@ def get_perception(config: PerceptionConfig = PerceptionConfig()) -> Perception:
     return Perception(config)
 
 
-def valence_class(value: float, band: float = PerceptionConfig.neutral_band) -> str:
-    """"neg", "neu" or "pos" for a valence in [-1, 1]."""
-    return "pos" if value > band else "neg" if value < -band else "neu"
-
-
-def load_appendix_cues(path: Path | None = None) -> list[dict]:
-    """The gold-labelled appendix cues (``data/perception/appendix_cues.yaml``)."""
-    return list(_load_yaml(str(path or PERCEPTION_DIR / "appendix_cues.yaml"))["cues"])
-
-
-def load_cue_testset(path: Path | None = None) -> list[dict]:
-    """The held-out cue test set (``data/perception/cue_testset.yaml``): cue descriptions written from the emotion
-    categories' definitions, never from the paper's cues; utterance empty, no sarcasm, in :func:`evaluate`'s format."""
-    items = _load_yaml(str(path or PERCEPTION_DIR / "cue_testset.yaml"))["cues"]
-    return [{"utterance": "", "sarcasm": False} | dict(item) for item in items]
-
-
-def evaluate(perception: Perception, items: list[dict] | None = None) -> dict:
-    """Accuracy of ``perception`` on gold-labelled cues.
-
-    Returns:
-        Dict with ``n``, ``emotion_acc`` (top-1 in the acceptable set), ``emotion_top3_acc``, ``valence_acc`` (class in
-        the acceptable set), ``sarcasm_acc``, ``sarcasm_detected`` (ids) and ``rows`` (one per item).
-    """
-    items = load_appendix_cues() if items is None else items
-    rows = []
-    for item in items:
-        f = perception.analyse(item["utterance"], item["cues"])
-        top3 = [name for name, _ in f.top(3)]
-        rows.append(dict(
-            id=item["id"], cues=item["cues"], emotion=f.emotion, gold=item["emotions"],
-            emotion_ok=f.emotion in item["emotions"], top3_ok=bool(set(top3) & set(item["emotions"])),
-            valence=f.valence, valence_class=f.valence_class(perception.config.neutral_band),
-            valence_ok=f.valence_class(perception.config.neutral_band) in item["valence"],
-            sarcasm=f.sarcasm, sarcasm_score=f.sarcasm_score, sarcasm_ok=f.sarcasm == bool(item["sarcasm"]),
-        ))
-    n = len(rows)
-    mean = lambda key: sum(r[key] for r in rows) / n if n else math.nan  # noqa: E731
-    return dict(n=n, emotion_acc=mean("emotion_ok"), emotion_top3_acc=mean("top3_ok"), valence_acc=mean("valence_ok"),
-                sarcasm_acc=mean("sarcasm_ok"), sarcasm_detected=[r["id"] for r in rows if r["sarcasm"]], rows=rows)

@@ -1,0 +1,13 @@
+"""Perception: the human's valence, arousal and emotion from words and non-verbal cues, without an LLM.
+
+Submodules: :mod:`~robochar.perception.core` (the reader), :mod:`~robochar.perception.words` (the MELD-fitted
+words head), :mod:`~robochar.perception.evaluation` (gold-labelled cue sets and their accuracy). The public names
+are re-exported here, so ``from robochar.perception import Perception`` keeps working.
+"""
+
+from robochar.perception.core import (FLAGS, PERCEPTION_DIR, Perception, PerceptionConfig, PerceptionFeatures,
+                                      get_perception, injection_suspected)
+from robochar.perception.evaluation import evaluate, load_appendix_cues, load_cue_testset, valence_class
+
+__all__ = ["FLAGS", "PERCEPTION_DIR", "Perception", "PerceptionConfig", "PerceptionFeatures", "evaluate",
+           "get_perception", "injection_suspected", "load_appendix_cues", "load_cue_testset", "valence_class"]

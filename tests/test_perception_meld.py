@@ -1,0 +1,62 @@
+"""The words head on MELD dev (words only): floors set from the first honest measurement, and reproducible fitting.
+
+First measurement (benchmarks/perception.py --quick, dev utterances 0-299): words head sentiment macro-F1 0.621,
+emotion macro-F1 0.395; Perception.analyse (coarse seven emotions) sentiment macro-F1 0.544, emotion 0.340.
+"""
+
+import numpy as np
+import pytest
+
+from robochar.perception import Perception
+from robochar.perception.evaluation import category_to_meld, evaluate_meld
+from robochar.perception.words import (MELD_EMOTIONS, WORDS_HEAD_PATH, SoftmaxFit, WordsHead, fit_softmax, load_meld,
+                                       macro_f1, meld_dir)
+
+try:
+    DEV = load_meld(meld_dir() / "dev_sent_emo.csv")[:300]
+except FileNotFoundError:  # pragma: no cover - the development data lives outside the checkout
+    DEV = None
+
+
+@pytest.fixture(scope="module")
+def report():
+    if DEV is None:
+        pytest.skip("MELD development data not found (set ROBOCHAR_MELD_DIR)")
+    return evaluate_meld(Perception(), DEV)
+
+
+def test_words_head_floors_on_meld_dev(report):
+    assert report["n"] == 300
+    assert report["sentiment"]["head"]["macro_f1"] >= 0.58, report["sentiment"]
+    assert report["emotion"]["head"]["macro_f1"] >= 0.36, report["emotion"]
+    # and it beats the baselines it is reported next to
+    assert report["sentiment"]["head"]["macro_f1"] > report["sentiment"]["vader"]["macro_f1"] + 0.1
+    assert report["emotion"]["head"]["acc"] > report["emotion"]["majority"]["acc"]
+
+
+def test_perception_words_only_floors_on_meld_dev(report):
+    assert report["sentiment"]["perception"]["macro_f1"] >= 0.50, report["sentiment"]
+    assert report["emotion"]["perception"]["macro_f1"] >= 0.30, report["emotion"]
+
+
+def test_committed_weights_carry_their_provenance():
+    head = WordsHead.load(WORDS_HEAD_PATH)
+    assert head.meta["data"] == "MELD train_sent_emo.csv" and head.meta["seed"] == 0
+    assert head.w_sent.shape == (391, 3) and head.w_emo.shape == (391, 7)
+    assert set(category_to_meld().values()) <= set(MELD_EMOTIONS)
+
+
+def test_fit_is_reproducible_from_the_seed_and_learns():
+    rng = np.random.default_rng(3)
+    x = rng.normal(size=(300, 12))
+    y = (x[:, 0] > 0).astype(int) + (x[:, 1] > 1).astype(int)  # 3 classes, learnable
+    a = fit_softmax(x, y, 3, SoftmaxFit(epochs=60), seed=5)
+    b = fit_softmax(x, y, 3, SoftmaxFit(epochs=60), seed=5)
+    assert all(np.array_equal(p, q) for p, q in zip(a, b))
+    pred = np.argmax(x @ a[0] + a[1], axis=1)
+    assert macro_f1(y, pred, (0, 1, 2)) > 0.6
+
+
+def test_macro_f1_by_hand():
+    assert macro_f1(["a", "a", "b"], ["a", "b", "b"], ("a", "b")) == pytest.approx((2 / 3 + 2 / 3) / 2)
+    assert macro_f1(["a", "a"], ["a", "a"], ("a", "b")) == pytest.approx(0.5)  # an absent class scores 0
