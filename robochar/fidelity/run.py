@@ -1,0 +1,128 @@
+"""One fidelity run into a run folder: resolved config, seed, git SHA, answers, traces, LLM call log, summaries.
+
+Layout::
+
+    runs/<run id>/
+        config.json          FidelityConfig, git info, package versions
+        seed, git_sha
+        inventory_answers.jsonl   one line per (profile, option order): raw answers
+        inventory.json            the inventory summary (robochar.fidelity.run_inventory.summarise) + cost
+        behaviour_rows.jsonl      one line per (profile, situation): the observables
+        trace.jsonl               every behaviour turn's StepTrace
+        llm_calls.jsonl           the LLM call log (structured answers and behaviour turns)
+        behaviour.json            the recovery summary
+        DONE
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from robochar.experiments.runfolder import DONE_MARKER, clear_run_dir, git_info, package_versions, write_json
+
+#: Backends: "local" (embedded model; the inventory reads next-token probabilities), "first-option" (the pipeline's
+#: structure alone: every structured request gets its schema's first valid value), or any robochar LLM spec
+#: ("openai:gpt-4o-mini", "ollama:llama3.1", ...) for the user's own model.
+STRUCTURE_BACKEND = "first-option"
+
+
+@dataclass(frozen=True)
+class FidelityConfig:
+    """Settings of a fidelity run.
+
+    Attributes:
+        backend: See :data:`STRUCTURE_BACKEND`; the inventory needs an LLM, so with "first-option" it is skipped.
+        n_profiles: Profiles in the grid (Table I three + balanced random ones).
+        seed: Seed of the random profiles, the character RNG and the bootstraps.
+        items_per_trait: Inventory items per trait (24 = all 120; fewer = the balanced quick subset).
+        inventory: Run the inventory.
+        behaviour: Run the behaviour measurement.
+        n_situations: How many of the everyday situations (0 = all).
+        n_boot: Bootstrap resamples for the intervals.
+    """
+
+    backend: str = "local"
+    n_profiles: int = 30
+    seed: int = 0
+    items_per_trait: int = 24
+    inventory: bool = True
+    behaviour: bool = True
+    n_situations: int = 0
+    n_boot: int = 2000
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.items_per_trait <= 24:
+            raise ValueError(f"FidelityConfig.items_per_trait must be in 1..24, got {self.items_per_trait}")
+        if self.n_profiles < 8:
+            raise ValueError(f"FidelityConfig.n_profiles must be >= 8 (Table I + every level), got {self.n_profiles}")
+
+
+def make_llm(backend: str, call_log=None):
+    """A :class:`robochar.llm.StructuredLLM` for ``backend``."""
+    from robochar.fidelity.behaviour import FirstOptionChatModel
+    from robochar.llm import StructuredLLM, make_chat_model
+
+    chat = FirstOptionChatModel() if backend == STRUCTURE_BACKEND else make_chat_model(backend)
+    return StructuredLLM(chat, call_log=call_log)
+
+
+def run_fidelity(config: FidelityConfig, run_dir: str | Path) -> dict:
+    """Run the configured measurements into ``run_dir`` (cleared first) and return both summaries."""
+    from robochar.fidelity.behaviour import load_situations, recovery, run_behaviour
+    from robochar.fidelity.inventory import load_inventory, quick_subset
+    from robochar.fidelity.profiles import profile_grid
+    from robochar.fidelity.run_inventory import administer, summarise
+    from robochar.llm import CallLog
+
+    run_dir = Path(run_dir)
+    clear_run_dir(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_json(run_dir / "config.json", {"config": asdict(config), "git": git_info(), "packages": package_versions()})
+    (run_dir / "seed").write_text(str(config.seed), encoding="utf-8")
+    (run_dir / "git_sha").write_text(git_info().get("sha", "unknown"), encoding="utf-8")
+    call_log = CallLog(run_dir / "llm_calls.jsonl")
+    profiles = profile_grid(config.n_profiles, config.seed)
+    out: dict = {"config": asdict(config)}
+    if config.inventory and config.backend != STRUCTURE_BACKEND:
+        items = load_inventory()
+        if config.items_per_trait < 24:
+            items = quick_subset(items, config.items_per_trait)
+        if config.backend.split(":")[0] == "local":
+            from robochar.fidelity.answering import LocalChoiceScorer
+
+            path = config.backend.split(":", 1)[1] if ":" in config.backend else None
+            answerer = LocalChoiceScorer(path)
+        else:
+            from robochar.fidelity.answering import StructuredChoiceAnswerer
+
+            answerer = StructuredChoiceAnswerer(make_llm(config.backend, call_log))
+        sheets = administer(answerer, profiles, items, run_dir / "inventory_answers.jsonl")
+        summary = summarise(profiles, sheets, items, seed=config.seed, n_boot=config.n_boot)
+        st = answerer.stats
+        summary["cost"] = {"answers": st.items, "seconds": round(st.seconds, 2),
+                           "s_per_item": round(st.seconds_per_item(), 4), "prefix_tokens": st.prefix_tokens,
+                           "item_tokens": st.item_tokens, "model": answerer.model_name,
+                           "mean_option_mass": (sum(st.option_mass) / len(st.option_mass)
+                                                if st.option_mass else None)}
+        write_json(run_dir / "inventory.json", summary)
+        out["inventory"] = summary
+    if config.behaviour:
+        from robochar.perception import get_perception
+
+        situations = load_situations()
+        situations = situations[: config.n_situations] if config.n_situations else situations
+        start = time.perf_counter()
+        rows = run_behaviour(profiles, situations, lambda: make_llm(config.backend, call_log), seed=config.seed,
+                             perception=get_perception(), trace_path=run_dir / "trace.jsonl")
+        with open(run_dir / "behaviour_rows.jsonl", "w", encoding="utf-8") as fh:
+            fh.writelines(json.dumps(r) + "\n" for r in rows)
+        summary = recovery(profiles, rows, seed=config.seed, n_boot=config.n_boot)
+        summary["seconds"] = round(time.perf_counter() - start, 2)
+        summary["n_situations"] = len(situations)
+        write_json(run_dir / "behaviour.json", summary)
+        out["behaviour"] = summary
+    (run_dir / DONE_MARKER).write_text("", encoding="utf-8")
+    return out
