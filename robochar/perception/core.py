@@ -58,6 +58,12 @@ class PerceptionConfig:
         neutral_band: |valence| below this is "neu" in the three-class valence.
         top_k: Number of candidate emotions reported (and offered to the appraisal LLM).
         max_utterance_chars: Utterances are truncated to this length (flag ``truncated_utterance``).
+        resources: Read cues with general lexical resources too (:mod:`.resources`: the NRC emotion lexicon and
+            VADER) and embed each category's definition as an extra prototype.
+        resource_weight: Weight of the NRC emotion distribution when the cue has NRC affect words and no term of
+            the curated cue lexicon (the resources are a back-off for words the lexicon does not know). Set a priori.
+        resource_valence_weight: Share of the resources' valence (NRC positive/negative words and VADER on the cue
+            text) in the cue valence when they found any. Set a priori.
         words_head: Use the MELD-fitted words head (``data/perception/meld_head.npz``, :mod:`.words`).
         words_head_weight: Share of the head's sentiment (P(positive) - P(negative)) in the words' valence; VADER's
             compound gets the rest. Set a priori (not tuned on any data set).
@@ -80,6 +86,9 @@ class PerceptionConfig:
     neutral_band: float = 0.15
     top_k: int = 3
     max_utterance_chars: int = MAX_UTTERANCE_CHARS
+    resources: bool = True
+    resource_weight: float = 0.35
+    resource_valence_weight: float = 0.4
     words_head: bool = True
     words_head_weight: float = 0.8
     words_emotion_weight: float = 0.9
@@ -204,12 +213,19 @@ class Perception:
         self._embedder = embedder
         phrases, owners = [], []
         for i, name in enumerate(self.labels):
-            for phrase in emotions[name]["prototypes"]:
+            extra = [emotions[name]["definition"]] if self.config.resources and "definition" in emotions[name] else []
+            for phrase in list(emotions[name]["prototypes"]) + extra:
                 phrases.append(phrase)
                 owners.append(i)
         self._proto = np.asarray(embedder.embed(phrases), dtype=np.float32)  # (n_phrases, d)
         self._proto_owner = np.array(owners)
         self._vader = SentimentIntensityAnalyzer()
+        self._resources = None
+        if self.config.resources:
+            from robochar.perception.resources import CueResources
+
+            nrc_map = _load_yaml(str(data_dir / "nrc_map.yaml"))["nrc_to_categories"]
+            self._resources = CueResources(self.labels, nrc_map, self._vader)
         self._words_head = None
         if self.config.words_head:
             from robochar.perception.words import WordsHead
@@ -305,6 +321,19 @@ class Perception:
         p = self.config.embedding_weight * self._embedding_probs(text, vec)
         if lex["mass"].sum() > 0:
             p = p + self.config.lexicon_weight * lex["mass"] / lex["mass"].sum()
+        lex["resource_valence"] = None
+        if self._resources is not None and lex["mass"].sum() == 0:
+            # A back-off: the general resources read cues whose words the curated lexicon does not know.
+            # Communicative gestures (the lexicon's signals, e.g. a thumbs-up) belong to the words' channel, not the
+            # felt state: the resources read the cue without them.
+            felt_text = text
+            for regex, kind, _ in self._entries:
+                if kind == "signal":
+                    felt_text = regex.sub(" ", felt_text)
+            res = self._resources.read(felt_text)
+            if res["mass"].sum() > 0:
+                p = p + self.config.resource_weight * res["mass"] / res["mass"].sum()
+            lex["resource_valence"] = res["valence"]
         return p / p.sum(), lex
 
     def _words_read(self, literal: float, head: float | None) -> float:
@@ -361,7 +390,11 @@ class Perception:
         if cues:
             probs, lex = self._felt(cues)
             words_v = float(np.clip(words_v + lex["signal"], -1.0, 1.0))
-            cue_v = float(np.clip(probs @ self.valences + lex["tone_valence"], -1.0, 1.0))
+            cue_v = float(probs @ self.valences)
+            if lex["resource_valence"] is not None:
+                r = cfg.resource_valence_weight
+                cue_v = (1.0 - r) * cue_v + r * lex["resource_valence"]
+            cue_v = float(np.clip(cue_v + lex["tone_valence"], -1.0, 1.0))
             cue_a = float(np.clip(probs @ self.arousals + lex["tone_arousal"], -1.0, 1.0))
             sarcasm_score = max(0.0, words_v) * (max(0.0, -cue_v) + cfg.sarcasm_tone_weight * lex["sarcasm_tone"])
             sarcasm = words_v >= cfg.sarcasm_min_words_valence and sarcasm_score >= cfg.sarcasm_threshold
