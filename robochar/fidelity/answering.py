@@ -111,6 +111,27 @@ class LocalChoiceScorer:
             raise ValueError("fidelity_inventory_item: the statement must start a new line (clean token boundary)")
         return self._llama.tokenize(head.encode(), add_bos=False, special=True), tail
 
+    def _expected(self) -> tuple[float, float, int]:
+        """Expected option value, the five digits' share of the probability mass, and the argmax digit, read from
+        the logits of the last evaluated token."""
+        llama = self._llama
+        logits = np.ctypeslib.as_array(llama._ctx.get_logits_ith(-1), shape=(llama.n_vocab(),)).astype(np.float64)
+        full = np.exp(logits - logits.max())
+        p = full[self._digits] / full[self._digits].sum()
+        return float(p @ np.arange(1, 6)), float(full[self._digits].sum() / full.sum()), int(np.argmax(p)) + 1
+
+    def answer_uncached(self, profile, item: Item, order: str) -> float:
+        """The same answer as :meth:`answer` from a full, uncached evaluation of the prompt (a check of the cache)."""
+        llama = self._llama
+        with self._lock:
+            prefix, tail = self._split_prompt(profile, order)
+            suffix = llama.tokenize((item.statement() + tail).encode(), add_bos=False, special=True)
+            llama.reset()
+            llama.eval(prefix + suffix)
+            value = self._expected()[0]
+            llama.reset()
+        return value
+
     def answer(self, profile, items: list[Item], order: str) -> dict[int, float]:
         """Expected option value (1..5) of each item under ``profile`` with the options in ``order``."""
         llama = self._llama
@@ -125,14 +146,10 @@ class LocalChoiceScorer:
                 llama.n_tokens = len(prefix)  # drop the previous item (eval removes KV cells past n_tokens)
                 suffix = llama.tokenize((item.statement() + tail).encode(), add_bos=False, special=True)
                 llama.eval(suffix)
-                logits = np.ctypeslib.as_array(llama._ctx.get_logits_ith(-1), shape=(llama.n_vocab(),))
-                z = logits[self._digits].astype(np.float64)
-                full = np.exp(logits.astype(np.float64) - logits.max())
-                self.stats.option_mass.append(float(full[self._digits].sum() / full.sum()))
-                p = np.exp(z - z.max())
-                p /= p.sum()
-                out[item.index] = float(p @ np.arange(1, 6))
-                self.stats.argmax[(profile.name, item.index, order)] = int(np.argmax(p)) + 1
+                value, mass, top = self._expected()
+                self.stats.option_mass.append(mass)
+                out[item.index] = value
+                self.stats.argmax[(profile.name, item.index, order)] = top
                 self.stats.item_tokens += len(suffix)
             llama.reset()
         self.stats.items += len(items)

@@ -4,6 +4,7 @@ Layout::
 
     runs/<run id>/
         config.json          FidelityConfig, git info, package versions
+        profiles.json        the grid: name, trait levels (names and units), source
         seed, git_sha
         inventory_answers.jsonl   one line per (profile, option order): raw answers
         inventory.json            the inventory summary (robochar.fidelity.run_inventory.summarise) + cost
@@ -85,6 +86,8 @@ def run_fidelity(config: FidelityConfig, run_dir: str | Path) -> dict:
     (run_dir / "git_sha").write_text(git_info().get("sha", "unknown"), encoding="utf-8")
     call_log = CallLog(run_dir / "llm_calls.jsonl")
     profiles = profile_grid(config.n_profiles, config.seed)
+    write_json(run_dir / "profiles.json", [{"name": p.name, "levels": p.traits.as_labels(), "units": p.traits.as_unit(),
+                                            "source": p.source} for p in profiles])
     out: dict = {"config": asdict(config)}
     if config.inventory and config.backend != STRUCTURE_BACKEND:
         items = load_inventory()
