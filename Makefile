@@ -20,13 +20,14 @@ PYTEST_ARGS ?=
 # Options for the paper sweep, e.g. `make paper PAPER_ARGS="--workers 2"`.
 PAPER_ARGS ?=
 
-.PHONY: help venv system test test-fast paper fig7 lab bench clean-venv
+.PHONY: help venv system test test-fast paper fig7 lab notebook-outputs bench clean-venv
 
 help:
 	@echo "make paper   run the paper's experiments on the embedded LLM (builds .venv first)"
 	@echo "make test    run the whole test suite (builds .venv first)"
 	@echo "make fig7    render Fig. 7 and every arm skill (notebooks/04_arm_actions.ipynb)"
-	@echo "make lab     open JupyterLab on notebooks/ with the robochar kernel"
+	@echo "make lab     open JupyterLab on notebooks/ with the robochar kernel (05_talk_to_a_robot: talk to a robot)"
+	@echo "make notebook-outputs  re-execute the committed-output notebooks on data/recorded (after re-recording)"
 	@echo "make bench   run the benchmarks (print numbers)"
 
 venv: $(STAMP)
@@ -70,6 +71,11 @@ fig7: $(STAMP)
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=notebooks --MappingKernelManager.default_kernel_name=$(KERNEL)
+
+# The notebooks whose outputs are committed (figure notebooks on data/recorded, notebook 01's Table I), executed in
+# place with the robochar kernel; nbval then checks them strictly (tests/test_figures_recorded.py).
+notebook-outputs: $(STAMP)
+	$(BIN)/python tools/refresh_notebook_outputs.py
 
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b --quick || exit 1; done

@@ -1,16 +1,22 @@
-"""nbval on the figure notebooks, pointed at the recorded embedded-model sweep in data/recorded.
+"""Strict nbval on the notebooks with committed outputs, on the recorded embedded-model sweep in data/recorded.
 
-The notebooks are parameterized with papermill (prepare only), then executed and checked by nbval; the figures
-they write must name exactly the recorded runs, like the committed figures/manifest.json does.
+The committed outputs (figure notebooks on data/recorded, notebook 01's Table I) are made by
+``tools/refresh_notebook_outputs.py``; here each notebook is prepared with the same parameters (papermill, prepare
+only), executed and compared by nbval without ``--nbval-lax``, volatile values sanitized by ``tests/nbval_sanitize.cfg``.
+A changed number in a recorded run must make the comparison fail; the figures written must name exactly the
+recorded runs, like the committed figures/manifest.json does.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import nbformat
 import papermill as pm
 import pytest
 
@@ -19,23 +25,48 @@ from robochar.experiments.sweep import FIGURE_NOTEBOOKS, KERNEL
 
 RECORDED = PROJECT_ROOT / "data" / "recorded"
 COMMITTED_MANIFEST = PROJECT_ROOT / "figures" / "manifest.json"
+SANITIZE = PROJECT_ROOT / "tests" / "nbval_sanitize.cfg"
+_spec = importlib.util.spec_from_file_location("refresh_notebook_outputs",
+                                               PROJECT_ROOT / "tools" / "refresh_notebook_outputs.py")
+refresh = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(refresh)
+needs_recording = pytest.mark.skipif(not any(RECORDED.glob("*/metrics.json")), reason="no recorded sweep")
+
+
+def prepare(notebooks, tmp_path: Path, runs_dir: str) -> list[str]:
+    prepared = []
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    for nb in notebooks:
+        target = tmp_path / Path(nb).name
+        pm.execute_notebook(str(PROJECT_ROOT / nb), str(target), kernel_name=KERNEL, prepare_only=True,
+                            parameters=refresh.parameters(nb, tmp_path, runs_dir))
+        prepared.append(str(target))
+    return prepared
+
+
+def strict_nbval(paths: list[str]) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "--nbval", "--nbval-sanitize-with", str(SANITIZE), "--nbval-kernel-name",
+         KERNEL, "-p", "no:cacheprovider", "-q", *paths], cwd=PROJECT_ROOT, capture_output=True, text=True,
+        timeout=900)
+
+
+def test_committed_output_notebooks_store_their_outputs():
+    for nb in refresh.committed_output_notebooks():
+        cells = [c for c in nbformat.read(PROJECT_ROOT / nb, as_version=4).cells if c.cell_type == "code"]
+        assert any(c.outputs for c in cells), f"{nb} has no stored outputs: run make notebook-outputs"
+        assert all(c.execution_count for c in cells if c.outputs), nb
 
 
 @pytest.mark.notebook
-@pytest.mark.skipif(not any(RECORDED.glob("*/metrics.json")), reason="no recorded sweep in data/recorded")
-def test_figure_notebooks_pass_nbval_on_the_recorded_sweep(tmp_path):
-    out = tmp_path / "figures"
-    prepared = []
-    for nb in FIGURE_NOTEBOOKS:
-        target = tmp_path / Path(nb).name
-        pm.execute_notebook(str(PROJECT_ROOT / nb), str(target), kernel_name=KERNEL, prepare_only=True,
-                            parameters={"runs_dir": str(RECORDED), "out_dir": str(out)})
-        prepared.append(str(target))
-    result = subprocess.run(
-        [sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-kernel-name", KERNEL, "-p", "no:cacheprovider",
-         "-q", *prepared], cwd=PROJECT_ROOT, capture_output=True, text=True, timeout=900)
+@needs_recording
+def test_committed_outputs_pass_strict_nbval_on_the_recorded_sweep(tmp_path):
+    prepared = prepare(refresh.committed_output_notebooks(), tmp_path, str(RECORDED))
+    result = strict_nbval(prepared)
     assert result.returncode == 0, result.stdout[-4000:] + result.stderr[-2000:]
+    assert "--nbval-lax" not in " ".join(result.args)
 
+    out = tmp_path / "figures"
     manifest = json.loads((out / "manifest.json").read_text())
     committed = json.loads(COMMITTED_MANIFEST.read_text())
     recorded_ids = sorted(p.parent.name for p in RECORDED.glob("*/metrics.json"))
@@ -46,3 +77,20 @@ def test_figure_notebooks_pass_nbval_on_the_recorded_sweep(tmp_path):
             r["run_id"] for r in committed[name]["runs"]), name
     assert sorted({r["run_id"] for e in manifest.values() for r in e["runs"]}) == recorded_ids
     assert set(manifest) == set(committed)
+
+
+@pytest.mark.notebook
+@needs_recording
+def test_a_changed_number_in_a_recorded_run_fails_strict_nbval(tmp_path):
+    recorded = tmp_path / "recorded"
+    shutil.copytree(RECORDED, recorded)
+    metrics_file = recorded / "exam_week-caleb-none-local-s0" / "metrics.json"
+    metrics = json.loads(metrics_file.read_text())
+    metrics["scenarios"]["II"]["valence"] = round(float(metrics["scenarios"]["II"]["valence"]) + 0.25, 6)
+    metrics_file.write_text(json.dumps(metrics, indent=2))
+    nb = [n for n in FIGURE_NOTEBOOKS if "12_fig_affect" in n]
+    untouched = strict_nbval(prepare(nb, tmp_path / "same", str(RECORDED)))
+    assert untouched.returncode == 0, untouched.stdout[-3000:]
+    perturbed = strict_nbval(prepare(nb, tmp_path / "changed", str(recorded)))
+    assert perturbed.returncode != 0, perturbed.stdout[-3000:]
+    assert " failed" in perturbed.stdout and "mismatch" in perturbed.stdout.lower(), perturbed.stdout[-3000:]

@@ -167,10 +167,7 @@ def save_fig7(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | P
     Returns:
         Stem -> path of every file written (panels, "fig7_robot_actions" PNG and "fig7_robot_actions_pdf").
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # the caller's backend: inline in a notebook, Agg headless (no global switch)
 
     out_dir = Path(out_dir)
     written: dict[str, Path] = {}

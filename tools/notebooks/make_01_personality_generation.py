@@ -1,7 +1,10 @@
 """Builds notebooks/01_personality_generation.ipynb (outputs cleared)."""
+from pathlib import Path
+
 import nbformat
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
+NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "01_personality_generation.ipynb"
 cells = []
 md = lambda s: cells.append(new_markdown_cell(s.strip()))
 code = lambda s, **kw: cells.append(new_code_cell(s.strip(), **kw))
@@ -36,13 +39,14 @@ traits_robot = "Adam"  # traits mode: the Table I robot whose levels and extra s
 description_name = "Dora"  # description mode: name of the new character
 description_text = "A curious and outgoing companion willing to explore and engage in interactions."
 random_name = "Rex"  # random mode: name of the new character
-out_dir = "../runs"  # run folders go to <out_dir>/<run_id>/
+out_dir = "runs"  # run folders go to <out_dir>/<run_id>/ (relative: to the project root, whatever the cwd)
 run_id = None  # None: personality-<UTC time>
-figures_dir = "../figures"  # where table1_personalities.{png,csv} are written
+figures_dir = "figures"  # where table1_personalities.{png,csv} are written (relative: to the project root)
 quick = False  # short texts (CI and tests): fewer tokens to decode
 ''', metadata={"tags": ["parameters"]})
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 import json
 import subprocess
 import time
@@ -51,6 +55,9 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
+
+from robochar import PROJECT_ROOT
+from robochar.paths import project_path, shown
 
 from robochar.llm import CallLog, LLMSettings, StructuredLLM, make_chat_model
 from robochar.personality import (
@@ -74,10 +81,11 @@ settings = LLMSettings.from_spec(backend, base_url=base_url, seed=seed, temperat
                                  max_repairs=max_repairs)
 config = GenerationConfig.short() if quick else GenerationConfig()
 run_id = run_id or f"personality-{datetime.now(timezone.utc):%Y%m%d-%H%M%S}"
-run_dir = Path(out_dir) / run_id
+run_dir = project_path(out_dir) / run_id
 run_dir.mkdir(parents=True, exist_ok=True)
 try:
-    git_sha = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+    git_sha = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
+                             cwd=PROJECT_ROOT).stdout.strip()
 except (OSError, subprocess.CalledProcessError):
     git_sha = "unknown"
 
@@ -110,8 +118,9 @@ print(table1.to_string())
 ''')
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 table = pd.read_csv(run_dir / "table1_personalities.csv", index_col="Robot")
-figures = Path(figures_dir)
+figures = project_path(figures_dir)
 figures.mkdir(parents=True, exist_ok=True)
 table.to_csv(figures / "table1_personalities.csv")
 
@@ -125,12 +134,14 @@ grid.auto_set_column_width(col=list(range(len(table.columns) + 1)))
 grid.scale(1, 1.5)
 ax.set_title("Table I: personality traits of the robots", fontsize=10)
 fig.savefig(figures / "table1_personalities.png", dpi=150, bbox_inches="tight")
+print("saved", shown(figures / "table1_personalities.png"), "and", shown(figures / "table1_personalities.csv"))
 plt.show()
 ''')
 
 md("## The three ways\n\n### 1 · From trait levels (+ extra specification)")
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 profiles, seconds = {}, {}
 
 
@@ -153,6 +164,7 @@ if "traits" in modes:
 md("### 2 · From a free-text description (the LLM infers the levels)")
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 if "description" in modes:
     timed("description", lambda: generate_profile_from_description(llm, description_name, description_text,
                                                                    config=config))
@@ -161,6 +173,7 @@ if "description" in modes:
 md("### 3 · Random (levels from a seeded RNG, then described)")
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 if "random" in modes:
     timed("random", lambda: generate_random_profile(llm, random_name, seed=seed, config=config))
 ''')
@@ -168,6 +181,7 @@ if "random" in modes:
 md("## Generated characters next to Table I (levels on [0, 1])")
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 rows = {f"{p.name} (Table I)": p.traits.as_unit() for p in map(load_personality, available_personalities())}
 rows |= {f"{p.name} ({mode})": p.traits.as_unit() for mode, p in profiles.items()}
 levels = pd.DataFrame(rows).T[list(TRAITS)]
@@ -177,6 +191,7 @@ levels
 md("## Metrics")
 
 code('''
+# NBVAL_IGNORE_OUTPUT
 calls = llm.calls
 metrics = {
     "run_id": run_id,
@@ -197,6 +212,7 @@ metrics = {
 }
 (run_dir / "metrics.json").write_text(json.dumps(metrics, indent=2))
 print(json.dumps(metrics, indent=2))
+print("wrote", ", ".join(sorted(shown(p) for p in run_dir.rglob("*") if p.is_file())))
 ''')
 
 for index, cell in enumerate(cells):
@@ -205,7 +221,7 @@ nb = new_notebook(cells=cells, metadata={
     "kernelspec": {"name": "robochar", "display_name": "robochar (.venv)", "language": "python"},
     "language_info": {"name": "python"},
 })
-nbformat.write(nb, "/work/main/notebooks/01_personality_generation.ipynb")
+nbformat.write(nb, NOTEBOOK)
 print("written")
 
 # Keep the stored output of the NBVAL_CHECK_OUTPUT cell (nbval compares it); every other output stays cleared.
@@ -219,5 +235,5 @@ if len(sys.argv) > 1:
             cell.execution_count = 1  # nbval treats a reference cell without a count as unrun
             for o in cell.outputs:
                 o.pop("execution_count", None)
-    nbformat.write(nb, "/work/main/notebooks/01_personality_generation.ipynb")
+    nbformat.write(nb, NOTEBOOK)
     print("kept check-cell outputs")
