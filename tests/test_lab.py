@@ -23,9 +23,9 @@ def appraisal_reply(emotion: str) -> str:
                        "norm_compatibility": "neutral"})
 
 
-def action_reply(speech: str) -> str:
+def action_reply(speech: str, action: dict | None = None) -> str:
     return json.dumps({"thought": "Her flat voice says the exam did not go well at all.",
-                       "action": {"name": "slide_plate", "object": "ice_cream_bowl"}, "speech": speech})
+                       "action": action or {"name": "slide_plate", "object": "ice_cream_bowl"}, "speech": speech})
 
 
 def top_emotion(utterance: str, cues: str) -> str:
@@ -77,8 +77,8 @@ def test_two_turns_show_perception_memories_mood_and_provenance(tmp_path):
     assert len((tmp_path / "lab-test" / "llm_calls.jsonl").read_text().splitlines()) == 4
 
     memories = s.memories()
-    episodes = [m["id"] for m in memories if m["kind"] == "episodic"]
-    assert len(episodes) == 2
+    episodes = [m["id"] for m in memories if m["kind"] == "episodic" and m["id"].startswith("ep-")]
+    assert len(episodes) == 2  # the two turns (the seed file has episodes of last semester too)
     s.reflect()
     assert s.reflections[0]["llm_calls"] >= 1
     removed = s.forget(episodes[0])
@@ -96,7 +96,7 @@ def test_ablations_and_bad_settings(tmp_path):
                                               "certainty": "medium", "agency": "circumstance",
                                               "coping_potential": "medium", "controllability": "low",
                                               "urgency": "low", "norm_compatibility": "neutral"}),
-                                  action_reply("Great to hear!")])
+                                  action_reply("Great to hear!", {"name": "speak_only"})])
     view = s.turn(*SARCASM)
     assert s.store is None and s.memories() == [] and view.memories == []
     assert view.perception == {} and view.emotion == {} and s.mood_history == []
@@ -139,6 +139,18 @@ def test_widgets_drive_the_session_with_the_arm(tmp_path):
     assert "I saved you some ice cream." in html and "robochar-speech" in html and "LLM-written" in html
     assert app.session.views[0].arm["success"] is True  # the arm performed slide_plate
     assert "robochar-emotion" in app.status.value
-    assert any("image/png" in o.get("data", {}) for o in app.mood_out.outputs)
+    assert app.mood_img.value[:8] == b"\x89PNG\r\n\x1a\n" and len(app.mood_img.value) > 5_000  # the mood plot
     assert "seed-" in app.mem_list.value
     app.close()
+
+
+def test_notebook_paths_are_the_project_roots_whatever_the_cwd(tmp_path, monkeypatch):
+    from robochar import PROJECT_ROOT
+    from robochar.paths import project_path, shown
+
+    monkeypatch.chdir(tmp_path)
+    assert project_path("runs/lab") == PROJECT_ROOT / "runs" / "lab"
+    assert project_path(tmp_path / "x") == tmp_path / "x"
+    assert shown(PROJECT_ROOT / "figures" / "a.png") == "figures/a.png"
+    with pytest.raises(ValueError, match="give a path"):
+        project_path("")

@@ -47,7 +47,8 @@ def test_notebook_plays_its_utterances_under_papermill_and_nbval(tmp_path):
     assert first["sarcasm"] is True and second["sarcasm"] is False
     assert first["action"] == "slide_plate" and first["arm_success"] is True
     assert first["provenance"] == {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
-    assert metrics["memories"]["episodic"] == 2 and metrics["reflections"][0]["llm_calls"] >= 1
+    # two seed episodes of last semester and the two turns
+    assert metrics["memories"]["episodic"] == 4 and metrics["reflections"][0]["llm_calls"] >= 1
     assert (run / "mood.png").stat().st_size > 5_000
     assert "<html" in (run / "arm_last_turn.html").read_text()[:2000].lower()
     nb = nbformat.read(executed, as_version=4)

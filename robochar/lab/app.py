@@ -40,9 +40,8 @@ def turn_html(view: TurnView) -> str:
         if heading in ("speech", "thought"):
             body = f"{html.escape(getattr(view, heading))} {provenance_badge(view.provenance[heading])}"
         elif heading == "appraisal":
-            meaning = view.appraisal.get("intended_meaning") or view.appraisal.get("literal_meaning") or ""
-            rest = html.escape(text.split("; ", 1)[1]) if "; " in text else ""
-            body = f"{html.escape(meaning)} {provenance_badge(view.provenance['intended_meaning'])} {rest}"
+            body = (f"{html.escape(view.meaning())} {provenance_badge(view.provenance['intended_meaning'])} "
+                    f"<small>{html.escape(view.appraisal_terms())}</small>")
         elif heading == "memories" and view.memories:
             body = "<br>".join(
                 f"<code>{html.escape(r['id'])}</code> score {r['score']:.2f} (recency {r['recency']:.2f}, importance "
@@ -95,7 +94,8 @@ class LabApp:
         self.say_button = W.Button(description="Say", button_style="success", disabled=True)
         self.status = W.HTML("<i>pick a robot and press Start robot</i>")
         self.log = W.VBox([])
-        self.mood_out = W.Output()
+        self.mood_img = W.Image(format="png")
+        self.mood_note = W.HTML("")
         self.viewer_box = W.HTML("")
         self.mem_list = W.HTML("")
         self.mem_id = W.Text(description="memory id")
@@ -122,7 +122,7 @@ class LabApp:
         talk = W.VBox([self.utterance, self.cues, W.HBox([self.say_button, self.status])])
         memory = W.VBox([W.HBox([self.mem_refresh, self.mem_reflect]), W.HBox([self.mem_id, self.mem_forget]),
                          self.mem_status, self.mem_list])
-        side = W.VBox([W.HTML("<b>mood</b>"), self.mood_out, W.HTML("<b>the arm</b>"), self.viewer_box])
+        side = W.VBox([W.HTML("<b>mood</b>"), self.mood_note, self.mood_img, W.HTML("<b>the arm</b>"), self.viewer_box])
         tabs = W.Tab(children=[W.HBox([W.VBox([talk, self.log], layout=W.Layout(width="58%")), side]), memory])
         tabs.set_title(0, "talk")
         tabs.set_title(1, "memory")
@@ -152,7 +152,8 @@ class LabApp:
         return replace(self.base, robot=self.robot.value, name=self.name.value,
                        traits={t: w.value for t, w in self.traits.items()}, ablation=self.ablation.value,
                        backend=self.backend.value, model=self.model.value or None,
-                       base_url=self.base_url.value or None, run_id=None)
+                       base_url=self.base_url.value or None,
+                       run_id=self.base.run_id if self.session is None else None)  # a restart: a new run folder
 
     def start(self) -> LabSession:
         """(Re)start the robot the controls describe (closes the previous session's viewer)."""
@@ -192,17 +193,19 @@ class LabApp:
         return view
 
     def _draw_mood(self) -> None:
+        """Redraw the PAD mood plot (a PNG image widget: the same in JupyterLab, papermill and tests)."""
+        import io
+
         import matplotlib.pyplot as plt
 
-        self.mood_out.clear_output(wait=True)
         if not self.session or not self.session.mood_history:
-            with self.mood_out:
-                print("no mood (no_emotion ablation)")
+            self.mood_note.value, self.mood_img.value = "<i>no mood (no_emotion ablation)</i>", b""
             return
         fig = mood_figure(self.session.mood_history)
-        with self.mood_out:
-            display(fig)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=110)
         plt.close(fig)
+        self.mood_note.value, self.mood_img.value = "", buf.getvalue()
 
     def refresh_memories(self) -> None:
         """Show the robot's memories in the memory panel."""

@@ -92,10 +92,8 @@ class TurnView:
             out.append(("perception", f"{p['emotion']} (p={p['probability']:.2f}), valence {p['valence']:+.2f} "
                                       f"(words {p['words_valence']:+.2f}, cues {_num(p['cue_valence'])}), sarcasm "
                                       f"{'yes' if p['sarcasm'] else 'no'} (score {p['sarcasm_score']:.2f}; cues: {why})"))
-        out.append(("appraisal", f"meaning: {a.get('intended_meaning') or a.get('literal_meaning')} "
-                                 f"[{self.provenance['intended_meaning']}]; "
-                                 + ", ".join(f"{k} {a[k]}" for k in ("human_emotion", "goal_congruence", "urgency")
-                                             if a.get(k) not in (None, ""))))
+        out.append(("appraisal", f"meaning: {self.meaning()} [{self.provenance['intended_meaning']}]; "
+                                 + self.appraisal_terms()))
         if e:
             out.append(("emotion", e["describe"]))
         if self.mood:
@@ -109,6 +107,18 @@ class TurnView:
         out.append(("thought", f"{self.thought} [{self.provenance['thought']}]"))
         out.append(("speech", f"{self.speech} [{self.provenance['speech']}]"))
         return out
+
+    def meaning(self) -> str:
+        """What the robot took the person to mean (the literal meaning in the no_emotion ablation)."""
+        return self.appraisal.get("intended_meaning") or self.appraisal.get("literal_meaning") or ""
+
+    def appraisal_terms(self) -> str:
+        """The appraisal's numbers that drive the emotion, e.g. "human_emotion sad, goal_congruence -0.40, ..."."""
+        a = self.appraisal
+        keys = ("human_emotion", "human_valence", "sarcasm", "goal_congruence", "relevance_human", "urgency",
+                "agency", "coping_potential")
+        fmt = lambda v: f"{v:+.2f}" if isinstance(v, float) else str(v)  # noqa: E731
+        return ", ".join(f"{k} {fmt(a[k])}" for k in keys if a.get(k) not in (None, ""))
 
     def text(self) -> str:
         """The turn as plain text, one ``heading: text`` line per part."""
