@@ -34,10 +34,14 @@ def top_emotion(utterance: str, cues: str) -> str:
     return Perception().perceive(Percept("Ella", utterance, cues)).emotion
 
 
+SPEAK = {"name": "speak_only"}  # offered in every turn; slide_plate is offered to a person who seems down
+
+
 def replies_for(*turns) -> list[str]:
+    """Appraisal and action replies for (percept, speech[, action]) turns."""
     out = []
-    for (utterance, cues), speech in turns:
-        out += [appraisal_reply(top_emotion(utterance, cues)), action_reply(speech)]
+    for (utterance, cues), speech, *action in turns:
+        out += [appraisal_reply(top_emotion(utterance, cues)), action_reply(speech, *action)]
     return out
 
 
@@ -50,7 +54,7 @@ def session(tmp_path, **kw) -> LabSession:
 
 def test_two_turns_show_perception_memories_mood_and_provenance(tmp_path):
     replies = replies_for((SARCASM, "Rough one? I saved you some ice cream for emergencies."),
-                          (HAPPY, "That is wonderful news, I am so proud of you!"))
+                          (HAPPY, "That is wonderful news, I am so proud of you!", SPEAK))
     replies.append(json.dumps({"drop": [], "insight": "", "insight_evidence": []}))
     s = session(tmp_path, scripted_replies=replies)
     assert s.profile.traits.as_labels() == CUSTOM_TRAITS and s.profile.name == "Iris"

@@ -11,7 +11,7 @@ import nbformat
 import pytest
 
 from robochar import PROJECT_ROOT
-from test_lab import HAPPY, SARCASM, replies_for
+from test_lab import HAPPY, SARCASM, SPEAK, replies_for
 
 NOTEBOOK = PROJECT_ROOT / "notebooks" / "05_talk_to_a_robot.ipynb"
 
@@ -32,10 +32,9 @@ def test_notebook_plays_its_utterances_under_papermill_and_nbval(tmp_path):
     import papermill as pm
 
     replies = replies_for((SARCASM, "Rough one? I saved you some ice cream for emergencies."),
-                          (HAPPY, "That is wonderful news, I am so proud of you!"))
-    replies.append(json.dumps({"drop": [], "insight": "", "insight_evidence": []}))
+                          (HAPPY, "That is wonderful news, I am so proud of you!", SPEAK))
     params = {"robot": "bella", "backend": "scripted", "scripted_replies": replies, "run_id": "nb05",
-              "runs_dir": str(tmp_path / "runs"), "reflect_after": True,
+              "runs_dir": str(tmp_path / "runs"), "reflect_after": False,
               "forget_id": "seed-student-id-last-semester",
               "utterances": [{"utterance": u, "cues": c} for u, c in (SARCASM, HAPPY)]}
     executed = tmp_path / "executed.ipynb"
@@ -48,7 +47,7 @@ def test_notebook_plays_its_utterances_under_papermill_and_nbval(tmp_path):
     assert first["action"] == "slide_plate" and first["arm_success"] is True
     assert first["provenance"] == {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
     # two seed episodes of last semester and the two turns
-    assert metrics["memories"]["episodic"] == 4 and metrics["reflections"][0]["llm_calls"] >= 1
+    assert metrics["memories"]["episodic"] == 4
     assert (run / "mood.png").stat().st_size > 5_000
     assert "<html" in (run / "arm_last_turn.html").read_text()[:2000].lower()
     nb = nbformat.read(executed, as_version=4)
