@@ -79,7 +79,8 @@ def test_talk_to_a_robot_in_jupyterlab_in_chromium(tmp_path):
         [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ServerApp.ip=127.0.0.1",
          f"--ServerApp.port={port}", "--ServerApp.port_retries=0", f"--IdentityProvider.token={token}",
          f"--ServerApp.root_dir={root}", "--MappingKernelManager.default_kernel_name=robochar",
-         f"--LabApp.workspaces_dir={tmp_path / 'workspaces'}"],
+         f"--LabApp.workspaces_dir={tmp_path / 'workspaces'}", "--LabApp.extension_manager=readonly",
+         *(["--allow-root"] if os.geteuid() == 0 else [])],
         stdout=log, stderr=subprocess.STDOUT, env=env, cwd=root)
     shot = SHOTS / "05_talk_to_a_robot.png"
     try:
@@ -117,6 +118,9 @@ def test_talk_to_a_robot_in_jupyterlab_in_chromium(tmp_path):
                 SHOTS.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=str(shot), full_page=False)
                 shutil.copy(shot, tmp_path / shot.name)
+            except Exception:
+                page.screenshot(path=str(tmp_path / "failure.png"))  # what the page showed when it failed
+                raise
             finally:
                 context.close()
     finally:

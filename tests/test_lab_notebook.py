@@ -46,10 +46,10 @@ def test_notebook_plays_its_utterances_under_papermill_and_nbval(tmp_path):
     assert first["sarcasm"] is True and second["sarcasm"] is False
     assert first["action"] == "slide_plate" and first["arm_success"] is True
     assert first["provenance"] == {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
-    # two seed episodes of last semester and the two turns
-    assert metrics["memories"]["episodic"] == 4
+    # two seed episodes of last semester and the two turns, less the forgotten student-ID episode
+    assert metrics["memories"]["episodic"] == 3
     assert (run / "mood.png").stat().st_size > 5_000
-    assert "<html" in (run / "arm_last_turn.html").read_text()[:2000].lower()
+    assert "<html" in (run / "arm_last_motion.html").read_text()[:2000].lower()
     nb = nbformat.read(executed, as_version=4)
     text = "\n".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.outputs)
     assert "forgot: ['seed-student-id-last-semester']" in text and "That is wonderful news" in text

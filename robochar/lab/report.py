@@ -26,7 +26,7 @@ def session_metrics(session: LabSession) -> dict:
 
 
 def write_session_report(session: LabSession, mood_fig=None) -> dict[str, Path]:
-    """Write ``mood.png`` (from ``mood_fig``), ``arm_last_turn.html`` and ``metrics.json`` to the run folder.
+    """Write ``mood.png`` (from ``mood_fig``), ``arm_last_motion.html`` and ``metrics.json`` to the run folder.
 
     Returns:
         What -> path of every file written (the run folder's config, trace and call log included).
@@ -42,9 +42,9 @@ def write_session_report(session: LabSession, mood_fig=None) -> dict[str, Path]:
     if mood_fig is not None:
         written["mood plot"] = run / "mood.png"
         mood_fig.savefig(written["mood plot"], dpi=130)
-    result = getattr(session, "last_result", None)
-    if session.viewer is not None and result is not None and len(result.times) > 1:
-        written["arm (last turn)"] = session.viewer.export_html(result, run / "arm_last_turn.html", fps=20)
+    if session.viewer is not None and session.last_motion is not None:
+        written["arm (last motion)"] = session.viewer.export_html(session.last_motion, run / "arm_last_motion.html",
+                                                                  fps=20)
     written["metrics"] = run / rf.METRICS_FILE
     rf.write_json(written["metrics"], session_metrics(session))
     return written

@@ -196,7 +196,7 @@ class LabSession:
         self.reflections: list[dict] = []
         base = self.character.mood
         self.mood_history: list[tuple[str, PAD]] = [] if base is None else [("baseline", base)]
-        self.arm = self.viewer = self.last_result = None
+        self.arm = self.viewer = self.last_result = self.last_motion = None
         if cfg.arm:
             from robochar.sim import KitchenArm
 
@@ -259,6 +259,8 @@ class LabSession:
                                                       "step": step, "arm": arm, "provenance": view.provenance,
                                                       "turn_seconds": round(time.perf_counter() - t0, 3)})
         self.last_result = result
+        if result is not None and len(result.times) > 1:
+            self.last_motion = result  # the latest turn whose action moved the arm
         self.now = self.now.plus(self.config.hours_per_turn)
         return view
 

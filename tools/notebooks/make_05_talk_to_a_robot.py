@@ -96,7 +96,7 @@ if forget_id:
 md("""
 ## What the session wrote
 
-The mood plot (saved to the run folder and shown here), the last turn's arm motion as a standalone meshcat HTML
+The mood plot (saved to the run folder and shown here), the latest arm motion as a standalone meshcat HTML
 file, and `metrics.json` (per turn: emotion, action, provenance of the texts; memory counts).
 """)
 
