@@ -59,6 +59,16 @@ def _stop(proc: subprocess.Popen) -> None:
             proc.wait(timeout=10)
 
 
+def _pick_kernel(page) -> None:
+    """Answer JupyterLab's "Select Kernel" dialog, if it is up, with the robochar kernel."""
+    dialog = page.locator(".jp-Dialog")
+    if dialog.count() and dialog.first.is_visible():
+        select = dialog.locator("select")
+        if select.count():
+            select.first.select_option(label="robochar (.venv)")
+        dialog.locator("button", has_text="Select").first.click()
+
+
 @pytest.mark.browser
 @pytest.mark.notebook
 @pytest.mark.slow
@@ -96,8 +106,12 @@ def test_talk_to_a_robot_in_jupyterlab_in_chromium(tmp_path):
                 page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=120_000)
                 page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle'], "
                                        ".jp-Toolbar-kernelStatus", timeout=120_000)
+                page.wait_for_timeout(3000)
+                _pick_kernel(page)
                 page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
                 page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+                page.wait_for_timeout(3000)
+                _pick_kernel(page)
                 says = page.locator(".widget-text", has=page.locator("label", has_text="says")).locator("input")
                 says.wait_for(timeout=240_000)
                 page.wait_for_selector("text=ready", timeout=240_000)
