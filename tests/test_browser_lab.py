@@ -62,7 +62,11 @@ def _stop(proc: subprocess.Popen) -> None:
 def _pick_kernel(page) -> None:
     """Answer JupyterLab's "Select Kernel" dialog, if it is up, with the robochar kernel."""
     dialog = page.locator(".jp-Dialog")
-    if dialog.count() and dialog.first.is_visible():
+    try:
+        dialog.first.wait_for(timeout=20_000)
+    except Exception:  # noqa: BLE001 - no dialog: the notebook's kernel started by itself
+        return
+    if dialog.first.is_visible():
         select = dialog.locator("select")
         if select.count():
             select.first.select_option(label="robochar (.venv)")
@@ -106,11 +110,9 @@ def test_talk_to_a_robot_in_jupyterlab_in_chromium(tmp_path):
                 page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=120_000)
                 page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle'], "
                                        ".jp-Toolbar-kernelStatus", timeout=120_000)
-                page.wait_for_timeout(3000)
                 _pick_kernel(page)
                 page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
                 page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
-                page.wait_for_timeout(3000)
                 _pick_kernel(page)
                 says = page.locator(".widget-text", has=page.locator("label", has_text="says")).locator("input")
                 says.wait_for(timeout=240_000)
