@@ -23,7 +23,9 @@ LLAMA_CMAKE_ARGS := -DGGML_NATIVE=OFF -DGGML_AVX=ON -DGGML_AVX2=ON -DGGML_FMA=ON
 LLAMA_PIN := $(shell grep -i -m1 '^llama[-_]cpp[-_]python==' environment.txt)
 # The wheel is built once per (version, flags) into its own folder: pip's wheel cache ignores CMAKE_ARGS and would
 # hand back a wheel compiled with other flags.
-LLAMA_WHEELS := build/llama-wheels/$(shell echo '$(LLAMA_PIN) $(LLAMA_CMAKE_ARGS)' | md5sum | cut -c1-12)
+# Outside the checkout (like pip's own cache), so every clone on this machine reuses it; a new machine builds it once.
+LLAMA_WHEEL_CACHE ?= $(or $(XDG_CACHE_HOME),$(HOME)/.cache)/robochar/llama-wheels
+LLAMA_WHEELS := $(LLAMA_WHEEL_CACHE)/$(shell echo '$(LLAMA_PIN) $(LLAMA_CMAKE_ARGS)' | md5sum | cut -c1-12)
 export MUJOCO_GL ?= egl
 export HF_HUB_OFFLINE := 1
 export ANONYMIZED_TELEMETRY := False
