@@ -1,12 +1,18 @@
 # The robot's action space: the one source of truth shared by the character pipeline (robochar.actions) and the
 # MuJoCo arm (robochar.sim). Schema:
 #
-#   objects:          every object the kitchen scene can hold. `graspable` objects can be picked; `fixture`s cannot.
-#                     `kind` groups them (container, drink, food, item, tool, fixture, region).
-#   argument_types:   closed value sets for action arguments.
-#                     - a list: the allowed literal values;
-#                     - {objects: {<field>: <value>, ...}}: the names of objects whose fields match, restricted at run
-#                       time to the objects present in the scene.
+#   objects:          the built-in kitchen's objects (bodies of robochar/sim/assets/kitchen.xml). `graspable` objects
+#                     can be picked; `fixture`s cannot. `kind` groups them (container, drink, food, item, tool, fixture,
+#                     region). A drink's `vessel` is the object it is poured from (default: the drink itself).
+#                     Descriptions are neutral: a story's facts about an object (whose favourite it is) belong in its
+#                     scenario file. A scenario file may add objects of its own (`objects:`, see
+#                     data/scenarios/README.md); they extend this list for that story only.
+#   argument_types:   value sets for action arguments.
+#                     - a list: the allowed literal values (closed);
+#                     - {values: [...], extend: {<field>: <value>, ...}}: the listed values, to which a scenario file's
+#                       `argument_values:` may add objects whose fields match `extend` (e.g. its own drinks);
+#                     - {objects: {<field>: <value>, ...}}: the names of objects whose fields match.
+#                     Object names are restricted at run time to the objects present in the scene.
 #   actions:          name -> description (one line, shown to the LLM), arguments (name -> {type, default?}),
 #                     requires (objects that must be in the scene), paper (the appendix actions it covers), and
 #                     intents (optional: what the action does for the person, one or more of comfort, nourish,
@@ -21,29 +27,29 @@ objects:
   kettle:          {kind: container, graspable: true,  description: "kettle of hot water"}
   cup:             {kind: container, graspable: true,  description: "tea cup"}
   glass:           {kind: container, graspable: true,  description: "drinking glass"}
-  jasmine_tea:     {kind: drink,     graspable: true,  description: "tin of jasmine tea, Ella's favourite"}
-  sparkling_juice: {kind: drink,     graspable: true,  description: "bottle of sparkling juice, Ella's favourite"}
+  jasmine_tea:     {kind: drink,     graspable: true,  description: "tin of jasmine tea", vessel: teapot}
+  sparkling_juice: {kind: drink,     graspable: true,  description: "bottle of sparkling juice"}
   vase:            {kind: container, graspable: false, description: "vase with a flower"}
   flower:          {kind: item,      graspable: true,  description: "a flower in the vase"}
   plate:           {kind: food,      graspable: true,  description: "dinner plate with food"}
   steak:           {kind: food,      graspable: true,  description: "defrosted steak for dinner"}
   pot:             {kind: tool,      graspable: false, description: "cooking pot on the stove"}
   spatula:         {kind: tool,      graspable: true,  description: "cooking spatula"}
-  ice_cream_bowl:  {kind: food,      graspable: true,  description: "small bowl of Ella's favourite ice cream"}
+  ice_cream_bowl:  {kind: food,      graspable: true,  description: "small bowl of ice cream"}
   snack_box:       {kind: food,      graspable: true,  description: "box of snacks and chips"}
   energy_bar:      {kind: food,      graspable: true,  description: "energy bar"}
-  student_id:      {kind: item,      graspable: true,  description: "Ella's student ID card"}
+  student_id:      {kind: item,      graspable: true,  description: "student ID card"}
   cabinet:         {kind: fixture,   graspable: false, description: "kitchen cabinet with snacks"}
-  door:            {kind: region,    graspable: false, description: "the door Ella walks through"}
+  door:            {kind: region,    graspable: false, description: "the doorway to the rest of the home"}
 
 argument_types:
-  drink: [jasmine_tea, sparkling_juice]
-  cup_or_glass: [cup, glass]
+  drink: {values: [jasmine_tea, sparkling_juice], extend: {kind: drink}}
+  cup_or_glass: {values: [cup, glass], extend: {kind: container, graspable: true}}
   dance_style: [sway_and_twirl, victory_twirl, happy_wiggle]
   tap_count: [1, 2, 3]
   graspable: {objects: {graspable: true}}
-  servable: [plate, ice_cream_bowl, snack_box, energy_bar, cup, glass]
-  placement_target: [counter_front, plate, counter_side]
+  servable: {values: [plate, ice_cream_bowl, snack_box, energy_bar, cup, glass], extend: {graspable: true}}
+  placement_target: {values: [counter_front, plate, counter_side], extend: {}}
 
 actions:
   speak_only:
@@ -53,10 +59,10 @@ actions:
     paper: ["memoryless I: reassurance only", "emotionless II: 'Departure acknowledged'"]
     intents: [acknowledge]
   brew_drink:
-    description: "Brew a hot drink in the teapot and pour it into a cup placed near the person."
+    description: "Brew a hot drink and pour it into a cup placed near the person."
     arguments: {drink: {type: drink, default: jasmine_tea}}
-    requires: [teapot, cup]
-    paper: ["Adam I: places a warm cup of jasmine tea next to Ella", "Adam III: starts brewing jasmine tea", "Fig. 7a Making Tea"]
+    requires: [cup]
+    paper: ["Adam I: places a warm cup of jasmine tea next to the person", "Adam III: starts brewing jasmine tea", "Fig. 7a Making Tea"]
     intents: [comfort, nourish]
   pour:
     description: "Pour a drink into a cup or glass and slide it toward the person."
@@ -80,7 +86,7 @@ actions:
     description: "Pick up an object and hold it out to the person's hand."
     arguments: {object: {type: graspable}}
     requires: []
-    paper: ["Adam II: grabs the ID and hands it to Ella", "Bella II: offers her an energy bar"]
+    paper: ["Adam II: grabs the ID and hands it to the person", "Bella II: offers her an energy bar"]
     intents: [practical, remind, comfort]
   serve_dish:
     description: "Carry a dish to the counter in front of the person."
@@ -92,13 +98,13 @@ actions:
     description: "Slide a plate or bowl across the counter toward the person, with a little flair."
     arguments: {object: {type: servable, default: plate}}
     requires: []
-    paper: ["Caleb I: slides the plate in front of Ella", "Bella III: slides a small bowl of ice cream onto the table"]
+    paper: ["Caleb I: slides the plate in front of the person", "Bella III: slides a small bowl of ice cream onto the table"]
     intents: [nourish, playful, comfort]
   offer_flower:
     description: "Take the flower out of the vase and hold it out to the person."
     arguments: {}
     requires: [vase, flower]
-    paper: ["Bella I: takes a flower from the vase and hands it to Ella", "Fig. 7b Holding a Flower"]
+    paper: ["Bella I: takes a flower from the vase and hands it to the person", "Fig. 7b Holding a Flower"]
     intents: [comfort, celebrate]
   hold_up:
     description: "Pick up an object and hold it up for the person to see."

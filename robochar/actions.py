@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from robochar import DATA_DIR
 from robochar.motion import MotionParams
+from robochar.objects import extend_argument_types, extend_objects, why_not_allowed
 
 ACTION_SPACE_PATH = DATA_DIR / "action_space.yaml"
 FALLBACK_ACTION = "speak_only"
@@ -38,9 +39,10 @@ class ActionValidationError(ValueError):
         allowed: The allowed values.
     """
 
-    def __init__(self, field: str, value: Any, allowed: list) -> None:
-        self.field, self.value, self.allowed = field, value, list(allowed)
-        super().__init__(f"{field}: {value!r} is not allowed here; allowed: {self.allowed}")
+    def __init__(self, field: str, value: Any, allowed: list, reason: str = "") -> None:
+        self.field, self.value, self.allowed, self.reason = field, value, list(allowed), reason
+        super().__init__(f"{field}: {value!r} is not allowed here{f' ({reason})' if reason else ''}; "
+                         f"allowed: {self.allowed}")
 
 
 @dataclass(frozen=True)
@@ -89,19 +91,24 @@ class ActionChoice:
 
 
 class ActionSpace:
-    """The actions, objects and argument types of ``data/action_space.yaml``.
+    """The actions, objects and argument types of ``data/action_space.yaml``, optionally extended by a story.
 
     Args:
         data: The parsed YAML (see the schema at the top of the file).
+        story_objects: A story's objects (name -> :class:`robochar.objects.StoryObject`, or a description override
+            of a built-in object), added to the built-in kitchen for this space only.
+        argument_values: A story's extra argument values (argument type -> object names), e.g. its drinks.
 
     Raises:
-        ValueError: The file breaks its schema (names the action and field).
+        ValueError: The file breaks its schema (names the action and field), or the story's additions do.
     """
 
-    def __init__(self, data: dict) -> None:
+    def __init__(self, data: dict, story_objects: dict | None = None, argument_values: dict | None = None) -> None:
         self.version = data.get("version")
-        self.objects: dict[str, dict] = dict(data["objects"])
-        self.argument_types: dict[str, Any] = dict(data["argument_types"])
+        self._data = data
+        self.objects: dict[str, dict] = extend_objects(data["objects"], story_objects or {})
+        self.argument_types: dict[str, Any] = extend_argument_types(data["argument_types"], self.objects,
+                                                                    argument_values or {})
         self.actions: dict[str, ActionSpec] = {}
         for name, spec in data["actions"].items():
             args = {}
@@ -122,6 +129,10 @@ class ActionSpace:
         if FALLBACK_ACTION not in self.actions or self.actions[FALLBACK_ACTION].arguments:
             raise ValueError(f"the action space needs a {FALLBACK_ACTION!r} action without arguments")
 
+    def extended(self, story_objects: dict | None = None, argument_values: dict | None = None) -> "ActionSpace":
+        """This space's file plus a story's objects and argument values (see the constructor)."""
+        return ActionSpace(self._data, story_objects, argument_values)
+
     # ------------------------------------------------------------------------------------------------ scene
     def known_objects(self, scene: list[str]) -> tuple[list[str], list[str]]:
         """Split scene object names into (known, unknown)."""
@@ -129,14 +140,21 @@ class ActionSpace:
         return known, [o for o in dict.fromkeys(scene) if o not in self.objects]
 
     def allowed_values(self, type_name: str, scene: list[str]) -> list:
-        """Values an argument of ``type_name`` may take in ``scene`` (object names must be present)."""
+        """Values an argument of ``type_name`` may take in ``scene``: object names must be present, and so must the
+        vessel a drink is poured from."""
         spec = self.argument_types[type_name]
         present = set(scene)
         if isinstance(spec, dict):
             match = spec["objects"]
-            return [o for o, meta in self.objects.items()
-                    if o in present and all(meta.get(k) == v for k, v in match.items())]
-        return [v for v in spec if not (isinstance(v, str) and v in self.objects) or v in present]
+            values = [o for o, meta in self.objects.items() if all(meta.get(k) == v for k, v in match.items())]
+        else:
+            values = list(spec)
+
+        def here(v: Any) -> bool:
+            if not (isinstance(v, str) and v in self.objects):
+                return True
+            return v in present and self.objects[v].get("vessel", v) in present
+        return [v for v in values if here(v)]
 
     def available(self, scene: list[str]) -> list[str]:
         """Actions whose required objects are in the scene and whose every argument has an allowed value."""
@@ -171,7 +189,7 @@ class ActionSpace:
             allowed = self.allowed_values(a.type, scene)
             value = args.get(arg, a.default)
             if value not in allowed:
-                raise ActionValidationError(f"args.{arg}", value, allowed)
+                raise ActionValidationError(f"args.{arg}", value, allowed, why_not_allowed(self.objects, value, scene))
             out[arg] = value
         return ActionChoice(name, out)
 

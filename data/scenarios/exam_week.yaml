@@ -24,6 +24,15 @@ background: |
 # inline list of memories in the same format as the file (see data/scenarios/README.md).
 seed_memories: ../memories/exam_week_seed.yaml
 
+# What this story says about the built-in kitchen's objects (data/action_space.yaml keeps neutral descriptions).
+# Ella's favourites are also in her hidden profile (human.likes) and in the robot's seed memories.
+objects:
+  jasmine_tea:     {description: "tin of jasmine tea, Ella's favourite"}
+  sparkling_juice: {description: "bottle of sparkling juice, Ella's favourite"}
+  ice_cream_bowl:  {description: "small bowl of Ella's favourite ice cream"}
+  student_id:      {description: "Ella's student ID card"}
+  door:            {description: "the door Ella walks through"}
+
 # Objects in the kitchen in every scenario unless a scenario lists its own (names from data/action_space.yaml).
 scene_objects: [teapot, kettle, cup, glass, jasmine_tea, sparkling_juice, vase, flower, plate, steak, pot, spatula,
                 ice_cream_bowl, snack_box, energy_bar, student_id, cabinet, door]

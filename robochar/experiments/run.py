@@ -247,8 +247,8 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
             store.load_seed(seed_path)
     char_cfg = CharacterConfig(memory="no_memory" not in ablation, emotion="no_emotion" not in ablation,
                                personality="no_personality" not in ablation)
-    character = Character(profile, llm, memory=store, config=char_cfg, action_space=load_action_space(),
-                          seed=cfg.seed)
+    space = load_action_space().extended(sfile.objects, sfile.argument_values)  # the story's objects and values
+    character = Character(profile, llm, memory=store, config=char_cfg, action_space=space, seed=cfg.seed)
     embedder = None
     if cfg.judge_embeddings:
         from robochar.embeddings import get_embedder
@@ -258,8 +258,10 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
     arm = None
     if cfg.arm:
         from robochar.sim import KitchenArm
+        from robochar.sim.action_space import load_arm_action_space
 
-        arm = KitchenArm(seed=cfg.seed)
+        arm = KitchenArm(seed=cfg.seed, objects=sfile.all_scene_objects(), person=sfile.human.name,
+                         action_space=load_arm_action_space().extended(sfile.objects, sfile.argument_values))
 
     rows: list[dict[str, Any]] = []
     reflections: list[dict[str, Any]] = []

@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationIn
 
 from robochar import DATA_DIR
 from robochar.clock import SimTime
+from robochar.objects import BUILTIN_OVERRIDES, StoryObject, extend_argument_types, extend_objects
 from robochar.percept import Percept
 
 DEFAULT_ACTION_SPACE = DATA_DIR / "action_space.yaml"
@@ -36,9 +37,54 @@ class ScenarioFileError(ValueError):
 
 
 @lru_cache(maxsize=8)
-def _action_space_names(path: str) -> tuple[frozenset[str], frozenset[str]]:
-    data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    return frozenset(data["objects"]), frozenset(data["actions"])
+def _action_space(path: str) -> dict:
+    return yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+
+
+#: Names a story object may not take (the named places on the counter).
+RESERVED_NAMES = ("counter_front", "counter_side")
+
+
+def _story_objects(raw: Any, info: ValidationInfo) -> dict[str, Any]:
+    """Validate the ``objects`` section: new objects are StoryObjects, built-in ones take only a description."""
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise ValueError("must be a mapping of object name -> fields (see data/scenarios/README.md)")
+    builtin = (info.context or {}).get("builtin_objects") or {}
+    out: dict[str, Any] = {}
+    for name, fields in raw.items():
+        if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9_]*", name) or name in RESERVED_NAMES:
+            raise ValueError(f"object name {name!r} must be lower_snake_case and not one of {list(RESERVED_NAMES)}")
+        if not isinstance(fields, dict):
+            raise ValueError(f"object {name!r}: must be a mapping of fields")
+        if name in builtin:
+            extra = sorted(set(fields) - set(BUILTIN_OVERRIDES))
+            if extra:
+                raise ValueError(f"object {name!r} is built in; field(s) {extra} cannot be set on it; allowed: "
+                                 f"{', '.join(BUILTIN_OVERRIDES)} (declare a new object under another name)")
+            desc = fields.get("description")
+            if not isinstance(desc, str) or not desc.strip():
+                raise ValueError(f"object {name!r}: field 'description' must be a non-empty text")
+            out[name] = {"description": normalise_text(desc)}
+            continue
+        try:
+            out[name] = StoryObject.model_validate(fields)
+        except ValidationError as exc:
+            problems = []
+            for e in exc.errors():
+                where = ".".join(str(p) for p in e["loc"])
+                msg = e["msg"].removeprefix("Value error, ")
+                if e["type"] == "extra_forbidden":
+                    msg = f"unknown field; allowed: {', '.join(StoryObject.model_fields)}"
+                elif e["type"] == "missing":
+                    msg = "missing required field"
+                elif e["type"] == "literal_error":
+                    msg = f"{msg} (got {e.get('input')!r})"
+                problems.append(f"field {where!r}: {msg}" if where else msg)
+            raise ValueError(f"object {name!r}: " + "; ".join(problems)) from None
+    extend_objects(builtin, out)  # a drink's vessel must be a graspable object (raises naming the object)
+    return out
 
 
 class _Strict(BaseModel):
@@ -212,6 +258,8 @@ class ScenarioFile(_Strict):
     location: str = "kitchen"
     background: str = Field(min_length=1)
     seed_memories: str | list[SeedMemory] | None = None
+    objects: dict[str, Any] = Field(default_factory=dict)  # the story's own objects (and built-in descriptions)
+    argument_values: dict[str, list[str]] = Field(default_factory=dict)  # e.g. {drink: [cocoa]}
     scene_objects: list[str] = Field(min_length=1)
     human: HumanProfile
     scenarios: list[Scenario] = Field(min_length=1)
@@ -228,6 +276,21 @@ class ScenarioFile(_Strict):
     @classmethod
     def _norm(cls, v: str) -> str:
         return normalise_text(v)
+
+    @field_validator("objects", mode="before")
+    @classmethod
+    def _story(cls, v: Any, info: ValidationInfo) -> dict[str, Any]:
+        return _story_objects(v, info)
+
+    @field_validator("argument_values")
+    @classmethod
+    def _values(cls, v: dict[str, list[str]], info: ValidationInfo) -> dict[str, list[str]]:
+        ctx = info.context or {}
+        if not v or "argument_types" not in ctx or "objects" not in info.data:
+            return v
+        objects = extend_objects(ctx["builtin_objects"], info.data["objects"])
+        extend_argument_types(ctx["argument_types"], objects, v)  # raises naming the type, position and value
+        return v
 
     @field_validator("scene_objects")
     @classmethod
@@ -274,6 +337,13 @@ class ScenarioFile(_Strict):
         return Percept(speaker=self.human.name, utterance=scenario.utterance, cues=scenario.cues,
                        location=scenario.location or self.location, time=scenario.time.to_simtime(),
                        scene_objects=list(scenario.scene_objects or self.scene_objects))
+
+    def all_scene_objects(self) -> list[str]:
+        """Every object present in some scenario, in first-seen order (the arm's scene for the whole run)."""
+        names = list(self.scene_objects)
+        for sc in self.scenarios:
+            names += [o for o in sc.scene_objects or [] if o not in names]
+        return names
 
     def seed_memory_path(self) -> Path | None:
         """The seed memory file, resolved relative to the scenario file (``None`` if inline or absent)."""
@@ -330,9 +400,12 @@ def load_scenario_file(path: str | Path, action_space: str | Path = DEFAULT_ACTI
     if not isinstance(raw, dict):
         raise ScenarioFileError(f"{path}: top level must be a mapping with fields version, name, background, "
                                 f"scene_objects, human, scenarios")
-    objects, actions = _action_space_names(str(Path(action_space).resolve()))
+    space = _action_space(str(Path(action_space).resolve()))
+    story = raw.get("objects") if isinstance(raw.get("objects"), dict) else {}
+    context = {"objects": frozenset(space["objects"]) | frozenset(map(str, story)), "actions": frozenset(space["actions"]),
+               "builtin_objects": space["objects"], "argument_types": space["argument_types"]}
     try:
-        sf = ScenarioFile.model_validate({**raw, "path": path}, context={"objects": objects, "actions": actions})
+        sf = ScenarioFile.model_validate({**raw, "path": path}, context=context)
     except ValidationError as exc:
         raise ScenarioFileError(_format_errors(path, raw, exc)) from None
     seed = sf.seed_memory_path()

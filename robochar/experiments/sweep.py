@@ -213,10 +213,13 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
                               "notebook finished without a finished run folder")
     figures = []
     if cfg.figures:
+        from robochar.experiments.scenarios import load_scenario_file
+
+        story = load_scenario_file(resolve_path(cfg.scenario_file)).name  # the figures show this story's runs
         for nb in FIGURE_NOTEBOOKS:
             out = str(executed / Path(nb).name)
-            execute_notebook(nb, out, {"runs_dir": str(runs_dir), "out_dir": str(resolve_path(cfg.out_dir))},
-                             cfg.kernel)
+            execute_notebook(nb, out, {"runs_dir": str(runs_dir), "out_dir": str(resolve_path(cfg.out_dir)),
+                                       "scenario_name": story}, cfg.kernel)
             figures.append(out)
     return {"done": sorted(done), "skipped": sorted(Path(r.run_dir).name for r in skip), "failed": failed,
             "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}

@@ -92,21 +92,25 @@ class KitchenArm:
         seed: Seed of the objects' placement jitter (same seed -> same scene -> same trajectories).
         objects: None for every object of the action space; names to include; or name -> None | (x, y) place.
         scene_config, control_config, ik_config: Knobs of the scene, controller and IK.
-        action_space: Defaults to data/action_space.yaml.
+        action_space: Defaults to data/action_space.yaml; a story's space (``load_arm_action_space().extended(...)``)
+            adds its objects, which are built into the scene at free, reachable places drawn from the seed.
+        person: Who the arm serves (the scenario's person), used in the labels of the motions.
 
     Raises:
-        ValueError: An unknown object (the message lists the allowed ones).
+        ValueError: An unknown object (the message lists the allowed ones), or no free place for a story object.
     """
 
     def __init__(self, seed: int = 0, objects: Iterable[str] | Mapping[str, object] | None = None,
                  scene_config: SceneConfig = SceneConfig(), control_config: ControlConfig = ControlConfig(),
-                 ik_config: IKConfig = IKConfig(), action_space: ArmActionSpace | None = None) -> None:
+                 ik_config: IKConfig = IKConfig(), action_space: ArmActionSpace | None = None,
+                 person: str = "the person") -> None:
         self.seed = seed
         self.action_space = action_space or load_arm_action_space()
         missing = sorted(set(self.action_space.actions) ^ set(SKILLS))
         if missing:
             raise RuntimeError(f"actions and skills disagree on {missing}")
         self.scene: Scene = build_scene(self.action_space.objects, objects, seed=seed, config=scene_config)
+        self.scene.person = person
         self.model = self.scene.model
         self.data = mujoco.MjData(self.model)
         self.scene_config, self.control_config, self.ik_config = scene_config, control_config, ik_config
@@ -148,7 +152,7 @@ class KitchenArm:
         """Perform an action in simulation, continuing from the current state.
 
         Args:
-            action: An action of data/action_space.yaml.
+            action: An action of the action space.
             args: Its arguments (defaults filled in from the file).
             motion: Speed, amplitude and hesitation (default MotionParams()).
 

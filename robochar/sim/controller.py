@@ -15,7 +15,7 @@ import numpy as np
 
 from robochar.motion import MotionParams
 from robochar.sim.ik import DiffIK, IKConfig, IKSolution
-from robochar.sim.scene import GRASPS, Scene
+from robochar.sim.scene import Scene
 from robochar.sim.trajectory import PosePath, line_path, min_jerk
 
 
@@ -285,7 +285,7 @@ class ArmController:
             self._tick()
 
     def open_for(self, name: str) -> None:
-        self.gripper(GRASPS[name].half_width + self.config.grip_open_margin)
+        self.gripper(self.scene.grasp(name).half_width + self.config.grip_open_margin)
 
     def in_contact(self, geom: int, bodies: tuple[int, ...]) -> bool:
         """Whether geom `geom` touches any geom of `bodies` now."""
@@ -328,7 +328,7 @@ class ArmController:
         """
         body_name = body or name
         body_id = self.scene.body_id(body_name)
-        width = GRASPS[name].half_width if half_width is None else half_width
+        width = self.scene.grasp(name).half_width if half_width is None else half_width
         self.gripper(width - self.config.grip_squeeze, self.config.grip_close_s)
         touching = self._pads_touch(body_id)
         for _ in range(20):
@@ -352,11 +352,12 @@ class ArmController:
         name = self.held
         self.data.eq_active[self.scene.eq_id(f"grasp_{name}")] = 0
         self.held, self._held_offset = None, None
-        width = open_to if open_to is not None else GRASPS.get(name, GRASPS["cup"]).half_width + 0.02
+        held = self.scene.grasps.get(name)
+        width = open_to if open_to is not None else (held.half_width if held else 0.035) + 0.02
         self.gripper(width, 0.3)
 
     def hand_over(self) -> None:
-        """Give the held object to Ella: her hand's weld takes it, then the gripper lets go."""
+        """Give the held object to the person: their hand's weld takes it, then the gripper lets go."""
         if self.held is None:
             return
         name = self.held

@@ -12,13 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from robochar.sim.controller import ArmController, SkillFailure
-from robochar.sim.scene import COUNTER_Z, GRASPS
+from robochar.sim.scene import COUNTER_Z
 from robochar.sim.trajectory import rot_y, rot_z
 
-#: Height of the rim above the object's frame (m): where a poured drink goes in.
-RIM_HEIGHT = {"cup": 0.075, "glass": 0.1, "teapot": 0.11}
-#: Top surface height above the object's frame (m) for objects things can be put on.
-SURFACE_HEIGHT = {"plate": 0.018}
 
 
 @dataclass(frozen=True)
@@ -31,7 +27,8 @@ class ManipConfig:
         carry_clearance: Height of the object's bottom above the counter while carried.
         place_clearance: Gap below the object's bottom when it is let go.
         pour_clearance: Height of the spout above the rim while pouring.
-        pour_tilt: Tilt of each pouring vessel (rad).
+        pour_tilt: Tilt of each built-in pouring vessel (rad).
+        story_pour_tilt: Tilt of a story's vessel (rad; spout at its top centre, like a bottle).
         pour_hold_s: Time the vessel is held tilted.
         slide_lift: Height of the object's bottom above the counter while slid.
         approach_s: Nominal time of a move to a pre-grasp or pre-place pose.
@@ -45,6 +42,7 @@ class ManipConfig:
     place_clearance: float = 0.004
     pour_clearance: float = 0.035
     pour_tilt: tuple[tuple[str, float], ...] = (("teapot", 1.15), ("kettle", 1.15), ("sparkling_juice", 1.4))
+    story_pour_tilt: float = 1.4
     pour_hold_s: float = 1.0
     slide_lift: float = 0.003
     approach_s: float = 1.3
@@ -91,7 +89,7 @@ class Manipulator:
     # ------------------------------------------------------------------------------------------- grasp poses
     def grasp_pose(self, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(grasp position, tool rotation, pre-grasp position) for the object where it is now."""
-        spec = GRASPS[name]
+        spec = self.ctl.scene.grasp(name)
         p_obj, R_obj = self.ctl.body_pose(name)
         pos = p_obj + np.array([0.0, 0.0, spec.height])
         natural = natural_closing_axis(pos)
@@ -108,13 +106,13 @@ class Manipulator:
         self.require(name)
         ctl, cfg = self.ctl, self.config
         pos, R, pre = self.grasp_pose(name)
-        height = GRASPS[name].height
+        height = self.ctl.scene.grasp(name).height
         lift_z = COUNTER_Z + height + (cfg.carry_clearance if lift is None else lift)
         up = np.array([pos[0], pos[1], max(lift_z, pos[2] + 0.05)])
         for label, target in (("pre-grasp", pre), ("grasp", pos), ("lift", up)):
             ctl.solve(target, R, f"{label} {name}")
         ctl.open_for(name)
-        if GRASPS[name].approach == "side":  # come down in front of the object, never sweep through it
+        if self.ctl.scene.grasp(name).approach == "side":  # come down in front of the object, never sweep through it
             ctl.transit(pre + np.array([0.0, 0.0, cfg.pregrasp_up]), R, cfg.approach_s, f"above pre-grasp {name}")
             ctl.move_to(pre, R, cfg.descend_s, f"pre-grasp {name}")
         else:
@@ -128,12 +126,12 @@ class Manipulator:
     def free_spot(self, name: str, xy: np.ndarray, step: float = 0.12, tries: int = 5) -> np.ndarray:
         """`xy`, or the nearest spot along the counter's y axis (steps of `step` m) clear of the other objects."""
         scene = self.ctl.scene
-        others = [o for o in scene.objects if o in GRASPS and o != name and o != "flower"]
-        mine = GRASPS[name].half_width
+        others = [o for o in scene.objects if o in scene.grasps and o != name and o != "flower"]
+        mine = scene.grasp(name).half_width
         for k in range(tries):
             offset = step * ((k + 1) // 2) * (1 if k % 2 else -1) if k else 0.0
             spot = np.asarray(xy, dtype=float) + np.array([0.0, offset])
-            clear = all(np.linalg.norm(self.ctl.body_pose(o)[0][:2] - spot) > mine + GRASPS[o].half_width + 0.02
+            clear = all(np.linalg.norm(self.ctl.body_pose(o)[0][:2] - spot) > mine + scene.grasps[o].half_width + 0.02
                         for o in others)
             if clear:
                 return spot
@@ -192,22 +190,26 @@ class Manipulator:
         """
         self.require(vessel, container)
         ctl, cfg = self.ctl, self.config
-        tilt = dict(cfg.pour_tilt)[vessel]
+        tilt = dict(cfg.pour_tilt).get(vessel, cfg.story_pour_tilt)
+        spout = ctl.scene.grasp(vessel).spout
+        if spout is None or container not in ctl.scene.tops:
+            raise ValueError(f"pour: {vessel!r} has no spout or {container!r} no known rim; vessels: "
+                             f"{sorted(n for n, g in ctl.scene.grasps.items() if g.spout)}")
         home_xy = ctl.body_pose(vessel)[0][:2].copy()
         R_home = ctl.body_pose(vessel)[1]
         self.pick(vessel)
         p_v, R_v = ctl.body_pose(vessel)
-        spout_obj = R_v.T @ (ctl.site_position(GRASPS[vessel].spout) - p_v)
+        spout_obj = R_v.T @ (ctl.site_position(spout) - p_v)
         p_c, _ = ctl.body_pose(container)
-        target = p_c + np.array([0.0, 0.0, RIM_HEIGHT[container] + cfg.pour_clearance])
+        target = p_c + np.array([0.0, 0.0, ctl.scene.tops[container] + cfg.pour_clearance])
         toward = float(np.arctan2(p_c[1], p_c[0]))
 
         # The spout is lowered only as far as keeps the vessel's lowest edge above the rim at every tilt.
-        rim_z = p_c[2] + RIM_HEIGHT[container]
-        radius = GRASPS[vessel].half_width
+        rim_z = p_c[2] + ctl.scene.tops[container]
+        radius = ctl.scene.grasp(vessel).half_width
         # The vessel tips along its spout (object x) or, for a side grasp, away from the hand.
         _, R_to = ctl.tool_in_object(vessel)
-        side = GRASPS[vessel].approach == "side"
+        side = ctl.scene.grasp(vessel).approach == "side"
         beta = float(np.arctan2(R_to[1, 2], R_to[0, 2])) if side else 0.0
 
         def vessel_pose(theta: float, heading: float) -> tuple[np.ndarray, np.ndarray]:
@@ -248,10 +250,10 @@ class Manipulator:
 
     # ------------------------------------------------------------------------------------------- giving
     def give(self, name: str, offset: np.ndarray = np.array([-0.05, 0.0, 0.03])) -> None:
-        """Bring the held object to Ella's hand (the hand-over site plus `offset`), let her take it, back off."""
+        """Bring the held object to the person's hand (the hand-over site plus `offset`), let them take it, back off."""
         ctl, cfg = self.ctl, self.config
         spot = ctl.site_position("handover") + offset
-        R = top_down(natural_closing_axis(spot)) if GRASPS[name].approach == "top" else horizontal(spot)
+        R = top_down(natural_closing_axis(spot)) if ctl.scene.grasp(name).approach == "top" else horizontal(spot)
         ctl.solve(spot, R, f"hand over {name}")
         ctl.transit(spot, R, cfg.transport_s, f"hand over {name}")
         ctl.hesitate()

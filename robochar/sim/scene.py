@@ -1,18 +1,24 @@
-"""The kitchen scene: the MJCF in ``assets/kitchen.xml``, the objects chosen for a run, their places and grasps.
+"""The kitchen scene: the MJCF in ``assets/kitchen.xml``, a story's own objects, their places and grasps.
 
-Object bodies are named as in ``data/action_space.yaml``. For every graspable object present the builder adds two
-welds, both inactive: ``grasp_<name>`` (hand -> object, switched on when the fingers close on it) and
-``handoff_<name>`` (Ella's hand -> object, switched on when she takes it). The cabinet door gets ``grasp_cabinet_door``.
+Object bodies are named as in ``data/action_space.yaml``; a story's objects (``story`` entries of the extended action
+space) are added with ``mujoco.MjSpec`` at free, reachable places drawn from the seed (:mod:`robochar.sim.story`).
+For every graspable object present the builder adds two welds, both inactive: ``grasp_<name>`` (hand -> object,
+switched on when the fingers close on it) and ``handoff_<name>`` (the person's hand -> object, switched on when they
+take it). The cabinet door gets ``grasp_cabinet_door``. :meth:`Scene.save_xml` writes the built scene as MJCF.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import mujoco
 import numpy as np
+
+from robochar.objects import StoryObject
+from robochar.sim import story as story_scene
 
 ASSET_PATH = Path(__file__).resolve().parent / "assets" / "kitchen.xml"
 
@@ -62,6 +68,8 @@ GRASPS: dict[str, GraspSpec] = {
     "energy_bar": GraspSpec(0.0175, 0.02, oriented=True),
     "student_id": GraspSpec(0.027, 0.014, oriented=True),
 }
+#: Top of the built-in objects things are poured into or put on, above their frame (m).
+BUILTIN_TOPS = {"cup": 0.075, "glass": 0.1, "teapot": 0.11, "plate": 0.018}
 #: Objects that are bodies without a free joint.
 FIXTURES = ("vase", "pot", "cabinet", "door")
 #: Object -> object it cannot be in the scene without.
@@ -75,19 +83,40 @@ class SceneConfig:
     Attributes:
         jitter_m: Half-range of the uniform random xy offset of each free object's place (m), drawn from the seed.
         settle_s: Simulated time the scene settles for at reset (s).
+        placement: Where a story's objects may be placed.
     """
 
     jitter_m: float = 0.01
     settle_s: float = 0.2
+    placement: story_scene.PlacementConfig = story_scene.PlacementConfig()
 
 
 @dataclass
 class Scene:
-    """A compiled kitchen: model, the names of what is in it, and index lookups."""
+    """A compiled kitchen: model, the names of what is in it, how each is grasped, and index lookups.
+
+    Attributes:
+        model: The compiled model; spec: the MjSpec it was compiled from (for save_xml).
+        objects: Names of the objects present (built-in first, then the story's).
+        placements: Object -> (x, y) place on the counter (m).
+        grasps: Graspable object present -> GraspSpec (built-in table, or derived from a story object's geometry).
+        tops: Object -> height of its top (rim or surface) above its frame (m), where known.
+        vessels: Drink -> the object it is poured from.
+        story_objects: Names of the objects the story added.
+        build_seconds: Wall time of building and compiling (s).
+        person: Who the arm serves (the scenario's person; used in motion labels).
+    """
 
     model: mujoco.MjModel
     objects: tuple[str, ...]
     placements: dict[str, tuple[float, float]] = field(default_factory=dict)
+    grasps: dict[str, GraspSpec] = field(default_factory=dict)
+    tops: dict[str, float] = field(default_factory=dict)
+    vessels: dict[str, str] = field(default_factory=dict)
+    story_objects: tuple[str, ...] = ()
+    spec: mujoco.MjSpec | None = None
+    build_seconds: float = 0.0
+    person: str = "the person"
 
     def __post_init__(self) -> None:
         m = self.model
@@ -109,6 +138,32 @@ class Scene:
     def has(self, name: str) -> bool:
         return name in self.objects
 
+    def grasp(self, name: str) -> GraspSpec:
+        """How `name` is grasped (ValueError naming the graspable objects if it is not one)."""
+        if name not in self.grasps:
+            raise ValueError(f"{name!r} is not a graspable object of this scene; graspable: {sorted(self.grasps)}")
+        return self.grasps[name]
+
+    def object_contacts(self, data: mujoco.MjData) -> list[tuple[str, str]]:
+        """Pairs of different objects (bodies named as objects) whose geoms touch in `data`."""
+        m, names = self.model, set(self.objects)
+        out = set()
+        for i in range(data.ncon):
+            b1, b2 = (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, int(m.geom_bodyid[g]))
+                      for g in (data.contact[i].geom1, data.contact[i].geom2))
+            if b1 in names and b2 in names and b1 != b2 and {b1, b2} != {"vase", "flower"}:
+                out.add(tuple(sorted((b1, b2))))
+        return sorted(out)
+
+    def save_xml(self, path: str | Path) -> Path:
+        """Write the built scene (kitchen, story objects, welds) as MJCF that ``python -m mujoco.viewer`` opens."""
+        if self.spec is None:
+            raise ValueError("this scene was not built from an MjSpec")
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(self.spec.to_xml(), encoding="utf-8")
+        return path
+
 
 def _add_weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str) -> None:
     eq = spec.add_equality()
@@ -119,33 +174,70 @@ def _add_weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str) -> None:
     eq.solref = [0.01, 1.0]
 
 
-def build_scene(all_objects: Iterable[str], objects: Iterable[str] | Mapping[str, object] | None = None,
+def _story_grasp(name: str, obj: StoryObject) -> tuple[GraspSpec, float, float]:
+    """(GraspSpec, top height, footprint radius) of a story object, from its geometry (or the built-in it copies)."""
+    spout = f"{name}_spout" if obj.kind in ("drink", "container") else None
+    if obj.shape in GRASPS:
+        g = GRASPS[obj.shape]
+        spout = g.spout.replace(obj.shape, name, 1) if g.spout else None
+        top = BUILTIN_TOPS.get(obj.shape, _builtin_footprints()[obj.shape][1])
+        return GraspSpec(g.half_width, g.height, g.approach, g.oriented, spout), top, _builtin_footprints()[obj.shape][0]
+    geo = story_scene.geometry_of(obj)
+    return (GraspSpec(geo.half_width, story_scene.grasp_height(geo.height), oriented=geo.oriented, spout=spout),
+            geo.height, geo.footprint)
+
+
+@lru_cache(maxsize=1)
+def _builtin_footprints() -> dict[str, tuple[float, float]]:
+    """Built-in free object -> (footprint radius about its frame, height) (m), from the compiled kitchen."""
+    model = mujoco.MjSpec.from_file(str(ASSET_PATH)).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    out = {}
+    for name in GRASPS:
+        b = model.body(name).id
+        geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == b]
+        reach = max(float(np.linalg.norm(data.geom_xpos[g][:2] - data.xpos[b][:2]) + np.hypot(*model.geom_aabb[g, 3:5]))
+                    for g in geoms)
+        top = max(float(data.geom_xpos[g][2] - data.xpos[b][2] + model.geom_aabb[g, 5]) for g in geoms)
+        out[name] = (reach, top)
+    return out
+
+
+def build_scene(all_objects: Mapping[str, dict] | Iterable[str], objects: Iterable[str] | Mapping[str, object] | None = None,
                 seed: int = 0, config: SceneConfig = SceneConfig()) -> Scene:
-    """Compile the kitchen with a chosen set of objects.
+    """Compile the kitchen with a chosen set of objects, a story's objects added at free places.
 
     Args:
-        all_objects: Every object name of the action space (the bodies ``kitchen.xml`` defines).
-        objects: None for all objects; an iterable of names to keep; or a mapping name -> None (default place) or
+        all_objects: The action space's objects (name -> entry; entries with a "story" shape are a story's objects),
+            or just the built-in names.
+        objects: None for all objects; an iterable of names to keep; or a mapping name -> None (default place: the
+            kitchen's for a built-in object, a free reachable place drawn from the seed for a story object) or
             (x, y) (world position on the counter, m) to keep and place them.
-        seed: Seed of the placement jitter.
+        seed: Seed of the placement jitter and of the story objects' places.
         config: Scene knobs.
 
     Returns:
         The compiled Scene.
 
     Raises:
-        ValueError: An unknown object name, or an object without the object it depends on.
+        ValueError: An unknown object name, an object without the object it depends on, or no free place for one.
     """
-    names = tuple(all_objects)
+    import time
+
+    t0 = time.perf_counter()
+    entries = dict(all_objects) if isinstance(all_objects, Mapping) else {n: {} for n in all_objects}
+    story = {n: StoryObject.model_validate(e["story"]) for n, e in entries.items() if e.get("story")}
+    names = tuple(n for n in entries if n not in story)
     if objects is None:
-        chosen: dict[str, object] = {n: None for n in names}
+        chosen: dict[str, object] = {n: None for n in entries}
     elif isinstance(objects, Mapping):
         chosen = dict(objects)
     else:
         chosen = {n: None for n in objects}
-    unknown = sorted(set(chosen) - set(names))
+    unknown = sorted(set(chosen) - set(entries))
     if unknown:
-        raise ValueError(f"unknown scene object(s) {unknown}; allowed objects: {sorted(names)}")
+        raise ValueError(f"unknown scene object(s) {unknown}; allowed objects: {sorted(entries)}")
     for obj, needed in DEPENDS_ON.items():
         if obj in chosen and needed not in chosen:
             raise ValueError(f"scene object {obj!r} needs {needed!r} in the scene; add it or drop {obj!r}")
@@ -165,10 +257,7 @@ def build_scene(all_objects: Iterable[str], objects: Iterable[str] | Mapping[str
         pos = np.array(body.pos, dtype=float)
         place = chosen[name]
         if place is not None:
-            xy = np.asarray(place, dtype=float)
-            if xy.shape != (2,):
-                raise ValueError(f"place of {name!r} must be (x, y) in metres, got {place!r}")
-            pos[:2] = xy
+            pos[:2] = _xy(name, place)
         elif name in GRASPS and name != "flower":
             pos[:2] += jitter
         if name == "vase" and "flower" in chosen:
@@ -176,11 +265,60 @@ def build_scene(all_objects: Iterable[str], objects: Iterable[str] | Mapping[str
             flower.pos = [pos[0], pos[1], flower.pos[2]]
         body.pos = pos.tolist()
         placements[name] = (float(pos[0]), float(pos[1]))
+    grasps = {n: g for n, g in GRASPS.items() if n in chosen}
+    tops = {n: t for n, t in BUILTIN_TOPS.items() if n in chosen}
+    vessels = {n: e.get("vessel", n) for n, e in entries.items() if e.get("kind") == "drink"}
+    mine = [n for n in story if n in chosen]
+    if mine:
+        _add_story_objects(spec, {n: story[n] for n in mine}, chosen, placements, grasps, tops, seed, config)
     for name in chosen:
-        if name in GRASPS:
+        if name in grasps:
             _add_weld(spec, f"grasp_{name}", "hand", name)
             _add_weld(spec, f"handoff_{name}", "human_hand", name)
     if "cabinet" in chosen:
         _add_weld(spec, "grasp_cabinet_door", "hand", "cabinet_door")
     model = spec.compile()
-    return Scene(model=model, objects=tuple(n for n in names if n in chosen), placements=placements)
+    scene = Scene(model=model, objects=tuple(n for n in entries if n in chosen), placements=placements,
+                  grasps=grasps, tops=tops, vessels=vessels, story_objects=tuple(mine), spec=spec)
+    if mine:
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        touching = [p for p in scene.object_contacts(data) if set(p) & set(mine)]
+        if touching:
+            raise RuntimeError(f"story objects placed in contact: {touching}")
+    scene.build_seconds = time.perf_counter() - t0
+    return scene
+
+
+def _xy(name: str, place: object) -> np.ndarray:
+    xy = np.asarray(place, dtype=float)
+    if xy.shape != (2,):
+        raise ValueError(f"place of {name!r} must be (x, y) in metres, got {place!r}")
+    return xy
+
+
+def _add_story_objects(spec: mujoco.MjSpec, story: dict[str, StoryObject], chosen: Mapping[str, object],
+                       placements: dict, grasps: dict, tops: dict, seed: int, config: SceneConfig) -> None:
+    """Add the story's objects to `spec` at their given places or at free reachable ones (updates the dicts)."""
+    radii = {}
+    for name, obj in story.items():
+        grasp, top, radii[name] = _story_grasp(name, obj)
+        tops[name] = top
+        if obj.graspable:
+            grasps[name] = grasp
+    base = spec.compile()
+    builtin_present = [n for n in placements if n not in FIXTURES or n in ("vase", "pot", "cabinet")]
+    occupied = story_scene.footprints(base, [n for n in builtin_present if n != "door"], ("stove", "board", "id_tray"))
+    given = {n: _xy(n, chosen[n]) for n in story if chosen[n] is not None}
+    occupied += [(float(xy[0]), float(xy[1]), radii[n]) for n, xy in given.items()]
+    free = story_scene.choose_places({n: r for n, r in radii.items() if n not in given}, occupied, seed,
+                                     config.placement)
+    source = mujoco.MjSpec.from_file(str(ASSET_PATH))
+    for name, obj in story.items():
+        xy = given.get(name, free.get(name))
+        yaw = float(np.arctan2(xy[1], xy[0]))  # body y across the reach: the fingers close with a natural wrist
+        if obj.shape in GRASPS:
+            story_scene.add_builtin_copy(spec, name, obj, xy, yaw, source)
+        else:
+            story_scene.add_primitive(spec, name, obj, xy, yaw)
+        placements[name] = (float(xy[0]), float(xy[1]))

@@ -13,14 +13,11 @@ import numpy as np
 
 from robochar.sim.controller import ArmController, SkillFailure
 from robochar.sim.manipulation import Manipulator, horizontal, natural_closing_axis, top_down
-from robochar.sim.manipulation import SURFACE_HEIGHT
 from robochar.sim.scene import COUNTER_Z, PLACES
 from robochar.sim.trajectory import line_path, min_jerk, rotate_about_axis
 
 #: Joints (rad) of the resting pose: tool 0.35 m in front of the base, pointing down, ~0.4 m above the counter.
 HOME_TOOL = (np.array([0.35, 0.0, 1.3]), top_down(np.array([0.0, 1.0, 0.0])))
-#: Vessel each drink is poured from.
-DRINK_VESSEL = {"jasmine_tea": "teapot", "sparkling_juice": "sparkling_juice"}
 #: Tool positions (m) of the gestures.
 TAP_SPOT = np.array([0.5, 0.04])
 SHOW_SPOT = np.array([0.45, 0.0, 1.45])
@@ -48,8 +45,8 @@ def speak_only(ctl: ArmController) -> dict:
 
 
 def brew_drink(ctl: ArmController, drink: str) -> dict:
-    """Pour the drink's vessel into the cup, then put the cup on the counter in front of Ella."""
-    vessel = DRINK_VESSEL[drink]
+    """Pour the drink's vessel into the cup, then put the cup on the counter in front of the person."""
+    vessel = ctl.scene.vessels.get(drink, drink)
     man = Manipulator(ctl)
     man.require(vessel, "cup")
     tilt = man.pour(vessel, "cup")
@@ -61,8 +58,8 @@ def brew_drink(ctl: ArmController, drink: str) -> dict:
 
 
 def pour(ctl: ArmController, drink: str, container: str) -> dict:
-    """Pour the drink into the cup or glass, then slide the container toward Ella."""
-    vessel = DRINK_VESSEL[drink]
+    """Pour the drink into the cup or glass, then slide the container toward the person."""
+    vessel = ctl.scene.vessels.get(drink, drink)
     man = Manipulator(ctl)
     man.require(vessel, container)
     tilt = man.pour(vessel, container)
@@ -73,7 +70,7 @@ def pour(ctl: ArmController, drink: str, container: str) -> dict:
 
 
 def fetch(ctl: ArmController, object: str) -> dict:  # noqa: A002 - the action space's argument name
-    """Bring an object to the counter in front of Ella."""
+    """Bring an object to the counter in front of the person."""
     man = Manipulator(ctl)
     man.pick(object)
     man.place(object, man.free_spot(object, np.array(PLACES["counter_front"])))
@@ -82,16 +79,16 @@ def fetch(ctl: ArmController, object: str) -> dict:  # noqa: A002 - the action s
 
 
 def pick_and_place(ctl: ArmController, object: str, target: str) -> dict:  # noqa: A002
-    """Pick an object and put it at a named place or on the plate."""
+    """Pick an object and put it at a named place or on top of an object (the plate, or a story's tray)."""
     man = Manipulator(ctl)
     man.require(object)
-    if target == "plate":
-        if object == "plate":
-            raise ValueError("pick_and_place: target 'plate' cannot be the object itself; "
-                             f"allowed targets for the plate: {sorted(PLACES)}")
-        man.require("plate")
-        p_plate, _ = ctl.body_pose("plate")
-        xy, surface = p_plate[:2], p_plate[2] + SURFACE_HEIGHT["plate"]
+    if target not in PLACES:
+        if target == object:
+            raise ValueError(f"pick_and_place: target {target!r} cannot be the object itself; "
+                             f"allowed targets for it: {sorted(PLACES)}")
+        man.require(target)
+        p_on, _ = ctl.body_pose(target)
+        xy, surface = p_on[:2], p_on[2] + ctl.scene.tops[target]
     else:
         xy, surface = man.free_spot(object, np.array(PLACES[target])), COUNTER_Z
     man.pick(object)
@@ -101,7 +98,7 @@ def pick_and_place(ctl: ArmController, object: str, target: str) -> dict:  # noq
 
 
 def hand_over(ctl: ArmController, object: str) -> dict:  # noqa: A002
-    """Pick an object and give it to Ella's hand."""
+    """Pick an object and give it to the person's hand."""
     man = Manipulator(ctl)
     man.pick(object)
     man.give(object)
@@ -110,12 +107,12 @@ def hand_over(ctl: ArmController, object: str) -> dict:  # noqa: A002
 
 
 def serve_dish(ctl: ArmController, object: str) -> dict:  # noqa: A002
-    """Carry a dish to the counter in front of Ella."""
+    """Carry a dish to the counter in front of the person."""
     return fetch(ctl, object)
 
 
 def slide_plate(ctl: ArmController, object: str) -> dict:  # noqa: A002
-    """Slide a dish across the counter to Ella, then a small flourish of the wrist."""
+    """Slide a dish across the counter to the person, then a small flourish of the wrist."""
     man = Manipulator(ctl)
     man.slide(object, man.free_spot(object, np.array(PLACES["counter_front"])))
     q0 = ctl.q_ref.copy()
@@ -126,7 +123,7 @@ def slide_plate(ctl: ArmController, object: str) -> dict:  # noqa: A002
 
 
 def offer_flower(ctl: ArmController) -> dict:
-    """Take the flower out of the vase and give it to Ella."""
+    """Take the flower out of the vase and give it to the person."""
     man = Manipulator(ctl)
     man.require("vase", "flower")
     man.pick("flower", lift=0.45)
@@ -136,7 +133,7 @@ def offer_flower(ctl: ArmController) -> dict:
 
 
 def hold_up(ctl: ArmController, object: str) -> dict:  # noqa: A002
-    """Lift an object high in front of Ella, hold it there, put it back."""
+    """Lift an object high in front of the person, hold it there, put it back."""
     man = Manipulator(ctl)
     man.require(object)
     p_obj, R_obj = ctl.body_pose(object)
@@ -272,7 +269,7 @@ def block_door(ctl: ArmController) -> dict:
 
 
 def wave(ctl: ArmController, cycles: int = 3) -> dict:
-    """Raise the hand toward Ella and wave it side to side."""
+    """Raise the hand toward the person and wave it side to side."""
     ctl.move_joints(np.array([0.0, 0.1, 0.5, 0.0, 0.4, 0.0]), 1.3)
     ctl.hesitate()
     q0 = ctl.q_ref.copy()
@@ -284,7 +281,7 @@ def wave(ctl: ArmController, cycles: int = 3) -> dict:
 
 
 def dance(ctl: ArmController, style: str) -> dict:
-    """Sway and twirl, a victory twirl that ends pointing at Ella, or a happy wiggle."""
+    """Sway and twirl, a victory twirl that ends pointing at the person, or a happy wiggle."""
     a = ctl.motion.amplitude
     if style == "sway_and_twirl":
         ctl.move_joints(np.array([0.0, 0.2, 0.7, 0.0, 0.6, 0.0]), 1.2)
@@ -300,7 +297,7 @@ def dance(ctl: ArmController, style: str) -> dict:
         spin = float(np.clip(2.6 * a, 1.0, 2.7))
         ctl.joint_path(lambda s: q0 + np.array([spin, 0, 0, 0, 0, 0]) * np.sin(np.pi * float(min_jerk(s))), 2.2)
         point = np.array([0.55, 0.06, 1.38])
-        ctl.transit(point, horizontal(np.array([1.0, 0.0, 0.0])), 1.0, "point at Ella")
+        ctl.transit(point, horizontal(np.array([1.0, 0.0, 0.0])), 1.0, f"point at {ctl.scene.person}")
         ctl.wait(0.6)
     elif style == "happy_wiggle":
         ctl.move_joints(np.array([0.0, 0.25, 0.8, 0.0, 0.5, 0.0]), 1.0)

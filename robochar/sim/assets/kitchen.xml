@@ -1,6 +1,6 @@
 <!-- robochar kitchen: a 6-DoF arm with a two-finger gripper on a counter, the objects of the paper's scenarios.
      Units: metres, kilograms, radians. World z is up, the counter top is at z = 0.9, the arm base at the origin of the
-     counter top, the person (Ella) stands across the counter on +x, the doorway is on -y.
+     counter top, the person stands across the counter on +x, the doorway is on -y.
      Object bodies have their frame at the bottom centre; their names are the object names of data/action_space.yaml.
      Collision bits: world/objects contype 1, conaffinity 3; arm contype 2, conaffinity 1 (the arm never collides with
      itself); flower contype 4, conaffinity 2 (touches only the fingers). The grasp welds are added by robochar.sim.scene. -->
@@ -71,8 +71,8 @@
     <geom name="board" class="world" type="box" pos="0.24 0.62 0.905" size="0.11 0.08 0.005" rgba="0.7 0.52 0.33 1"/>
     <geom name="id_tray" class="world" type="box" pos="0.6 -0.28 0.925" size="0.03 0.014 0.025" rgba="0.4 0.3 0.25 1"/>
 
-    <!-- Ella, across the counter, with her hand at the hand-over point -->
-    <body name="ella" pos="1.02 0.12 0">
+    <!-- the person, across the counter, with a hand at the hand-over point -->
+    <body name="person" pos="1.02 0.12 0">
       <geom class="deco" type="capsule" fromto="0 -0.07 0.05 0 -0.07 0.85" size="0.06" rgba="0.25 0.3 0.45 1"/>
       <geom class="deco" type="capsule" fromto="0 0.07 0.05 0 0.07 0.85" size="0.06" rgba="0.25 0.3 0.45 1"/>
       <geom class="deco" type="capsule" fromto="0 0 0.95 0 0 1.38" size="0.14" rgba="0.85 0.45 0.5 1"/>
@@ -275,7 +275,7 @@
       </body>
     </body>
 
-    <!-- the doorway Ella walks through: a region on the -y side of the counter -->
+    <!-- the doorway the person walks through: a region on the -y side of the counter -->
     <body name="door" pos="0.62 -0.86 0.0">
       <!-- group 2: drawn in meshcat, hidden in the rendered figures (the camera looks through the doorway) -->
       <geom class="deco" group="2" type="box" pos="-0.47 0 1.1" size="0.04 0.06 1.1" rgba="0.55 0.4 0.3 1"/>
