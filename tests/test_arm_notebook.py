@@ -38,3 +38,22 @@ def test_arm_notebook_quick_run_records_metrics(tmp_path):
     assert Path(metrics["fig7"]["fig7_robot_actions_pdf"]).exists()
     html = Path(metrics["html"]["00_wave"])
     assert html.stat().st_size > 100_000 and "<html" in html.read_text()[:2000].lower()
+
+
+@pytest.mark.notebook
+def test_arm_notebook_runs_a_storys_own_objects(tmp_path):
+    papermill = pytest.importorskip("papermill")
+    run = tmp_path / "run"
+    papermill.execute_notebook(str(NOTEBOOK), str(tmp_path / "out.ipynb"), kernel_name="robochar",
+                               parameters={"quick": True, "out_dir": str(run), "figures_dir": str(tmp_path / "figs"),
+                                           "scenario_file": "data/scenarios/birthday.yaml", "meshcat_view": False,
+                                           "speed": 1.5},
+                               cwd=str(NOTEBOOK.parent.parent))
+    metrics = json.loads((run / "metrics.json").read_text())
+    config = json.loads((run / "config.json").read_text())
+    assert [c[0] for c in config["cases"]] == ["hand_over", "hand_over"]
+    assert {c[1]["object"] for c in config["cases"]} <= {"birthday_cake", "gift_box", "cocoa", "lemonade", "mug",
+                                                          "orange"}
+    assert metrics["n_actions"] == 2 and metrics["success_rate"] == 1.0 and metrics["fig7"] == {}
+    assert "birthday_cake" in (run / "scene.xml").read_text()
+    assert len(list((run / "frames").glob("*.png"))) == 2

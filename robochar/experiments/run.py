@@ -231,7 +231,6 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
                 "judge": asdict(JudgeConfig()), "git": git, "versions": rf.package_versions(), "started_at": started}
     resolved.pop("scripted_replies")
 
-    from robochar.actions import load_action_space
     from robochar.character import Character, CharacterConfig
 
     llm = _make_llm(cfg, run_dir, chat)
@@ -247,8 +246,8 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
             store.load_seed(seed_path)
     char_cfg = CharacterConfig(memory="no_memory" not in ablation, emotion="no_emotion" not in ablation,
                                personality="no_personality" not in ablation)
-    space = load_action_space().extended(sfile.objects, sfile.argument_values)  # the story's objects and values
-    character = Character(profile, llm, memory=store, config=char_cfg, action_space=space, seed=cfg.seed)
+    character = Character(profile, llm, memory=store, config=char_cfg, action_space=sfile.action_space(),
+                          seed=cfg.seed)  # the action space with the story's own objects and argument values
     embedder = None
     if cfg.judge_embeddings:
         from robochar.embeddings import get_embedder
@@ -257,11 +256,7 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
     human = SimulatedHuman(sfile, llm, embedder=embedder)
     arm = None
     if cfg.arm:
-        from robochar.sim import KitchenArm
-        from robochar.sim.action_space import load_arm_action_space
-
-        arm = KitchenArm(seed=cfg.seed, objects=sfile.all_scene_objects(), person=sfile.human.name,
-                         action_space=load_arm_action_space().extended(sfile.objects, sfile.argument_values))
+        arm = sfile.make_arm(seed=cfg.seed)  # the built-in kitchen plus the story's objects
 
     rows: list[dict[str, Any]] = []
     reflections: list[dict[str, Any]] = []

@@ -338,6 +338,22 @@ class ScenarioFile(_Strict):
                        location=scenario.location or self.location, time=scenario.time.to_simtime(),
                        scene_objects=list(scenario.scene_objects or self.scene_objects))
 
+    def action_space(self):
+        """The character's action space: ``data/action_space.yaml`` plus this story's objects and argument values."""
+        from robochar.actions import load_action_space
+
+        return load_action_space().extended(self.objects, self.argument_values)
+
+    def make_arm(self, seed: int = 0, **kwargs: Any):
+        """The simulated arm for this story: the built-in kitchen with the objects of every scenario, the story's
+        objects added at free places drawn from `seed` (kwargs go to :class:`robochar.sim.KitchenArm`)."""
+        from robochar.sim import KitchenArm
+        from robochar.sim.action_space import load_arm_action_space
+
+        space = load_arm_action_space().extended(self.objects, self.argument_values)
+        return KitchenArm(seed=seed, objects=self.all_scene_objects(), person=self.human.name, action_space=space,
+                          **kwargs)
+
     def all_scene_objects(self) -> list[str]:
         """Every object present in some scenario, in first-seen order (the arm's scene for the whole run)."""
         names = list(self.scene_objects)

@@ -150,7 +150,7 @@ def footprints(model: mujoco.MjModel, bodies: list[str], world_geoms: tuple[str,
 
 def choose_places(radii: Mapping[str, float], occupied: list[tuple[float, float, float]], seed: int,
                   config: PlacementConfig = PlacementConfig()) -> dict[str, np.ndarray]:
-    """A free, reachable place (x, y) for each object of footprint radius `radii[name]`, in the given order.
+    """A free, reachable place (x, y) for each object of footprint radius `radii[name]`, the largest first.
 
     Candidates are a grid over the reachable part of the counter, tried in an order drawn from the seed; a place is
     free when its disc is `margin` clear of every occupied disc (and of the places chosen before it).
@@ -167,7 +167,7 @@ def choose_places(radii: Mapping[str, float], occupied: list[tuple[float, float,
     cand = cand[rng.permutation(len(cand))]
     taken = list(occupied) + [(x, y, rad) for x, y, rad in config.keep_clear]
     places = {}
-    for name, radius in radii.items():
+    for name, radius in sorted(radii.items(), key=lambda kv: -kv[1]):  # the largest first: they need the most room
         for xy in cand:
             if all(np.hypot(xy[0] - x, xy[1] - y) > radius + rad + config.margin for x, y, rad in taken):
                 places[name] = xy.copy()
