@@ -70,6 +70,9 @@ GRASPS: dict[str, GraspSpec] = {
 }
 #: Top of the built-in objects things are poured into or put on, above their frame (m).
 BUILTIN_TOPS = {"cup": 0.075, "glass": 0.1, "teapot": 0.11, "plate": 0.018}
+#: Extra clearance (m) around a story's container or tall object (taller than TALL, m): room for a tilted vessel.
+POUR_ROOM = 0.06
+TALL = 0.12
 #: Objects that are bodies without a free joint.
 FIXTURES = ("vase", "pot", "cabinet", "door")
 #: Object -> object it cannot be in the scene without.
@@ -303,6 +306,8 @@ def _add_story_objects(spec: mujoco.MjSpec, story: dict[str, StoryObject], chose
     radii = {}
     for name, obj in story.items():
         grasp, top, radii[name] = _story_grasp(name, obj)
+        if (obj.kind == "container" and obj.graspable) or top > TALL:
+            radii[name] += POUR_ROOM  # a vessel is held over it, or a tall object is in the way of one
         tops[name] = top
         if obj.graspable:
             grasps[name] = grasp
@@ -311,8 +316,23 @@ def _add_story_objects(spec: mujoco.MjSpec, story: dict[str, StoryObject], chose
     occupied = story_scene.footprints(base, [n for n in builtin_present if n != "door"], ("stove", "board", "id_tray"))
     given = {n: _xy(n, chosen[n]) for n in story if chosen[n] is not None}
     occupied += [(float(xy[0]), float(xy[1]), radii[n]) for n, xy in given.items()]
+    from robochar.sim.ik import DiffIK
+
+    arm_qpos = [base.jnt_qposadr[base.joint(j).id] for j in ARM_JOINTS]
+    arm_dof = [base.jnt_dofadr[base.joint(j).id] for j in ARM_JOINTS]
+    ik = DiffIK(base, base.site("ee").id, arm_qpos, arm_dof, np.array([base.jnt_range[base.joint(j).id]
+                                                                        for j in ARM_JOINTS]))
+    reach = story_scene.reach_check(ik)
+    low = config.placement.fixture_low
+    away = frozenset(n for n, o in story.items() if not o.graspable and tops[n] > low)
+
+    def reachable(name: str, xy: np.ndarray) -> bool:
+        if name in grasps:
+            return reach(xy, COUNTER_Z + grasps[name].height)
+        return name in away or reach(xy, COUNTER_Z + tops[name] + 0.04)  # something is put on it
+
     free = story_scene.choose_places({n: r for n, r in radii.items() if n not in given}, occupied, seed,
-                                     config.placement)
+                                     config.placement, away, reachable)
     source = mujoco.MjSpec.from_file(str(ASSET_PATH))
     for name, obj in story.items():
         xy = given.get(name, free.get(name))

@@ -27,14 +27,24 @@ class PlacementConfig:
 
     Attributes:
         reach: Distance range from the arm's base where top grasps, hand-overs and pours succeed (m).
+        fixture_reach: Distance range for objects the arm does not pick up that are taller than `fixture_low` (m):
+            out of the way of the arm's work in front of it.
+        fixture_low: Height up to which an object the arm does not pick up (a tray) stays in `reach` (m).
+        work_zone: (x min, x max, |y| max) (m) of the counter in front of the arm where it pours, carries and hands
+            over; no out-of-the-way object reaches into it.
         x_range, y_range: The part of the counter used (m); the person stands beyond x = 0.75.
+        y_range_fixture: The y range for the out-of-the-way objects (m).
         grid: Spacing of the candidate places (m).
         margin: Clearance between an object's footprint and any other (m): room for the open fingers.
         keep_clear: Discs (x, y, radius) kept free: the arm's base, the places objects are brought to, the hand-over.
     """
 
     reach: tuple[float, float] = (0.3, 0.6)
-    x_range: tuple[float, float] = (-0.3, 0.66)
+    fixture_reach: tuple[float, float] = (0.62, 0.9)
+    fixture_low: float = 0.05
+    work_zone: tuple[float, float, float] = (0.2, 0.75, 0.5)
+    x_range: tuple[float, float] = (-0.3, 0.7)
+    y_range_fixture: tuple[float, float] = (-0.9, 0.9)
     y_range: tuple[float, float] = (-0.75, 0.75)
     grid: float = 0.02
     margin: float = 0.05
@@ -148,31 +158,73 @@ def footprints(model: mujoco.MjModel, bodies: list[str], world_geoms: tuple[str,
     return discs
 
 
+def _top_down(xy: np.ndarray) -> np.ndarray:
+    """Tool rotation pointing down with the fingers closing across the arm's reach at `xy`."""
+    phi = float(np.arctan2(xy[1], xy[0]))
+    y = np.array([-np.sin(phi), np.cos(phi), 0.0])
+    z = np.array([0.0, 0.0, -1.0])
+    return np.column_stack([np.cross(y, z), y, z])
+
+
+def reach_check(ik, heights: tuple[float, ...] = (0.0, 0.12, 0.22), tol: float = 0.004):
+    """A test `ok(xy, grasp_z)` that the tool reaches, pointing down, `grasp_z` (m, world) plus each of `heights`
+    above (m) over `xy`: the grasp, pre-grasp and carrying poses. `ik` is a :class:`robochar.sim.ik.DiffIK`."""
+    postures = [np.array(p, dtype=float) for p in ((0.0, 0.5, 1.0, 0.0, 0.0, 0.0), (0.0, 0.2, 1.2, 0.0, 1.5, 0.0),
+                                                     (0.0, 0.9, 0.6, 0.0, 0.1, 0.0), (0.0, 0.4, 1.5, 0.0, 1.2, 0.0))]
+
+    def ok(xy: np.ndarray, grasp_z: float) -> bool:
+        R = _top_down(xy)
+        for dz in heights:
+            pos = np.array([xy[0], xy[1], grasp_z + dz])
+            for q0 in postures:
+                q0 = q0.copy()
+                q0[0] = float(np.arctan2(xy[1], xy[0]))
+                sol = ik.solve(q0, pos, R)
+                if sol.pos_error < tol and sol.rot_error < 0.03:
+                    break
+            else:
+                return False
+        return True
+    return ok
+
+
 def choose_places(radii: Mapping[str, float], occupied: list[tuple[float, float, float]], seed: int,
-                  config: PlacementConfig = PlacementConfig()) -> dict[str, np.ndarray]:
+                  config: PlacementConfig = PlacementConfig(), out_of_the_way: frozenset[str] = frozenset(),
+                  reachable=None) -> dict[str, np.ndarray]:
     """A free, reachable place (x, y) for each object of footprint radius `radii[name]`, the largest first.
 
-    Candidates are a grid over the reachable part of the counter, tried in an order drawn from the seed; a place is
-    free when its disc is `margin` clear of every occupied disc (and of the places chosen before it).
+    Candidates are a grid over the reachable part of the counter (the far part for `out_of_the_way` objects), tried
+    in an order drawn from the seed; a place is free when its disc is `margin` clear of every occupied disc (and of
+    the places chosen before it), and taken when ``reachable(name, xy)`` (if given) says the arm can grasp it there.
 
     Raises:
         ValueError: no free place for an object (names it and its size).
     """
-    xs = np.arange(config.x_range[0], config.x_range[1] + 1e-9, config.grid)
-    ys = np.arange(config.y_range[0], config.y_range[1] + 1e-9, config.grid)
-    cand = np.array([(x, y) for x in xs for y in ys])
-    r = np.linalg.norm(cand, axis=1)
-    cand = cand[(r >= config.reach[0]) & (r <= config.reach[1])]
     rng = np.random.default_rng([int(seed), 1013])  # its own stream: the built-in objects' jitter is unchanged
-    cand = cand[rng.permutation(len(cand))]
+
+    def candidates(reach: tuple[float, float], y_range: tuple[float, float]) -> np.ndarray:
+        xs = np.arange(config.x_range[0], config.x_range[1] + 1e-9, config.grid)
+        ys = np.arange(y_range[0], y_range[1] + 1e-9, config.grid)
+        cand = np.array([(x, y) for x in xs for y in ys])
+        r = np.linalg.norm(cand, axis=1)
+        cand = cand[(r >= reach[0]) & (r <= reach[1])]
+        return cand[rng.permutation(len(cand))]
+
+    near, far = candidates(config.reach, config.y_range), candidates(config.fixture_reach, config.y_range_fixture)
     taken = list(occupied) + [(x, y, rad) for x, y, rad in config.keep_clear]
     places = {}
     for name, radius in sorted(radii.items(), key=lambda kv: -kv[1]):  # the largest first: they need the most room
-        for xy in cand:
-            if all(np.hypot(xy[0] - x, xy[1] - y) > radius + rad + config.margin for x, y, rad in taken):
-                places[name] = xy.copy()
-                taken.append((float(xy[0]), float(xy[1]), radius))
-                break
+        for xy in far if name in out_of_the_way else near:
+            x0, x1, y1 = config.work_zone
+            if name in out_of_the_way and xy[0] + radius > x0 and abs(xy[1]) - radius < y1 and xy[0] - radius < x1:
+                continue
+            if not all(np.hypot(xy[0] - x, xy[1] - y) > radius + rad + config.margin for x, y, rad in taken):
+                continue
+            if reachable is not None and not reachable(name, xy):
+                continue
+            places[name] = xy.copy()
+            taken.append((float(xy[0]), float(xy[1]), radius))
+            break
         else:
             raise ValueError(f"no free reachable place on the counter for {name!r} ({2 * radius:.2f} m across) "
                              f"next to the other objects; leave some out of scene_objects or make it smaller")
