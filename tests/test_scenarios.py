@@ -141,3 +141,75 @@ def test_keywords_are_word_bounded_with_wildcards():
     assert find_keywords("She is stressed and overwhelmed", ["stress*", "overwhelm*", "calm"]) == ["stress*",
                                                                                                   "overwhelm*"]
     assert find_keywords("your favourite tea", ["favo*rite"]) == ["favo*rite"]
+
+
+BIRTHDAY = DATA_DIR / "scenarios" / "birthday.yaml"
+BIRTHDAY_RAW = yaml.safe_load(BIRTHDAY.read_text(encoding="utf-8"))
+
+
+def test_a_story_declares_its_own_objects_and_argument_values():
+    from robochar.objects import StoryObject
+
+    sf = load_scenario_file(BIRTHDAY)
+    assert sf.human.name == "Noah" and sf.ids == ["morning", "party"]
+    cake = sf.objects["birthday_cake"]
+    assert isinstance(cake, StoryObject) and (cake.kind, cake.shape, cake.size) == ("food", "cylinder", [0.09, 0.06])
+    assert sf.argument_values["drink"] == ["cocoa", "lemonade"]
+    space = sf.action_space()
+    scene = sf.all_scene_objects()
+    assert space.allowed_values("drink", scene) == ["cocoa", "lemonade"]  # no teapot or jasmine tea in this kitchen
+    assert space.allowed_values("cup_or_glass", scene) == ["cup", "glass", "mug"]
+    assert "party_tray" in space.allowed_values("placement_target", scene)
+    assert "hamper" in scene and "hamper" not in space.allowed_values("graspable", scene)
+    with pytest.raises(ValueError, match=r"'hamper' cannot be grasped \(0.180 m wide"):
+        space.validate("hand_over", {"object": "hamper"}, scene)
+    # the story's objects exist for this story only
+    from robochar.actions import load_action_space
+
+    assert "birthday_cake" not in load_action_space().objects
+    assert "birthday_cake" not in load_scenario_file(EXAM_WEEK).action_space().objects
+
+
+def test_the_package_holds_no_story_facts_the_exam_week_file_does():
+    from robochar.actions import load_action_space
+
+    builtin = load_action_space().objects
+    assert not [n for n, o in builtin.items() if "Ella" in o["description"]]
+    exam = load_scenario_file(EXAM_WEEK).action_space().objects
+    assert exam["jasmine_tea"]["description"] == "tin of jasmine tea, Ella's favourite"
+    assert exam["jasmine_tea"]["vessel"] == "teapot"  # only the description changes
+
+
+@pytest.mark.parametrize("mutate, detail", [
+    (lambda d: d["objects"]["gift_box"].__setitem__("colur", [1, 0, 0]),
+     "object 'gift_box': field 'colur': unknown field; allowed: kind, graspable, shape, size, colour"),
+    (lambda d: d["objects"]["gift_box"].__setitem__("kind", "toy"), "object 'gift_box': field 'kind':"),
+    (lambda d: d["objects"]["gift_box"].__setitem__("shape", "pyramid"),
+     "object 'gift_box': field 'shape': unknown shape 'pyramid'; allowed: box, cylinder, sphere"),
+    (lambda d: d["objects"]["gift_box"].__setitem__("size", [0.1, 0.07]),
+     "object 'gift_box': field 'size': a box needs size [x, y, z]"),
+    (lambda d: d["objects"]["gift_box"].__setitem__("size", [0.3, 0.25, 0.1]),
+     "object 'gift_box': field 'graspable': the gripper cannot take it: 0.250 m wide at its narrowest"),
+    (lambda d: d["objects"]["gift_box"].__setitem__("mass", 2.5),
+     "object 'gift_box': field 'graspable': the gripper cannot take it: 2.50 kg is heavier than"),
+    (lambda d: d["objects"]["gift_box"].__setitem__("colour", [2, 0, 0]), "object 'gift_box': field 'colour':"),
+    (lambda d: d["objects"]["gift_box"].pop("description"),
+     "object 'gift_box': field 'description': missing required field"),
+    (lambda d: d["objects"]["mug"].__setitem__("size", [0.1, 0.1]), "object 'mug': field 'size': shape 'cup' is"),
+    (lambda d: d["objects"].__setitem__("cup", {"kind": "container"}),
+     "object 'cup' is built in; field(s) ['kind'] cannot be set on it; allowed: description"),
+    (lambda d: d["objects"]["cocoa"].__setitem__("vessel", "hamper"),
+     "object 'cocoa': vessel 'hamper' is not a graspable object"),
+    (lambda d: d["argument_values"].__setitem__("drink", ["gift_box"]),
+     "field 'argument_values': drink[0]: 'gift_box' is not an object with {'kind': 'drink'}"),
+    (lambda d: d["argument_values"].__setitem__("dance_style", ["tango"]),
+     "argument type 'dance_style' cannot be extended; allowed: ['cup_or_glass', 'drink', 'placement_target'"),
+    (lambda d: d["scene_objects"].append("spoon"), "field 'scene_objects': unknown object 'spoon'"),
+])
+def test_bad_story_objects_name_file_object_and_field(tmp_path, mutate, detail):
+    data = copy.deepcopy(BIRTHDAY_RAW)
+    mutate(data)
+    path = write(tmp_path, data)
+    with pytest.raises(ScenarioFileError) as err:
+        load_scenario_file(path)
+    assert str(path) in str(err.value) and detail in str(err.value), str(err.value)

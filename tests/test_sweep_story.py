@@ -1,0 +1,34 @@
+"""The sweep on a story of a user's own (data/scenarios/birthday.yaml) finishes with that story's figures: the figure
+notebooks get the scenario from the sweep (one robot, scripted calls replayed through papermill, arm off)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from test_experiments import fake_run
+
+from robochar import DATA_DIR
+from robochar.experiments import SweepConfig, run_sweep
+
+BIRTHDAY = str(DATA_DIR / "scenarios" / "birthday.yaml")
+
+
+@pytest.mark.notebook
+@pytest.mark.slow
+def test_sweep_on_a_users_story_ends_with_its_figures(tmp_path):
+    recorded = tmp_path / "recorded"
+    fake_run(recorded, robot="adam", scenario_file=BIRTHDAY, scenarios=[])
+    out = tmp_path / "figures"
+    cfg = SweepConfig(robots=["adam"], backends=["replay"], recorded_backend="scripted", replay_log_dir=str(recorded),
+                      scenario_file=BIRTHDAY, arm=False, runs_dir=str(tmp_path / "runs"), figures=True,
+                      out_dir=str(out), progress=False)
+    result = run_sweep(cfg)
+    assert result["failed"] == {} and result["done"] == ["birthday-adam-none-replay-s0"]
+    assert len(result["figures"]) == 5
+    manifest = json.loads((out / "manifest.json").read_text())
+    runs = {r for entry in (manifest.values() if isinstance(manifest, dict) else manifest)
+            for r in (entry.get("runs", []) if isinstance(entry, dict) else [])}
+    assert runs and all(r.startswith("birthday-") for r in runs), manifest
+    pngs = sorted(p.name for p in out.glob("*.png"))
+    assert pngs and any("morning" in p or "party" in p for p in pngs), pngs
