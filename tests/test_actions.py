@@ -33,7 +33,8 @@ def test_requirements_restrict_available_actions(space):
     assert "speak_only" in bare and "offer_flower" not in bare and "brew_drink" not in bare
     assert "hand_over" in bare                 # cup is graspable
     assert "hand_over" not in space.available(["door"])   # nothing graspable
-    assert space.allowed_values("drink", ["jasmine_tea"]) == ["jasmine_tea"]
+    assert space.allowed_values("drink", ["jasmine_tea", "teapot"]) == ["jasmine_tea"]
+    assert space.allowed_values("drink", ["jasmine_tea"]) == []  # it is brewed in the teapot, which is not there
     assert space.allowed_values("dance_style", []) == ["sway_and_twirl", "victory_twirl", "happy_wiggle"]
 
 

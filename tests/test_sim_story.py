@@ -106,13 +106,13 @@ def test_each_story_object_is_grasped_handed_over_and_seen(arm, name):
     hand = arm.data.site_xpos[arm.model.site("handover").id]
     assert np.linalg.norm(res.object_poses[name][:3] - hand) < 0.12  # the person's hand holds it
     at = next(w.index for w in res.waypoints if w.label == f"hand over {name}")
-    view = CameraView(lookat=tuple(res.ee_positions[at]), distance=1.0, azimuth=180.0, elevation=-20.0)
+    view = CameraView(lookat=tuple(res.ee_positions[at]), distance=0.8, azimuth=90.0, elevation=-15.0)
     n, mean = _object_pixels(arm, res.qpos[at], name, view)
     assert n > 150, f"{name} covers only {n} pixels"
     colour = np.array(NEW[name].colour[:3]) if NEW[name].colour else None
     if colour is not None:  # shaded, but the object's own colour: same brightest channel, close in direction
         cos = float(mean @ colour / (np.linalg.norm(mean) * np.linalg.norm(colour)))
-        assert cos > 0.9, (name, mean, colour)
+        assert cos > 0.97 and np.argmax(mean) == np.argmax(colour), (name, mean, colour)  # grey scores < 0.95 here
 
 
 PLACE_CASES = [
