@@ -93,6 +93,7 @@ def add_primitive(spec: mujoco.MjSpec, name: str, obj: StoryObject, pos: np.ndar
     body = spec.worldbody.add_body(name=name, pos=[float(pos[0]), float(pos[1]), COUNTER_Z],
                                    quat=[np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
     body.add_freejoint(name=name)
+    body.sleep = mujoco.mjtSleepPolicy.mjSLEEP_NEVER  # island sleeping can freeze a light object let go mid-tip
     if obj.shape == "box":
         size, centre = [wide / 2, narrow / 2, height / 2], height / 2
     elif obj.shape == "cylinder":
@@ -117,6 +118,7 @@ def add_builtin_copy(spec: mujoco.MjSpec, name: str, obj: StoryObject, pos: np.n
     body = spec.worldbody.add_body(name=name, pos=[float(pos[0]), float(pos[1]), COUNTER_Z],
                                    quat=[np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
     body.add_freejoint(name=name)
+    body.sleep = mujoco.mjtSleepPolicy.mjSLEEP_NEVER  # island sleeping can freeze a light object let go mid-tip
     for i, g in enumerate(src.find_all(mujoco.mjtObj.mjOBJ_GEOM)):
         geom = body.add_geom(name=f"{name}_geom{i}", type=g.type, size=list(g.size), pos=list(g.pos),
                              quat=list(g.quat), fromto=list(g.fromto), rgba=list(g.rgba))
