@@ -27,8 +27,9 @@ def test_sweep_on_a_users_story_ends_with_its_figures(tmp_path):
     assert result["failed"] == {} and result["done"] == ["birthday-adam-none-replay-s0"]
     assert len(result["figures"]) == 5
     manifest = json.loads((out / "manifest.json").read_text())
-    runs = {r for entry in (manifest.values() if isinstance(manifest, dict) else manifest)
-            for r in (entry.get("runs", []) if isinstance(entry, dict) else [])}
-    assert runs and all(r.startswith("birthday-") for r in runs), manifest
-    pngs = sorted(p.name for p in out.glob("*.png"))
-    assert pngs and any("morning" in p or "party" in p for p in pngs), pngs
+    assert len(manifest) >= 5, sorted(manifest)  # every figure notebook recorded its figure(s)
+    runs = {r["run_id"] for entry in manifest.values() for r in entry["runs"]}
+    assert runs == {"birthday-adam-none-replay-s0"}, manifest  # made from this story's run only
+    files = {f for entry in manifest.values() for f in entry["files"]}
+    assert files and all((out / f).stat().st_size > 1000 for f in files)
+    assert any("morning" in f or "party" in f for f in files), sorted(files)  # the story's own scenario panels
