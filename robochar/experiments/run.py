@@ -248,7 +248,6 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
                 "judge": asdict(JudgeConfig()), "git": git, "versions": rf.package_versions(), "started_at": started}
     resolved.pop("scripted_replies")
 
-    from robochar.actions import load_action_space
     from robochar.character import Character, CharacterConfig
 
     llm = _make_llm(cfg, run_dir, chat)
@@ -264,8 +263,8 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
             store.load_seed(seed_path)
     char_cfg = CharacterConfig(memory="no_memory" not in ablation, emotion="no_emotion" not in ablation,
                                personality="no_personality" not in ablation)
-    character = Character(profile, llm, memory=store, config=char_cfg, action_space=load_action_space(),
-                          seed=cfg.seed)
+    character = Character(profile, llm, memory=store, config=char_cfg, action_space=sfile.action_space(),
+                          seed=cfg.seed)  # the action space with the story's own objects and argument values
     embedder = None
     if cfg.judge_embeddings:
         from robochar.embeddings import get_embedder
@@ -276,9 +275,7 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
     judge_config = JudgeConfig()
     arm = None
     if cfg.arm:
-        from robochar.sim import KitchenArm
-
-        arm = KitchenArm(seed=cfg.seed)
+        arm = sfile.make_arm(seed=cfg.seed)  # the built-in kitchen plus the story's objects
 
     rows: list[dict[str, Any]] = []
     reflections: list[dict[str, Any]] = []
