@@ -95,7 +95,8 @@ def test_two_turns_show_perception_memories_mood_and_provenance(tmp_path):
 
 def test_ablations_and_bad_settings(tmp_path):
     s = session(tmp_path, ablation="no_memory+no_emotion",
-                scripted_replies=[json.dumps({"literal_meaning": "The exam went well.", "relevance_to_goals": "low",
+                scripted_replies=[json.dumps({"literal_meaning": "The exam went well.",
+                                              "intended_meaning": "The exam went well.", "relevance_to_goals": "low",
                                               "relevance_to_human": "high", "goal_congruence": "positive",
                                               "certainty": "medium", "agency": "circumstance",
                                               "coping_potential": "medium", "controllability": "low",
