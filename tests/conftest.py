@@ -7,3 +7,16 @@ os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # llama.cpp's OpenMP threads spin by default, which starves the other core; must be set before llama_cpp is imported.
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
+import pytest
+
+#: pytest-timeout limit (seconds) for tests marked embedded, notebook or slow; the rest get pyproject's --timeout.
+SLOW_TEST_TIMEOUT_S = 1800
+_SLOW_MARKERS = ("embedded", "notebook", "slow")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Give the embedded-model, notebook and slow tests the generous limit (unless a test sets its own)."""
+    for item in items:
+        if item.get_closest_marker("timeout") is None and any(item.get_closest_marker(m) for m in _SLOW_MARKERS):
+            item.add_marker(pytest.mark.timeout(SLOW_TEST_TIMEOUT_S))

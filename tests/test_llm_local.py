@@ -67,3 +67,54 @@ def test_with_structured_output_on_the_embedded_model():
     assert result["parsing_error"] is None and isinstance(result["parsed"], Answer)
     assert result["raw"].response_metadata["finish_reason"] == "stop"
     assert result["raw"].usage_metadata["output_tokens"] > 0
+
+
+from langchain_tests.integration_tests import ChatModelIntegrationTests  # noqa: E402
+
+
+class TestChatLlamaCppLocalIntegration(ChatModelIntegrationTests):
+    """LangChain's standard integration tests, offline on the embedded SmolLM2-135M (real decoding, no server).
+
+    Features the local model does not have are declared absent, so their tests skip with LangChain's own reason:
+    tool calling (llama.cpp's tool-call chat formats are not wired into this chat model), image/audio/PDF/video
+    inputs (a text-only model), Anthropic-style content blocks.
+    """
+
+    pytestmark = [pytest.mark.embedded, pytest.mark.slow]
+
+    @property
+    def chat_model_class(self) -> type[ChatLlamaCppLocal]:
+        return ChatLlamaCppLocal
+
+    @property
+    def chat_model_params(self) -> dict:
+        # greedy decoding; a 2048-token context bounds every free-text reply
+        return {"seed": 0, "temperature": 0.0, "n_ctx": 2048}
+
+    @property
+    def has_tool_calling(self) -> bool:
+        return False
+
+    @property
+    def has_tool_choice(self) -> bool:
+        return False
+
+    @property
+    def has_structured_output(self) -> bool:
+        return True
+
+    @property
+    def supports_json_mode(self) -> bool:
+        return True
+
+    @property
+    def returns_usage_metadata(self) -> bool:
+        return True
+
+    @property
+    def supports_image_inputs(self) -> bool:
+        return False
+
+    @property
+    def supports_anthropic_inputs(self) -> bool:
+        return False

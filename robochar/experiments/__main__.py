@@ -46,6 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record-to", default=None, metavar="DIR",
                    help="after the sweep, copy each finished run's call log, trace, config and metrics to DIR/<run id>/ "
                         "(e.g. data/recorded) so --backends replay reproduces it")
+    p.add_argument("--execution-timeout", type=float, default=SweepConfig.execution_timeout_s, metavar="SECONDS",
+                   help="papermill's per-cell limit for every notebook; 0: none (default %(default)s)")
     p.add_argument("--dry-run", action="store_true", help="print the plan and exit")
     return p
 
@@ -56,7 +58,8 @@ def main(argv: list[str] | None = None) -> int:
                       model=args.model, base_url=args.base_url, scenario_file=args.scenario_file,
                       scenarios=args.scenarios, arm=not args.no_arm, runs_dir=args.runs_dir,
                       replay_log_dir=args.replay_log_dir, workers=args.workers, dask_address=args.dask,
-                      kernel=args.kernel, figures=not args.no_figures, out_dir=args.out_dir, force=args.force)
+                      kernel=args.kernel, figures=not args.no_figures, out_dir=args.out_dir, force=args.force,
+                      execution_timeout_s=args.execution_timeout or None)
     if args.dry_run:
         todo, skip = plan(cfg)
         for rc in grid(cfg):

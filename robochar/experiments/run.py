@@ -236,7 +236,7 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
 
     llm = _make_llm(cfg, run_dir, chat)
     resolved["llm"] = {"backend": llm.backend, "model": llm.model, "injected": chat is not None}
-    rf.write_json(run_dir / rf.CONFIG_FILE, resolved)
+    rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved))
     store = None
     if "no_memory" not in ablation:
         from robochar.memory import MemoryStore

@@ -12,11 +12,17 @@ Layout (docs/experiments.md)::
         memory/            the robot's chromadb store (absent when memory is ablated)
         metrics.json       per-scenario and summary metrics
         DONE               written last: the run finished (the sweep skips finished runs and redoes the others)
+        error.txt          a run that failed: the error (no DONE; the sweep redoes it)
+
+    runs/summary.csv       one row per finished run x scenario: config columns, then every metric (the sweep writes
+                           it; :func:`load_summary` reads it, or builds it from the run folders when absent)
 """
 
 from __future__ import annotations
 
+import csv
 import json
+import os
 import platform
 import shutil
 import subprocess
@@ -32,6 +38,11 @@ TRACE_FILE = "trace.jsonl"
 METRICS_FILE = "metrics.json"
 CALLS_FILE = "llm_calls.jsonl"
 REFLECTIONS_FILE = "reflections.jsonl"
+ERROR_FILE = "error.txt"
+SUMMARY_FILE = "summary.csv"
+#: Config columns of ``summary.csv``, first, in this order (then ``scenario_id`` and the metric columns).
+SUMMARY_CONFIG_COLUMNS = ("run_id", "robot", "ablation", "backend", "model", "seed", "scenario_file", "arm",
+                          "git_sha")
 #: Keys whose values are wall-clock measurements; :func:`canonical` drops them to compare runs.
 WALL_CLOCK_KEYS = frozenset({"turn_seconds", "latency_s", "seconds", "llm_seconds", "elapsed_s", "wall_seconds",
                              "finished_at", "started_at", "timing"})
@@ -88,6 +99,69 @@ def clear_run_dir(run_dir: Path) -> None:
     run_dir.mkdir(parents=True)
 
 
+def mark_broken(run_dir: Path, error: str) -> Path:
+    """Record why a run failed (``error.txt``) and make sure it reads as unfinished (no ``DONE``).
+
+    Nothing else in the folder is removed: the trace and call log up to the failure stay for inspection; the sweep
+    clears and redoes the folder on its next pass.
+
+    Returns:
+        The error file.
+    """
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / DONE_MARKER).unlink(missing_ok=True)
+    path = run_dir / ERROR_FILE
+    path.write_text(error.rstrip() + "\n", encoding="utf-8")
+    return path
+
+
+def portable_path(path: str | os.PathLike | None, root: Path | None = None) -> str | None:
+    """A path as it should be written into a committed or shared file: never a machine's absolute path.
+
+    A path inside the data folder becomes ``data/<rest>``, one inside ``root`` (default: the checkout or package
+    root) becomes relative to it; any other absolute path keeps only its last two parts (``<parent>/<name>``), which
+    names it without the machine's folders. Relative paths are returned as given.
+
+    Args:
+        path: The path (``None`` passes through).
+        root: The folder relative paths are taken from (default :data:`robochar.PROJECT_ROOT`).
+
+    Returns:
+        A POSIX-style relative path, or ``None``.
+    """
+    if path is None:
+        return None
+    from robochar import DATA_DIR
+
+    p = Path(path)
+    if not p.is_absolute():
+        return p.as_posix()
+    p = p.resolve()
+    for base, prefix in ((Path(DATA_DIR).resolve(), Path("data")), ((root or PROJECT_ROOT).resolve(), Path())):
+        try:
+            return (prefix / p.relative_to(base)).as_posix()
+        except ValueError:
+            continue
+    return Path(*p.parts[-2:]).as_posix()
+
+
+def portable_config(config: dict[str, Any], keys: tuple[str, ...] = ("scenario_file", "run_dir", "runs_dir",
+                                                                      "replay_log", "model")) -> dict[str, Any]:
+    """``config`` with the path values under ``keys`` made portable (:func:`portable_path`); other keys untouched.
+
+    ``model`` is only rewritten when it is an existing file (a GGUF path), not a model name.
+    """
+    out = dict(config)
+    for key in keys:
+        value = out.get(key)
+        if not isinstance(value, (str, os.PathLike)) or not value:
+            continue
+        if key == "model" and not Path(value).is_file():
+            continue
+        out[key] = portable_path(value)
+    return out
+
+
 def write_json(path: Path, data: Any) -> None:
     """Write JSON atomically (temp file, then rename)."""
     tmp = path.with_suffix(path.suffix + ".tmp")
@@ -139,3 +213,75 @@ def find_runs(runs_dir: str | Path) -> list[dict[str, Any]]:
     if not runs_dir.is_dir():
         return []
     return [load_run(d) for d in sorted(runs_dir.iterdir()) if d.is_dir() and is_finished(d)]
+
+
+def summary_rows(runs_dir: str | Path) -> list[dict[str, Any]]:
+    """One dict per finished run x scenario: the config columns, ``scenario_id``, then every scenario metric.
+
+    Metric values that are dicts (e.g. a confidence interval) are flattened to ``<metric>.<key>`` columns; lists are
+    written as JSON text.
+    """
+    rows = []
+    for run in find_runs(runs_dir):
+        cfg, metrics = run["config"], run["metrics"]
+        base = {"run_id": cfg.get("run_id", run["dir"].name), "robot": cfg.get("robot"),
+                "ablation": cfg.get("ablation"), "backend": cfg.get("backend"), "model": cfg.get("model"),
+                "seed": cfg.get("seed"), "scenario_file": Path(str(cfg.get("scenario_file") or "")).stem or None,
+                "arm": cfg.get("arm"), "git_sha": (cfg.get("git") or {}).get("sha")}
+        for scenario_id, values in (metrics.get("scenarios") or {}).items():
+            row = {**base, "scenario_id": scenario_id}
+            row.update(_flatten(values or {}))
+            rows.append(row)
+    return rows
+
+
+def _flatten(values: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in values.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            out.update(_flatten(value, prefix=name + "."))
+        elif isinstance(value, (list, tuple)):
+            out[name] = json.dumps(value, ensure_ascii=False, default=str)
+        else:
+            out[name] = value
+    return out
+
+
+def write_summary(runs_dir: str | Path) -> Path:
+    """Write ``<runs_dir>/summary.csv`` from the finished runs (see :func:`summary_rows`); returns its path.
+
+    Columns: :data:`SUMMARY_CONFIG_COLUMNS`, ``scenario_id``, then the metric columns in first-seen order. An empty
+    sweep writes the header only.
+    """
+    runs_dir = Path(runs_dir)
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    rows = summary_rows(runs_dir)
+    columns = list(SUMMARY_CONFIG_COLUMNS) + ["scenario_id"]
+    for row in rows:
+        columns.extend(k for k in row if k not in columns)
+    path = runs_dir / SUMMARY_FILE
+    tmp = path.with_suffix(".csv.tmp")
+    with tmp.open("w", newline="", encoding="utf-8") as fh:
+        writer = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    tmp.replace(path)
+    return path
+
+
+def load_summary(runs_dir: str | Path) -> Any:
+    """The results table of a sweep as a ``pandas.DataFrame`` (one row per run x scenario).
+
+    Reads ``<runs_dir>/summary.csv``; when it is missing or older than a finished run's ``DONE`` marker, it is
+    (re)written from the run folders first, so the table always matches the folders.
+    """
+    import pandas as pd
+
+    runs_dir = Path(runs_dir)
+    path = runs_dir / SUMMARY_FILE
+    newest = max((d.joinpath(DONE_MARKER).stat().st_mtime for d in runs_dir.iterdir()
+                  if d.is_dir() and is_finished(d)), default=0.0) if runs_dir.is_dir() else 0.0
+    if not path.is_file() or path.stat().st_mtime < newest:
+        write_summary(runs_dir)
+    return pd.read_csv(path, dtype={"run_id": str, "scenario_id": str, "model": str, "git_sha": str})

@@ -32,6 +32,9 @@ FIGURE_NOTEBOOKS = ("notebooks/10_fig_table1.ipynb", "notebooks/11_fig_scenarios
                     "notebooks/14_fig_actions.ipynb")
 KERNEL = "robochar"
 EXECUTED_DIR = "_notebooks"
+#: Default papermill per-cell limit, seconds: a one-run notebook cell plays every scenario of a run, ~10 min on the
+#: embedded model on 2 shared cores; four times that is a stuck run.
+DEFAULT_EXECUTION_TIMEOUT_S = 2400.0
 
 
 @dataclass
@@ -59,6 +62,8 @@ class SweepConfig:
         out_dir: Where the figure notebooks save figures.
         force: Redo finished runs too.
         progress: Show a tqdm progress bar.
+        execution_timeout_s: papermill's per-cell execution limit, seconds, for every notebook of the sweep (a hung
+            LLM call or kernel fails that run instead of blocking the sweep); ``None``: no limit.
     """
 
     robots: list[str] | None = None
@@ -80,6 +85,7 @@ class SweepConfig:
     out_dir: str = "figures"
     force: bool = False
     progress: bool = True
+    execution_timeout_s: float | None = DEFAULT_EXECUTION_TIMEOUT_S
 
 
 def grid(cfg: SweepConfig) -> list[RunConfig]:
@@ -113,13 +119,22 @@ def notebook_parameters(rc: RunConfig) -> dict[str, Any]:
             "replay_log": rc.replay_log or "", "recorded_backend": rc.recorded_backend}
 
 
-def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], kernel: str = KERNEL) -> str:
-    """Run one notebook with papermill from the project root (a top-level function, so executors can ship it)."""
+def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], kernel: str = KERNEL,
+                     execution_timeout_s: float | None = None) -> str:
+    """Run one notebook with papermill from the project root (a top-level function, so executors can ship it).
+
+    Args:
+        execution_timeout_s: papermill's ``execution_timeout`` (seconds per cell; ``None``: no limit).
+    """
     import papermill
 
     Path(output).parent.mkdir(parents=True, exist_ok=True)
+    timeout = None if execution_timeout_s is None else max(1, int(round(execution_timeout_s)))
+    # cwd: the checkout root; in an installed wheel PROJECT_ROOT is the package folder, whose modules (trace.py, ...)
+    # would shadow others on the kernel's path, so the caller's folder is used (every parameter path is absolute)
+    cwd = PROJECT_ROOT if (PROJECT_ROOT / "pyproject.toml").is_file() else Path.cwd()
     papermill.execute_notebook(str(resolve_path(notebook)), output, parameters=parameters, kernel_name=kernel,
-                               cwd=str(PROJECT_ROOT), progress_bar=False, log_output=False)
+                               cwd=str(cwd), progress_bar=False, log_output=False, execution_timeout=timeout)
     return output
 
 
@@ -139,14 +154,16 @@ def _outcomes(cfg: SweepConfig, todo: list[RunConfig], executed: Path) -> Iterat
     if cfg.workers <= 1 and not cfg.dask_address:
         for rc, out in jobs:
             try:
-                execute_notebook(INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel)
+                execute_notebook(INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel,
+                                 cfg.execution_timeout_s)
                 yield rc, None
             except Exception as exc:  # noqa: BLE001 - reported per run, the sweep goes on
                 yield rc, exc
         return
     executor, client = _executor(cfg)
     try:
-        futures = {executor.submit(execute_notebook, INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel): rc
+        futures = {executor.submit(execute_notebook, INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel,
+                                   cfg.execution_timeout_s): rc
                    for rc, out in jobs}
         for fut in as_completed(futures):
             yield futures[fut], fut.exception()
@@ -192,7 +209,8 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
     """Run the grid (skipping finished runs), then the figure notebooks.
 
     Returns:
-        ``{"done": [run ids], "skipped": [...], "failed": {run id: error}, "figures": [...], "seconds": float}``.
+        ``{"done": [run ids], "skipped": [...], "failed": {run id: error}, "summary": <runs_dir>/summary.csv,
+        "figures": [...], "seconds": float}``. A failed run's folder gets ``error.txt`` and no ``DONE``.
     """
     t0 = time.perf_counter()
     todo, skip = plan(cfg)
@@ -211,6 +229,8 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
         else:
             failed[run_id] = ("".join(traceback.format_exception_only(type(exc), exc)).strip() if exc else
                               "notebook finished without a finished run folder")
+            rf.mark_broken(Path(rc.run_dir), failed[run_id])
+    summary = rf.write_summary(runs_dir)
     figures = []
     if cfg.figures:
         for nb in FIGURE_NOTEBOOKS:
@@ -219,4 +239,4 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
                              cfg.kernel)
             figures.append(out)
     return {"done": sorted(done), "skipped": sorted(Path(r.run_dir).name for r in skip), "failed": failed,
-            "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}
+            "summary": str(summary), "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}

@@ -30,6 +30,8 @@ class CallRecord:
         completion_tokens: Completion tokens reported by the backend (0 if unknown).
         latency_s: Wall-clock seconds of the request.
         finish_reason: The backend's finish reason (``"stop"``, ``"length"``, ...), if reported.
+        structured_output: How a server backend carried the schema (``json_schema``, ``json_mode``,
+            ``function_calling``); ``None`` for in-process backends.
     """
 
     stage: str
@@ -46,6 +48,7 @@ class CallRecord:
     completion_tokens: int = 0
     latency_s: float = 0.0
     finish_reason: str | None = None
+    structured_output: str | None = None
 
     @property
     def ok(self) -> bool:

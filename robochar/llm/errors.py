@@ -45,3 +45,40 @@ class ReplayMissError(LookupError):
 
 class ScriptExhaustedError(RuntimeError):
     """The scripted backend was asked for more replies than it was given."""
+
+
+class LLMBackendError(RuntimeError):
+    """The chat model's server could not answer: unreachable, connection dropped, HTTP error, timeout.
+
+    Raised by :class:`~robochar.llm.StructuredLLM` in place of the client library's own exception (kept as
+    ``__cause__``), after the backend's transport retries. Unlike :class:`LLMOutputError` the pipeline never
+    degrades around it: the run stops, its folder stays without ``DONE`` and the sweep redoes it.
+
+    Attributes:
+        stage: The stage that asked.
+        backend: ``openai``, ``ollama``, ...
+        base_url: The server address (``None``: the backend's default).
+        reason: The underlying error, one line.
+    """
+
+    def __init__(self, stage: str, backend: str, base_url: str | None, reason: str) -> None:
+        self.stage = stage
+        self.backend = backend
+        self.base_url = base_url
+        self.reason = reason
+        where = base_url or "its default address"
+        super().__init__(f"stage {stage!r}: the {backend} server at {where} did not answer: {reason}")
+
+
+class LLMTimeoutError(LLMBackendError):
+    """A server call took longer than the configured limit (``LLMSettings.timeout_s``).
+
+    Attributes:
+        timeout_s: The limit, seconds (``None`` if unknown).
+    """
+
+    def __init__(self, stage: str, backend: str, base_url: str | None, reason: str,
+                 timeout_s: float | None = None) -> None:
+        self.timeout_s = timeout_s
+        limit = f" (limit {timeout_s:g} s)" if timeout_s is not None else ""
+        super().__init__(stage, backend, base_url, f"timed out{limit}: {reason}")

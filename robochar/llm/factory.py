@@ -9,6 +9,10 @@ Spec strings are ``backend[:model]``:
 ``scripted``           canned replies in order (tests), ``replies=[...]``
 ``replay:<log.jsonl>`` answers from a recorded call log (or ``log_path=``)
 =====================  ================================================================================
+
+Server backends are bounded: ``timeout_s`` per request and ``max_retries`` transport retries on both, and the
+structured-output method is the setting ``structured_output`` (env ``ROBOCHAR_LLM_STRUCTURED_OUTPUT``; see
+:mod:`robochar.llm.servers`).
 """
 
 from __future__ import annotations
@@ -19,11 +23,13 @@ from typing import Any
 
 from langchain_core.language_models.chat_models import BaseChatModel
 
-__all__ = ["BACKENDS", "DEFAULT_MODELS", "ENV_BASE_URL", "ENV_SPEC", "LLMSettings", "make_chat_model"]
+__all__ = ["BACKENDS", "DEFAULT_MODELS", "ENV_BASE_URL", "ENV_SPEC", "ENV_STRUCTURED_OUTPUT", "LLMSettings",
+           "make_chat_model"]
 
 BACKENDS = ("local", "openai", "ollama", "scripted", "replay")
 ENV_SPEC = "ROBOCHAR_LLM"
 ENV_BASE_URL = "ROBOCHAR_LLM_BASE_URL"
+ENV_STRUCTURED_OUTPUT = "ROBOCHAR_LLM_STRUCTURED_OUTPUT"
 #: Model used when a spec names only the backend.
 DEFAULT_MODELS = {"openai": "gpt-4o-mini", "ollama": "llama3.1"}
 #: API key sent to an OpenAI-compatible server given by base_url when OPENAI_API_KEY is unset (local servers ignore it).
@@ -42,9 +48,12 @@ class LLMSettings:
         seed: Sampling seed (local, openai and ollama pass it on).
         n_ctx: Context window of the local model, tokens.
         n_threads: CPU threads of the local model.
-        timeout_s: Request timeout of server backends, seconds.
+        timeout_s: Request timeout of server backends, seconds (each attempt; a call takes at most about
+            ``timeout_s * (max_retries + 1)`` plus backoff).
         max_retries: Transport retries of server backends (not output repairs).
         max_repairs: Output repair attempts of :class:`~robochar.llm.StructuredLLM`.
+        structured_output: How server backends carry the schema: ``auto``, ``json_schema``, ``json_mode`` or
+            ``function_calling`` (:mod:`robochar.llm.servers`).
     """
 
     backend: str = "local"
@@ -57,10 +66,20 @@ class LLMSettings:
     timeout_s: float = 120.0
     max_retries: int = 2
     max_repairs: int = 2
+    structured_output: str = "auto"
 
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
             raise ValueError(f"backend {self.backend!r} unknown; allowed: {', '.join(BACKENDS)}")
+        from robochar.llm.servers import STRUCTURED_METHODS
+
+        if self.structured_output not in STRUCTURED_METHODS:
+            raise ValueError(f"structured_output {self.structured_output!r} unknown; allowed: "
+                             f"{', '.join(STRUCTURED_METHODS)}")
+        if not self.timeout_s or self.timeout_s <= 0:
+            raise ValueError(f"timeout_s must be > 0 seconds (every server call is bounded), got {self.timeout_s!r}")
+        if self.max_retries < 0:
+            raise ValueError(f"max_retries must be >= 0, got {self.max_retries}")
 
     @classmethod
     def from_spec(cls, spec: str | None = None, **overrides: Any) -> LLMSettings:
@@ -83,6 +102,8 @@ class LLMSettings:
             raise ValueError(f"unknown LLM settings {sorted(unknown)}; allowed: {sorted(names)}")
         values: dict[str, Any] = {"backend": backend, "model": model.strip() or None,
                                   "base_url": os.environ.get(ENV_BASE_URL) or None}
+        if os.environ.get(ENV_STRUCTURED_OUTPUT, "").strip():
+            values["structured_output"] = os.environ[ENV_STRUCTURED_OUTPUT].strip().lower()
         values.update({key: value for key, value in overrides.items() if value is not None})
         return cls(**values)
 
@@ -132,23 +153,26 @@ def make_chat_model(
             kwargs["model_path"] = settings.model
         return ChatLlamaCppLocal(**kwargs)
     if backend == "openai":
-        from langchain_openai import ChatOpenAI
+        from robochar.llm.servers import ChatOpenAICompatible
 
         kwargs = {"model": settings.model or DEFAULT_MODELS["openai"], "temperature": settings.temperature,
-                  "seed": settings.seed, "timeout": settings.timeout_s, "max_retries": settings.max_retries}
+                  "seed": settings.seed, "timeout": settings.timeout_s, "max_retries": settings.max_retries,
+                  "structured_output": settings.structured_output}
         if settings.base_url:
             kwargs["base_url"] = settings.base_url
             if not os.environ.get("OPENAI_API_KEY"):
                 kwargs["api_key"] = PLACEHOLDER_API_KEY
-        return ChatOpenAI(**kwargs)
+        return ChatOpenAICompatible(**kwargs)
     if backend == "ollama":
-        from langchain_ollama import ChatOllama
+        from robochar.llm.servers import ChatOllamaBounded
 
         kwargs = {"model": settings.model or DEFAULT_MODELS["ollama"], "temperature": settings.temperature,
-                  "seed": settings.seed, "num_ctx": settings.n_ctx}
+                  "seed": settings.seed, "num_ctx": settings.n_ctx, "timeout_s": settings.timeout_s,
+                  "max_retries": settings.max_retries, "structured_output": settings.structured_output,
+                  "client_kwargs": {"timeout": settings.timeout_s}}
         if settings.base_url:
             kwargs["base_url"] = settings.base_url
-        return ChatOllama(**kwargs)
+        return ChatOllamaBounded(**kwargs)
     if backend == "scripted":
         from robochar.llm.scripted import ScriptedChatModel
 

@@ -247,9 +247,13 @@ class ChatLlamaCppLocal(BaseChatModel):
                 finish = choice.get("finish_reason")
                 if not text and finish is None:
                     continue
-                completion_tokens += 1 if text else 0
+                completion_tokens += 1 if text else 0  # llama-cpp-python streams one token per text chunk
+                # the final chunk carries the usage (llama.cpp's stream reports none): the context now holds the
+                # prompt and the streamed tokens
+                usage = _usage({"prompt_tokens": max(0, int(llama.n_tokens) - completion_tokens),
+                                "completion_tokens": completion_tokens}) if finish else None
                 chunk = ChatGenerationChunk(message=AIMessageChunk(
-                    content=text,
+                    content=text, usage_metadata=usage,
                     response_metadata={"finish_reason": finish, "model_name": self.model_name} if finish else {},
                 ))
                 if run_manager and text:
@@ -284,7 +288,9 @@ class ChatLlamaCppLocal(BaseChatModel):
         response_format = {"type": "json_object"}
         if method != "json_mode":
             response_format["schema"] = json_schema
-        bound = self.bind(response_format=response_format)
+        # ls_structured_output_format: the schema as callbacks/tracing see it (langchain-core pops it before _generate)
+        bound = self.bind(response_format=response_format, ls_structured_output_format={
+            "kwargs": {"method": method, "strict": strict}, "schema": convert_to_json_schema(schema)})
         parser = PydanticOutputParser(pydantic_object=schema) if is_pydantic else JsonOutputParser()
         if not include_raw:
             return bound | parser

@@ -13,7 +13,7 @@ from langchain_core.messages import AIMessage, BaseMessage, HumanMessage
 from pydantic import BaseModel, ValidationError
 
 from robochar.llm.calllog import CallLog, CallRecord
-from robochar.llm.errors import LLMOutputError
+from robochar.llm.errors import LLMBackendError, LLMOutputError, LLMTimeoutError
 from robochar.llm.hashing import canonical_json, message_pairs, request_hash
 from robochar.prompts import render
 
@@ -23,6 +23,33 @@ T = TypeVar("T", bound=BaseModel)
 _FENCE = re.compile(r"^\s*```(?:json)?\s*(.*?)\s*```\s*$", re.DOTALL)
 _BACKEND_OF_TYPE = {"llamacpp-local": "local", "openai-chat": "openai", "chat-ollama": "ollama",
                     "scripted": "scripted", "replay": "replay"}
+#: Backends that talk to a server: their client errors become :class:`LLMBackendError`.
+SERVER_BACKENDS = ("openai", "ollama")
+#: Top-level modules whose exceptions are transport/server failures.
+_TRANSPORT_MODULES = ("openai", "httpx", "httpcore", "ollama", "urllib3", "requests")
+
+
+def _is_timeout(err: BaseException) -> bool:
+    import httpx
+
+    name = type(err).__name__
+    return isinstance(err, (TimeoutError, httpx.TimeoutException)) or name in ("APITimeoutError", "ReadTimeout")
+
+
+def _is_transport(err: BaseException) -> bool:
+    if isinstance(err, (ConnectionError, TimeoutError)):
+        return True
+    return type(err).__module__.split(".")[0] in _TRANSPORT_MODULES
+
+
+def _server_timeout(chat: BaseChatModel) -> float | None:
+    value = getattr(chat, "request_timeout", None) or getattr(chat, "timeout_s", None)
+    return float(value) if isinstance(value, (int, float)) else None
+
+
+def _server_url(chat: BaseChatModel) -> str | None:
+    url = getattr(chat, "openai_api_base", None) or getattr(chat, "base_url", None)
+    return str(url) if url else None
 
 
 def backend_and_model(chat: BaseChatModel) -> tuple[str, str]:
@@ -63,10 +90,13 @@ class StructuredLLM:
     """Typed calls to a chat model: every stage asks for a pydantic model and gets a validated instance.
 
     On the ``local`` backend decoding is constrained by the schema (and the reply budget sized from it); on
-    OpenAI/Ollama ``with_structured_output(method="json_schema", include_raw=True)`` is used; ``scripted`` and
-    ``replay`` return their recorded text. The reply is validated; a bad reply is re-asked with the errors (template
-    ``llm_repair``) up to ``max_repairs`` times, then :class:`LLMOutputError` is raised. Every request (repairs
-    included) is a :class:`CallRecord` in :attr:`calls` and a line in the call log.
+    OpenAI/Ollama the chat model's ``structured_output`` method carries the schema (JSON schema, JSON mode with the
+    schema, or tool calling; ``auto`` probes the server once, see :mod:`robochar.llm.servers`); ``scripted`` and
+    ``replay`` return their recorded text. The reply text is validated the same way whichever method carried it; a
+    bad reply is re-asked with the errors (template ``llm_repair``) up to ``max_repairs`` times, then
+    :class:`LLMOutputError` is raised. A server that cannot answer (down, dropped, HTTP error, over ``timeout_s``)
+    raises :class:`LLMBackendError` (:class:`LLMTimeoutError`). Every request (repairs included) is a
+    :class:`CallRecord` in :attr:`calls` and a line in the call log.
 
     Args:
         chat: Any LangChain chat model (see :func:`robochar.llm.make_chat_model`).
@@ -82,6 +112,7 @@ class StructuredLLM:
         self.max_repairs = max_repairs
         self.backend, self.model = backend_and_model(chat)
         self.calls: list[CallRecord] = []
+        self._method: str | None = None  # the structured-output method of the last server call
 
     def last_calls(self, n: int) -> list[CallRecord]:
         """The last ``n`` call records (fewer if fewer were made)."""
@@ -104,6 +135,7 @@ class StructuredLLM:
 
         Raises:
             LLMOutputError: Still invalid after ``max_repairs`` repairs (raw text and errors attached).
+            LLMBackendError: A server backend did not answer (``LLMTimeoutError``: over its time limit).
             ReplayMissError: On the replay backend, a request that was not recorded.
         """
         json_schema = schema.model_json_schema()
@@ -122,9 +154,16 @@ class StructuredLLM:
                 record.latency_s = time.perf_counter() - start
                 record.error = f"{type(err).__name__}: {err}"
                 self._record(record)
+                if self.backend in SERVER_BACKENDS and _is_transport(err):
+                    reason = f"{type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''}"
+                    if _is_timeout(err):
+                        raise LLMTimeoutError(stage, self.backend, _server_url(self.chat), reason,
+                                              _server_timeout(self.chat)) from err
+                    raise LLMBackendError(stage, self.backend, _server_url(self.chat), reason) from err
                 raise
             record.latency_s = time.perf_counter() - start
-            raw = reply.content if isinstance(reply.content, str) else canonical_json(reply.content)
+            record.structured_output = self._method
+            raw = _reply_text(reply)
             record.raw = raw
             usage = reply.usage_metadata or {}
             record.prompt_tokens = int(usage.get("input_tokens", 0))
@@ -157,8 +196,21 @@ class StructuredLLM:
             return self.chat.invoke(messages, stage=stage, json_schema=json_schema)
         if self.backend == "scripted":
             return self.chat.invoke(messages)
+        if self.backend in SERVER_BACKENDS:
+            from robochar.llm.servers import invoke_structured
+
+            reply, self._method = invoke_structured(self.chat, self.backend, messages, json_schema,
+                                                    getattr(self.chat, "structured_output", "auto"))
+            return reply
         try:
             runnable = self.chat.with_structured_output(json_schema, method="json_schema", include_raw=True)
         except NotImplementedError:
             return self.chat.invoke(messages)
         return runnable.invoke(messages)["raw"]
+
+
+def _reply_text(reply: AIMessage) -> str:
+    """The reply as text: tool-call arguments as JSON when a tool carried it, else the content."""
+    if getattr(reply, "tool_calls", None):
+        return canonical_json(reply.tool_calls[0].get("args") or {})
+    return reply.content if isinstance(reply.content, str) else canonical_json(reply.content)

@@ -1,10 +1,18 @@
-"""Builds notebooks/01_personality_generation.ipynb (outputs cleared)."""
+"""Builds notebooks/01_personality_generation.ipynb (outputs cleared).
+
+Usage (from anywhere): ``python tools/notebooks/make_01_personality_generation.py [executed.ipynb]``; the notebook
+is written next to this checkout's other notebooks (found from this file's location, no machine path).
+"""
+from pathlib import Path
+
 import nbformat
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
 cells = []
 md = lambda s: cells.append(new_markdown_cell(s.strip()))
 code = lambda s, **kw: cells.append(new_code_cell(s.strip(), **kw))
+#: The notebook this script writes: <checkout>/notebooks/01_personality_generation.ipynb.
+NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "01_personality_generation.ipynb"
 
 md("""
 # 01 · Personality generation
@@ -205,7 +213,7 @@ nb = new_notebook(cells=cells, metadata={
     "kernelspec": {"name": "robochar", "display_name": "robochar (.venv)", "language": "python"},
     "language_info": {"name": "python"},
 })
-nbformat.write(nb, "/work/main/notebooks/01_personality_generation.ipynb")
+nbformat.write(nb, NOTEBOOK)
 print("written")
 
 # Keep the stored output of the NBVAL_CHECK_OUTPUT cell (nbval compares it); every other output stays cleared.
@@ -219,5 +227,5 @@ if len(sys.argv) > 1:
             cell.execution_count = 1  # nbval treats a reference cell without a count as unrun
             for o in cell.outputs:
                 o.pop("execution_count", None)
-    nbformat.write(nb, "/work/main/notebooks/01_personality_generation.ipynb")
+    nbformat.write(nb, NOTEBOOK)
     print("kept check-cell outputs")

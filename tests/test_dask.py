@@ -1,0 +1,65 @@
+"""The sweep on a cluster: a Dask LocalCluster (two worker processes on 127.0.0.1) runs a small sweep through
+``dask_address`` (the CLI's ``--dask``), and its run folders equal those of the same sweep run locally."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from test_experiments import fake_run
+
+from robochar.experiments import SweepConfig, canonical, load_run, run_sweep
+from robochar.experiments.__main__ import main as cli_main
+from robochar.experiments.runfolder import CALLS_FILE, SUMMARY_FILE, load_summary, read_jsonl
+
+ROBOTS = ["adam", "caleb+no_memory"]
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("recorded")
+    for robot, ablation in (("adam", "none"), ("caleb", "no_memory")):
+        fake_run(root, robot=robot, ablation=ablation, scenarios=["I"])
+    return root
+
+
+def _sweep(recorded: Path, runs: Path, **kw) -> SweepConfig:
+    return SweepConfig(robots=ROBOTS, backends=["replay"], recorded_backend="scripted", replay_log_dir=str(recorded),
+                       scenarios=["I"], arm=False, runs_dir=str(runs), figures=False, progress=False, **kw)
+
+
+def _untimed(frame):
+    return frame[[c for c in frame.columns if not c.endswith(("seconds", "_s"))]].sort_values(["run_id", "scenario_id"])
+
+
+@pytest.mark.notebook
+@pytest.mark.slow
+def test_dask_sweep_equals_the_local_sweep(recorded, tmp_path):
+    from distributed import Client, LocalCluster
+
+    local = run_sweep(_sweep(recorded, tmp_path / "local"))
+    assert local["failed"] == {} and len(local["done"]) == 2
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        assert len(cluster.workers) == 2
+        status = cli_main(["--robots", *ROBOTS, "--backends", "replay", "--replay-log-dir", str(recorded),
+                           "--scenarios", "I", "--no-arm", "--runs-dir", str(tmp_path / "dask"), "--no-figures",
+                           "--dask", cluster.scheduler_address])
+        with Client(cluster.scheduler_address) as client:  # the runs were tasks of this cluster's scheduler
+            prefixes = client.run_on_scheduler(lambda dask_scheduler: sorted(dask_scheduler.task_prefixes))
+    assert "execute_notebook" in prefixes, prefixes
+    assert status == 0
+    for run_id in local["done"]:
+        here, there = load_run(tmp_path / "local" / run_id), load_run(tmp_path / "dask" / run_id)
+        assert canonical(there["trace"]) == canonical(here["trace"])
+        assert canonical(there["metrics"]) == canonical(here["metrics"])
+        assert canonical(there["reflections"]) == canonical(here["reflections"])
+        calls_here, calls_there = (read_jsonl(d / run_id / CALLS_FILE) for d in (tmp_path / "local", tmp_path / "dask"))
+        assert [c["request_hash"] for c in calls_there] == [c["request_hash"] for c in calls_here]
+        assert [c["raw"] for c in calls_there] == [c["raw"] for c in calls_here]
+        assert {p.name for p in (tmp_path / "dask" / run_id).iterdir()} == \
+            {p.name for p in (tmp_path / "local" / run_id).iterdir()}
+    assert (tmp_path / "dask" / SUMMARY_FILE).is_file()
+    dask_table, local_table = load_summary(tmp_path / "dask"), load_summary(tmp_path / "local")
+    assert len(dask_table) == 2 and _untimed(dask_table).reset_index(drop=True).equals(
+        _untimed(local_table).reset_index(drop=True))
