@@ -89,6 +89,7 @@ def fake_server(mode: str, work: Path) -> Iterator[tuple[str, Path]]:
     """Run ``tests/fake_llm_server.py MODE``; yields (``http://127.0.0.1:<port>``, the request log file)."""
     port_file = work / f"fake_{mode}.port"
     port_file.unlink(missing_ok=True)
+    port_file.with_suffix(".requests").unlink(missing_ok=True)
     proc = subprocess.Popen([sys.executable, str(HERE / "fake_llm_server.py"), mode, str(port_file)])
     try:
         deadline = time.monotonic() + 30

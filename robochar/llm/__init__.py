@@ -17,7 +17,8 @@ os.environ.setdefault("OMP_WAIT_POLICY", OMP_WAIT_POLICY)
 
 from robochar.llm.budget import BudgetConfig, UnboundedSchemaError, max_json_chars, schema_token_budget
 from robochar.llm.calllog import CallLog, CallRecord, read_call_log
-from robochar.llm.errors import LLMOutputError, ReplayMissError, ScriptExhaustedError
+from robochar.llm.errors import (LLMBackendError, LLMOutputError, LLMTimeoutError, ReplayMissError,
+                                 ScriptExhaustedError)
 from robochar.llm.factory import BACKENDS, LLMSettings, make_chat_model
 from robochar.llm.hashing import request_hash
 from robochar.llm.local import ChatLlamaCppLocal, embedded_model_path, loaded_models
@@ -29,8 +30,10 @@ __all__ = [
     "CallLog",
     "CallRecord",
     "ChatLlamaCppLocal",
+    "LLMBackendError",
     "LLMOutputError",
     "LLMSettings",
+    "LLMTimeoutError",
     "ReplayMissError",
     "ScriptExhaustedError",
     "StructuredLLM",

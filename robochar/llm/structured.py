@@ -26,20 +26,28 @@ _BACKEND_OF_TYPE = {"llamacpp-local": "local", "openai-chat": "openai", "chat-ol
 #: Backends that talk to a server: their client errors become :class:`LLMBackendError`.
 SERVER_BACKENDS = ("openai", "ollama")
 #: Top-level modules whose exceptions are transport/server failures.
-_TRANSPORT_MODULES = ("openai", "httpx", "httpcore", "ollama", "urllib3", "requests")
+_TRANSPORT_MODULES = ("openai", "httpx", "httpcore", "httpx2", "httpcore2", "ollama", "urllib3", "requests")
+
+
+def _causes(err: BaseException) -> list[BaseException]:
+    """``err`` and the exceptions it was raised from (client libraries wrap each other's errors)."""
+    chain: list[BaseException] = []
+    while err is not None and err not in chain:
+        chain.append(err)
+        err = err.__cause__ or err.__context__
+    return chain
 
 
 def _is_timeout(err: BaseException) -> bool:
     import httpx
 
-    name = type(err).__name__
-    return isinstance(err, (TimeoutError, httpx.TimeoutException)) or name in ("APITimeoutError", "ReadTimeout")
+    return any(isinstance(e, (TimeoutError, httpx.TimeoutException)) or "Timeout" in type(e).__name__
+               for e in _causes(err))
 
 
 def _is_transport(err: BaseException) -> bool:
-    if isinstance(err, (ConnectionError, TimeoutError)):
-        return True
-    return type(err).__module__.split(".")[0] in _TRANSPORT_MODULES
+    return any(isinstance(e, (ConnectionError, TimeoutError)) or type(e).__module__.split(".")[0] in _TRANSPORT_MODULES
+               for e in _causes(err))
 
 
 def _server_timeout(chat: BaseChatModel) -> float | None:
@@ -155,7 +163,7 @@ class StructuredLLM:
                 record.error = f"{type(err).__name__}: {err}"
                 self._record(record)
                 if self.backend in SERVER_BACKENDS and _is_transport(err):
-                    reason = f"{type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''}"
+                    reason = f"{type(err).__name__}: {' '.join(str(err).split())[:400]}"
                     if _is_timeout(err):
                         raise LLMTimeoutError(stage, self.backend, _server_url(self.chat), reason,
                                               _server_timeout(self.chat)) from err
