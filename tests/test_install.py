@@ -89,13 +89,16 @@ def test_installed_wheel_runs_a_turn_outside_the_checkout(wheel, tmp_path):
     python = venv / "bin" / "python"
     site = Path(subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                                capture_output=True, text=True, check=True).stdout.strip())
-    (site / "_shared_venv.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "ROBOCHAR_DATA_DIR", "VIRTUAL_ENV")}
     install = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps",
-                              "--no-index", "--quiet", str(wheel)], capture_output=True, text=True, timeout=300)
+                              "--no-index", "--force-reinstall", "--quiet", str(wheel)], env=env, cwd=tmp_path,
+                             capture_output=True, text=True, timeout=300)
     assert install.returncode == 0, install.stderr[-3000:]
+    assert (site / "robochar" / "data" / "action_space.yaml").is_file()
+    # after the install (else pip would see the shared venv's editable robochar as already installed)
+    (site / "_shared_venv.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
     away = tmp_path / "elsewhere"
     away.mkdir()
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "ROBOCHAR_DATA_DIR", "VIRTUAL_ENV")}
     proc = subprocess.run([str(python), "-c", TURN], cwd=away, env=env, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr[-3000:]
     result = json.loads(proc.stdout.strip().splitlines()[-1])
