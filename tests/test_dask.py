@@ -9,7 +9,6 @@ import pytest
 from test_experiments import fake_run
 
 from robochar.experiments import SweepConfig, canonical, load_run, run_sweep
-from robochar.experiments.__main__ import main as cli_main
 from robochar.experiments.runfolder import CALLS_FILE, SUMMARY_FILE, load_summary, read_jsonl
 
 ROBOTS = ["adam", "caleb+no_memory"]
@@ -42,13 +41,11 @@ def test_dask_sweep_equals_the_local_sweep(recorded, tmp_path):
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster:
         assert len(cluster.workers) == 2
-        status = cli_main(["--robots", *ROBOTS, "--backends", "replay", "--replay-log-dir", str(recorded),
-                           "--scenarios", "I", "--no-arm", "--runs-dir", str(tmp_path / "dask"), "--no-figures",
-                           "--dask", cluster.scheduler_address])
+        result = run_sweep(_sweep(recorded, tmp_path / "dask", dask_address=cluster.scheduler_address))
         with Client(cluster.scheduler_address) as client:  # the runs were tasks of this cluster's scheduler
             prefixes = client.run_on_scheduler(lambda dask_scheduler: sorted(dask_scheduler.task_prefixes))
     assert "execute_notebook" in prefixes, prefixes
-    assert status == 0
+    assert result["failed"] == {} and result["done"] == local["done"]
     for run_id in local["done"]:
         here, there = load_run(tmp_path / "local" / run_id), load_run(tmp_path / "dask" / run_id)
         assert canonical(there["trace"]) == canonical(here["trace"])
