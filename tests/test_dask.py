@@ -6,20 +6,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from test_experiments import fake_run
+from test_sweep import recorded  # noqa: F401 - the two recorded one-scenario runs (fixture)
 
 from robochar.experiments import SweepConfig, canonical, load_run, run_sweep
 from robochar.experiments.runfolder import CALLS_FILE, SUMMARY_FILE, load_summary, read_jsonl
 
 ROBOTS = ["adam", "caleb+no_memory"]
-
-
-@pytest.fixture(scope="module")
-def recorded(tmp_path_factory) -> Path:
-    root = tmp_path_factory.mktemp("recorded")
-    for robot, ablation in (("adam", "none"), ("caleb", "no_memory")):
-        fake_run(root, robot=robot, ablation=ablation, scenarios=["I"])
-    return root
 
 
 def _sweep(recorded: Path, runs: Path, **kw) -> SweepConfig:
@@ -49,7 +41,10 @@ def test_dask_sweep_equals_the_local_sweep(recorded, tmp_path):
     for run_id in local["done"]:
         here, there = load_run(tmp_path / "local" / run_id), load_run(tmp_path / "dask" / run_id)
         assert canonical(there["trace"]) == canonical(here["trace"])
-        assert canonical(there["metrics"]) == canonical(here["metrics"])
+        assert canonical(there["metrics"]["scenarios"]) == canonical(here["metrics"]["scenarios"])
+        timing = ("latency", "per_s", "wall", "time")  # summary fields measured on the clock of the worker
+        assert {k: v for k, v in canonical(there["metrics"]["summary"]).items() if not any(t in k for t in timing)} \
+            == {k: v for k, v in canonical(here["metrics"]["summary"]).items() if not any(t in k for t in timing)}
         assert canonical(there["reflections"]) == canonical(here["reflections"])
         calls_here, calls_there = (read_jsonl(d / run_id / CALLS_FILE) for d in (tmp_path / "local", tmp_path / "dask"))
         assert [c["request_hash"] for c in calls_there] == [c["request_hash"] for c in calls_here]
