@@ -42,7 +42,7 @@ def test_dask_sweep_equals_the_local_sweep(recorded, tmp_path):
         here, there = load_run(tmp_path / "local" / run_id), load_run(tmp_path / "dask" / run_id)
         assert canonical(there["trace"]) == canonical(here["trace"])
         assert canonical(there["metrics"]["scenarios"]) == canonical(here["metrics"]["scenarios"])
-        timing = ("latency", "per_s", "wall", "time")  # summary fields measured on the clock of the worker
+        timing = ("latency", "per_s", "wall", "time", "seconds")  # summary fields measured on the clock of the worker
         assert {k: v for k, v in canonical(there["metrics"]["summary"]).items() if not any(t in k for t in timing)} \
             == {k: v for k, v in canonical(here["metrics"]["summary"]).items() if not any(t in k for t in timing)}
         assert canonical(there["reflections"]) == canonical(here["reflections"])
