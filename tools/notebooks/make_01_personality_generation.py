@@ -1,4 +1,8 @@
-"""Builds notebooks/01_personality_generation.ipynb (outputs cleared)."""
+"""Builds notebooks/01_personality_generation.ipynb (outputs cleared).
+
+Usage (from anywhere): ``python tools/notebooks/make_01_personality_generation.py [executed.ipynb]``; the notebook
+is written next to this checkout's other notebooks (found from this file's location, no machine path).
+"""
 from pathlib import Path
 
 import nbformat
@@ -8,6 +12,8 @@ NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "01_personality_g
 cells = []
 md = lambda s: cells.append(new_markdown_cell(s.strip()))
 code = lambda s, **kw: cells.append(new_code_cell(s.strip(), **kw))
+#: The notebook this script writes: <checkout>/notebooks/01_personality_generation.ipynb.
+NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "01_personality_generation.ipynb"
 
 md("""
 # 01 · Personality generation
