@@ -15,7 +15,8 @@ ROBOTS = ["adam", "caleb+no_memory"]
 
 
 def _sweep(recorded: Path, runs: Path, **kw) -> SweepConfig:
-    return SweepConfig(robots=ROBOTS, backends=["replay"], recorded_backend="scripted", replay_log_dir=str(recorded),
+    return SweepConfig(robots=ROBOTS, seeds=[0], backends=["replay"], recorded_backend="scripted",
+                       replay_log_dir=str(recorded),
                        scenarios=["I"], arm=False, runs_dir=str(runs), figures=False, progress=False, **kw)
 
 

@@ -33,8 +33,8 @@ def test_interaction_notebook_on_one_scenario_with_the_embedded_model(tmp_path):
     assert all(c["completion_tokens"] > 0 for c in calls if c["ok"])
     m = run["metrics"]["scenarios"]["II"]
     assert m["llm_calls"] >= 2 and m["human_llm_calls"] >= 1 and m["llm_seconds"] > 0
-    assert m["valence"] == row["human"]["state"]["valence"]
+    assert m["human"]["valence"] == row["human"]["state"]["valence"]
     # The notebook's last cell printed the recorded summary.
     printed = "".join("".join(o.get("text", "")) for c in json.loads(out.read_text())["cells"]
                       for o in c.get("outputs", []))
-    assert '"meaning_read_rate"' in printed
+    assert '"llm_written_share"' in printed

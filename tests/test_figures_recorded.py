@@ -84,10 +84,16 @@ def test_committed_outputs_pass_strict_nbval_on_the_recorded_sweep(tmp_path):
 def test_a_changed_number_in_a_recorded_run_fails_strict_nbval(tmp_path):
     recorded = tmp_path / "recorded"
     shutil.copytree(RECORDED, recorded)
-    metrics_file = recorded / "exam_week-caleb-none-local-s0" / "metrics.json"
-    metrics = json.loads(metrics_file.read_text())
-    metrics["scenarios"]["II"]["valence"] = round(float(metrics["scenarios"]["II"]["valence"]) + 0.25, 6)
-    metrics_file.write_text(json.dumps(metrics, indent=2))
+    run_dir = recorded / "exam_week-caleb-none-local-s0"
+    metrics = json.loads((run_dir / "metrics.json").read_text())
+    human = metrics["scenarios"]["II"]["human"]
+    human["valence"] = round(float(human["valence"]) + 0.25, 6)
+    (run_dir / "metrics.json").write_text(json.dumps(metrics, indent=2))
+    rows = [json.loads(line) for line in (run_dir / "trace.jsonl").read_text().splitlines() if line.strip()]
+    for row in rows:  # the same change where the figures re-read it: Ella's state in the trace
+        if row["scenario_id"] == "II":
+            row["human"]["state"]["valence"] = human["valence"]
+    (run_dir / "trace.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
     nb = [n for n in FIGURE_NOTEBOOKS if "12_fig_affect" in n]
     untouched = strict_nbval(prepare(nb, tmp_path / "same", str(RECORDED)))
     assert untouched.returncode == 0, untouched.stdout[-3000:]

@@ -35,6 +35,7 @@ runs = [r for r in find_runs(resolve_path(runs_dir)) if r["metrics"].get("scenar
 if not runs:
     raise FileNotFoundError(f"no finished runs of {scenario_name!r} under {resolve_path(runs_dir)}; run the sweep first")
 out = resolve_path(out_dir)
+out.mkdir(parents=True, exist_ok=True)
 print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))"""
 
 

@@ -184,13 +184,23 @@ def read_jsonl(path: Path) -> list[dict[str, Any]]:
 
 def canonical(data: Any) -> Any:
     """``data`` without wall-clock values (keys in :data:`WALL_CLOCK_KEYS` or ending in ``seconds``/``_s``), to
-    compare two runs exactly."""
+    compare two runs exactly.
+
+    Floats are rounded to :data:`CANONICAL_DECIMALS` places: retrieval scores are sums whose order can follow the
+    process's string-hash seed, so two identical runs may differ in the 17th digit (never in what is retrieved or
+    said; a different prompt would be a replay miss)."""
     if isinstance(data, dict):
         return {k: canonical(v) for k, v in data.items()
                 if k not in WALL_CLOCK_KEYS and not k.endswith(("seconds", "_s"))}
     if isinstance(data, list):
         return [canonical(v) for v in data]
+    if isinstance(data, float):
+        return round(data, CANONICAL_DECIMALS)
     return data
+
+
+#: Decimal places at which two runs' floats must agree (see :func:`canonical`).
+CANONICAL_DECIMALS = 9
 
 
 def load_run(run_dir: str | Path) -> dict[str, Any]:
