@@ -144,7 +144,7 @@ def test_server_stopped_mid_run_breaks_the_run_and_the_sweep_resumes_it(tmp_path
     assert not (run_dir / DONE_MARKER).exists() and not is_finished(run_dir)
     assert read_jsonl(run_dir / CALLS_FILE)[-1]["ok"] is False  # the failed request is in the log
 
-    sweep = SweepConfig(robots=["caleb+no_memory"], backends=["openai"], model=SERVER_MODEL, scenarios=["I"],
+    sweep = SweepConfig(robots=["caleb+no_memory"], seeds=[0], backends=["openai"], model=SERVER_MODEL, scenarios=["I"],
                         arm=False, runs_dir=str(runs), figures=False, progress=False)
     proc, url2 = start_llama_server(tmp_path)  # the server is back (the run id does not depend on its address)
     try:

@@ -51,7 +51,7 @@ def test_sweep_replays_and_resumes(recorded, tmp_path, capsys):
                       figures=False, progress=False, workers=2)
     first = run_sweep(cfg)
     assert first["failed"] == {} and len(first["done"]) == 2 and first["skipped"] == []
-    summary = Path(first["summary"]).read_text()  # the sweep summary: every metric with its interval and n
+    summary = Path(first["summary_md"]).read_text()  # the sweep summary: every metric with its interval and n
     assert "## Outcome (observable)" in summary and "(n=" in summary and "INTERNAL" in summary
     for run_id in first["done"]:
         replayed = load_run(tmp_path / "runs" / run_id)

@@ -10,6 +10,7 @@ from test_experiments import fake_run
 
 from robochar import DATA_DIR
 from robochar.experiments import SweepConfig, run_sweep
+from robochar.experiments.sweep import FIGURE_NOTEBOOKS
 
 BIRTHDAY = str(DATA_DIR / "scenarios" / "birthday.yaml")
 
@@ -20,12 +21,12 @@ def test_sweep_on_a_users_story_ends_with_its_figures(tmp_path):
     recorded = tmp_path / "recorded"
     fake_run(recorded, robot="adam", scenario_file=BIRTHDAY, scenarios=[])
     out = tmp_path / "figures"
-    cfg = SweepConfig(robots=["adam"], backends=["replay"], recorded_backend="scripted", replay_log_dir=str(recorded),
+    cfg = SweepConfig(robots=["adam"], seeds=[0], backends=["replay"], recorded_backend="scripted", replay_log_dir=str(recorded),
                       scenario_file=BIRTHDAY, arm=False, runs_dir=str(tmp_path / "runs"), figures=True,
                       out_dir=str(out), progress=False)
     result = run_sweep(cfg)
     assert result["failed"] == {} and result["done"] == ["birthday-adam-none-replay-s0"]
-    assert len(result["figures"]) == 5
+    assert len(result["figures"]) == len(FIGURE_NOTEBOOKS)
     manifest = json.loads((out / "manifest.json").read_text())
     assert len(manifest) >= 5, sorted(manifest)  # every figure notebook recorded its figure(s)
     runs = {r["run_id"] for entry in manifest.values() for r in entry["runs"]}
