@@ -114,12 +114,17 @@ def test_recorded_rows_of_the_previous_judge_are_judged_again():
     if not path.is_file():
         pytest.skip("no recorded sweep")
     rows = [json.loads(line) for line in path.read_text().splitlines()]
+    for row in rows:  # as the previous pipeline recorded it: no provenance, no structure-only texts or judgements
+        row["step"].pop("provenance", None), row["step"].pop("structure_only", None)
+        for key in ("judgement", "judgement_structure_only", "human_structure_only"):
+            row.pop(key, None)
     m = compute_run_metrics(rows, sfile=SF)
     assert set(m["scenarios"]) == {"I", "II", "III", "IV"}
     assert all(s["structure_only"] is None for s in m["scenarios"].values())  # not traced then: not available
     assert all(s["internal"]["emotion_read"] is None for s in m["scenarios"].values())  # no emotion stage
     assert m["summary"]["internal"]["emotion_read"]["n"] == 0
     counts = m["summary"]["provenance"]["counts"]["speech"]
-    assert set(counts) <= {"composed", "unknown"} and counts.get("composed", 0) >= 1  # read from the notes
+    noted = sum(any("speech composed from structure" in n for n in row["step"].get("notes", [])) for row in rows)
+    assert set(counts) <= {"composed", "unknown"} and counts.get("composed", 0) == noted  # read from the notes
     with pytest.raises(ValueError, match="structure_only"):
         RobotTurn.from_trace(rows[0]["step"], structure_only=True)
