@@ -68,7 +68,9 @@ def local_chat(args):
     if chat._llm_type != "llamacpp-local":
         return chat
     return chat.model_copy(update={"n_slots": args.slots, "n_batch": args.n_batch, "n_ubatch": args.n_ubatch or
-                                   args.n_batch, "flash_attn": args.flash_attn})
+                                   args.n_batch, "flash_attn": args.flash_attn,
+                                   "grammar_check_first": not args.grammar_everywhere,
+                                   "fill_structure": not args.no_fill})
 
 
 class RateMeter:
@@ -165,6 +167,10 @@ def main() -> None:
     parser.add_argument("--n-batch", type=int, default=512)
     parser.add_argument("--n-ubatch", type=int, default=0, help="default: --n-batch")
     parser.add_argument("--flash-attn", action="store_true")
+    parser.add_argument("--no-fill", action="store_true",
+                        help="decode the whole reply under one grammar instead of filling the schema's values")
+    parser.add_argument("--grammar-everywhere", action="store_true",
+                        help="llama-cpp-python's sampler chain: the grammar over the whole vocabulary at every token")
     parser.add_argument("--rate-tokens", type=int, default=512, help="prompt tokens of each rate measurement")
     parser.add_argument("--grammar-probe", action="store_true", help="measure the grammar against a plain decode")
     parser.add_argument("--json", help="also write the numbers to this file")
@@ -239,7 +245,8 @@ def main() -> None:
     summary = {
         "backend": llm.backend, "model": llm.model, "robots": args.robots, "turns": len(turns),
         "levers": {"slots": args.slots, "n_batch": args.n_batch, "n_ubatch": args.n_ubatch or args.n_batch,
-                   "flash_attn": args.flash_attn},
+                   "flash_attn": args.flash_attn, "grammar_check_first": not args.grammar_everywhere,
+                   "fill_structure": not args.no_fill},
         "model_load_s": load_s, "perception_init_s": perception_init_s,
         "rates_median": rates, "rate_samples": len(meter.samples) if meter else 0,
         "median_turn_llm_s": statistics.median(llm_turns),

@@ -39,7 +39,8 @@ def test_kv_reuse_does_not_change_replies():
     system = SystemMessage("You are a kitchen robot with a calm personality. " * 8)
     first = [system, HumanMessage("Ella says: 'I failed my exam.' Reply in one sentence.")]
     second = [system, HumanMessage("Ella says: 'I passed my exam!' Reply in one sentence.")]
-    chat = make_chat_model("local", seed=3).model_copy(update={"n_slots": 1, "max_tokens": 24})
+    # its own pool (another n_ctx): the single-context setting must not carry over to the other tests' pool
+    chat = make_chat_model("local", seed=3).model_copy(update={"n_slots": 1, "max_tokens": 24, "n_ctx": 2048})
     chat.pool().clear()
     cold = chat.invoke(second).content
     assert chat.call_stats[-1].reused_tokens == 0

@@ -30,10 +30,12 @@ from langchain_core.output_parsers import JsonOutputParser, PydanticOutputParser
 from langchain_core.outputs import ChatGeneration, ChatGenerationChunk, ChatResult
 from langchain_core.runnables import Runnable, RunnableMap, RunnablePassthrough
 from langchain_core.utils.function_calling import convert_to_json_schema
-from pydantic import BaseModel, Field, PrivateAttr
+from pydantic import BaseModel, Field, PrivateAttr, field_validator
 
 from robochar.llm.budget import BudgetConfig, UnboundedSchemaError, schema_token_budget
-from robochar.llm.local_pool import OMP_WAIT_POLICY, CallStats, ContextPool, PoolKey, call_stats
+from robochar.llm.local_pool import OMP_WAIT_POLICY, CallStats, ContextPool, PoolKey, call_stats, prime_prefix
+from robochar.llm.model_files import WEIGHT_CHOICES, resolve_weights
+from robochar.llm.schema_fill import chat_prompt_tokens, fill_schema, fillable
 
 __all__ = ["OMP_WAIT_POLICY", "ChatLlamaCppLocal", "embedded_model_path", "get_llama", "get_pool", "loaded_models"]
 
@@ -68,7 +70,7 @@ def embedded_model_path() -> Path:
 
 
 def get_pool(model_path: str | Path, n_ctx: int, n_threads: int, *, n_batch: int = 512, n_ubatch: int = 512,
-             flash_attn: bool = False, n_slots: int = 4) -> ContextPool:
+             flash_attn: bool = False, n_slots: int = 4, grammar_check_first: bool = True) -> ContextPool:
     """The process-wide :class:`~robochar.llm.local_pool.ContextPool` of a model and context configuration.
 
     Args:
@@ -78,12 +80,13 @@ def get_pool(model_path: str | Path, n_ctx: int, n_threads: int, *, n_batch: int
         n_batch, n_ubatch: Logical and physical prompt batch sizes, tokens.
         flash_attn: llama.cpp flash attention.
         n_slots: Contexts the pool may hold (the first caller's value is kept).
+        grammar_check_first: Grammar checked on the sampled token first (see ``PoolKey``).
 
     Returns:
         The pool (its contexts are loaded on first use).
     """
     key = PoolKey(str(Path(model_path).resolve()), int(n_ctx), int(n_threads), int(n_batch), int(n_ubatch),
-                  bool(flash_attn))
+                  bool(flash_attn), bool(grammar_check_first))
     with _POOLS_LOCK:
         if key not in _POOLS:
             _POOLS[key] = ContextPool(key, n_slots=n_slots)
@@ -148,6 +151,10 @@ class ChatLlamaCppLocal(BaseChatModel):
 
     model_path: str = Field(default_factory=lambda: str(embedded_model_path()))
     """GGUF file (default: the embedded SmolLM2-135M-Instruct)."""
+    weights: str = "auto"
+    """Encoding of the weights loaded: ``"auto"`` (the embedded Q4_1 model re-encoded as Q8_0, nearly lossless and
+    faster on CPU; any other file as it is), ``"as_is"``, ``"q8_0"`` or ``"f16"`` (see
+    :mod:`robochar.llm.model_files`)."""
     n_ctx: int = 4096
     """Context window in tokens (SmolLM2 was trained with 8192)."""
     n_threads: int = 2
@@ -174,10 +181,17 @@ class ChatLlamaCppLocal(BaseChatModel):
     """Physical batch of prompt evaluation, tokens."""
     flash_attn: bool = False
     """llama.cpp flash attention."""
+    fill_structure: bool = True
+    """Replies to an object schema: write the JSON structure and decode only the values, each under its own
+    grammar (:mod:`robochar.llm.schema_fill`); False: decode the whole reply under one grammar."""
+    grammar_check_first: bool = True
+    """Check a schema's grammar on the sampled token first, over the whole vocabulary only when it is rejected
+    (llama.cpp's own server does this); False: llama-cpp-python's chain (grammar over every token, every step)."""
     n_slots: int = 4
     """llama.cpp contexts kept per model, so that each kind of prompt (appraisal, action, ...) keeps its prefix in
     the KV cache between turns; 1: a single shared context."""
     _stats: list[CallStats] = PrivateAttr(default_factory=list)
+    _loaded_path: Path | None = PrivateAttr(default=None)
 
     @property
     def _llm_type(self) -> str:
@@ -188,19 +202,40 @@ class ChatLlamaCppLocal(BaseChatModel):
         """Counters of every non-streamed call of this chat model, in order (see :class:`CallStats`)."""
         return self._stats
 
+    @field_validator("weights")
+    @classmethod
+    def _known_weights(cls, value: str) -> str:
+        if value not in WEIGHT_CHOICES:
+            raise ValueError(f"weights: unknown setting {value!r}; allowed: {', '.join(WEIGHT_CHOICES)}")
+        return value
+
+    def loaded_model_path(self) -> Path:
+        """The GGUF actually loaded: ``model_path`` after the ``weights`` setting (derived once, then cached)."""
+        if self._loaded_path is None:
+            embedded = False
+            try:
+                embedded = Path(self.model_path).resolve() == embedded_model_path().resolve()
+            except FileNotFoundError:
+                pass
+            self._loaded_path = resolve_weights(self.model_path, self.weights, embedded)
+        return self._loaded_path
+
     def pool(self) -> ContextPool:
         """The process-wide context pool this chat model runs on."""
-        return get_pool(self.model_path, self.n_ctx, self.n_threads, n_batch=self.n_batch, n_ubatch=self.n_ubatch,
-                        flash_attn=self.flash_attn, n_slots=self.n_slots)
+        return get_pool(self.loaded_model_path(), self.n_ctx, self.n_threads, n_batch=self.n_batch,
+                        n_ubatch=self.n_ubatch,
+                        flash_attn=self.flash_attn, n_slots=self.n_slots,
+                        grammar_check_first=self.grammar_check_first)
 
     @property
     def model_name(self) -> str:
         """The model file's name (e.g. ``SmolLM2-135M-Instruct-Q4_1.gguf``)."""
-        return Path(self.model_path).name
+        return self.loaded_model_path().name
 
     @property
     def _identifying_params(self) -> dict[str, Any]:
-        return {"model_path": self.model_path, "n_ctx": self.n_ctx, "temperature": self.temperature,
+        return {"model_path": self.model_path, "weights": self.weights, "n_ctx": self.n_ctx,
+                "temperature": self.temperature,
                 "seed": self.seed, "max_tokens": self.max_tokens}
 
     def _get_ls_params(self, stop: list[str] | None = None, **kwargs: Any) -> LangSmithParams:
@@ -257,18 +292,40 @@ class ChatLlamaCppLocal(BaseChatModel):
             return ChatResult(generations=[ChatGeneration(message=message)])
         call = self._completion_kwargs(stop, kwargs)
         converted = _to_llama_messages(messages)
+        schema = (call.get("response_format") or {}).get("schema")
         with self.pool().use(_prefix_key(converted)) as (slot, llama):
             start = time.perf_counter()
-            response = llama.create_chat_completion(messages=converted, **call)
+            try:
+                prompt = chat_prompt_tokens(llama, converted)
+            except ValueError:  # no chat template in the GGUF: llama-cpp-python's fallback format, not filled
+                prompt = None
+            fill = self.fill_structure and fillable(schema) and prompt is not None
+            if fill:
+                response = self._fill(llama, prompt, schema, call)
+            else:
+                if prompt is not None:
+                    prime_prefix(llama, prompt)
+                response = llama.create_chat_completion(messages=converted, **call)
             self._stats.append(call_stats(slot, llama, response.get("usage"), time.perf_counter() - start))
         choice = response["choices"][0]
-        message = AIMessage(
-            content=choice["message"].get("content") or "",
-            usage_metadata=_usage(response.get("usage")),
-            response_metadata={"model_name": self.model_name, "finish_reason": choice.get("finish_reason"),
-                               "max_tokens": call["max_tokens"]},
-        )
+        metadata = {"model_name": self.model_name, "finish_reason": choice.get("finish_reason"),
+                    "max_tokens": call["max_tokens"]}
+        if fill:
+            metadata["structure"] = response["structure"]
+        message = AIMessage(content=choice["message"].get("content") or "",
+                            usage_metadata=_usage(response.get("usage")), response_metadata=metadata)
         return ChatResult(generations=[ChatGeneration(message=message)])
+
+    def _fill(self, llama: Any, prompt: list[int], schema: dict[str, Any], call: dict[str, Any]) -> dict[str, Any]:
+        """One reply by :func:`~robochar.llm.schema_fill.fill_schema`, shaped like a chat completion."""
+        sampling = {k: call[k] for k in ("temperature", "top_p", "repeat_penalty", "seed")}
+        filled = fill_schema(llama, prompt, schema, sampling, self.budget)
+        completion = filled.decoded_tokens + filled.forced_tokens
+        return {"choices": [{"message": {"content": filled.text}, "finish_reason": filled.finish_reason}],
+                "usage": {"prompt_tokens": filled.prompt_tokens, "completion_tokens": completion,
+                          "forced_tokens": filled.forced_tokens},
+                "structure": {"method": "schema_fill", "decoded_tokens": filled.decoded_tokens,
+                              "forced_tokens": filled.forced_tokens, "values": filled.values}}
 
     def _stream(
         self,

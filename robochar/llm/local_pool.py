@@ -42,6 +42,9 @@ class PoolKey:
         n_batch: Logical batch size of prompt evaluation, tokens.
         n_ubatch: Physical batch size, tokens.
         flash_attn: Use llama.cpp's flash attention.
+        grammar_check_first: Check the grammar on the sampled token first and apply it to the whole vocabulary
+            only when that token is rejected (:mod:`robochar.llm.grammar_sampler`); False: llama-cpp-python's
+            chain, which applies the grammar to every vocabulary entry at every token.
     """
 
     model_path: str
@@ -50,6 +53,7 @@ class PoolKey:
     n_batch: int = 512
     n_ubatch: int = 512
     flash_attn: bool = False
+    grammar_check_first: bool = True
 
 
 @dataclass
@@ -60,12 +64,14 @@ class CallStats:
         slot: Index of the context that served the call.
         prompt_tokens: Tokens of the rendered prompt.
         evaluated_tokens: Prompt tokens llama.cpp evaluated (the rest came from the KV cache).
-        reused_tokens: ``prompt_tokens - evaluated_tokens``.
+        reused_tokens: ``prompt_tokens + forced_tokens - evaluated_tokens``.
         prompt_s: llama.cpp's prompt-evaluation time, seconds.
         completion_tokens: Tokens generated.
         decode_s: llama.cpp's time decoding the generated tokens, seconds.
         total_s: Wall time of the whole call, seconds.
         other_s: ``total_s - prompt_s - decode_s``: sampling, the grammar, tokenising, the chat template, Python.
+        forced_tokens: Of ``completion_tokens``, those written by schema filling rather than decoded (they are
+            evaluated in prompt batches and counted in ``evaluated_tokens``).
     """
 
     slot: int
@@ -76,6 +82,7 @@ class CallStats:
     completion_tokens: int
     decode_s: float
     total_s: float
+    forced_tokens: int = 0
     other_s: float = field(init=False)
 
     def __post_init__(self) -> None:
@@ -138,10 +145,13 @@ class ContextPool:
         os.environ.setdefault("OMP_WAIT_POLICY", OMP_WAIT_POLICY)
         from llama_cpp import Llama  # heavy import, only when a local model is first used
 
+        from .grammar_sampler import FastGrammarLlama
+
         k = self.key
+        model_class = FastGrammarLlama if k.grammar_check_first else Llama
         if not Path(k.model_path).is_file():
             raise FileNotFoundError(f"model file not found: {k.model_path}")
-        return Llama(model_path=k.model_path, n_ctx=k.n_ctx, n_threads=k.n_threads, n_threads_batch=k.n_threads,
+        return model_class(model_path=k.model_path, n_ctx=k.n_ctx, n_threads=k.n_threads, n_threads_batch=k.n_threads,
                      n_batch=k.n_batch, n_ubatch=k.n_ubatch, flash_attn=k.flash_attn, verbose=False)
 
     def first(self) -> Any:
@@ -197,6 +207,39 @@ def call_stats(slot: int, llama: Any, usage: dict[str, Any] | None, total_s: flo
     t_p, n_p, t_e, n_e = perf_counters(llama)
     usage = usage or {}
     prompt = int(usage.get("prompt_tokens", n_p))
-    return CallStats(slot=slot, prompt_tokens=prompt, evaluated_tokens=n_p, reused_tokens=max(0, prompt - n_p),
+    forced = int(usage.get("forced_tokens", 0))  # structure appended by schema filling: evaluated as prompt batches
+    return CallStats(slot=slot, prompt_tokens=prompt, evaluated_tokens=n_p, reused_tokens=max(0, prompt + forced - n_p),
                      prompt_s=t_p / 1000.0, completion_tokens=int(usage.get("completion_tokens", n_e)),
-                     decode_s=t_e / 1000.0, total_s=total_s)
+                     decode_s=t_e / 1000.0, total_s=total_s, forced_tokens=forced)
+
+
+def prime_prefix(llama: Any, tokens: list[int]) -> None:
+    """Leaves ``llama``'s KV cache holding exactly ``tokens[:-1]``, so the call that follows decodes the last
+    prompt token on its own.
+
+    llama.cpp's logits for a position differ in the last bits between a single-token decode and a position inside
+    a batch; llama-cpp-python re-decodes the last token alone when the whole prompt is already cached, and in a
+    batch otherwise. A cached and an uncached run could then sample different tokens from the same seed. Decoding
+    the last prompt token alone every time makes the reply independent of what the context held before (the
+    batches before it give the same values however they are split: tested in ``tests/test_llm_local_cache.py``).
+
+    Args:
+        llama: A ``llama_cpp.Llama``.
+        tokens: The prompt the next completion will be given.
+    """
+    keep = len(tokens) - 1
+    if keep <= 0:
+        return
+    cached = [int(t) for t in llama.input_ids[: llama.n_tokens]]
+    common = 0
+    for a, b in zip(cached, tokens[:keep]):
+        if a != b:
+            break
+        common += 1
+    if common < llama.n_tokens:
+        if not llama._ctx.kv_cache_seq_rm(-1, common, -1):
+            llama.reset()
+            common = 0
+        llama.n_tokens = common
+    if common < keep:
+        llama.eval(tokens[common:keep])

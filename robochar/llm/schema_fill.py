@@ -1,0 +1,162 @@
+"""Structured replies by filling the schema: the JSON structure is written, only the values are decoded.
+
+Under a JSON-schema grammar every token of a reply is decoded one at a time, including the ones the grammar leaves
+no choice about: braces, the property names in their fixed order, quotes, colons and commas. On SmolLM2-135M about
+half of an appraisal reply is such structure (measured on the recorded sweep: 152 tokens per reply, 77 in values).
+Filling the schema instead appends the structure as prompt tokens, evaluated in one batch with the next value's
+context, and decodes only each property's value under a grammar of that property's sub-schema (the technique of
+guidance and SGLang's "jump-forward" decoding). The result is a JSON object with every property of the schema in
+the schema's order, each value valid for its sub-schema; it is validated like any other reply.
+
+Only top-level objects with ``properties`` are filled; any other schema returns ``None`` and the caller decodes
+the whole reply under one grammar. Optional properties are always written (an array may be ``[]``).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any
+
+from robochar.llm.budget import BudgetConfig, UnboundedSchemaError, schema_token_budget
+from robochar.llm.local_pool import prime_prefix
+
+__all__ = ["FillResult", "chat_prompt_tokens", "fill_schema", "fillable"]
+
+_VALUE_TOKEN_CAP = 256  # tokens of one value when its sub-schema has no bound
+
+
+@dataclass
+class FillResult:
+    """A filled reply and what it cost.
+
+    Attributes:
+        text: The JSON reply.
+        prompt_tokens: Tokens of the chat prompt (without the structure appended).
+        decoded_tokens: Tokens sampled for values (each is one decode step).
+        forced_tokens: Structure tokens appended without sampling.
+        finish_reason: ``"stop"``, or ``"length"`` when a value ran out of budget (the reply is then incomplete).
+        values: Number of values decoded.
+    """
+
+    text: str
+    prompt_tokens: int
+    decoded_tokens: int = 0
+    forced_tokens: int = 0
+    finish_reason: str = "stop"
+    values: int = 0
+
+
+def fillable(schema: dict[str, Any] | None) -> bool:
+    """Whether ``schema`` is an object with named properties (what :func:`fill_schema` fills)."""
+    return bool(schema) and schema.get("type") == "object" and isinstance(schema.get("properties"), dict) \
+        and bool(schema["properties"]) and "anyOf" not in schema and "oneOf" not in schema
+
+
+_GRAMMAR_CACHE: dict[str, Any] = {}
+_STRICT_CHAR = (r'''char ::= [^"\\\x7F\x00-\x1F] | "\\" (["\\/bfnrt] | '''
+                r'''"u" [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F])''')
+
+
+def _value_grammar(sub: dict[str, Any], defs: dict[str, Any]) -> Any:
+    """A grammar for one JSON value of ``sub`` with an optional leading space (so the model may emit ``Ġ"``)."""
+    from llama_cpp import LlamaGrammar
+    from llama_cpp.llama_grammar import json_schema_to_gbnf
+
+    schema = dict(sub)
+    if defs:
+        schema["$defs"] = defs
+    key = json.dumps(schema, sort_keys=True)
+    if key not in _GRAMMAR_CACHE:
+        gbnf = json_schema_to_gbnf(json.dumps(schema))
+        lines = gbnf.splitlines()
+        roots = [i for i, line in enumerate(lines) if line.startswith("root ::=")]
+        if len(roots) != 1:
+            raise ValueError("the schema's grammar has no single root rule")
+        lines[roots[0]] = "fill-value ::=" + lines[roots[0]][len("root ::="):]
+        # JSON forbids raw control characters in strings; llama-cpp-python's bounded-string rule lets them through
+        lines = [_STRICT_CHAR if line.startswith("char ::= [^\"\\\\]") else line for line in lines]
+        lines.append('root ::= " "? fill-value')
+        _GRAMMAR_CACHE[key] = LlamaGrammar.from_string("\n".join(lines), verbose=False)
+    return _GRAMMAR_CACHE[key]
+
+
+def _value_budget(sub: dict[str, Any], defs: dict[str, Any], budget: BudgetConfig) -> int:
+    schema = dict(sub)
+    if defs:
+        schema["$defs"] = defs
+    try:
+        return schema_token_budget(schema, budget)
+    except UnboundedSchemaError:
+        return _VALUE_TOKEN_CAP
+
+
+def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sampling: dict[str, Any],
+                budget: BudgetConfig = BudgetConfig()) -> FillResult | None:
+    """Writes a reply to ``schema`` after ``prompt_tokens``, decoding only the property values.
+
+    Args:
+        llama: A ``llama_cpp.Llama`` (its KV cache keeps the prefix between values).
+        prompt_tokens: The rendered chat prompt, tokenised (with the generation prompt).
+        schema: The reply's JSON schema; see :func:`fillable`.
+        sampling: ``temperature``, ``top_p``, ``repeat_penalty``, ``seed`` as for ``create_completion``.
+        budget: Sizes each value's ``max_tokens`` from its sub-schema.
+
+    Returns:
+        The filled reply, or ``None`` when ``schema`` is not fillable.
+    """
+    if not fillable(schema):
+        return None
+    defs = schema.get("$defs") or schema.get("definitions") or {}
+    tokens = list(prompt_tokens)
+    result = FillResult(text="", prompt_tokens=len(prompt_tokens))
+    pieces: list[str] = []
+
+    def force(text: str) -> None:
+        new = llama.tokenize(text.encode("utf-8"), add_bos=False, special=False)
+        tokens.extend(new)
+        result.forced_tokens += len(new)
+        pieces.append(text)
+
+    for index, (name, sub) in enumerate(schema["properties"].items()):
+        force(("{" if index == 0 else ", ") + json.dumps(name) + ":")
+        start = len(tokens)
+        prime_prefix(llama, tokens)
+        out = llama.create_completion(prompt=tokens, grammar=_value_grammar(sub, defs),
+                                      max_tokens=_value_budget(sub, defs, budget), stop=[], **sampling)
+        choice = out["choices"][0]
+        value = choice["text"]
+        pieces.append(value)
+        result.values += 1
+        result.decoded_tokens += int(out["usage"]["completion_tokens"])
+        evaluated = list(llama._input_ids[: llama.n_tokens])
+        if evaluated[:start] == tokens and llama.detokenize(evaluated[start:]).decode("utf-8", "replace") == value:
+            tokens = evaluated  # the value's sampled tokens, as they sit in the KV cache
+        else:
+            tokens.extend(llama.tokenize(value.encode("utf-8"), add_bos=False, special=False))
+        if choice.get("finish_reason") == "length":
+            result.finish_reason = "length"
+            break
+    if result.finish_reason == "stop":
+        pieces.append("}")
+    result.text = "".join(pieces)
+    return result
+
+
+def chat_prompt_tokens(llama: Any, messages: list[dict[str, str]]) -> list[int]:
+    """The model's chat template applied to ``messages`` (with the generation prompt), tokenised as
+    ``create_chat_completion`` does."""
+    from llama_cpp.llama_chat_format import Jinja2ChatFormatter
+
+    formatter = getattr(llama, "_robochar_formatter", None)
+    if formatter is None:
+        template = llama.metadata.get("tokenizer.chat_template")
+        if not template:
+            raise ValueError(f"{llama.model_path}: the GGUF has no chat template")
+        eos, bos = llama.token_eos(), llama.token_bos()
+        formatter = Jinja2ChatFormatter(template=template, eos_token=llama._model.token_get_text(eos) if eos >= 0
+                                        else "", bos_token=llama._model.token_get_text(bos) if bos >= 0 else "",
+                                        stop_token_ids=[eos])
+        llama._robochar_formatter = formatter
+    result = formatter(messages=messages)
+    return llama.tokenize(result.prompt.encode("utf-8"), add_bos=not result.added_special, special=True)
