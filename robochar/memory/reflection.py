@@ -19,6 +19,7 @@ supersedes a contradicted one (the old stays, ``superseded_by`` set, not retriev
 from __future__ import annotations
 
 import json
+import logging
 import re
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Annotated, Any, Literal
@@ -28,9 +29,12 @@ from langchain_core.messages import HumanMessage, SystemMessage
 from pydantic import BaseModel, Field, create_model
 
 from robochar.clock import SimTime
+from robochar.llm.errors import LLMOutputError
 from robochar.memory.records import decode_metadata, words_of
 from robochar.memory.statements import statements
 from robochar.prompts import render
+
+logger = logging.getLogger(__name__)
 
 if TYPE_CHECKING:
     from robochar.memory.store import MemoryStore
@@ -229,8 +233,12 @@ def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]
     candidates, people = extract_candidates(episodes, store)
     ep_lines = "\n".join(f"- [{r['id']}] {r['text'][:300]}" for r in episodes)
     cand_lines = "\n".join(f"{n}. {c.text}" for n, c in enumerate(candidates, 1)) or "(none)"
-    sel = llm.call(stage="memory_reflect_select", schema=ReflectionSelection,
-                   messages=_messages("memory_reflect_select", day=day, episodes=ep_lines, candidates=cand_lines))
+    try:
+        sel = llm.call(stage="memory_reflect_select", schema=ReflectionSelection,
+                       messages=_messages("memory_reflect_select", day=day, episodes=ep_lines, candidates=cand_lines))
+    except LLMOutputError as err:  # the failed attempts are in the call log; the day's facts are still kept
+        logger.warning("day %d: no valid reflection selection (%s); every candidate kept, no insight", day, err)
+        sel = ReflectionSelection()
     dropped = {n for n in sel.drop if 1 <= n <= len(candidates)}
     facts = [c for n, c in enumerate(candidates, 1) if n not in dropped]
     evidence = [e for e in sel.insight_evidence if e in known_ids]  # invented ids are dropped
