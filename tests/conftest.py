@@ -15,13 +15,10 @@ SLOW_TEST_TIMEOUT_S = 1800
 _SLOW_MARKERS = ("embedded", "notebook", "slow")
 
 
-#: LangChain standard integration tests that fail on the local model (measured; open, see docs/llm.md): the async
-#: variants (not yet run under this suite's pytest-asyncio setup) and three structured/JSON-mode tests whose free
-#: schemas (no maxLength) the 135M model fills with nested junk.
-LOCAL_INTEGRATION_XFAIL = {
-    "test_ainvoke", "test_astream", "test_astream_events_v3", "test_ainvoke_with_model_override",
-    "test_astream_with_model_override", "test_abatch", "test_tool_calling_async", "test_structured_output_async",
-    "test_structured_output_pydantic_2_v1", "test_json_mode"}
+#: LangChain standard integration tests that fail on the local model (measured; open, see docs/llm.md): JSON mode
+#: without a schema, which the 135M model fills with nested junk. (The async variants pass since pytest runs with
+#: asyncio_mode = "auto", as LangChain's own suites do; pydantic-v1 schemas are parsed into their model.)
+LOCAL_INTEGRATION_XFAIL = {"test_json_mode"}
 
 
 def pytest_collection_modifyitems(config, items):

@@ -61,6 +61,22 @@ def test_reflect_turns_the_day_into_facts_with_evidence(store):
     assert any(h.text == "Mike teaches Ella's fluids course." for h in hits)
 
 
+def test_invalid_selection_after_repairs_keeps_every_candidate(store):
+    """A selection that stays invalid (out-of-range candidate numbers, as SmolLM2-135M wrote in a recorded run)
+    does not end the day: every candidate fact is kept, no insight is added, and the failed attempts are logged."""
+    day1_dinner(store)
+    bad = json.dumps({"drop": [12, 0], "insight": "x", "insight_evidence": []})
+    llm = StructuredLLM(make_chat_model("scripted", replies=[bad, bad, json.dumps({"Mike": "teacher"})]),
+                        max_repairs=1)
+    ids = store.reflect(1, llm, now=SimTime(1, 23.0))
+    facts = texts(store, ids)
+    assert "Mike teaches Ella's fluids course." in facts
+    assert "Ella has a fluids final and feels stressed about it." in facts
+    assert "x" not in facts
+    selects = [c for c in llm.calls if c.stage == "memory_reflect_select"]
+    assert [c.ok for c in selects] == [False, False] and "drop" in selects[-1].error
+
+
 def test_llm_can_drop_candidates_and_invented_evidence_is_dropped(store):
     eid = day1_dinner(store)
     select = json.dumps({"drop": [1, 2, 3, 99], "insight": "Ella wants to review fluids together.",

@@ -380,7 +380,10 @@ class ChatLlamaCppLocal(BaseChatModel):
         """
         if method not in ("json_schema", "function_calling", "json_mode"):
             raise ValueError(f"method {method!r} not supported; allowed: json_schema, function_calling, json_mode")
+        from pydantic import v1 as pydantic_v1
+
         is_pydantic = isinstance(schema, type) and issubclass(schema, BaseModel)
+        is_pydantic_v1 = isinstance(schema, type) and issubclass(schema, pydantic_v1.BaseModel)
         json_schema = schema.model_json_schema() if is_pydantic else convert_to_json_schema(schema)
         response_format = {"type": "json_object"}
         if method != "json_mode":
@@ -388,7 +391,7 @@ class ChatLlamaCppLocal(BaseChatModel):
         # ls_structured_output_format: the schema as callbacks/tracing see it (langchain-core pops it before _generate)
         bound = self.bind(response_format=response_format, ls_structured_output_format={
             "kwargs": {"method": method, "strict": strict}, "schema": convert_to_json_schema(schema)})
-        parser = PydanticOutputParser(pydantic_object=schema) if is_pydantic else JsonOutputParser()
+        parser = PydanticOutputParser(pydantic_object=schema) if is_pydantic or is_pydantic_v1 else JsonOutputParser()
         if not include_raw:
             return bound | parser
         parse = RunnablePassthrough.assign(parsed=itemgetter("raw") | parser, parsing_error=lambda _: None)

@@ -2,10 +2,10 @@
 
 The wheel ships SmolLM2-135M-Instruct as Q4_1. llama.cpp's fast CPU matrix kernels (llamafile's tinyBLAS and the
 repacked layouts) do not cover Q4_1, so its prompt evaluation runs at about a third of what the same weights reach
-as F16 or Q8_0 on this machine (``benchmarks/llm_local.py --weights``). Re-encoding Q4_1 blocks to Q8_0 or F16 is
+as F16 or Q8_0 on this machine (``benchmarks/weights.py``). Re-encoding Q4_1 blocks to Q8_0 or F16 is
 nearly lossless: every Q4_1 value is ``d*q + m`` with a 4-bit ``q``, which F16 holds to its precision and Q8_0 to
 within half a step of 1/127 of the block's range (measured: KL divergence of next-token distributions to the Q4_1
-model 0.003 for F16, 0.006 for Q8_0, against 0.31 for Q4_0; ``benchmarks/llm_local.py --weights``). Nothing is
+model 0.003 for F16, 0.006 for Q8_0, against 0.31 for Q4_0; ``benchmarks/weights.py``). Nothing is
 downloaded: the file is made from the wheel's own GGUF with llama.cpp's quantizer, once per machine, next to pip's
 cache (``$XDG_CACHE_HOME/robochar/models``, default ``~/.cache``), and its name records the source and the type.
 """
