@@ -223,8 +223,7 @@ class ChatLlamaCppLocal(BaseChatModel):
     def pool(self) -> ContextPool:
         """The process-wide context pool this chat model runs on."""
         return get_pool(self.loaded_model_path(), self.n_ctx, self.n_threads, n_batch=self.n_batch,
-                        n_ubatch=self.n_ubatch,
-                        flash_attn=self.flash_attn, n_slots=self.n_slots,
+                        n_ubatch=self.n_ubatch, flash_attn=self.flash_attn, n_slots=self.n_slots,
                         grammar_check_first=self.grammar_check_first)
 
     @property
@@ -235,8 +234,7 @@ class ChatLlamaCppLocal(BaseChatModel):
     @property
     def _identifying_params(self) -> dict[str, Any]:
         return {"model_path": self.model_path, "weights": self.weights, "n_ctx": self.n_ctx,
-                "temperature": self.temperature,
-                "seed": self.seed, "max_tokens": self.max_tokens}
+                "temperature": self.temperature, "seed": self.seed, "max_tokens": self.max_tokens}
 
     def _get_ls_params(self, stop: list[str] | None = None, **kwargs: Any) -> LangSmithParams:
         params = LangSmithParams(

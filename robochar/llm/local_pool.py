@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import os
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -92,8 +92,8 @@ class CallStats:
         return asdict(self)
 
 
-def common_prefix_len(a: str, b: str) -> int:
-    """Length of the longest common prefix of two strings (characters)."""
+def common_prefix_len(a: Sequence, b: Sequence) -> int:
+    """Length of the longest common prefix of two strings (characters) or token lists."""
     n = min(len(a), len(b))
     if a[:n] == b[:n]:
         return n
@@ -145,7 +145,7 @@ class ContextPool:
         os.environ.setdefault("OMP_WAIT_POLICY", OMP_WAIT_POLICY)
         from llama_cpp import Llama  # heavy import, only when a local model is first used
 
-        from .grammar_sampler import FastGrammarLlama
+        from robochar.llm.grammar_sampler import FastGrammarLlama
 
         k = self.key
         model_class = FastGrammarLlama if k.grammar_check_first else Llama
@@ -231,11 +231,7 @@ def prime_prefix(llama: Any, tokens: list[int]) -> None:
     if keep <= 0:
         return
     cached = [int(t) for t in llama.input_ids[: llama.n_tokens]]
-    common = 0
-    for a, b in zip(cached, tokens[:keep]):
-        if a != b:
-            break
-        common += 1
+    common = common_prefix_len(cached, list(tokens[:keep]))
     if common < llama.n_tokens:
         if not llama._ctx.kv_cache_seq_rm(-1, common, -1):
             llama.reset()
