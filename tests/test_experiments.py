@@ -263,16 +263,36 @@ RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/llm_calls.js
                   if (p.parent / "trace.jsonl").is_file())
 
 
+def _replay_recorded(recorded: str, runs_dir: str) -> str:
+    """Replay one recorded run into ``runs_dir`` (a top-level function, so a process pool can run it)."""
+    recorded = Path(recorded)
+    cfg = json.loads((recorded / "config.json").read_text())
+    return str(run_experiment(RunConfig(robot=cfg["robot"], ablation=cfg["ablation"], seed=cfg["seed"],
+                                        scenarios=cfg["scenarios"], arm=cfg["arm"], backend="replay",
+                                        replay_log=str(recorded / "llm_calls.jsonl"), runs_dir=runs_dir)))
+
+
+@pytest.mark.slow
 @pytest.mark.skipif(not RECORDED, reason="no recorded sweep in data/recorded yet "
                                          "(python -m robochar.experiments --record-to data/recorded)")
-def test_recorded_sweep_replays_exactly(tmp_path):
-    """The recorded embedded-model run replays to the identical trace (every stage, Ella included)."""
-    recorded = RECORDED[0]
-    cfg = json.loads((recorded / "config.json").read_text())
-    replayed = run_experiment(RunConfig(robot=cfg["robot"], ablation=cfg["ablation"], seed=cfg["seed"],
-                                        scenarios=cfg["scenarios"], arm=cfg["arm"], backend="replay",
-                                        replay_log=str(recorded / "llm_calls.jsonl"), runs_dir=str(tmp_path)))
-    assert canonical(read_jsonl(replayed / "trace.jsonl")) == canonical(read_jsonl(recorded / "trace.jsonl"))
+def test_every_recorded_run_replays_exactly(tmp_path):
+    """Every recorded embedded-model run replays to the identical trace (every stage, Ella and the arm included)
+    and regenerates its metrics.json, reflections and Ella's reactions exactly."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from robochar.experiments.sweep import auto_workers
+
+    with ProcessPoolExecutor(max_workers=auto_workers(len(RECORDED))) as pool:
+        replayed = list(pool.map(_replay_recorded, map(str, RECORDED), [str(tmp_path)] * len(RECORDED)))
+    assert len(replayed) == len(RECORDED) >= 15
+    for recorded, again in zip(RECORDED, map(Path, replayed)):
+        assert again.name == recorded.name
+        assert canonical(read_jsonl(again / "trace.jsonl")) == canonical(read_jsonl(recorded / "trace.jsonl")), \
+            recorded.name
+        assert canonical(json.loads((again / "metrics.json").read_text())) == canonical(
+            json.loads((recorded / "metrics.json").read_text())), recorded.name
+        assert canonical(read_jsonl(again / "reflections.jsonl")) == canonical(
+            read_jsonl(recorded / "reflections.jsonl")), recorded.name
 
 
 def test_git_info_outside_a_checkout_is_unknown(tmp_path):

@@ -77,6 +77,30 @@ def test_committed_outputs_pass_strict_nbval_on_the_recorded_sweep(tmp_path):
             r["run_id"] for r in committed[name]["runs"]), name
     assert sorted({r["run_id"] for e in manifest.values() for r in e["runs"]}) == recorded_ids
     assert set(manifest) == set(committed)
+    assert_same_figures(out, COMMITTED_MANIFEST.parent, manifest)
+
+
+def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> None:
+    """Every figure file of the manifest regenerated from the recorded runs equals the committed one: PNGs pixel by
+    pixel, PDFs byte by byte (they carry no creation date), and the claims and metrics tables as text."""
+    from matplotlib.image import imread
+
+    compared = 0
+    for name, entry in manifest.items():
+        for f in entry["files"]:
+            new, old = regenerated / f, committed / f
+            assert old.is_file(), f"{f} is not committed: run robochar figures --runs-dir data/recorded"
+            if f.endswith(".png"):
+                a, b = imread(new), imread(old)
+                assert a.shape == b.shape and (a == b).all(), f"{f}: pixels differ from the committed figure"
+            else:
+                assert new.read_bytes() == old.read_bytes(), f"{f}: differs from the committed file"
+            compared += 1
+    for table in ("claims.md", "metrics_summary.md"):
+        if (regenerated / table).is_file():
+            assert (regenerated / table).read_text() == (committed / table).read_text(), table
+            compared += 1
+    assert compared >= 2 * len(manifest)
 
 
 @pytest.mark.notebook

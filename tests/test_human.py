@@ -121,10 +121,15 @@ def test_echoes_of_the_robot_or_the_prompt_are_rejected_then_a_line_is_composed(
     sc = SF.get("I")
     obs = Observation("Dinner is ready, Ella. Eat something first.", "serve_dish", {"object": "plate"})
     llm = scripted(obs.speech, UTTERANCE_DESCRIPTION.split(",")[0] + ", one or two short sentences.")
-    r = SimulatedHuman(SF, llm).react(sc, obs)
+    r = SimulatedHuman(SF, llm, HumanModelConfig(repair_echoes=True)).react(sc, obs)
     assert [c.ok for c in llm.calls] == [False, False] and "repeats" in llm.calls[0].error
     assert "not her own words" in llm.calls[1].error
     assert r.utterance_provenance == "composed" and r.utterance and r.words_error
+    # by default an echo is not re-asked (re-asking the embedded model never gave her own words): one call
+    once = scripted(obs.speech, "Thanks, I will.")
+    default = SimulatedHuman(SF, once).react(sc, obs)
+    assert [c.ok for c in once.calls] == [False] and default.utterance_provenance == "composed"
+    assert default.utterance == r.utterance and default.state == r.state and "repeats" in default.words_error
     assert r.utterance in {compose_words(k) for k in ("better_down", "same_down", "worse", "annoyed", "misread")}
     assert r.to_dict()["utterance_provenance"] == "composed"
     # her state stands whatever became of her words
@@ -157,8 +162,13 @@ def test_structure_only_person_writes_no_words_and_carries_her_own_engagement():
 def test_bad_words_are_repaired_then_composed_never_passed_on():
     echo = "Ella [Looks relieved."  # a small model echoing the prompt
     good = "Ella: \"Thanks. Thanks. That helps.\""
-    r = SimulatedHuman(SF, scripted(echo, good)).react(SF.get("I"), Observation("Eat, Ella."))
+    r = SimulatedHuman(SF, scripted(echo, good), HumanModelConfig(repair_echoes=True)).react(
+        SF.get("I"), Observation("Eat, Ella."))
     assert r.utterance == "Thanks. That helps." and r.words_error is None and r.utterance_provenance == "llm"
+    raw = StructuredLLM(make_chat_model("scripted", replies=["{not json", json.dumps({"utterance": good})]),
+                        max_repairs=1)
+    r = SimulatedHuman(SF, raw).react(SF.get("I"), Observation("Eat, Ella."))
+    assert r.utterance == "Thanks. That helps." and r.llm_calls == 2  # a reply that is not JSON is re-asked
     r = SimulatedHuman(SF, scripted("x " * 200, "x " * 200)).react(SF.get("I"), Observation("Eat."))
     assert r.utterance_provenance == "composed" and "at most 160 characters" in r.words_error
     assert ReactionWords.model_json_schema()["properties"]["utterance"]["maxLength"] == 160

@@ -159,6 +159,19 @@ def test_persistently_bad_reply_raises_typed_error_with_raw_text(tmp_path):
     assert len(rows) == 3 and all(r["raw"] == bad[0] and not r["ok"] for r in rows)
 
 
+def test_a_stage_can_refuse_to_repair_an_error_that_re_asking_cannot_fix(tmp_path):
+    log = CallLog(tmp_path / "calls.jsonl")
+    bad = '{"mood": "angry", "reason": "a"}'
+    llm = StructuredLLM(make_chat_model("scripted", replies=[bad, GOOD]), call_log=log, max_repairs=2)
+    seen = []
+    with pytest.raises(LLMOutputError) as err:
+        llm.call("appraisal", Mood, MESSAGES, repair=lambda errors: seen.append(errors) or False)
+    assert err.value.attempts == 1 and err.value.raw_text == bad and seen and seen[0][0].startswith("mood:")
+    assert len(read_call_log(log.path)) == 1
+    # a predicate that allows the repair: asked again, the good reply is taken
+    assert llm.call("appraisal", Mood, MESSAGES, repair=lambda errors: True).mood == "sad"
+
+
 def test_parse_reply_accepts_code_fence_and_reports_fields():
     parsed, errors = parse_reply(f"```json\n{GOOD}\n```", Mood)
     assert parsed is not None and errors == []

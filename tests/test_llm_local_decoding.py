@@ -118,3 +118,17 @@ def test_schema_filling_writes_the_structure_and_decodes_only_values():
     other = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": listing})
     assert "structure" not in other.response_metadata  # not an object: decoded under one grammar
     assert isinstance(json.loads(other.content), list)
+
+
+@pytest.mark.embedded
+def test_the_reply_does_not_depend_on_the_thread_count():
+    """The sweep runs local runs in parallel with fewer llama.cpp threads each; that must not change a reply (llama.cpp
+    splits each matrix product by rows, so the logits are bit-identical at 1 and 2 threads)."""
+    schema = appraisal_model().model_json_schema()
+    replies = {}
+    for threads in (1, 2):
+        chat = ChatLlamaCppLocal(seed=3, n_threads=threads, n_slots=1)
+        chat.pool().clear()
+        replies[threads] = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": schema}).content
+    assert parse_reply(replies[1], appraisal_model())[0] is not None
+    assert replies[1] == replies[2]

@@ -89,3 +89,30 @@ def test_a_failing_run_is_reported_not_hidden(tmp_path):
     result = run_sweep(cfg)
     (run_id, error), = result["failed"].items()
     assert run_id == "exam_week-bella-none-replay-s0-I" and "replay log" in error
+
+
+def test_parallel_local_runs_share_the_cores_and_bad_settings_name_the_field(tmp_path):
+    from robochar.experiments.sweep import auto_workers, resolve_parallelism, threads_per_run
+    from robochar.llm import LLMSettings
+
+    assert auto_workers(15, cores=2) == 2 and auto_workers(1, cores=2) == 1 and auto_workers(15, cores=64) == 4
+    assert threads_per_run(2, cores=2) == 1 and threads_per_run(2, cores=8) == 4 and threads_per_run(3, cores=2) == 1
+    cfg = SweepConfig(robots=["adam"], seeds=[0, 1], backends=["local", "replay"], runs_dir=str(tmp_path), workers=2)
+    todo, _ = plan(cfg)
+    resolved = resolve_parallelism(cfg, todo)
+    assert resolved.workers == 2
+    assert {(r.backend, r.n_threads) for r in todo} == {("local", threads_per_run(2)), ("replay", None)}
+    one = SweepConfig(robots=["adam"], seeds=[0], runs_dir=str(tmp_path), workers=1)
+    todo, _ = plan(one)
+    assert resolve_parallelism(one, todo).workers == 1 and todo[0].n_threads is None  # the LLM layer's default
+    auto = SweepConfig(robots=["adam"], seeds=[0, 1, 2], runs_dir=str(tmp_path), workers=0)
+    assert resolve_parallelism(auto, plan(auto)[0]).workers == auto_workers(3)
+    pinned = SweepConfig(robots=["adam"], seeds=[0, 1], runs_dir=str(tmp_path), workers=2, n_threads=2)
+    assert {r.n_threads for r in plan(pinned)[0]} == {2}
+    with pytest.raises(ValueError, match="workers must be an integer >= 0"):
+        SweepConfig(workers=-1)
+    with pytest.raises(ValueError, match="n_threads must be an integer >= 1"):
+        LLMSettings(n_threads=0)
+    from robochar.experiments.__main__ import build_parser
+
+    assert build_parser().parse_args([]).workers == 0 and build_parser().parse_args([]).threads is None

@@ -18,7 +18,8 @@ import sys
 from pathlib import Path
 
 from robochar.experiments.runfolder import is_finished
-from robochar.experiments.sweep import DEFAULT_SEEDS, SweepConfig, grid, plan, record_runs, run_sweep
+from robochar.experiments.sweep import (DEFAULT_SEEDS, SweepConfig, grid, plan, record_runs, resolve_parallelism,
+                                        run_sweep)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -38,7 +39,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-arm", action="store_true", help="do not execute the actions on the MuJoCo arm")
     p.add_argument("--runs-dir", default="runs")
     p.add_argument("--replay-log-dir", default=None, help="recorded runs for --backends replay (default data/recorded)")
-    p.add_argument("--workers", type=int, default=1, help="parallel runs (ProcessPoolExecutor) on this machine")
+    p.add_argument("--workers", type=int, default=0, help="parallel runs (ProcessPoolExecutor) on this machine; "
+                   "0: one per core, at most 4 (default); local runs share the cores' llama.cpp threads")
+    p.add_argument("--threads", type=int, default=None, help="llama.cpp threads of each local run (default: "
+                   "2 for runs one at a time, cores / workers in parallel)")
     p.add_argument("--dask", default=None, metavar="ADDRESS", help="Dask distributed scheduler address")
     p.add_argument("--kernel", default="robochar", help="Jupyter kernel for papermill")
     p.add_argument("--out-dir", default="figures", help="where the figure notebooks save figures")
@@ -59,10 +63,14 @@ def main(argv: list[str] | None = None) -> int:
                       model=args.model, base_url=args.base_url, scenario_file=args.scenario_file,
                       scenarios=args.scenarios, arm=not args.no_arm, runs_dir=args.runs_dir,
                       replay_log_dir=args.replay_log_dir, workers=args.workers, dask_address=args.dask,
+                      n_threads=args.threads,
                       kernel=args.kernel, figures=not args.no_figures, out_dir=args.out_dir, force=args.force,
                       execution_timeout_s=args.execution_timeout or None)
     if args.dry_run:
         todo, skip = plan(cfg)
+        resolved = resolve_parallelism(cfg, todo)
+        threads = sorted({rc.n_threads for rc in todo if rc.backend == "local"} - {None}) or ["default"]
+        print(f"workers {resolved.workers}, llama.cpp threads per local run {', '.join(map(str, threads))}")
         for rc in grid(cfg):
             print(("skip " if rc in skip else "run  ") + rc.run_dir)
         return 0

@@ -70,13 +70,21 @@ def table_one(runs: list[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(list(rows.values()))
 
 
+#: PDF metadata without the creation date (matplotlib writes the current time otherwise).
+REPRODUCIBLE_PDF = {"CreationDate": None}
+
+
 def save(fig: plt.Figure, out_dir: str | Path, name: str) -> list[Path]:
-    """Save a figure as PNG (150 dpi) and PDF; returns both paths."""
+    """Save a figure as PNG (150 dpi) and PDF; returns both paths.
+
+    Both files depend only on the figure: the PDF carries no creation date, so the same runs give the same bytes
+    (``tests/test_figures_recorded.py`` compares regenerated figures with the committed ones).
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.png", out_dir / f"{name}.pdf"]
     fig.savefig(paths[0], dpi=150, bbox_inches="tight")
-    fig.savefig(paths[1], bbox_inches="tight")
+    fig.savefig(paths[1], bbox_inches="tight", metadata=REPRODUCIBLE_PDF)
     return paths
 
 

@@ -71,6 +71,8 @@ class HumanModelConfig:
         same_band: |valence change| below this counts as "same" (cues, composed lines, the agreement figure).
         tone_up_valence: Her valence above which a negative-sounding reply clashes with her mood.
         tone_negative_compound: VADER compound of the speech at or below which it sounds negative.
+        repair_echoes: Re-ask the LLM (up to its ``max_repairs``) when her words echo or narrate; off by default,
+            only a reply that is not the schema's JSON is re-asked (:func:`repairable`).
     """
 
     w_action: float = 0.30
@@ -91,6 +93,7 @@ class HumanModelConfig:
     same_band: float = 0.1
     tone_up_valence: float = 0.2
     tone_negative_compound: float = -0.3
+    repair_echoes: bool = False
 
 
 @dataclass
@@ -339,9 +342,10 @@ class SimulatedHuman:
     def react(self, scenario: Scenario, obs: Observation) -> Reaction:
         """React to what she observed: state and cues computed, words written by the LLM (or composed).
 
-        If the LLM's words still fail validation after the bounded repairs (or there is no LLM), her line is
-        composed from her state change (``utterance_provenance: "composed"``, ``words_error`` says why); the raw
-        replies are in the call log. Her state does not depend on her words.
+        If the LLM's words still fail validation after the bounded repairs (none for words that echo: see
+        :func:`repairable`), or there is no LLM, her line is composed from her state change
+        (``utterance_provenance: "composed"``, ``words_error`` says why); the raw replies are in the call log. Her
+        state does not depend on her words.
         """
         before, after, s, comp = self.appraise(scenario, obs)
         values = {k: v["value"] for k, v in comp.items()}
@@ -359,8 +363,8 @@ class SimulatedHuman:
             schema = reaction_schema(p.name, [scenario.utterance, obs.speech], prompt=f"{system}\n{user}")
             try:
                 utterance = self.llm.call(stage=STAGE, schema=schema,
-                                          messages=[SystemMessage(content=system), HumanMessage(content=user)]
-                                          ).utterance
+                                          messages=[SystemMessage(content=system), HumanMessage(content=user)],
+                                          repair=None if self.config.repair_echoes else repairable).utterance
                 provenance = "llm"
             except LLMOutputError as err:
                 words_error = "; ".join(err.errors)
@@ -375,6 +379,17 @@ class SimulatedHuman:
                         llm={"prompt_tokens": sum(c.prompt_tokens for c in calls),
                              "completion_tokens": sum(c.completion_tokens for c in calls),
                              "seconds": round(sum(c.latency_s for c in calls), 3)})
+
+
+def repairable(errors: list[str]) -> bool:
+    """Whether her reply is worth re-asking: yes for a reply that is not the schema's JSON, no when every error is
+    about her words themselves (an echo of the robot, of her own line or of the prompt, narration, no dialogue).
+
+    Measured on the 15 recorded runs before this rule: none of the 88 repairs of such a reply gave her own words
+    (the 135M model echoed again), and they cost 221 of 355 s of her LLM time; her line is then composed from her
+    state, as it was after the last failed repair.
+    """
+    return not errors or not all(e.startswith("utterance: Value error, ") for e in errors)
 
 
 def _wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:

@@ -84,6 +84,9 @@ class RunConfig:
         scripted_replies: Replies of the ``scripted`` backend, in order (tests).
         max_repairs: LLM output repairs before a typed error.
         judge_embeddings: Use the embedding margin in the intended-meaning judgement.
+        n_threads: CPU threads of the local model (``None``: the LLM layer's default, 2). A reply does not depend
+            on it (llama.cpp splits a matrix product by rows; measured bit-identical logits at 1 and 2 threads), so
+            it is not part of the run id; the sweep gives each of its parallel runs a share of the cores.
     """
 
     robot: str = "caleb"
@@ -103,6 +106,7 @@ class RunConfig:
     scripted_replies: list[str] = field(default_factory=list)
     max_repairs: int = 2
     judge_embeddings: bool = True
+    n_threads: int | None = None
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "RunConfig":
@@ -161,7 +165,7 @@ def _make_llm(cfg: RunConfig, run_dir: Path, chat: Any = None) -> Any:
     if chat is not None:
         return StructuredLLM(chat, call_log=CallLog(run_dir / rf.CALLS_FILE), max_repairs=cfg.max_repairs)
     overrides: dict[str, Any] = {"seed": cfg.seed, "model": cfg.model, "base_url": cfg.base_url,
-                                 "temperature": cfg.temperature}
+                                 "temperature": cfg.temperature, "n_threads": cfg.n_threads}
     if cfg.backend == "replay":
         log = cfg.resolved_replay_log()
         if not log.is_file():

@@ -45,7 +45,7 @@ SUMMARY_CONFIG_COLUMNS = ("run_id", "robot", "ablation", "backend", "model", "se
                           "git_sha")
 #: Keys whose values are wall-clock measurements; :func:`canonical` drops them to compare runs.
 WALL_CLOCK_KEYS = frozenset({"turn_seconds", "latency_s", "seconds", "llm_seconds", "elapsed_s", "wall_seconds",
-                             "finished_at", "started_at", "timing"})
+                             "finished_at", "started_at", "timing", "llm_seconds_per_turn", "seconds_per_turn"})
 VERSIONED_PACKAGES = ("langchain-core", "llama_cpp_python", "chromadb", "mujoco", "pydantic", "numpy")
 
 

@@ -3,13 +3,19 @@
 Resumable: a grid point whose run folder is finished (``metrics.json`` + ``DONE``) is skipped; any other folder is
 cleared and redone. Parallel: ``workers > 1`` uses a ``concurrent.futures.ProcessPoolExecutor``; ``dask_address``
 uses a Dask distributed scheduler through its ``concurrent.futures`` executor (``Client.get_executor()``). With one
-worker and no scheduler the notebooks execute one after the other from this process. The executed notebooks are kept in
+worker and no scheduler the notebooks execute one after the other from this process. Parallel local runs share the
+cores: each gets ``cores // workers`` llama.cpp threads (at least one). On 2 cores two one-thread runs do more than
+one two-thread run, because a decode step of the 135M model is too small to keep two threads busy (measured:
+prompt 150-165 and decode 42-44 tokens/s together, against 121-132 and 25-29 for one process with two threads),
+and the replies are the same at any thread count. The executed notebooks are kept in
 ``<runs_dir>/_notebooks/``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
+import os
 import shutil
 import time
 import traceback
@@ -58,7 +64,7 @@ class SweepConfig:
         replay_log_dir: For ``replay``: folder of recorded runs (``<dir>/<run id>/llm_calls.jsonl``); default
             ``data/recorded``.
         recorded_backend: The backend a replay reproduces.
-        workers: Parallel runs on this machine (ProcessPoolExecutor) when > 1.
+        workers: Parallel runs on this machine (ProcessPoolExecutor) when > 1; ``0``: :func:`auto_workers`.
         dask_address: A Dask distributed scheduler address; overrides ``workers``.
         kernel: Jupyter kernel for papermill.
         figures: Execute the figure notebooks after the runs.
@@ -67,6 +73,8 @@ class SweepConfig:
         progress: Show a tqdm progress bar.
         execution_timeout_s: papermill's per-cell execution limit, seconds, for every notebook of the sweep (a hung
             LLM call or kernel fails that run instead of blocking the sweep); ``None``: no limit.
+        n_threads: llama.cpp threads of every local run (``None``: the LLM layer's default of 2 when the runs go
+            one at a time, :func:`threads_per_run` when they run in parallel on this machine).
     """
 
     robots: list[str] | None = None
@@ -89,6 +97,30 @@ class SweepConfig:
     force: bool = False
     progress: bool = True
     execution_timeout_s: float | None = DEFAULT_EXECUTION_TIMEOUT_S
+    n_threads: int | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.workers, int) or self.workers < 0:
+            raise ValueError(f"workers must be an integer >= 0 (0: one per core), got {self.workers!r}")
+        if self.n_threads is not None and (not isinstance(self.n_threads, int) or self.n_threads < 1):
+            raise ValueError(f"n_threads must be None or an integer >= 1, got {self.n_threads!r}")
+
+
+#: At most this many parallel runs by default (each kernel holds a model, a vector store and a MuJoCo scene:
+#: 0.7-1.0 GB resident, measured during a sweep).
+MAX_AUTO_WORKERS = 4
+
+
+def auto_workers(n_runs: int, cores: int | None = None) -> int:
+    """Parallel runs for ``workers=0``: one per core, at most :data:`MAX_AUTO_WORKERS` and at most ``n_runs``."""
+    cores = cores or os.cpu_count() or 1
+    return max(1, min(cores, MAX_AUTO_WORKERS, n_runs))
+
+
+def threads_per_run(workers: int, cores: int | None = None) -> int:
+    """llama.cpp threads of each local run when ``workers`` run at once: an equal share of the cores, at least 1."""
+    cores = cores or os.cpu_count() or 1
+    return max(1, cores // max(1, workers))
 
 
 def grid(cfg: SweepConfig) -> list[RunConfig]:
@@ -106,7 +138,7 @@ def grid(cfg: SweepConfig) -> list[RunConfig]:
     for (robot, abl), seed, backend in itertools.product(pairs, cfg.seeds, cfg.backends):
         rc = RunConfig(robot=robot, ablation=abl, backend=backend, model=cfg.model, base_url=cfg.base_url,
                        seed=int(seed), scenario_file=cfg.scenario_file, scenarios=list(cfg.scenarios), arm=cfg.arm,
-                       runs_dir=runs_dir, recorded_backend=cfg.recorded_backend)
+                       runs_dir=runs_dir, recorded_backend=cfg.recorded_backend, n_threads=cfg.n_threads)
         if backend == "replay" and cfg.replay_log_dir:
             rc.replay_log = str(resolve_path(cfg.replay_log_dir) / rc.run_id(cfg.recorded_backend) / rf.CALLS_FILE)
         rc.run_dir = str(Path(runs_dir) / rc.run_id())
@@ -119,7 +151,7 @@ def notebook_parameters(rc: RunConfig) -> dict[str, Any]:
     return {"robot": rc.robot, "ablation": rc.ablation, "backend": rc.backend, "model": rc.model or "",
             "base_url": rc.base_url or "", "seed": rc.seed, "scenario_file": str(resolve_path(rc.scenario_file)),
             "scenarios": list(rc.scenarios), "arm": rc.arm, "run_dir": rc.run_dir or "",
-            "replay_log": rc.replay_log or "", "recorded_backend": rc.recorded_backend}
+            "replay_log": rc.replay_log or "", "recorded_backend": rc.recorded_backend, "n_threads": rc.n_threads or 0}
 
 
 def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], kernel: str = KERNEL,
@@ -224,6 +256,17 @@ def sweep_summary(cfg: SweepConfig) -> Path | None:
     return path
 
 
+def resolve_parallelism(cfg: SweepConfig, todo: list[RunConfig]) -> SweepConfig:
+    """``cfg`` with ``workers=0`` resolved (:func:`auto_workers`); with several workers on this machine each local
+    run of ``todo`` gets :func:`threads_per_run` llama.cpp threads unless ``cfg.n_threads`` says otherwise."""
+    workers = cfg.workers or (1 if cfg.dask_address else auto_workers(len(todo)))
+    if workers > 1 and not cfg.dask_address and cfg.n_threads is None:
+        for rc in todo:
+            if rc.backend == "local":
+                rc.n_threads = threads_per_run(workers)
+    return dataclasses.replace(cfg, workers=workers)
+
+
 def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
     """Run the grid (skipping finished runs), write the sweep summary, then run the figure notebooks.
 
@@ -234,6 +277,7 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
     """
     t0 = time.perf_counter()
     todo, skip = plan(cfg)
+    cfg = resolve_parallelism(cfg, todo)
     runs_dir = resolve_path(cfg.runs_dir)
     executed = runs_dir / EXECUTED_DIR
     done, failed = [], {}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import re
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
 from langchain_core.language_models.chat_models import BaseChatModel
@@ -130,13 +130,16 @@ class StructuredLLM:
         """Records made after ``len(llm.calls)`` was ``index`` (e.g. the calls of one pipeline step)."""
         return self.calls[index:]
 
-    def call(self, stage: str, schema: type[T], messages: Sequence[BaseMessage]) -> T:
+    def call(self, stage: str, schema: type[T], messages: Sequence[BaseMessage],
+             repair: Callable[[list[str]], bool] | None = None) -> T:
         """Ask for a ``schema`` instance.
 
         Args:
             stage: Stage name for the log and the request hash (e.g. ``"appraisal"``).
             schema: Pydantic model class of the reply; keep strings bounded (``max_length``) and choices closed.
             messages: The prompt messages.
+            repair: Whether a reply with these validation errors is re-asked (``None``: always, up to
+                ``max_repairs``). A stage passes it when re-asking cannot help, so the error is raised at once.
 
         Returns:
             The validated reply.
@@ -187,9 +190,12 @@ class StructuredLLM:
                 errors.append("the reply was cut off by the token budget")
             record.error = "; ".join(errors)
             self._record(record)
-            repair = render("llm_repair", schema_name=record.schema_name, errors="\n".join(f"- {e}" for e in errors),
-                            schema=canonical_json(json_schema))
-            request = base + [AIMessage(content=raw), HumanMessage(content=repair)]
+            if repair is not None and not repair(errors):
+                raise LLMOutputError(stage, raw, errors, attempts=attempt + 1)
+            repair_text = render("llm_repair", schema_name=record.schema_name,
+                                 errors="\n".join(f"- {e}" for e in errors),
+                                 schema=canonical_json(json_schema))
+            request = base + [AIMessage(content=raw), HumanMessage(content=repair_text)]
         raise LLMOutputError(stage, raw, errors, attempts=self.max_repairs + 1)
 
     def _record(self, record: CallRecord) -> None:

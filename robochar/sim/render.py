@@ -186,6 +186,6 @@ def save_fig7(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | P
     written["fig7_robot_actions"] = out_dir / "fig7_robot_actions.png"
     written["fig7_robot_actions_pdf"] = out_dir / "fig7_robot_actions.pdf"
     fig.savefig(written["fig7_robot_actions"], dpi=150)
-    fig.savefig(written["fig7_robot_actions_pdf"])
+    fig.savefig(written["fig7_robot_actions_pdf"], metadata={"CreationDate": None})  # same frames, same bytes
     plt.close(fig)
     return written
