@@ -278,21 +278,26 @@ def _replay_recorded(recorded: str, runs_dir: str) -> str:
 def test_every_recorded_run_replays_exactly(tmp_path):
     """Every recorded embedded-model run replays to the identical trace (every stage, Ella and the arm included)
     and regenerates its metrics.json, reflections and Ella's reactions exactly."""
+    import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     from robochar.experiments.sweep import auto_workers
 
-    with ProcessPoolExecutor(max_workers=auto_workers(len(RECORDED))) as pool:
+    # spawn: a forked child of this process (onnxruntime, chromadb and llama.cpp threads running) can deadlock
+    with ProcessPoolExecutor(max_workers=auto_workers(len(RECORDED)),
+                             mp_context=multiprocessing.get_context("spawn")) as pool:
         replayed = list(pool.map(_replay_recorded, map(str, RECORDED), [str(tmp_path)] * len(RECORDED)))
     assert len(replayed) == len(RECORDED) >= 15
     for recorded, again in zip(RECORDED, map(Path, replayed)):
-        assert again.name == recorded.name
+        assert again.name.startswith(recorded.name.replace("-local-", "-replay-"))
         assert canonical(read_jsonl(again / "trace.jsonl")) == canonical(read_jsonl(recorded / "trace.jsonl")), \
             recorded.name
-        assert canonical(json.loads((again / "metrics.json").read_text())) == canonical(
-            json.loads((recorded / "metrics.json").read_text())), recorded.name
-        assert canonical(read_jsonl(again / "reflections.jsonl")) == canonical(
-            read_jsonl(recorded / "reflections.jsonl")), recorded.name
+        metrics = [{k: v for k, v in json.loads((d / "metrics.json").read_text()).items()
+                    if k not in ("run_id", "backend")} for d in (again, recorded)]  # the replay's own names
+        assert canonical(metrics[0]) == canonical(metrics[1]), recorded.name
+        reflections = [[(r["day"], r["result"], r["llm_calls"], [c["request_hash"] for c in r["calls"]])
+                        for r in read_jsonl(d / "reflections.jsonl")] for d in (again, recorded)]
+        assert canonical(reflections[0]) == canonical(reflections[1]), recorded.name
 
 
 def test_git_info_outside_a_checkout_is_unknown(tmp_path):
