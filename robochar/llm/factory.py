@@ -79,7 +79,8 @@ class LLMSettings:
         if not self.timeout_s or self.timeout_s <= 0:
             raise ValueError(f"timeout_s must be > 0 seconds (every server call is bounded), got {self.timeout_s!r}")
         if not isinstance(self.n_threads, int) or self.n_threads < 1:
-            raise ValueError(f"n_threads must be an integer >= 1 (CPU threads of the local model), got {self.n_threads!r}")
+            raise ValueError(f"n_threads must be an integer >= 1 (CPU threads of the local model), "
+                             f"got {self.n_threads!r}")
         if self.max_retries < 0:
             raise ValueError(f"max_retries must be >= 0, got {self.max_retries}")
 
