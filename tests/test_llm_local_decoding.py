@@ -129,6 +129,7 @@ def test_the_reply_does_not_depend_on_the_thread_count():
     for threads in (1, 2):
         chat = ChatLlamaCppLocal(seed=3, n_threads=threads, n_slots=1)
         chat.pool().clear()
+        assert chat.pool().first().n_threads == threads  # the setting reaches llama.cpp's context
         replies[threads] = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": schema}).content
     assert parse_reply(replies[1], appraisal_model())[0] is not None
     assert replies[1] == replies[2]

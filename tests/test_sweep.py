@@ -102,6 +102,10 @@ def test_parallel_local_runs_share_the_cores_and_bad_settings_name_the_field(tmp
     resolved = resolve_parallelism(cfg, todo)
     assert resolved.workers == 2
     assert {(r.backend, r.n_threads) for r in todo} == {("local", threads_per_run(2)), ("replay", None)}
+    from robochar.experiments.sweep import notebook_parameters
+
+    local = next(r for r in todo if r.backend == "local")
+    assert notebook_parameters(local)["n_threads"] == threads_per_run(2)  # what notebook 02 passes to RunConfig
     one = SweepConfig(robots=["adam"], seeds=[0], runs_dir=str(tmp_path), workers=1)
     todo, _ = plan(one)
     assert resolve_parallelism(one, todo).workers == 1 and todo[0].n_threads is None  # the LLM layer's default
