@@ -35,6 +35,9 @@ export OMP_WAIT_POLICY ?= PASSIVE
 
 # pytest selection for `make test`: everything, including the embedded-model and notebook tests.
 PYTEST_ARGS ?=
+# pytest-xdist workers for `make test`: one per core, at most 4 (each may hold the embedded model, ~2.7 GB);
+# test files stay whole on one worker (--dist loadfile). `make test TEST_WORKERS=0` runs in one process.
+TEST_WORKERS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -gt 4 ] && n=4; echo $$n)
 # Options for the paper sweep, e.g. `make paper PAPER_ARGS="--workers 2"`.
 PAPER_ARGS ?=
 
@@ -77,7 +80,7 @@ system:
 	fi
 
 test: $(STAMP)
-	$(BIN)/python -m pytest $(PYTEST_ARGS)
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile $(PYTEST_ARGS)
 
 # The unit tests only (no embedded model, no notebooks, no browser): a quick loop while developing.
 test-fast: $(STAMP)

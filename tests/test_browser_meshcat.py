@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
+import sys
+import time
 
 import imageio.v2 as imageio
 import pytest
@@ -31,6 +34,31 @@ def test_viewer_ends_its_server_by_pid(tmp_path):
         pid = viewer.server_pid
         assert pid is not None and _alive(pid)
     assert not _alive(pid)
+
+
+KILLED_OWNER = """
+import os, signal
+from robochar.sim import KitchenArm
+from robochar.sim.viewer import MeshcatViewer
+viewer = MeshcatViewer(KitchenArm(seed=0, objects=["cup"]))
+print(viewer.server_pid, flush=True)
+os.kill(os.getpid(), signal.SIGKILL)  # no close(), no atexit: as a kernel killed at shutdown
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the parent death signal is Linux's prctl")
+def test_server_ends_when_the_process_that_started_it_is_killed(tmp_path):
+    owner = subprocess.run([sys.executable, "-c", KILLED_OWNER], capture_output=True, text=True, timeout=120,
+                           cwd=tmp_path)
+    assert owner.returncode == -signal.SIGKILL, owner.stderr[-2000:]
+    pid = int(owner.stdout.split()[-1])
+    deadline = time.monotonic() + 10.0
+    while _alive(pid) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    alive = _alive(pid)
+    if alive:
+        os.kill(pid, signal.SIGKILL)
+    assert not alive, "the meshcat server outlived the process that started it"
 
 
 @pytest.mark.browser

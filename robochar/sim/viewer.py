@@ -1,7 +1,9 @@
 """meshcat view of the kitchen: geometry built from the MJCF, poses from MuJoCo, animations of skill results.
 
 ``MeshcatViewer`` starts meshcat's zmq server as a subprocess and, because meshcat's own ``close()`` does not stop it,
-ends that server by its PID when the viewer is closed (use it as a context manager). In JupyterLab show
+ends that server by its PID when the viewer is closed (use it as a context manager). On Linux the server also ends
+when the process that started it dies without closing the viewer (a notebook kernel killed at shutdown), by a parent
+death signal set before the server's Python starts. In JupyterLab show
 ``viewer.jupyter_cell()`` as a cell's last expression; ``export_html`` writes a self-contained animation that plays
 offline in a browser.
 """
@@ -11,6 +13,7 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
+import sys
 from pathlib import Path
 
 import meshcat
@@ -19,6 +22,7 @@ import meshcat.transformations as mtf
 import mujoco
 import numpy as np
 from meshcat.animation import Animation
+from meshcat.servers.zmqserver import match_web_url, match_zmq_url
 
 from robochar.sim.arm import KitchenArm, SkillResult
 from robochar.sim.render import sample_indices
@@ -29,6 +33,48 @@ PLANE_HALF_SIZE = 2.5
 #: Camera of the exported view: looked-at point and camera offset from it, world frame (m).
 CAMERA_TARGET = (0.25, 0.0, 1.0)
 CAMERA_OFFSET = (0.35, 1.9, 0.8)
+
+
+#: Runs in the server's process before meshcat's server starts: SIGTERM when the starting thread's process dies
+#: (Linux prctl PR_SET_PDEATHSIG = 1, kept across exec), and exit at once if it already died (ppid changed).
+_SERVER_LAUNCHER = (
+    "import ctypes, os, signal, sys\n"
+    "parent = int(sys.argv[1])\n"
+    "if sys.platform.startswith('linux'):\n"
+    "    ctypes.CDLL(None).prctl(1, int(signal.SIGTERM), 0, 0, 0)\n"
+    "if os.getppid() != parent:\n"
+    "    sys.exit(0)\n"
+    "os.execv(sys.executable, [sys.executable, '-u', '-m', 'meshcat.servers.zmqserver'])\n"
+)
+
+
+def start_server(timeout_s: float = 30.0) -> tuple[subprocess.Popen, str, str]:
+    """Start meshcat's zmq server as meshcat does, but tied to this process's life.
+
+    Call it from the thread that lives as long as the viewer (a notebook's main thread): the parent death signal
+    follows the thread that started the server.
+
+    Returns:
+        (the server process, its zmq URL, its web URL).
+
+    Raises:
+        RuntimeError: The server exited before printing its URLs (its output is in the message).
+    """
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (os.path.dirname(os.path.dirname(meshcat.__file__)),
+                                                    env.get("PYTHONPATH", "")) if p)
+    proc = subprocess.Popen([sys.executable, "-u", "-c", _SERVER_LAUNCHER, str(os.getpid())], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, env=env, start_new_session=True)
+    line = ""
+    while "zmq_url" not in line:
+        raw = proc.stdout.readline()
+        line = raw.decode("utf-8").strip()
+        if not raw and proc.poll() is not None:
+            out, err = proc.communicate(timeout=timeout_s)
+            raise RuntimeError(f"the meshcat server exited with code {proc.returncode} before printing its URL: "
+                               f"{(out + err).decode('utf-8', 'replace')[-2000:]}")
+    web_url = match_web_url(proc.stdout.readline().decode("utf-8").strip())
+    return proc, match_zmq_url(line), web_url
 
 
 def _color(rgba: np.ndarray) -> tuple[int, float]:
@@ -91,9 +137,15 @@ class MeshcatViewer:
         self.model = arm.model
         self.data = mujoco.MjData(arm.model)
         self.prefix = prefix
-        self.vis = meshcat.Visualizer()
-        self._server: subprocess.Popen | None = self.vis.window.server_proc
-        self.server_pid: int | None = self._server.pid if self._server is not None else None
+        self._server: subprocess.Popen | None
+        self._server, zmq_url, _ = start_server()
+        self.server_pid: int | None = self._server.pid
+        try:
+            self.vis = meshcat.Visualizer(zmq_url=zmq_url)
+        except BaseException:
+            self._server.kill()
+            self._server.wait(timeout=5)
+            raise
         self.bodies = self._build()
         self.moving = [b for b in self.bodies if self.model.body_weldid[b] != 0]
         self._setup_camera()
