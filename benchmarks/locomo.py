@@ -18,7 +18,8 @@ What it does, per conversation (LoCoMo format, Maharana et al. 2024: ``session_N
   ``retrieve(question, now=one day after the last session, k=10, refresh=False)``; turn recall@k = share of the
   question's evidence turns in the top k, session recall@k = share of its evidence sessions with a turn in the top k.
 - the same records scored with other configs (``store.config`` swapped, same records): relevance-only weights,
-  cosine-only fusion, the calendar date of Day 1 given (absolute dates in questions usable), and last the store as
+  cosine-only fusion, the calendar date of Day 1 given (absolute dates in questions usable), the opt-in day
+  diversity and day context (``MemoryConfig.day_diversity``, ``day_context``), and last the store as
   it was before issue 10 (cosine only, MemoryBank hiding, no retention/speaker/date terms), which archives what it
   finds faded.
 - baselines in the same run on the same turn texts, outside the store: all-MiniLM cosine over "speaker: text"
@@ -116,6 +117,9 @@ def store_configs(day1: str) -> dict[str, MemoryConfig]:
         "store cosine-only fusion": replace(default, fusion="cosine"),
         "store RRF fusion": replace(default, fusion="rrf"),
         "store default + day1_date": replace(default, day1_date=day1),
+        # opt-in session coverage (values chosen on the five development conversations, docs/memory.md)
+        "store + day diversity 0.75": replace(default, day_diversity=0.75),
+        "store + day ctx 2, div 0.75": replace(default, day_context=2.0, day_diversity=0.75),
         "store before issue 10": replace(default, fusion="cosine", forgetting="hide",
                                          weights=RetrievalWeights(0.5, 1.0, 3.0, 0.0, 0.0, 0.0)),
     }

@@ -16,7 +16,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from collections.abc import Iterator
 
-from robochar.llm.local import embedded_model_path
+from robochar.llm.local import default_threads, embedded_model_path
 
 HERE = Path(__file__).resolve().parent
 #: The model name the llama-cpp server answers to (``--model_alias``).
@@ -62,7 +62,7 @@ def start_llama_server(log_dir: Path, port: int | None = None, n_ctx: int = 4096
     env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"}
     cmd = [sys.executable, "-m", "llama_cpp.server", "--model", str(embedded_model_path()),
            "--model_alias", SERVER_MODEL, "--host", "127.0.0.1", "--port", str(port), "--n_ctx", str(n_ctx),
-           "--n_threads", "2", "--n_threads_batch", "2", "--verbose", "False"]
+           "--n_threads", str(default_threads()), "--n_threads_batch", str(default_threads()), "--verbose", "False"]
     with log.open("w") as fh:
         proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, env=env)
     base_url = f"http://127.0.0.1:{port}/v1"

@@ -10,6 +10,7 @@ from langchain_core.language_models.chat_models import BaseChatModel
 from langchain_core.messages import AIMessage, HumanMessage, SystemMessage
 from pydantic import BaseModel, Field
 
+from robochar.llm.local_pool import ENV_THREADS, default_threads
 from robochar.llm import (
     BACKENDS,
     CallLog,
@@ -73,7 +74,7 @@ def test_factory_builds_every_backend(tmp_path, monkeypatch):
 
     before = loaded_models()
     local = make_chat_model("local", seed=7)
-    assert isinstance(local, ChatLlamaCppLocal) and local.seed == 7 and local.n_threads == 2
+    assert isinstance(local, ChatLlamaCppLocal) and local.seed == 7 and local.n_threads == default_threads()
     assert local.model_path.endswith(".gguf")
     assert loaded_models() == before  # constructing does not load the model
     openai = make_chat_model("openai:my-model", base_url="http://127.0.0.1:9/v1")
@@ -303,3 +304,15 @@ def test_server_backends_go_through_structured_output_and_log_transport_errors(s
     assert not isinstance(err.value, (LLMOutputError, ReplayMissError))
     rows = read_call_log(log.path)
     assert len(rows) == 1 and rows[0]["raw"] is None and rows[0]["error"] and not rows[0]["ok"]
+
+
+def test_thread_default_comes_from_the_environment(monkeypatch):
+    monkeypatch.setenv(ENV_THREADS, "3")
+    assert default_threads() == 3 and LLMSettings().n_threads == 3
+    assert LLMSettings(n_threads=1).n_threads == 1  # an explicit value wins
+    monkeypatch.setenv(ENV_THREADS, "")
+    assert default_threads() == 2
+    for bad in ("0", "two", "-1"):
+        monkeypatch.setenv(ENV_THREADS, bad)
+        with pytest.raises(ValueError, match="ROBOCHAR_LLM_THREADS must be an integer >= 1"):
+            LLMSettings()

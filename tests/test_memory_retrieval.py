@@ -167,3 +167,33 @@ def test_score_is_the_documented_sum(store):
         want = (w.recency * h.recency + w.importance * h.importance + w.relevance * h.relevance
                 + w.retention * h.retention + w.speaker * h.speaker_match + w.date * float(h.in_window))
         assert h.score == pytest.approx(want)
+
+
+# ------------------------------------------------------------------------------------------- day coverage (opt-in)
+def test_diversify_trades_a_near_tie_on_the_same_day_for_another_day():
+    scores = np.array([3.0, 2.9, 2.5, 1.0])
+    days = np.array([1, 1, 2, 3])
+    order = retrieval.rank(scores, ["episodic"] * 4, 1e-9)
+    assert retrieval.diversify(scores, days, order, 2, 0.0) == [0, 1]  # off: the top k by score
+    assert retrieval.diversify(scores, days, order, 2, 0.5) == [0, 2]  # 2.9 - 0.5 < 2.5: the other day
+    assert retrieval.diversify(scores, days, order, 2, 0.3) == [0, 1]  # 2.9 - 0.3 > 2.5: still the same day
+    assert retrieval.diversify(scores, days, order, 10, 5.0) == [0, 2, 3, 1]  # every candidate, each day once first
+
+
+def test_day_context_is_each_days_best_relevance():
+    ctx = retrieval.day_context(np.array([1, 1, 2]), np.array([0.9, 0.1, 0.4]))
+    assert ctx.tolist() == [0.9, 0.9, 0.4]
+
+
+def test_day_diversity_spreads_retrieval_over_days_and_is_off_by_default(store):
+    for n in range(4):  # day 2: four near-copies of the best match
+        say(store, SimTime(2, 9.0 + n), "Sam", f"The robot demo rehearsal went badly, take {n}.")
+    other = say(store, SimTime(1, 9.0), "Sam", "At the robot demo the visitors laughed at my joke.")
+    q, now = "How did the robot demo rehearsal go?", SimTime(6, 9.0)
+    default = store.retrieve(q, now, k=3, refresh=False)
+    assert other not in [h.id for h in default] and {h.metadata["day"] for h in default} == {2}
+    store.config = replace(store.config, day_diversity=3.0)
+    spread = store.retrieve(q, now, k=3, refresh=False)
+    assert other in [h.id for h in spread] and {h.metadata["day"] for h in spread} == {1, 2}
+    with pytest.raises(ValueError, match="day_diversity must be a number in"):
+        MemoryConfig(day_diversity=-1.0)

@@ -5,7 +5,8 @@
 #   sadness loss and let-down, and self-conscious hurt; neutral the states without marked feeling (resolve,
 #   puzzlement); disgust has no category of its own and shares annoyed with anger.
 # Used two ways: (1) the words head's MELD probabilities are spread over robochar's categories (each MELD emotion's
-# mass split equally among the categories listed under it); (2) evaluation on MELD maps robochar's top category to
+# mass split among the categories listed under it in proportion to the words' own lexicon/prototype reading, equally
+# where that reading gives them nothing); (2) evaluation on MELD maps robochar's top category to
 # the first MELD emotion that lists it (the coarse seven-emotion score).
 version: 1
 meld_to_categories:

@@ -74,16 +74,17 @@ class LocalChoiceScorer:
     Args:
         model_path: GGUF file (default: the embedded SmolLM2-135M-Instruct).
         n_ctx: Context window, tokens.
-        n_threads: CPU threads.
+        n_threads: CPU threads (``None``: ``ROBOCHAR_LLM_THREADS``, else 2).
     """
 
     backend = "local"
 
-    def __init__(self, model_path: str | None = None, n_ctx: int = 2048, n_threads: int = 2) -> None:
+    def __init__(self, model_path: str | None = None, n_ctx: int = 2048, n_threads: int | None = None) -> None:
         from llama_cpp.llama_chat_format import Jinja2ChatFormatter
 
-        from robochar.llm.local import embedded_model_path, get_llama
+        from robochar.llm.local import default_threads, embedded_model_path, get_llama
 
+        n_threads = n_threads or default_threads()
         self.model_path = str(model_path or embedded_model_path())
         self._llama, self._lock = get_llama(self.model_path, n_ctx, n_threads)
         llama = self._llama

@@ -18,10 +18,12 @@ structured-output method is the setting ``structured_output`` (env ``ROBOCHAR_LL
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 from langchain_core.language_models.chat_models import BaseChatModel
+
+from robochar.llm.local_pool import default_threads
 
 __all__ = ["BACKENDS", "DEFAULT_MODELS", "ENV_BASE_URL", "ENV_SPEC", "ENV_STRUCTURED_OUTPUT", "LLMSettings",
            "make_chat_model"]
@@ -47,7 +49,7 @@ class LLMSettings:
         temperature: Sampling temperature.
         seed: Sampling seed (local, openai and ollama pass it on).
         n_ctx: Context window of the local model, tokens.
-        n_threads: CPU threads of the local model.
+        n_threads: CPU threads of the local model (default: ``ROBOCHAR_LLM_THREADS``, else 2).
         timeout_s: Request timeout of server backends, seconds (each attempt; a call takes at most about
             ``timeout_s * (max_retries + 1)`` plus backoff).
         max_retries: Transport retries of server backends (not output repairs).
@@ -62,7 +64,7 @@ class LLMSettings:
     temperature: float = 0.2
     seed: int = 0
     n_ctx: int = 4096
-    n_threads: int = 2
+    n_threads: int = field(default_factory=default_threads)
     timeout_s: float = 120.0
     max_retries: int = 2
     max_repairs: int = 2

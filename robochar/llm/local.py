@@ -33,7 +33,8 @@ from langchain_core.utils.function_calling import convert_to_json_schema
 from pydantic import BaseModel, Field, PrivateAttr, field_validator
 
 from robochar.llm.budget import BudgetConfig, UnboundedSchemaError, schema_token_budget
-from robochar.llm.local_pool import OMP_WAIT_POLICY, CallStats, ContextPool, PoolKey, call_stats, prime_prefix
+from robochar.llm.local_pool import (OMP_WAIT_POLICY, CallStats, ContextPool, PoolKey, call_stats, default_threads,
+                                     prime_prefix)
 from robochar.llm.model_files import WEIGHT_CHOICES, resolve_weights
 from robochar.llm.schema_fill import chat_prompt_tokens, fill_schema, fillable
 
@@ -157,8 +158,8 @@ class ChatLlamaCppLocal(BaseChatModel):
     :mod:`robochar.llm.model_files`)."""
     n_ctx: int = 4096
     """Context window in tokens (SmolLM2 was trained with 8192)."""
-    n_threads: int = 2
-    """CPU threads (the machine has 2 cores)."""
+    n_threads: int = Field(default_factory=default_threads)
+    """CPU threads (default ``ROBOCHAR_LLM_THREADS``, else 2: the machine has 2 cores)."""
     temperature: float = 0.2
     """Sampling temperature; 0 is greedy."""
     top_p: float = 0.95

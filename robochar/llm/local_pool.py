@@ -24,11 +24,36 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "perf_counters"]
+__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "perf_counters"]
 
 #: OpenMP threads that sleep instead of spinning while waiting. llama.cpp's OpenMP build spins by default, which
 #: on a shared 2-core machine slowed decoding ~15x (0.8 vs 12.8 tokens/s measured); set before llama_cpp loads.
 OMP_WAIT_POLICY = "PASSIVE"
+
+#: Environment variable with the default number of llama.cpp threads (an explicit ``n_threads`` wins).
+ENV_THREADS = "ROBOCHAR_LLM_THREADS"
+DEFAULT_THREADS = 2
+
+
+def default_threads() -> int:
+    """llama.cpp threads when none are given: ``ROBOCHAR_LLM_THREADS`` if set, else 2 (this machine's cores).
+
+    A reply does not depend on the thread count (``tests/test_llm_local_decoding.py``), so this is a speed setting:
+    e.g. 1 per process when two processes share two cores.
+
+    Raises:
+        ValueError: The variable is set to something other than an integer >= 1.
+    """
+    raw = os.environ.get(ENV_THREADS, "").strip()
+    if not raw:
+        return DEFAULT_THREADS
+    try:
+        value = int(raw)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise ValueError(f"{ENV_THREADS} must be an integer >= 1 (llama.cpp threads), got {raw!r}")
+    return value
 
 
 @dataclass(frozen=True)

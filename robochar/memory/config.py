@@ -113,6 +113,11 @@ class MemoryConfig:
             "" = unknown (relative dates such as "yesterday" still work).
         embed_speaker: Embed an episode as "speaker: content" instead of its content alone (see docs/memory.md for
             the measurement that chose the default).
+        day_context: Weight of a day's best relevance added to each of that day's memories, so that a day (a
+            session) holding a strong match lifts its other memories (0 = off, the default).
+        day_diversity: Penalty per memory of the same day already chosen when the top k are picked one by one, so
+            that the k memories cover more days (0 = off, the default: the top k by score). Both were measured on
+            LoCoMo (docs/memory.md): they trade turn recall for session recall and are off by default.
     """
 
     weights: RetrievalWeights = field(default_factory=RetrievalWeights)
@@ -145,12 +150,16 @@ class MemoryConfig:
     lexical_candidates: int = 50
     day1_date: str = ""
     embed_speaker: bool = True
+    day_context: float = 0.0
+    day_diversity: float = 0.0
 
     def __post_init__(self) -> None:
         for name, allowed in (("forgetting", FORGETTING), ("fusion", FUSIONS)):
             if getattr(self, name) not in allowed:
                 raise ValueError(f"MemoryConfig.{name} must be one of {list(allowed)}, got {getattr(self, name)!r}")
         _check_range("MemoryConfig", "lexical_weight", self.lexical_weight, 0.0, 1.0)
+        _check_range("MemoryConfig", "day_context", self.day_context, 0.0, 10.0)
+        _check_range("MemoryConfig", "day_diversity", self.day_diversity, 0.0, 10.0)
         if not isinstance(self.embed_speaker, bool):
             raise ValueError(f"MemoryConfig.embed_speaker must be a bool, got {self.embed_speaker!r}")
         if self.day1_date:

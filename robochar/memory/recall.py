@@ -77,7 +77,11 @@ def retrieve(store: "MemoryStore", query: str, now: SimTime, k: int = 5, *, incl
     total, rn, im, rl = retrieval.score(rec, imp, rel, cfg.weights)
     w = cfg.weights
     total = total + w.retention * ret + w.speaker * speaker + w.date * in_window
-    order = retrieval.rank(total, [rows[i]["kind"] for i in ids], cfg.tie_tolerance)[:k]
+    days = np.floor(np.array([rows[i]["time_hours"] for i in ids]) / retrieval.HOURS_PER_DAY)
+    if cfg.day_context > 0:  # a day (a session) with a strong match lifts its other memories
+        total = total + cfg.day_context * retrieval.day_context(days, rl)
+    order = retrieval.rank(total, [rows[i]["kind"] for i in ids], cfg.tie_tolerance)
+    order = retrieval.diversify(total, days, order, k, cfg.day_diversity)
     full = {r["id"]: r for r in get_from(store, [(ids[j], where[ids[j]]) for j in order])}
     hits = []
     for j in order:

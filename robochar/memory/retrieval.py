@@ -169,6 +169,47 @@ def score(
     return total, r, i, c
 
 
+def day_context(days: np.ndarray, relevance: np.ndarray) -> np.ndarray:
+    """Each candidate's day's best relevance.
+
+    Args:
+        days: (n,) day number of each candidate.
+        relevance: (n,) normalised relevance in [0, 1].
+
+    Returns:
+        (n,) the largest relevance among the candidates of the same day.
+    """
+    best: dict[float, float] = {}
+    for d, r in zip(np.asarray(days).tolist(), np.asarray(relevance, dtype=np.float64).tolist()):
+        best[d] = max(best.get(d, 0.0), r)
+    return np.array([best[d] for d in np.asarray(days).tolist()], dtype=np.float64)
+
+
+def diversify(scores: np.ndarray, days: np.ndarray, order: list[int], k: int, penalty: float) -> list[int]:
+    """Pick k candidates one by one, each time the best by score minus ``penalty`` x memories of its day chosen so far.
+
+    Args:
+        scores: (n,) candidate scores.
+        days: (n,) day number of each candidate.
+        order: Candidate indices best first (:func:`rank`); ties keep this order.
+        k: How many to pick.
+        penalty: Score lost per memory of the same day already picked (0: the first k of ``order``).
+
+    Returns:
+        Up to k candidate indices in the order picked.
+    """
+    if penalty <= 0:
+        return list(order[:k])
+    left, picked, per_day = list(order), [], {}
+    day = np.asarray(days).tolist()
+    while left and len(picked) < k:
+        best = max(range(len(left)), key=lambda n: (float(scores[left[n]]) - penalty * per_day.get(day[left[n]], 0), -n))
+        j = left.pop(best)
+        picked.append(j)
+        per_day[day[j]] = per_day.get(day[j], 0) + 1
+    return picked
+
+
 def rank(scores: np.ndarray, kinds: list[str], tie_tolerance: float) -> list[int]:
     """Candidate indices, best first; among scores within ``tie_tolerance`` a semantic memory comes first.
 

@@ -244,6 +244,27 @@ class Perception:
         self._load_lexicon(_load_yaml(str(data_dir / "cue_lexicon.yaml")))
         self._injection = _injection_patterns(str(data_dir / "injection_patterns.yaml"))
 
+    def _spread_meld(self, meld_probs: np.ndarray, within: np.ndarray) -> np.ndarray:
+        """The head's MELD emotion probabilities as a distribution over robochar's categories.
+
+        Each MELD emotion's mass goes to the categories ``meld_map.yaml`` lists under it, in proportion to ``within``
+        (the words' own reading: lexicon and prototypes), equally where that reading gives them nothing. (An equal
+        split alone would favour MELD emotions with few categories: joy's mass over five categories lost the top
+        place to surprise's over one.)
+
+        Args:
+            meld_probs: (7,) the head's probabilities of MELD's emotions.
+            within: (n_emotions,) the words' own category distribution.
+
+        Returns:
+            (n_emotions,) distribution with the same total mass per MELD emotion.
+        """
+        mask = self._meld_spread > 0  # (7, n_emotions)
+        weights = np.where(mask, np.asarray(within, dtype=np.float64)[None, :], 0.0)
+        sums = weights.sum(axis=1, keepdims=True)  # (7, 1)
+        share = np.where(sums > 0, weights / np.where(sums > 0, sums, 1.0), self._meld_spread)
+        return np.asarray(meld_probs, dtype=np.float64) @ share
+
     def _load_lexicon(self, lex: dict) -> None:
         unknown = set(lex["emotions"]) - set(self.labels)
         if unknown:
@@ -408,6 +429,7 @@ class Perception:
             if utterance:
                 probs, lex = self._felt(utterance, None if u_vec is None else u_vec[0])
                 if head_emotion is not None:
+                    head_emotion = self._spread_meld(emo[0], probs)
                     probs = (1.0 - cfg.words_emotion_weight) * probs + cfg.words_emotion_weight * head_emotion
             else:
                 probs, lex = np.ones(len(self.labels)) / len(self.labels), {}
