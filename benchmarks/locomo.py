@@ -125,8 +125,11 @@ def store_configs(day1: str) -> dict[str, MemoryConfig]:
     }
 
 
-def run_conversation(conv: dict, root: Path, k_max: int = 10) -> dict:
-    """Ingest one conversation, ask its questions; returns per-method per-question recalls and timings."""
+def run_conversation(conv: dict, root: Path, k_max: int = 10, configs: list[str] | None = None) -> dict:
+    """Ingest one conversation, ask its questions; returns per-method per-question recalls and timings.
+
+    ``configs``: names of :func:`store_configs` to score (default all; "store default" is always scored, it gives
+    the latency)."""
     store = MemoryStore(root / conv["name"], robot="locomo")
     id_to_dia: dict[str, str] = {}
     session_of = {t["dia_id"]: t["session"] for t in conv["turns"]}
@@ -144,6 +147,8 @@ def run_conversation(conv: dict, root: Path, k_max: int = 10) -> dict:
     out: dict = {"n_turns": len(conv["turns"]), "n_questions": len(valid), "insert_s": insert_s,
                  "archived_after_ingest": store.count("archived"), "methods": {}, "latency_s": [], "cpu_s": []}
     for name, cfg in store_configs(conv["day1"]).items():
+        if configs is not None and name != "store default" and name not in configs:
+            continue
         store.config = cfg
         rows = []
         for q in valid:

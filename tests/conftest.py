@@ -27,7 +27,11 @@ LOCAL_INTEGRATION_XFAIL = {"test_json_mode"}
 
 
 def pytest_collection_modifyitems(config, items):
-    """Give the embedded-model, notebook and slow tests the generous limit (unless a test sets its own)."""
+    """Give the embedded-model, notebook and slow tests the generous limit (unless a test sets its own), and put the
+    files that hold such tests first, so that pytest-xdist workers start the long files early and finish together
+    (a stable sort: tests keep their order within a file)."""
+    heavy_files = {item.path for item in items if any(item.get_closest_marker(m) for m in _SLOW_MARKERS)}
+    items.sort(key=lambda item: item.path not in heavy_files)
     for item in items:
         if "TestChatLlamaCppLocalIntegration" in item.nodeid and item.originalname in LOCAL_INTEGRATION_XFAIL:
             item.add_marker(pytest.mark.xfail(reason="fails on the local model; listed in tests/conftest.py",

@@ -35,7 +35,7 @@ def test_one_locomo_conversation_reaches_the_floors(tmp_path):
     bench = _bench()
     conv = bench.load_conversation(DATA / CONVERSATION)
     assert len(conv["turns"]) == 369 and conv["day1"] == "2023-01-20"
-    result = bench.run_conversation(conv, tmp_path)
+    result = bench.run_conversation(conv, tmp_path, configs=["store before issue 10"])
     summary = bench.report([result], seed=0)
     m = summary["methods"]
     default, fused = m["store default"], m["cosine + BM25 (RRF)"]

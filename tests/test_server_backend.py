@@ -96,19 +96,6 @@ def test_a_character_turn_through_the_server(server, tmp_path):
     assert trace.emotion is not None and trace.episode_id
 
 
-@pytest.mark.embedded
-@pytest.mark.slow
-def test_a_one_scenario_experiment_through_the_server(server, tmp_path):
-    run_dir = run_experiment(RunConfig(robot="caleb", backend="openai", model=SERVER_MODEL, base_url=server,
-                                       scenarios=["I"], arm=False, runs_dir=str(tmp_path)))
-    run = load_run(run_dir)
-    assert run_dir.name == f"exam_week-caleb-none-openai_{SERVER_MODEL}-s0-I"
-    assert run["config"]["llm"]["backend"] == "openai" and [r["scenario_id"] for r in run["trace"]] == ["I"]
-    calls = read_call_log(run_dir / CALLS_FILE)
-    assert calls and all(c["backend"] == "openai" and c["structured_output"] == "json_mode" for c in calls)
-    assert run["metrics"]["scenarios"]["I"] is not None
-
-
 # ---------------------------------------------------------------- failures
 
 
@@ -155,7 +142,13 @@ def test_server_stopped_mid_run_breaks_the_run_and_the_sweep_resumes_it(tmp_path
     finally:
         stop(proc)
     assert result["done"] == [run_dir.name] and result["failed"] == {}
-    assert is_finished(run_dir) and load_run(run_dir)["trace"][0]["scenario_id"] == "I"
+    # the resumed run is a whole one-scenario experiment through the server
+    run = load_run(run_dir)
+    assert is_finished(run_dir) and [r["scenario_id"] for r in run["trace"]] == ["I"]
+    assert run_dir.name == f"exam_week-caleb-no_memory-openai_{SERVER_MODEL}-s0-I"
+    assert run["config"]["llm"]["backend"] == "openai" and run["metrics"]["scenarios"]["I"] is not None
+    calls = [c for c in read_call_log(run_dir / CALLS_FILE) if c["ok"]]
+    assert calls and all(c["backend"] == "openai" and c["structured_output"] == "json_mode" for c in calls)
 
 
 def test_reply_that_is_not_json_is_repaired_then_a_typed_error_with_the_raw_text(tmp_path):
