@@ -54,6 +54,9 @@ def start_server(timeout_s: float = 30.0) -> tuple[subprocess.Popen, str, str]:
     Call it from the thread that lives as long as the viewer (a notebook's main thread): the parent death signal
     follows the thread that started the server.
 
+    Args:
+        timeout_s: How long to wait for the output of a server that exited before printing its URLs, seconds.
+
     Returns:
         (the server process, its zmq URL, its web URL).
 
