@@ -60,3 +60,25 @@ def test_fit_is_reproducible_from_the_seed_and_learns():
 def test_macro_f1_by_hand():
     assert macro_f1(["a", "a", "b"], ["a", "b", "b"], ("a", "b")) == pytest.approx((2 / 3 + 2 / 3) / 2)
     assert macro_f1(["a", "a"], ["a", "a"], ("a", "b")) == pytest.approx(0.5)  # an absent class scores 0
+
+
+def test_meld_emotion_mass_follows_the_words_own_reading():
+    """The head's MELD emotion mass goes to its categories in proportion to the words' own reading, keeps its total
+    per MELD emotion, and is split equally only where that reading gives the categories nothing."""
+    p = Perception()
+    joy = list(category_to_meld())  # categories, the first MELD emotion that lists each
+    joy = [c for c in joy if category_to_meld()[c] == "joy"]
+    assert len(joy) >= 2
+    meld = np.zeros(len(MELD_EMOTIONS))
+    meld[MELD_EMOTIONS.index("joy")] = 0.8
+    meld[MELD_EMOTIONS.index("surprise")] = 0.2
+    within = np.zeros(len(p.labels))
+    within[p.labels.index(joy[1])] = 0.3
+    within[p.labels.index("surprised")] = 0.1
+    within[p.labels.index("neutral")] = 0.6  # outside both groups: it takes none of their mass
+    out = p._spread_meld(meld, within)
+    assert out.sum() == pytest.approx(1.0)
+    assert out[p.labels.index(joy[1])] == pytest.approx(0.8) and out[p.labels.index("surprised")] == pytest.approx(0.2)
+    assert out[p.labels.index("neutral")] == 0.0 and out.argmax() == p.labels.index(joy[1])
+    equal = p._spread_meld(meld, np.zeros(len(p.labels)))  # no reading: joy's mass split equally
+    assert [equal[p.labels.index(c)] for c in joy] == pytest.approx([0.8 / len(joy)] * len(joy))
