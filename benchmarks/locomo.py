@@ -146,7 +146,11 @@ def run_conversation(conv: dict, root: Path, k_max: int = 10, configs: list[str]
     now = conv["turns"][-1]["time"].plus(24.0)
     out: dict = {"n_turns": len(conv["turns"]), "n_questions": len(valid), "insert_s": insert_s,
                  "archived_after_ingest": store.count("archived"), "methods": {}, "latency_s": [], "cpu_s": []}
-    for name, cfg in store_configs(conv["day1"]).items():
+    variants = store_configs(conv["day1"])
+    unknown = sorted(set(configs or []) - set(variants))
+    if unknown:
+        raise ValueError(f"run_conversation: unknown configs {unknown}; allowed: {sorted(variants)}")
+    for name, cfg in variants.items():
         if configs is not None and name != "store default" and name not in configs:
             continue
         store.config = cfg
