@@ -21,6 +21,7 @@ to compose because the LLM's was unusable.
 
 Usage:
     python benchmarks/turn.py [--robots Caleb] [--turns 2] [--slots 4] [--n-batch 512] [--json out.json] [--quick]
+                              [--action-prompt continuation] [--exact-history]
 """
 
 from __future__ import annotations
@@ -70,7 +71,7 @@ def local_chat(args):
     return chat.model_copy(update={"n_slots": args.slots, "n_batch": args.n_batch, "n_ubatch": args.n_ubatch or
                                    args.n_batch, "flash_attn": args.flash_attn,
                                    "grammar_check_first": not args.grammar_everywhere,
-                                   "fill_structure": not args.no_fill})
+                                   "fill_structure": not args.no_fill, "exact_history": args.exact_history})
 
 
 class RateMeter:
@@ -173,6 +174,10 @@ def main() -> None:
                         help="llama-cpp-python's sampler chain: the grammar over the whole vocabulary at every token")
     parser.add_argument("--rate-tokens", type=int, default=512, help="prompt tokens of each rate measurement")
     parser.add_argument("--grammar-probe", action="store_true", help="measure the grammar against a plain decode")
+    parser.add_argument("--action-prompt", default="separate", choices=["separate", "continuation"],
+                        help="layout of the action call (CharacterConfig.action_prompt)")
+    parser.add_argument("--exact-history", action="store_true",
+                        help="give the model's replies back as the tokens it sampled (ChatLlamaCppLocal.exact_history)")
     parser.add_argument("--json", help="also write the numbers to this file")
     parser.add_argument("--quick", action="store_true", help="one turn, short rate measurements (CI)")
     args = parser.parse_args()
@@ -199,8 +204,8 @@ def main() -> None:
         with tempfile.TemporaryDirectory() as folder:
             store = MemoryStore(folder, robot=robot.lower())
             store.retrieve("warm up", now=SimTime(1, 0.0), k=1)
-            ch = Character(load_personality(robot), llm, memory=store, config=CharacterConfig(), seed=args.seed,
-                           perception=perception)
+            ch = Character(load_personality(robot), llm, memory=store,
+                           config=CharacterConfig(action_prompt=args.action_prompt), seed=args.seed, perception=perception)
             for p in scenario_percepts(args.turns):
                 n_stats = len(chat.call_stats) if local else 0
                 trace = ch.step(p)
@@ -246,7 +251,8 @@ def main() -> None:
         "backend": llm.backend, "model": llm.model, "robots": args.robots, "turns": len(turns),
         "levers": {"slots": args.slots, "n_batch": args.n_batch, "n_ubatch": args.n_ubatch or args.n_batch,
                    "flash_attn": args.flash_attn, "grammar_check_first": not args.grammar_everywhere,
-                   "fill_structure": not args.no_fill},
+                   "fill_structure": not args.no_fill, "action_prompt": args.action_prompt,
+                   "exact_history": args.exact_history},
         "model_load_s": load_s, "perception_init_s": perception_init_s,
         "rates_median": rates, "rate_samples": len(meter.samples) if meter else 0,
         "median_turn_llm_s": statistics.median(llm_turns),

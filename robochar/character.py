@@ -18,14 +18,12 @@ Example:
 
 from __future__ import annotations
 
-import json
-import re
 import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-from langchain_core.messages import HumanMessage, SystemMessage
 
+from robochar.action_prompt import ActionPromptParts, action_messages, check_action_prompt, salvage_action_reply
 from robochar.actions import (
     FALLBACK_ACTION,
     ActionChoice,
@@ -50,7 +48,7 @@ from robochar.llm import LLMOutputError
 from robochar.percept import Percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
 from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, cut_at_word,
-                                 unusable_reason)
+                                 tidy_text, unusable_reason)
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 
@@ -75,6 +73,9 @@ class CharacterConfig:
         max_memory_chars: Characters of memory text per memory in prompts.
         max_thought_chars, max_speech_chars: Bounds of the action reply's strings.
         max_llm_calls: The per-turn budget in the normal path (repairs are counted and noted if they exceed it).
+        action_prompt: Layout of the action call (:data:`robochar.action_prompt.ACTION_PROMPTS`): ``"separate"``
+            (its own system prompt, the event and memories repeated) or ``"continuation"`` (the appraisal
+            conversation continued; only the new message is evaluated by a prefix-caching backend).
     """
 
     memory: bool = True
@@ -85,11 +86,15 @@ class CharacterConfig:
     max_thought_chars: int = 240
     max_speech_chars: int = 180
     max_llm_calls: int = 2
+    action_prompt: str = "separate"
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     appraisal: AppraisalConfig = field(default_factory=AppraisalConfig)
     affect: EmotionConfig = field(default_factory=EmotionConfig)
     motion: MotionConfig = field(default_factory=MotionConfig)
     ranking: RankConfig = field(default_factory=RankConfig)
+
+    def __post_init__(self) -> None:
+        check_action_prompt(self.action_prompt)
 
     def switches(self) -> dict:
         return {"memory": self.memory, "emotion": self.emotion, "personality": self.personality}
@@ -255,8 +260,10 @@ class Character:
         try:
             reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
             appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
+            exchange = (messages, self.llm.calls[-1].raw)
         except LLMOutputError as err:
             appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
+            exchange = (messages, None)
             notes += appraisal.notes
         # The structure-only meaning: perception's emotion and sarcasm flag (or the words at face value), no LLM text.
         so_meaning = compose_meaning(percept.speaker, percept.utterance, appraisal.human_emotion, appraisal.sarcasm)
@@ -279,7 +286,8 @@ class Character:
         # ---- action, speech, thought (LLM call 2)
         ranked = self._rank(percept.scene_objects, appraisal, emotion)
         choice, thought, speech, provenance, structure_only = self._act(
-            percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning)
+            percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning,
+            exchange)
         provenance["intended_meaning"] = meaning_prov
         structure_only["intended_meaning"] = so_meaning
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
@@ -342,29 +350,32 @@ class Character:
         """The percept as the robot perceives it: with its cues, or (emotion off) the words only."""
         return percept.describe() if self.config.emotion else f'{percept.speaker}: "{percept.utterance}"'
 
-    def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes, so_meaning):
-        """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts)."""
+    def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes, so_meaning,
+             exchange=((), None)):
+        """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts).
+
+        ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues."""
         cfg, space = self.config, self.action_space
         names = [n for n, _ in ranked]
         scene = percept.scene_objects
-        system = render("action_system", name=self.profile.name, profile=profile_text)
         affect = render("action_affect", emotion=emotion.describe() if emotion else "",
                         mood=self._mood_text(mood)) if cfg.emotion else ""
-        human = render("action", percept=self._percept_text(percept), note=self._note("action", flags, percept.speaker),
-                       appraisal=appraisal.summary(), affect=affect,
-                       feel=render("action_feel").rstrip("\n") if cfg.emotion else "",
-                       memories=memories_text, actions=space.describe(names, scene), speaker=percept.speaker)
+        parts = ActionPromptParts(
+            name=self.profile.name, profile_text=profile_text, percept_text=self._percept_text(percept),
+            note=self._note("action", flags, percept.speaker), appraisal=appraisal.summary(), affect=affect,
+            feel=render("action_feel").rstrip("\n") if cfg.emotion else "", memories=memories_text,
+            actions=space.describe(names, scene), speaker=percept.speaker)
+        messages = action_messages(cfg.action_prompt, parts, *exchange)
         schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
         failed = False
         try:
-            reply = self.llm.call(stage="action", schema=schema,
-                                  messages=[SystemMessage(content=system), HumanMessage(content=human)])
+            reply = self.llm.call(stage="action", schema=schema, messages=messages)
             action = reply.action.model_dump()
             name, args = action.pop("name"), action
             thought, speech = reply.thought.strip(), reply.speech.strip()
         except LLMOutputError as err:
             failed = True
-            name, args, thought, speech = _salvage(err.raw_text)
+            name, args, thought, speech = salvage_action_reply(err.raw_text)
             notes.append(f"action LLM reply invalid after repairs ({'; '.join(err.errors)}); salvaging raw text")
         try:
             choice = space.validate(name, args, scene)
@@ -386,7 +397,7 @@ class Character:
                 emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
                 space.actions[choice.name].description, self._defining_trait()), cfg.max_thought_chars)}
         thought, speech = tidy_text(thought), tidy_text(speech)
-        prompt = system + "\n" + human
+        prompt = _prompt_text(messages)
         provenance = {}
         for key, text in (("speech", speech), ("thought", thought)):
             bad = unusable_reason(text, prompt)
@@ -450,7 +461,6 @@ class Character:
                 "steps": self.steps, "rng": self.rng.bit_generator.state, "config": asdict(self.config)}
 
 
-_CLAUSE = re.compile(r"[^.!?,;]+[.!?,;]*")
 
 
 #: An intended meaning may be a single word ("tired"); speech and thought need a few.
@@ -459,35 +469,3 @@ MEANING_GUARD = TextGuardConfig(min_words=1)
 
 def _prompt_text(messages) -> str:
     return "\n".join(str(m.content) for m in messages)
-
-
-def tidy_text(text: str) -> str:
-    """Drop verbatim repeats of a clause (small models loop: "so happy. You're so happy. You're so happy.")."""
-    seen, out = set(), []
-    for clause in _CLAUSE.findall(text or ""):
-        key = re.sub(r"\W+", " ", clause).strip().lower()
-        if key and key in seen:
-            continue
-        seen.add(key)
-        out.append(clause)
-    return "".join(out).strip().rstrip(",;")
-
-
-def _salvage(raw: str) -> tuple[str | None, dict, str, str]:
-    """Best-effort (action name or None, args, thought, speech) from an invalid reply; data only, never executed."""
-    try:
-        data = json.loads(raw)
-    except (json.JSONDecodeError, TypeError):
-        return None, {}, "", ""
-    if not isinstance(data, dict):
-        return None, {}, "", ""
-    action = data.get("action")
-    name, args = None, {}
-    if isinstance(action, dict):
-        args = {k: v for k, v in action.items() if k != "name"}
-        name = action.get("name")
-    elif isinstance(action, str):
-        name = action
-        args = data.get("args") if isinstance(data.get("args"), dict) else {}
-    text = lambda k: data[k].strip() if isinstance(data.get(k), str) else ""  # noqa: E731
-    return name, args, text("thought"), text("speech")

@@ -209,3 +209,18 @@ def cut_at_word(text: str, max_chars: int) -> str:
     if cut <= 0:
         return text[:max_chars]
     return head[:cut].rstrip(" ,;:-–—")
+
+
+_CLAUSE = re.compile(r"[^.!?,;]+[.!?,;]*")
+
+
+def tidy_text(text: str) -> str:
+    """Drop verbatim repeats of a clause (small models loop: "so happy. You're so happy. You're so happy.")."""
+    seen, out = set(), []
+    for clause in _CLAUSE.findall(text or ""):
+        key = re.sub(r"\W+", " ", clause).strip().lower()
+        if key and key in seen:
+            continue
+        seen.add(key)
+        out.append(clause)
+    return "".join(out).strip().rstrip(",;")

@@ -371,3 +371,36 @@ def test_the_robot_perceives_the_reaction_itself(bella, perception, tmp_path):
     assert fields2["reaction_valence"] is None and fields2["cues"] == "" and fields2["human_emotion"] == ""
     assert "Looks appreciated" not in json.dumps(rec2) and CUE_III not in json.dumps(rec2)
     assert "You really get me" in rec2["text"] and rec2["metadata"]["has_reaction"] is True
+
+
+def test_action_prompt_layouts_separate_and_continuation(bella, perception):
+    """The separate layout repeats the event in a request of its own; the continuation sends the appraisal exchange
+    unchanged (so a prefix cache holds it) and only the action's instructions after it; a fallen-back appraisal
+    sends the separate layout; an unknown layout is refused with the allowed values."""
+    runs = {}
+    for layout in ("separate", "continuation"):
+        llm = scripted(appraisal_reply(), action_reply())
+        ch = Character(bella, llm, config=CharacterConfig(memory=False, action_prompt=layout), perception=perception,
+                       seed=1)
+        trace = ch.step(percept())
+        runs[layout] = (llm.calls, trace)
+    sep_calls, sep_trace = runs["separate"]
+    cont_calls, cont_trace = runs["continuation"]
+    appraisal_messages = cont_calls[0].messages
+    action_messages = cont_calls[1].messages
+    assert [role for role, _ in action_messages] == ["system", "human", "ai", "human"]
+    assert action_messages[:2] == appraisal_messages and action_messages[2][1] == cont_calls[0].raw
+    assert "That went so well." not in action_messages[3][1]  # the event is not repeated
+    assert "Actions you can take now" in action_messages[3][1]
+    assert [role for role, _ in sep_calls[1].messages] == ["system", "human"]
+    assert "That went so well." in sep_calls[1].messages[1][1]
+    assert sep_calls[1].messages[0][1] != sep_calls[0].messages[0][1]
+    assert cont_trace.action.name == sep_trace.action.name == "slide_plate"
+
+    fallback = scripted('{"nonsense": 1}', action_reply(), max_repairs=0)
+    ch = Character(bella, fallback, config=CharacterConfig(memory=False, action_prompt="continuation"),
+                   perception=perception)
+    ch.step(percept())
+    assert [role for role, _ in fallback.calls[-1].messages] == ["system", "human"]
+    with pytest.raises(ValueError, match="action_prompt.*separate, continuation"):
+        CharacterConfig(action_prompt="chat")

@@ -84,3 +84,39 @@ def test_character_turn_same_seed_cold_and_warm_cache_identical():
     assert cold == warm == again
     assert sum(s.reused_tokens for s in warm_stats) > sum(s.reused_tokens for s in cold_stats)
     assert sum(s.reused_tokens for s in again_stats) > sum(s.reused_tokens for s in warm_stats)
+
+
+@pytest.mark.embedded
+def test_exact_history_continues_after_the_models_own_reply_from_the_kv_cache():
+    """With ``exact_history`` a conversation continued after the model's structured reply reuses the KV cache through
+    the whole reply (the sampled tokens spell the reply exactly); without it the re-tokenised reply may part from the
+    cache earlier, never later."""
+    from langchain_core.messages import AIMessage, HumanMessage, SystemMessage
+    from typing import Literal
+
+    from pydantic import BaseModel, Field
+
+    from robochar.llm import make_chat_model
+
+    class Reading(BaseModel):
+        feeling: str = Field(max_length=60)
+        level: Literal["low", "medium", "high"]
+
+    schema = {"type": "json_object", "schema": Reading.model_json_schema()}
+    system = SystemMessage("You are a kitchen robot arm with a calm personality. Answer with JSON only.")
+    ask = HumanMessage("Ella says: 'I failed my exam.' How does she feel, and how strongly?")
+    reused = {}
+    for exact in (False, True):
+        chat = make_chat_model("local", seed=5).model_copy(update={"n_slots": 1, "n_ctx": 2048,
+                                                                    "exact_history": exact})
+        chat.pool().clear()
+        reply = chat.invoke([system, ask], response_format=schema)
+        first = chat.call_stats[-1]
+        Reading.model_validate_json(reply.content)
+        follow = [system, ask, AIMessage(reply.content), HumanMessage("And how does she feel tomorrow?")]
+        chat.invoke(follow, response_format=schema)
+        reused[exact] = chat.call_stats[-1].reused_tokens
+        completion = reply.usage_metadata["output_tokens"]
+        if exact:  # the prompt and every reply token but the closing brace (never evaluated) are in the cache
+            assert reused[exact] >= first.prompt_tokens + completion - 2
+    assert reused[True] >= reused[False]

@@ -77,6 +77,46 @@ def summarise(profiles, sheets: list[dict], items: list[Item], seed: int = 0, n_
     return out
 
 
+def read_sheets(answers_path: str | Path, profiles) -> list[dict]:
+    """The answer sheets of :func:`administer` read back from its log (``inventory_answers.jsonl``), in the order of
+    ``profiles``.
+
+    Raises:
+        ValueError: A profile or an option order is missing from the log.
+    """
+    by_key: dict[tuple[str, str], dict] = {}
+    with open(answers_path, encoding="utf-8") as fh:
+        for line in fh:
+            row = json.loads(line)
+            by_key[(row["profile"], row["order"])] = {int(k): v for k, v in row["answers"].items()}
+    sheets = []
+    for profile in profiles:
+        sheet: dict[int, dict[str, float]] = {}
+        for order in ORDERS:
+            if (profile.name, order) not in by_key:
+                raise ValueError(f"{answers_path}: no answers of profile {profile.name!r} in order {order!r}")
+            for index, value in by_key[(profile.name, order)].items():
+                sheet.setdefault(index, {})[order] = value
+        sheets.append(sheet)
+    return sheets
+
+
+def summarise_run(run_dir: str | Path) -> dict:
+    """The inventory summary of a fidelity run folder recomputed from its raw answers and its config (the profiles
+    are rebuilt from the config's seed), without an LLM: the numbers of its ``inventory.json`` (minus the cost)."""
+    from robochar.fidelity.inventory import load_inventory, quick_subset
+    from robochar.fidelity.profiles import profile_grid
+
+    run_dir = Path(run_dir)
+    config = json.loads((run_dir / "config.json").read_text(encoding="utf-8"))["config"]
+    profiles = profile_grid(config["n_profiles"], config["seed"])
+    items = load_inventory()
+    if config["items_per_trait"] < 24:
+        items = quick_subset(items, config["items_per_trait"])
+    sheets = read_sheets(run_dir / "inventory_answers.jsonl", profiles)
+    return summarise(profiles, sheets, items, seed=config["seed"], n_boot=config["n_boot"])
+
+
 def format_table(summary: dict) -> str:
     """The inventory table as fixed-width text."""
     levels = [lv.value for lv in Level]

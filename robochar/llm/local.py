@@ -141,6 +141,9 @@ def _usage(usage: dict[str, Any] | None) -> UsageMetadata:
     return UsageMetadata(input_tokens=prompt, output_tokens=completion, total_tokens=prompt + completion)
 
 
+_SAMPLED_KEPT = 8  # replies whose sampled tokens are kept for exact_history
+
+
 class ChatLlamaCppLocal(BaseChatModel):
     """Chat model over a GGUF file run in-process by llama-cpp-python.
 
@@ -191,7 +194,12 @@ class ChatLlamaCppLocal(BaseChatModel):
     n_slots: int = 4
     """llama.cpp contexts kept per model, so that each kind of prompt (appraisal, action, ...) keeps its prefix in
     the KV cache between turns; 1: a single shared context."""
+    exact_history: bool = False
+    """Give an assistant message that this model wrote back as the tokens it sampled (not its text re-tokenised),
+    so a conversation continued after its reply reuses the whole KV cache; off by default (it changes what a
+    repair request evaluates, so recorded runs with repairs would not be reproduced)."""
     _stats: list[CallStats] = PrivateAttr(default_factory=list)
+    _sampled: dict[str, list[int]] = PrivateAttr(default_factory=dict)
     _loaded_path: Path | None = PrivateAttr(default=None)
 
     @property
@@ -295,7 +303,7 @@ class ChatLlamaCppLocal(BaseChatModel):
         with self.pool().use(_prefix_key(converted)) as (slot, llama):
             start = time.perf_counter()
             try:
-                prompt = chat_prompt_tokens(llama, converted)
+                prompt = chat_prompt_tokens(llama, converted, self._sampled if self.exact_history else None)
             except ValueError:  # no chat template in the GGUF: llama-cpp-python's fallback format, not filled
                 prompt = None
             fill = self.fill_structure and fillable(schema) and prompt is not None
@@ -319,6 +327,10 @@ class ChatLlamaCppLocal(BaseChatModel):
         """One reply by :func:`~robochar.llm.schema_fill.fill_schema`, shaped like a chat completion."""
         sampling = {k: call[k] for k in ("temperature", "top_p", "repeat_penalty", "seed")}
         filled = fill_schema(llama, prompt, schema, sampling, self.budget)
+        if self.exact_history and filled.reply_tokens:
+            self._sampled[filled.text] = filled.reply_tokens
+            while len(self._sampled) > _SAMPLED_KEPT:
+                self._sampled.pop(next(iter(self._sampled)))
         completion = filled.decoded_tokens + filled.forced_tokens
         return {"choices": [{"message": {"content": filled.text}, "finish_reason": filled.finish_reason}],
                 "usage": {"prompt_tokens": filled.prompt_tokens, "completion_tokens": completion,

@@ -15,7 +15,7 @@ the whole reply under one grammar. Optional properties are always written (an ar
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from robochar.llm.budget import BudgetConfig, UnboundedSchemaError, schema_token_budget
@@ -37,6 +37,8 @@ class FillResult:
         forced_tokens: Structure tokens appended without sampling.
         finish_reason: ``"stop"``, or ``"length"`` when a value ran out of budget (the reply is then incomplete).
         values: Number of values decoded.
+        reply_tokens: The reply's tokens as they were evaluated (structure and sampled values, then the closing
+            brace), or ``[]`` when they do not spell ``text`` exactly.
     """
 
     text: str
@@ -45,6 +47,7 @@ class FillResult:
     forced_tokens: int = 0
     finish_reason: str = "stop"
     values: int = 0
+    reply_tokens: list[int] = field(default_factory=list)
 
 
 def fillable(schema: dict[str, Any] | None) -> bool:
@@ -140,12 +143,26 @@ def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sa
     if result.finish_reason == "stop":
         pieces.append("}")
     result.text = "".join(pieces)
+    reply = tokens[len(prompt_tokens):]
+    if result.finish_reason == "stop":
+        reply = reply + llama.tokenize(b"}", add_bos=False, special=False)
+    if llama.detokenize(reply).decode("utf-8", "replace") == result.text:
+        result.reply_tokens = reply
     return result
 
 
-def chat_prompt_tokens(llama: Any, messages: list[dict[str, str]]) -> list[int]:
+def chat_prompt_tokens(llama: Any, messages: list[dict[str, str]],
+                       sampled: dict[str, list[int]] | None = None) -> list[int]:
     """The model's chat template applied to ``messages`` (with the generation prompt), tokenised as
-    ``create_chat_completion`` does."""
+    ``create_chat_completion`` does.
+
+    Args:
+        llama: The model.
+        messages: ``{"role", "content"}`` dicts.
+        sampled: Reply text -> the tokens the model sampled for it (:attr:`FillResult.reply_tokens`). An assistant
+            message with such a text is given back as those tokens instead of the text re-tokenised, so a
+            conversation continued after the model's own reply matches the KV cache token for token (the text
+            around it is split at the chat template's special tokens, a clean token boundary)."""
     from llama_cpp.llama_chat_format import Jinja2ChatFormatter
 
     formatter = getattr(llama, "_robochar_formatter", None)
@@ -159,4 +176,21 @@ def chat_prompt_tokens(llama: Any, messages: list[dict[str, str]]) -> list[int]:
                                         stop_token_ids=[eos])
         llama._robochar_formatter = formatter
     result = formatter(messages=messages)
-    return llama.tokenize(result.prompt.encode("utf-8"), add_bos=not result.added_special, special=True)
+    text, add_bos = result.prompt, not result.added_special
+    spans: list[tuple[int, int, list[int]]] = []
+    position = 0
+    for message in messages if sampled else []:
+        ids = sampled.get(message["content"]) if message["role"] == "assistant" else None
+        at = text.find(message["content"], position) if ids else -1
+        if at >= 0:
+            spans.append((at, at + len(message["content"]), ids))
+            position = at + len(message["content"])
+    if not spans:
+        return llama.tokenize(text.encode("utf-8"), add_bos=add_bos, special=True)
+    tokens: list[int] = []
+    position = 0
+    for start, end, ids in spans:
+        tokens += llama.tokenize(text[position:start].encode("utf-8"), add_bos=add_bos and not tokens, special=True)
+        tokens += ids
+        position = end
+    return tokens + llama.tokenize(text[position:].encode("utf-8"), add_bos=False, special=True)
