@@ -82,3 +82,19 @@ def test_meld_emotion_mass_follows_the_words_own_reading():
     assert out[p.labels.index("neutral")] == 0.0 and out.argmax() == p.labels.index(joy[1])
     equal = p._spread_meld(meld, np.zeros(len(p.labels)))  # no reading: joy's mass split equally
     assert [equal[p.labels.index(c)] for c in joy] == pytest.approx([0.8 / len(joy)] * len(joy))
+
+
+def test_a_given_words_head_replaces_the_shipped_one():
+    """``Perception(words_head=...)`` reads the words with that head (how tools/perception_settings.py scores a head
+    refit on part of MELD train): a head that always says "joy" and "positive" is what the reading reports."""
+    shipped = WordsHead.load(WORDS_HEAD_PATH)
+    d = shipped.w_sent.shape[0]
+    joy = np.full(len(MELD_EMOTIONS), -10.0, np.float32)
+    joy[MELD_EMOTIONS.index("joy")] = 10.0
+    always = WordsHead(shipped.mean, shipped.std, np.zeros((d, 3)), np.array([-10.0, -10.0, 10.0]),
+                       np.zeros((d, len(MELD_EMOTIONS))), joy)
+    text = "The report is on the table."
+    mine, default = Perception(words_head=always).analyse(text), Perception().analyse(text)
+    assert mine.words["emotion"]["joy"] > 0.99 and mine.words["sentiment"]["positive"] > 0.99
+    assert default.words["emotion"]["joy"] < 0.9
+    assert mine.valence > default.valence

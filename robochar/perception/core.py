@@ -191,9 +191,12 @@ class Perception:
         config: Weights and thresholds.
         embedder: Object with ``embed(list[str]) -> (n, d)`` L2-normalised rows; default the package's MiniLM.
         data_dir: Folder with ``emotions.yaml``, ``cue_lexicon.yaml`` and ``injection_patterns.yaml``.
+        words_head: A :class:`~robochar.perception.words.WordsHead` to use instead of ``data_dir``'s
+            ``meld_head.npz`` (e.g. one refit on part of MELD train, to score settings on the rest).
     """
 
-    def __init__(self, config: PerceptionConfig | None = None, embedder=None, data_dir: Path | None = None) -> None:
+    def __init__(self, config: PerceptionConfig | None = None, embedder=None, data_dir: Path | None = None,
+                 words_head=None) -> None:
         from vaderSentiment.vaderSentiment import SentimentIntensityAnalyzer
 
         self.config = config or PerceptionConfig()
@@ -230,7 +233,7 @@ class Perception:
         if self.config.words_head:
             from robochar.perception.words import WordsHead
 
-            self._words_head = WordsHead.load(data_dir / "meld_head.npz")
+            self._words_head = words_head if words_head is not None else WordsHead.load(data_dir / "meld_head.npz")
             spread = _load_yaml(str(data_dir / "meld_map.yaml"))["meld_to_categories"]
             self._meld_spread = np.zeros((len(MELD_EMOTIONS), len(self.labels)))  # (7, n_emotions)
             for i, meld in enumerate(MELD_EMOTIONS):

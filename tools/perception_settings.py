@@ -1,0 +1,98 @@
+"""How the no-cue reading of `Perception.analyse` scores on held-out MELD *train* dialogues, by setting.
+
+`benchmarks/perception.py` reports MELD dev for the shipped settings; this script is where a setting could be
+chosen without looking at dev. It refits the words head (same features, L2 and fit as `tools/train_perception.py`)
+on 80 % of MELD train, split by dialogue with the same seed, and scores on the other 20 %:
+
+* sentiment macro-F1 of the three-class valence (`valence_class(neutral_band)`) of the blend
+  `words_head_weight * (P(pos) - P(neg)) + (1 - words_head_weight) * VADER`, per weight and band, next to the
+  head's own argmax;
+* emotion macro-F1 of `analyse()`'s top category mapped to MELD (as `benchmarks/perception.py` does), per
+  `words_emotion_weight`, next to the head's own argmax.
+
+MELD dev and test are never read. Usage:
+    python tools/perception_settings.py [--meld DIR] [--seed 0] [--cache train_embeddings.npy]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from robochar.embeddings import get_embedder  # noqa: E402
+from robochar.perception import Perception  # noqa: E402
+from robochar.perception.core import PerceptionConfig  # noqa: E402
+from robochar.perception.evaluation import evaluate_meld  # noqa: E402
+from robochar.perception.words import (MELD_EMOTIONS, SENTIMENTS, SoftmaxFit, WordsHead, extra_features,  # noqa: E402
+                                       fit_softmax, load_meld, macro_f1, meld_dir, softmax)
+
+HEAD_WEIGHTS = (0.6, 0.7, 0.8, 0.9, 1.0)
+BANDS = (0.1, 0.15, 0.2, 0.25, 0.3)
+EMOTION_WEIGHTS = (0.5, 0.7, 0.9, 1.0)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--meld", type=Path, default=None, help="folder with train_sent_emo.csv")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--cache", type=Path, default=None, help="optional .npy file for the train embeddings")
+    args = parser.parse_args()
+    from vaderSentiment.vaderSentiment import SentimentIntensityAnalyzer
+
+    vader = SentimentIntensityAnalyzer()
+    rows = load_meld((args.meld or meld_dir()) / "train_sent_emo.csv")
+    texts = [r["utterance"] for r in rows]
+    if args.cache is not None and args.cache.is_file():
+        emb = np.load(args.cache)
+    else:
+        emb = get_embedder().embed(texts)  # (n, 384)
+        if args.cache is not None:
+            np.save(args.cache, emb)
+    extra = extra_features(texts, vader)  # (n, 7)
+    rng = np.random.default_rng(args.seed)  # the split of tools/train_perception.py
+    dialogues = np.array(sorted({r["dialogue"] for r in rows}))
+    held = set(rng.choice(dialogues, size=len(dialogues) // 5, replace=False).tolist())
+    val = np.array([r["dialogue"] in held for r in rows])
+    shipped = WordsHead.load()
+    l2 = shipped.meta.get("l2", {"sentiment": 1e-3, "emotion": 1e-3})
+    mean, std = extra[~val].mean(axis=0), extra[~val].std(axis=0) + 1e-6
+    x = WordsHead(mean, std, np.zeros((391, 3)), np.zeros(3), np.zeros((391, 7)), np.zeros(7)).features(emb, extra)
+    y_sent = np.array([SENTIMENTS.index(r["sentiment"]) for r in rows])
+    y_emo = np.array([MELD_EMOTIONS.index(r["emotion"]) for r in rows])
+    w_s, b_s = fit_softmax(x[~val], y_sent[~val], 3, SoftmaxFit(l2=l2["sentiment"]), seed=args.seed)
+    w_e, b_e = fit_softmax(x[~val], y_emo[~val], 7, SoftmaxFit(l2=l2["emotion"]), seed=args.seed)
+    head = WordsHead(mean, std, w_s, b_s, w_e, b_e)
+    print(f"MELD train: {len(rows)} utterances; head refit on {int((~val).sum())}, scored on {int(val.sum())} "
+          f"utterances of {len(held)} held-out dialogues (seed {args.seed})")
+
+    p_sent = softmax(x[val] @ w_s + b_s)  # (n_val, 3): negative, neutral, positive
+    head_v = p_sent[:, 2] - p_sent[:, 0]
+    vader_v = np.array([vader.polarity_scores(t)["compound"] for t, v in zip(texts, val) if v])
+    gold = y_sent[val]
+    print(f"sentiment macro-F1, the head's argmax: {macro_f1(gold, p_sent.argmax(axis=1), (0, 1, 2)):.3f}")
+    print("sentiment macro-F1 of the valence class, words_head_weight (rows) x neutral_band (columns)")
+    print("        " + "".join(f"{b:>7}" for b in BANDS))
+    for w in HEAD_WEIGHTS:
+        blend = w * head_v + (1.0 - w) * vader_v
+        cells = [macro_f1(gold, np.where(blend > b, 2, np.where(blend < -b, 0, 1)), (0, 1, 2)) for b in BANDS]
+        print(f"  {w:<5} " + "".join(f"{c:>7.3f}" for c in cells))
+
+    held_rows = [r for r, v in zip(rows, val) if v]
+    print("emotion macro-F1 of analyse()'s top category mapped to MELD, by words_emotion_weight")
+    for w in EMOTION_WEIGHTS:
+        # the refit head: the shipped one was fitted on these dialogues too
+        perception = Perception(dataclasses.replace(PerceptionConfig(), words_emotion_weight=w), words_head=head)
+        out = evaluate_meld(perception, held_rows)
+        print(f"  {w:<5} analyse {out['emotion']['perception']['macro_f1']:.3f}   "
+              f"head argmax {out['emotion']['head']['macro_f1']:.3f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
