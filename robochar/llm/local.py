@@ -195,9 +195,9 @@ class ChatLlamaCppLocal(BaseChatModel):
     """llama.cpp contexts kept per model, so that each kind of prompt (appraisal, action, ...) keeps its prefix in
     the KV cache between turns; 1: a single shared context."""
     exact_history: bool = False
-    """Give an assistant message that this model wrote back as the tokens it sampled (not its text re-tokenised),
-    so a conversation continued after its reply reuses the whole KV cache; off by default (it changes what a
-    repair request evaluates, so recorded runs with repairs would not be reproduced)."""
+    """Give an assistant message that this model wrote with schema filling back as the tokens it sampled (not its
+    text re-tokenised), so a schema-filled request that continues the conversation reuses the whole KV cache; off by
+    default (it changes what a repair request evaluates, so recorded runs with repairs would not be reproduced)."""
     _stats: list[CallStats] = PrivateAttr(default_factory=list)
     _sampled: dict[str, list[int]] = PrivateAttr(default_factory=dict)
     _loaded_path: Path | None = PrivateAttr(default=None)
