@@ -31,7 +31,7 @@ from robochar.perception import Perception  # noqa: E402
 from robochar.perception.core import PerceptionConfig  # noqa: E402
 from robochar.perception.evaluation import evaluate_meld  # noqa: E402
 from robochar.perception.words import (MELD_EMOTIONS, SENTIMENTS, SoftmaxFit, WordsHead, extra_features,  # noqa: E402
-                                       fit_softmax, load_meld, macro_f1, meld_dir, softmax)
+                                       fit_softmax, held_out_dialogues, load_meld, macro_f1, meld_dir, softmax)
 
 HEAD_WEIGHTS = (0.6, 0.7, 0.8, 0.9, 1.0)
 BANDS = (0.1, 0.15, 0.2, 0.25, 0.3)
@@ -56,10 +56,7 @@ def main() -> None:
         if args.cache is not None:
             np.save(args.cache, emb)
     extra = extra_features(texts, vader)  # (n, 7)
-    rng = np.random.default_rng(args.seed)  # the split of tools/train_perception.py
-    dialogues = np.array(sorted({r["dialogue"] for r in rows}))
-    held = set(rng.choice(dialogues, size=len(dialogues) // 5, replace=False).tolist())
-    val = np.array([r["dialogue"] in held for r in rows])
+    val = held_out_dialogues(rows, args.seed)  # the split of tools/train_perception.py
     shipped = WordsHead.load()
     l2 = shipped.meta.get("l2", {"sentiment": 1e-3, "emotion": 1e-3})
     mean, std = extra[~val].mean(axis=0), extra[~val].std(axis=0) + 1e-6
@@ -70,7 +67,7 @@ def main() -> None:
     w_e, b_e = fit_softmax(x[~val], y_emo[~val], 7, SoftmaxFit(l2=l2["emotion"]), seed=args.seed)
     head = WordsHead(mean, std, w_s, b_s, w_e, b_e)
     print(f"MELD train: {len(rows)} utterances; head refit on {int((~val).sum())}, scored on {int(val.sum())} "
-          f"utterances of {len(held)} held-out dialogues (seed {args.seed})")
+          f"utterances of {len({r['dialogue'] for r, v in zip(rows, val) if v})} held-out dialogues (seed {args.seed})")
 
     p_sent = softmax(x[val] @ w_s + b_s)  # (n_val, 3): negative, neutral, positive
     head_v = p_sent[:, 2] - p_sent[:, 0]

@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from robochar.embeddings import get_embedder  # noqa: E402
 from robochar.perception.words import (MELD_EMOTIONS, SENTIMENTS, WORDS_HEAD_PATH, SoftmaxFit, WordsHead,  # noqa: E402
-                                       extra_features, fit_softmax, load_meld, macro_f1, meld_dir)
+                                       extra_features, fit_softmax, held_out_dialogues, load_meld, macro_f1, meld_dir)
 
 L2_GRID = (3e-4, 1e-3, 3e-3)
 
@@ -56,10 +56,7 @@ def main() -> None:
     targets = {"sentiment": (np.array([SENTIMENTS.index(r["sentiment"]) for r in rows]), SENTIMENTS),
                "emotion": (np.array([MELD_EMOTIONS.index(r["emotion"]) for r in rows]), MELD_EMOTIONS)}
 
-    rng = np.random.default_rng(args.seed)
-    dialogues = np.array(sorted({r["dialogue"] for r in rows}))
-    held = set(rng.choice(dialogues, size=len(dialogues) // 5, replace=False).tolist())
-    val = np.array([r["dialogue"] in held for r in rows])
+    val = held_out_dialogues(rows, args.seed)
     chosen, fitted = {}, {}
     for name, (y, labels) in targets.items():
         scores = {}

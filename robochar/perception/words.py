@@ -138,6 +138,15 @@ def load_meld(path: str | Path) -> list[dict]:
     return rows
 
 
+def held_out_dialogues(rows: list[dict], seed: int = 0) -> np.ndarray:
+    """(n,) bool mask of the rows in a seeded 20 % of the dialogues (model selection held out from fitting, split by
+    dialogue so that no conversation is on both sides)."""
+    rng = np.random.default_rng(seed)
+    dialogues = np.array(sorted({r["dialogue"] for r in rows}))
+    held = set(rng.choice(dialogues, size=len(dialogues) // 5, replace=False).tolist())
+    return np.array([r["dialogue"] in held for r in rows])
+
+
 def meld_dir() -> Path:
     """The MELD development data: $ROBOCHAR_MELD_DIR, else the first ``shared/data/meld`` beside the checkout or
     one level up (the project's ``../shared/data/``).
