@@ -10,11 +10,16 @@ base models.
 Usage:
     python benchmarks/personality_fidelity.py [--quick] [--backend local|first-option|openai:MODEL]
         [--profiles 30] [--items-per-trait 24] [--situations 0] [--no-inventory] [--no-behaviour] [--out runs/x]
+        [--workers N] [--resume]
+
+``--workers 0`` runs one behaviour profile per core (each with an equal share of the llama.cpp threads);
+``--resume`` continues an interrupted run folder of the same settings (finished profiles are kept).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -37,14 +42,19 @@ def main() -> None:
     parser.add_argument("--no-inventory", action="store_true")
     parser.add_argument("--no-behaviour", action="store_true")
     parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--workers", type=int, default=1, help="behaviour profiles at once (0: one per core)")
+    parser.add_argument("--resume", action="store_true", help="continue the run folder (same settings)")
     args = parser.parse_args()
+    workers = args.workers or max(1, min(os.cpu_count() or 1, 4))
     quick = dict(n_profiles=10, items_per_trait=4, n_situations=6, n_boot=500) if args.quick else {}
     given = dict(n_profiles=args.profiles, items_per_trait=args.items_per_trait, n_situations=args.situations)
     config = FidelityConfig(backend=args.backend, seed=args.seed, inventory=not args.no_inventory,
                             behaviour=not args.no_behaviour,
                             **(quick | {k: v for k, v in given.items() if v is not None}))
     out_dir = args.out or ROOT / "runs" / f"fidelity-{args.backend.replace(':', '_').replace('/', '_')}-s{args.seed}"
-    result = run_fidelity(config, out_dir)
+    result = run_fidelity(config, out_dir, workers=workers, resume=args.resume,
+                          progress=lambda name, done, total: print(f"  profile {name} done ({done}/{total})",
+                                                                   flush=True))
     print(f"run folder: {out_dir}")
     if "inventory" in result:
         inv = result["inventory"]
@@ -62,7 +72,8 @@ def main() -> None:
     if "behaviour" in result:
         beh = result["behaviour"]
         print(f"\nBEHAVIOUR ({args.backend}): {beh['n_profiles']} profiles x {beh['n_situations']} situations = "
-              f"{beh['n_turns']} turns, {beh['seconds']:.0f} s; trait level recovered from observables "
+              f"{beh['n_turns']} turns, {beh['seconds']:.0f} s this session ({beh['workers']} at a time), "
+              f"{beh['turn_seconds']['llm_seconds_per_turn']} LLM s per turn; trait level recovered from observables "
               "(leave-one-profile-out ridge, Spearman rho, bootstrap 95% CI)")
         print(format_recovery(beh))
 

@@ -8,11 +8,15 @@ Layout::
         seed, git_sha
         inventory_answers.jsonl   one line per (profile, option order): raw answers
         inventory.json            the inventory summary (robochar.fidelity.run_inventory.summarise) + cost
-        behaviour_rows.jsonl      one line per (profile, situation): the observables
-        trace.jsonl               every behaviour turn's StepTrace
-        llm_calls.jsonl           the LLM call log (structured answers and behaviour turns)
+        llm_calls.jsonl           the LLM call log of the inventory's structured answers (server backends)
+        behaviour/<profile>/      one folder per profile: rows, trace, LLM call log, git_sha, DONE
+                                  (robochar.fidelity.run_behaviour)
+        behaviour_rows.jsonl      one line per (profile, situation): the observables, profiles in grid order
         behaviour.json            the recovery summary
         DONE
+
+The behaviour part runs ``workers`` profiles at a time and can be resumed: ``run_fidelity(..., resume=True)`` keeps
+what a run folder of the same config already holds (the inventory summary, finished profiles).
 """
 
 from __future__ import annotations
@@ -61,6 +65,21 @@ class FidelityConfig:
             raise ValueError(f"FidelityConfig.n_profiles must be >= 8 (Table I + every level), got {self.n_profiles}")
 
 
+def turn_seconds(run_dir: str | Path, profiles) -> dict:
+    """Total and per-turn LLM seconds of the behaviour turns, from the parts' call logs (resumes included)."""
+    from robochar.fidelity.run_behaviour import part_dir
+
+    seconds, turns = 0.0, 0
+    for p in profiles:
+        folder = part_dir(run_dir, p.name)
+        with open(folder / "llm_calls.jsonl", encoding="utf-8") as fh:
+            seconds += sum(float(json.loads(line).get("latency_s") or 0.0) for line in fh if line.strip())
+        with open(folder / "rows.jsonl", encoding="utf-8") as fh:
+            turns += sum(1 for line in fh if line.strip())
+    return {"llm_seconds": round(seconds, 2), "turns": turns,
+            "llm_seconds_per_turn": round(seconds / turns, 3) if turns else None}
+
+
 def make_llm(backend: str, call_log=None):
     """A :class:`robochar.llm.StructuredLLM` for ``backend``."""
     from robochar.fidelity.behaviour import FirstOptionChatModel
@@ -70,26 +89,63 @@ def make_llm(backend: str, call_log=None):
     return StructuredLLM(chat, call_log=call_log)
 
 
-def run_fidelity(config: FidelityConfig, run_dir: str | Path) -> dict:
-    """Run the configured measurements into ``run_dir`` (cleared first) and return both summaries."""
-    from robochar.fidelity.behaviour import load_situations, recovery, run_behaviour
+def check_resumable(config: FidelityConfig, run_dir: str | Path) -> None:
+    """Raise ``ValueError`` unless ``run_dir`` holds a fidelity run of exactly ``config`` (naming what differs)."""
+    path = Path(run_dir) / "config.json"
+    if not path.exists():
+        raise ValueError(f"cannot resume {run_dir}: it has no config.json (start it with resume=False)")
+    stored = json.loads(path.read_text(encoding="utf-8")).get("config", {})
+    wanted = asdict(config)
+    differ = sorted(k for k in set(stored) | set(wanted) if stored.get(k) != wanted.get(k))
+    if differ:
+        details = ", ".join(f"{k}: stored {stored.get(k)!r}, given {wanted.get(k)!r}" for k in differ)
+        raise ValueError(f"cannot resume {run_dir}: its config differs ({details})")
+
+
+def run_fidelity(config: FidelityConfig, run_dir: str | Path, *, workers: int = 1, resume: bool = False,
+                 progress=None) -> dict:
+    """Run the configured measurements into ``run_dir`` and return both summaries.
+
+    Args:
+        config: What to measure.
+        run_dir: The run folder; cleared first unless ``resume``.
+        workers: Behaviour profiles run at once, each in its own process with an equal share of the cores' llama.cpp
+            threads (the profiles' turns are the same whatever the count).
+        resume: Continue a run folder of the same ``config``: keep its inventory summary and finished profiles.
+        progress: Optional ``(profile name, finished, total) -> None`` called as behaviour profiles finish.
+
+    Returns:
+        ``{"config": ..., "inventory": summary, "behaviour": summary}`` (the measured parts).
+
+    Raises:
+        ValueError: ``resume`` on a folder without a run of ``config`` (the differing fields are named).
+    """
+    from robochar.fidelity.behaviour import load_situations, recovery
     from robochar.fidelity.inventory import load_inventory, quick_subset
     from robochar.fidelity.profiles import profile_grid
+    from robochar.fidelity.run_behaviour import run_profiles
     from robochar.fidelity.run_inventory import administer, summarise
     from robochar.llm import CallLog
 
     run_dir = Path(run_dir)
-    clear_run_dir(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    write_json(run_dir / "config.json", {"config": asdict(config), "git": git_info(), "packages": package_versions()})
-    (run_dir / "seed").write_text(str(config.seed), encoding="utf-8")
-    (run_dir / "git_sha").write_text(git_info().get("sha", "unknown"), encoding="utf-8")
+    if resume:
+        check_resumable(config, run_dir)
+        (run_dir / DONE_MARKER).unlink(missing_ok=True)
+    else:
+        clear_run_dir(run_dir)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        write_json(run_dir / "config.json", {"config": asdict(config), "git": git_info(),
+                                             "packages": package_versions()})
+        (run_dir / "seed").write_text(str(config.seed), encoding="utf-8")
+        (run_dir / "git_sha").write_text(git_info().get("sha", "unknown"), encoding="utf-8")
     call_log = CallLog(run_dir / "llm_calls.jsonl")
     profiles = profile_grid(config.n_profiles, config.seed)
     write_json(run_dir / "profiles.json", [{"name": p.name, "levels": p.traits.as_labels(), "units": p.traits.as_unit(),
                                             "source": p.source} for p in profiles])
     out: dict = {"config": asdict(config)}
-    if config.inventory and config.backend != STRUCTURE_BACKEND:
+    if config.inventory and config.backend != STRUCTURE_BACKEND and resume and (run_dir / "inventory.json").exists():
+        out["inventory"] = json.loads((run_dir / "inventory.json").read_text(encoding="utf-8"))
+    elif config.inventory and config.backend != STRUCTURE_BACKEND:
         items = load_inventory()
         if config.items_per_trait < 24:
             items = quick_subset(items, config.items_per_trait)
@@ -113,17 +169,14 @@ def run_fidelity(config: FidelityConfig, run_dir: str | Path) -> dict:
         write_json(run_dir / "inventory.json", summary)
         out["inventory"] = summary
     if config.behaviour:
-        from robochar.perception import get_perception
-
         situations = load_situations()
         situations = situations[: config.n_situations] if config.n_situations else situations
         start = time.perf_counter()
-        rows = run_behaviour(profiles, situations, lambda: make_llm(config.backend, call_log), seed=config.seed,
-                             perception=get_perception(), trace_path=run_dir / "trace.jsonl")
-        with open(run_dir / "behaviour_rows.jsonl", "w", encoding="utf-8") as fh:
-            fh.writelines(json.dumps(r) + "\n" for r in rows)
+        rows = run_profiles(config, run_dir, profiles, workers=workers, progress=progress)
         summary = recovery(profiles, rows, seed=config.seed, n_boot=config.n_boot)
         summary["seconds"] = round(time.perf_counter() - start, 2)
+        summary["turn_seconds"] = turn_seconds(run_dir, profiles)
+        summary["workers"] = workers
         summary["n_situations"] = len(situations)
         write_json(run_dir / "behaviour.json", summary)
         out["behaviour"] = summary

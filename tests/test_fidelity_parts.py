@@ -1,0 +1,59 @@
+"""The behaviour measurement in parts: profiles in parallel processes give the same rows as one process, an
+interrupted run resumes to the same rows, and a folder of other settings is refused."""
+
+import json
+
+import pytest
+
+from robochar.fidelity.run import FidelityConfig, run_fidelity
+from robochar.fidelity.run_behaviour import finished_profiles, part_dir
+from robochar.fidelity.profiles import profile_grid
+
+CONFIG = FidelityConfig(backend="first-option", n_profiles=8, n_situations=3, inventory=False, n_boot=50)
+
+
+def _rows(run_dir):
+    return [json.loads(line) for line in (run_dir / "behaviour_rows.jsonl").read_text().splitlines()]
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    run_dir = tmp_path_factory.mktemp("serial")
+    return run_dir, run_fidelity(CONFIG, run_dir)
+
+
+def test_two_processes_give_the_rows_of_one(serial, tmp_path):
+    run_dir, result = serial
+    parallel = run_fidelity(CONFIG, tmp_path, workers=2)
+    assert _rows(tmp_path) == _rows(run_dir)
+    assert len(_rows(run_dir)) == 8 * 3
+    assert json.dumps(parallel["behaviour"]["traits"]) == json.dumps(result["behaviour"]["traits"])  # NaN-safe
+    assert (tmp_path / "DONE").exists() and parallel["behaviour"]["turn_seconds"]["turns"] == 24
+
+
+def test_an_interrupted_run_resumes_to_the_same_rows(serial, tmp_path):
+    run_dir, _ = serial
+    profiles = profile_grid(CONFIG.n_profiles, CONFIG.seed)
+    run_fidelity(CONFIG, tmp_path)
+    # interrupt: the last two profiles unfinished, one of them half-written
+    for p in profiles[-2:]:
+        (part_dir(tmp_path, p.name) / "DONE").unlink()
+    (part_dir(tmp_path, profiles[-1].name) / "rows.jsonl").write_text("half a line")
+    kept = (part_dir(tmp_path, profiles[0].name) / "trace.jsonl").stat().st_mtime_ns
+    assert finished_profiles(tmp_path, profiles) == [p.name for p in profiles[:-2]]
+    seen = []
+    run_fidelity(CONFIG, tmp_path, resume=True, progress=lambda name, done, total: seen.append((name, done, total)))
+    assert sorted(s[0] for s in seen) == sorted(p.name for p in profiles[-2:]) and seen[-1][1:] == (8, 8)
+    assert _rows(tmp_path) == _rows(run_dir)
+    assert (part_dir(tmp_path, profiles[0].name) / "trace.jsonl").stat().st_mtime_ns == kept
+
+
+def test_resuming_a_folder_of_other_settings_names_the_fields(serial, tmp_path):
+    run_dir, _ = serial
+    with pytest.raises(ValueError, match="n_situations: stored 3, given 4"):
+        run_fidelity(FidelityConfig(backend="first-option", n_profiles=8, n_situations=4, inventory=False,
+                                    n_boot=50), run_dir, resume=True)
+    with pytest.raises(ValueError, match="no config.json"):
+        run_fidelity(CONFIG, tmp_path / "empty", resume=True)
+    with pytest.raises(ValueError, match="workers must be an integer >= 1"):
+        run_fidelity(CONFIG, tmp_path / "w", workers=0)
