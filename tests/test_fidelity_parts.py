@@ -57,3 +57,23 @@ def test_resuming_a_folder_of_other_settings_names_the_fields(serial, tmp_path):
         run_fidelity(CONFIG, tmp_path / "empty", resume=True)
     with pytest.raises(ValueError, match="workers must be an integer >= 1"):
         run_fidelity(CONFIG, tmp_path / "w", workers=0)
+
+
+def test_a_recorded_copy_is_gzipped_and_summarises_to_the_same_numbers(serial, tmp_path):
+    from robochar.fidelity.run import turn_seconds
+    from robochar.fidelity.run_behaviour import read_jsonl, record_run, summarise_run
+
+    run_dir, result = serial
+    dest = record_run(run_dir, tmp_path / "recorded")
+    profiles = profile_grid(CONFIG.n_profiles, CONFIG.seed)
+    part = part_dir(dest, profiles[0].name)
+    assert not (part / "trace.jsonl").exists() and (part / "trace.jsonl.gz").exists()
+    assert read_jsonl(part / "trace.jsonl") == read_jsonl(part_dir(run_dir, profiles[0].name) / "trace.jsonl")
+    recomputed = {k: result["behaviour"][k] for k in ("n_profiles", "n_turns", "traits")}
+    assert json.dumps(summarise_run(dest)) == json.dumps(recomputed)  # NaN-safe
+    assert turn_seconds(dest, profiles) == turn_seconds(run_dir, profiles)
+    (part / "DONE").unlink()
+    with pytest.raises(ValueError, match=f"profiles \\['{profiles[0].name}'\\]"):
+        summarise_run(dest)
+    with pytest.raises(ValueError, match="unfinished profiles"):
+        record_run(dest, tmp_path / "again")

@@ -2,6 +2,7 @@
 
 First measurement (benchmarks/perception.py --quick, dev utterances 0-299): words head sentiment macro-F1 0.621,
 emotion macro-F1 0.395; Perception.analyse (coarse seven emotions) sentiment macro-F1 0.544, emotion 0.340.
+With the "top" spread at weight 0.7 (chosen on held-out train), the whole dev split: analyse emotion 0.356.
 """
 
 import numpy as np
@@ -63,25 +64,38 @@ def test_macro_f1_by_hand():
 
 
 def test_meld_emotion_mass_follows_the_words_own_reading():
-    """The head's MELD emotion mass goes to its categories in proportion to the words' own reading, keeps its total
-    per MELD emotion, and is split equally only where that reading gives the categories nothing."""
-    p = Perception()
-    joy = list(category_to_meld())  # categories, the first MELD emotion that lists each
-    joy = [c for c in joy if category_to_meld()[c] == "joy"]
-    assert len(joy) >= 2
+    """The head's MELD emotion mass goes to its categories by the words' own reading and keeps its total per MELD
+    emotion: with the "reading" spread in proportion to it (equally where it gives the categories nothing), with the
+    default "top" spread all of it to the category the reading ranks highest; a bad spread names the allowed ones."""
+    from robochar.perception.core import PerceptionConfig
+
+    top, reading = Perception(), Perception(PerceptionConfig(words_emotion_spread="reading"))
+    assert top.config.words_emotion_spread == "top"
+    p = top
+    joy = [c for c in p.labels if category_to_meld()[c] == "joy"]  # in emotions.yaml order
+    assert len(joy) >= 3
     meld = np.zeros(len(MELD_EMOTIONS))
     meld[MELD_EMOTIONS.index("joy")] = 0.8
     meld[MELD_EMOTIONS.index("surprise")] = 0.2
     within = np.zeros(len(p.labels))
     within[p.labels.index(joy[1])] = 0.3
+    within[p.labels.index(joy[2])] = 0.1
     within[p.labels.index("surprised")] = 0.1
-    within[p.labels.index("neutral")] = 0.6  # outside both groups: it takes none of their mass
-    out = p._spread_meld(meld, within)
-    assert out.sum() == pytest.approx(1.0)
-    assert out[p.labels.index(joy[1])] == pytest.approx(0.8) and out[p.labels.index("surprised")] == pytest.approx(0.2)
-    assert out[p.labels.index("neutral")] == 0.0 and out.argmax() == p.labels.index(joy[1])
-    equal = p._spread_meld(meld, np.zeros(len(p.labels)))  # no reading: joy's mass split equally
+    within[p.labels.index("neutral")] = 0.5  # outside both groups: it takes none of their mass
+    out = reading._spread_meld(meld, within)
+    assert out.sum() == pytest.approx(1.0) and out[p.labels.index("surprised")] == pytest.approx(0.2)
+    assert out[p.labels.index(joy[1])] == pytest.approx(0.6) and out[p.labels.index(joy[2])] == pytest.approx(0.2)
+    assert out[p.labels.index("neutral")] == 0.0
+    equal = reading._spread_meld(meld, np.zeros(len(p.labels)))  # no reading: joy's mass split equally
     assert [equal[p.labels.index(c)] for c in joy] == pytest.approx([0.8 / len(joy)] * len(joy))
+
+    out = top._spread_meld(meld, within)
+    assert out.sum() == pytest.approx(1.0) and out[p.labels.index(joy[1])] == pytest.approx(0.8)
+    assert out[p.labels.index(joy[2])] == 0.0 and out[p.labels.index("surprised")] == pytest.approx(0.2)
+    tie = top._spread_meld(meld, np.zeros(len(p.labels)))  # no reading: the first joy category in emotions.yaml
+    assert tie[p.labels.index(joy[0])] == pytest.approx(0.8)
+    with pytest.raises(ValueError, match=r"words_emotion_spread must be one of \['top', 'reading'\], got 'equal'"):
+        Perception(PerceptionConfig(words_emotion_spread="equal"))
 
 
 def test_a_given_words_head_replaces_the_shipped_one():

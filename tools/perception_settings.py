@@ -8,7 +8,9 @@ on 80 % of MELD train, split by dialogue with the same seed, and scores on the o
   `words_head_weight * (P(pos) - P(neg)) + (1 - words_head_weight) * VADER`, per weight and band, next to the
   head's own argmax;
 * emotion macro-F1 of `analyse()`'s top category mapped to MELD (as `benchmarks/perception.py` does), per
-  `words_emotion_weight`, next to the head's own argmax.
+  `words_emotion_spread` and `words_emotion_weight`, next to the head's own argmax and to the head's argmax taken
+  through the category round trip (each MELD emotion to its first category in `meld_map.yaml` and back: the best a
+  reading in robochar's categories can score, since no category maps back to disgust).
 
 MELD dev and test are never read. Usage:
     python tools/perception_settings.py [--meld DIR] [--seed 0] [--cache train_embeddings.npy]
@@ -22,20 +24,22 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from robochar.embeddings import get_embedder  # noqa: E402
 from robochar.perception import Perception  # noqa: E402
-from robochar.perception.core import PerceptionConfig  # noqa: E402
-from robochar.perception.evaluation import evaluate_meld  # noqa: E402
+from robochar.perception.core import PERCEPTION_DIR, PerceptionConfig  # noqa: E402
+from robochar.perception.evaluation import category_to_meld, evaluate_meld  # noqa: E402
 from robochar.perception.words import (MELD_EMOTIONS, SENTIMENTS, SoftmaxFit, WordsHead, extra_features,  # noqa: E402
                                        fit_softmax, held_out_dialogues, load_meld, macro_f1, meld_dir, softmax)
 
 HEAD_WEIGHTS = (0.6, 0.7, 0.8, 0.9, 1.0)
 BANDS = (0.1, 0.15, 0.2, 0.25, 0.3)
 EMOTION_WEIGHTS = (0.5, 0.7, 0.9, 1.0)
+SPREADS = ("reading", "top")
 
 
 def main() -> None:
@@ -82,13 +86,19 @@ def main() -> None:
         print(f"  {w:<5} " + "".join(f"{c:>7.3f}" for c in cells))
 
     held_rows = [r for r, v in zip(rows, val) if v]
-    print("emotion macro-F1 of analyse()'s top category mapped to MELD, by words_emotion_weight")
-    for w in EMOTION_WEIGHTS:
-        # the refit head: the shipped one was fitted on these dialogues too
-        perception = Perception(dataclasses.replace(PerceptionConfig(), words_emotion_weight=w), words_head=head)
-        out = evaluate_meld(perception, held_rows)
-        print(f"  {w:<5} analyse {out['emotion']['perception']['macro_f1']:.3f}   "
-              f"head argmax {out['emotion']['head']['macro_f1']:.3f}", flush=True)
+    p_emo = softmax(x[val] @ w_e + b_e)  # (n_val, 7)
+    to_meld = category_to_meld()
+    spread = yaml.safe_load((PERCEPTION_DIR / "meld_map.yaml").read_text(encoding="utf-8"))["meld_to_categories"]
+    round_trip = [to_meld[spread[MELD_EMOTIONS[i]][0]] for i in p_emo.argmax(axis=1)]
+    print(f"emotion macro-F1, the head's argmax {macro_f1(y_emo[val], p_emo.argmax(axis=1), range(7)):.3f}; "
+          f"through the category round trip {macro_f1([MELD_EMOTIONS[i] for i in y_emo[val]], round_trip, MELD_EMOTIONS):.3f}")
+    print("emotion macro-F1 of analyse()'s top category mapped to MELD, by words_emotion_spread and words_emotion_weight")
+    for how in SPREADS:
+        for w in EMOTION_WEIGHTS:
+            # the refit head: the shipped one was fitted on these dialogues too
+            config = dataclasses.replace(PerceptionConfig(), words_emotion_weight=w, words_emotion_spread=how)
+            out = evaluate_meld(Perception(config, words_head=head), held_rows)
+            print(f"  {how:<8} {w:<5} analyse {out['emotion']['perception']['macro_f1']:.3f}", flush=True)
 
 
 if __name__ == "__main__":

@@ -67,15 +67,13 @@ class FidelityConfig:
 
 def turn_seconds(run_dir: str | Path, profiles) -> dict:
     """Total and per-turn LLM seconds of the behaviour turns, from the parts' call logs (resumes included)."""
-    from robochar.fidelity.run_behaviour import part_dir
+    from robochar.fidelity.run_behaviour import part_dir, read_jsonl
 
     seconds, turns = 0.0, 0
     for p in profiles:
         folder = part_dir(run_dir, p.name)
-        with open(folder / "llm_calls.jsonl", encoding="utf-8") as fh:
-            seconds += sum(float(json.loads(line).get("latency_s") or 0.0) for line in fh if line.strip())
-        with open(folder / "rows.jsonl", encoding="utf-8") as fh:
-            turns += sum(1 for line in fh if line.strip())
+        seconds += sum(float(call.get("latency_s") or 0.0) for call in read_jsonl(folder / "llm_calls.jsonl"))
+        turns += len(read_jsonl(folder / "rows.jsonl"))
     return {"llm_seconds": round(seconds, 2), "turns": turns,
             "llm_seconds_per_turn": round(seconds / turns, 3) if turns else None}
 

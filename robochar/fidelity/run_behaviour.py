@@ -13,11 +13,14 @@ depend on which process ran it or in which order (llama.cpp's logits are the sam
         DONE
 
 A resumed run keeps the finished profiles, clears a profile that was interrupted and runs it again. The rows of all
-profiles are then gathered in grid order into ``<run dir>/behaviour_rows.jsonl``.
+profiles are then gathered in grid order into ``<run dir>/behaviour_rows.jsonl``. :func:`record_run` copies a finished
+run folder for committing, with each part's trace and call log gzipped (``trace.jsonl.gz``, ``llm_calls.jsonl.gz``);
+:func:`read_jsonl` reads either form.
 """
 
 from __future__ import annotations
 
+import gzip
 import json
 import os
 import shutil
@@ -123,3 +126,58 @@ def run_profiles(config, run_dir: str | Path, profiles, workers: int = 1, n_thre
     with open(run_dir / "behaviour_rows.jsonl", "w", encoding="utf-8") as fh:
         fh.writelines(json.dumps(r) + "\n" for r in rows)
     return rows
+
+
+def read_jsonl(path: str | Path) -> list[dict]:
+    """The JSON lines of ``path``, or of ``path`` + ``.gz`` when only the gzipped copy exists."""
+    path = Path(path)
+    if not path.exists() and path.with_name(path.name + ".gz").exists():
+        with gzip.open(path.with_name(path.name + ".gz"), "rt", encoding="utf-8") as fh:
+            return [json.loads(line) for line in fh if line.strip()]
+    with open(path, encoding="utf-8") as fh:
+        return [json.loads(line) for line in fh if line.strip()]
+
+
+def record_run(src: str | Path, dest: str | Path) -> Path:
+    """Copy a finished fidelity run folder to ``dest`` (replaced) with the parts' traces and call logs gzipped.
+
+    Raises:
+        ValueError: ``src`` is not a finished run (no ``DONE``) or a profile part is unfinished.
+    """
+    src, dest = Path(src), Path(dest)
+    if not (src / DONE_MARKER).exists():
+        raise ValueError(f"record_run: {src} is not a finished run (no {DONE_MARKER})")
+    parts = sorted((src / PARTS_DIR).iterdir()) if (src / PARTS_DIR).exists() else []
+    unfinished = [p.name for p in parts if not (p / DONE_MARKER).exists()]
+    if unfinished:
+        raise ValueError(f"record_run: unfinished profiles in {src}: {unfinished}")
+    if dest.exists():
+        shutil.rmtree(dest)
+    shutil.copytree(src, dest)
+    for part in parts:
+        for name in ("trace.jsonl", "llm_calls.jsonl"):
+            plain = dest / PARTS_DIR / part.name / name
+            with open(plain, "rb") as fh, gzip.GzipFile(plain.with_name(name + ".gz"), "wb", mtime=0) as gz:
+                shutil.copyfileobj(fh, gz)
+            plain.unlink()
+    return dest
+
+
+def summarise_run(run_dir: str | Path) -> dict:
+    """The behaviour summary of a run folder recomputed from its parts' rows and its config (the profiles rebuilt
+    from the config's seed), without an LLM: the recovery numbers of its ``behaviour.json``.
+
+    Raises:
+        ValueError: A profile of the grid has no finished part.
+    """
+    from robochar.fidelity.behaviour import recovery
+    from robochar.fidelity.profiles import profile_grid
+
+    run_dir = Path(run_dir)
+    config = json.loads((run_dir / "config.json").read_text(encoding="utf-8"))["config"]
+    profiles = profile_grid(config["n_profiles"], config["seed"])
+    missing = [p.name for p in profiles if p.name not in set(finished_profiles(run_dir, profiles))]
+    if missing:
+        raise ValueError(f"{run_dir}: no finished behaviour part for profiles {missing}")
+    rows = [r for p in profiles for r in read_jsonl(part_dir(run_dir, p.name) / "rows.jsonl")]
+    return recovery(profiles, rows, seed=config["seed"], n_boot=config["n_boot"])

@@ -33,6 +33,9 @@ from robochar.perception.words import MELD_EMOTIONS, SENTIMENTS
 
 PERCEPTION_DIR = DATA_DIR / "perception"
 
+#: Ways of spreading the words head's MELD emotions over robochar's categories (``PerceptionConfig.words_emotion_spread``).
+MELD_SPREADS = ("top", "reading")
+
 #: Flags a :class:`PerceptionFeatures` can carry.
 FLAGS = ("empty_utterance", "truncated_utterance", "no_cues", "injection_suspected")
 
@@ -68,7 +71,13 @@ class PerceptionConfig:
         words_head_weight: Share of the head's sentiment (P(positive) - P(negative)) in the words' valence; VADER's
             compound gets the rest. Set a priori (not tuned on any data set).
         words_emotion_weight: Without cues, share of the head's emotion (spread over the categories by
-            ``data/perception/meld_map.yaml``) in the emotion distribution read from the words. Set a priori.
+            ``data/perception/meld_map.yaml``) in the emotion distribution read from the words. Chosen with
+            ``words_emotion_spread`` on held-out MELD *train* dialogues (the best cell of
+            ``tools/perception_settings.py``'s grid; MELD dev not read).
+        words_emotion_spread: How a MELD emotion's mass is spread over its categories (one of
+            :data:`MELD_SPREADS`): ``"top"``, all of it to the category the words' own reading (lexicon and
+            prototypes) ranks highest among them; ``"reading"``, in proportion to that reading (equally where it gives
+            them nothing). Chosen on held-out MELD *train* dialogues (``tools/perception_settings.py``).
     """
 
     lexicon_weight: float = 0.65
@@ -91,7 +100,8 @@ class PerceptionConfig:
     resource_valence_weight: float = 0.4
     words_head: bool = True
     words_head_weight: float = 0.8
-    words_emotion_weight: float = 0.9
+    words_emotion_weight: float = 0.7
+    words_emotion_spread: str = "top"
 
 
 @dataclass
@@ -203,6 +213,9 @@ class Perception:
         data_dir = Path(data_dir or PERCEPTION_DIR)
         emotions = _load_yaml(str(data_dir / "emotions.yaml"))["emotions"]
         self.labels: list[str] = list(emotions)
+        if self.config.words_emotion_spread not in MELD_SPREADS:
+            raise ValueError(f"PerceptionConfig.words_emotion_spread must be one of {list(MELD_SPREADS)}, "
+                             f"got {self.config.words_emotion_spread!r}")
         if self.config.sarcasm_emotion not in emotions:
             raise ValueError(
                 f"PerceptionConfig.sarcasm_emotion must be one of {self.labels}, got {self.config.sarcasm_emotion!r}"
@@ -250,10 +263,11 @@ class Perception:
     def _spread_meld(self, meld_probs: np.ndarray, within: np.ndarray) -> np.ndarray:
         """The head's MELD emotion probabilities as a distribution over robochar's categories.
 
-        Each MELD emotion's mass goes to the categories ``meld_map.yaml`` lists under it, in proportion to ``within``
-        (the words' own reading: lexicon and prototypes), equally where that reading gives them nothing. (An equal
-        split alone would favour MELD emotions with few categories: joy's mass over five categories lost the top
-        place to surprise's over one.)
+        Each MELD emotion's mass goes to the categories ``meld_map.yaml`` lists under it: with the ``"top"`` spread
+        all of it to the one ``within`` (the words' own reading: lexicon and prototypes) ranks highest, with
+        ``"reading"`` in proportion to ``within``, equally where that reading gives them nothing. (An equal split
+        would favour MELD emotions with few categories: joy's mass over five categories lost the top place to
+        surprise's over one; a proportional split still dilutes it.)
 
         Args:
             meld_probs: (7,) the head's probabilities of MELD's emotions.
@@ -263,6 +277,11 @@ class Perception:
             (n_emotions,) distribution with the same total mass per MELD emotion.
         """
         mask = self._meld_spread > 0  # (7, n_emotions)
+        if self.config.words_emotion_spread == "top":
+            ranked = np.where(mask, np.asarray(within, dtype=np.float64)[None, :], -np.inf)
+            share = np.zeros_like(self._meld_spread)
+            share[np.arange(len(mask)), ranked.argmax(axis=1)] = 1.0  # ties: the first in emotions.yaml
+            return np.asarray(meld_probs, dtype=np.float64) @ share
         weights = np.where(mask, np.asarray(within, dtype=np.float64)[None, :], 0.0)
         sums = weights.sum(axis=1, keepdims=True)  # (7, 1)
         share = np.where(sums > 0, weights / np.where(sums > 0, sums, 1.0), self._meld_spread)
