@@ -8,6 +8,7 @@ import pytest
 from robochar.fidelity.run import FidelityConfig, run_fidelity
 from robochar.fidelity.run_behaviour import finished_profiles, part_dir
 from robochar.fidelity.profiles import profile_grid
+from robochar.trace import PROVENANCES
 
 CONFIG = FidelityConfig(backend="first-option", n_profiles=8, n_situations=3, inventory=False, n_boot=50)
 
@@ -77,3 +78,15 @@ def test_a_recorded_copy_is_gzipped_and_summarises_to_the_same_numbers(serial, t
         summarise_run(dest)
     with pytest.raises(ValueError, match="unfinished profiles"):
         record_run(dest, tmp_path / "again")
+
+
+def test_speech_provenance_counts_every_turn_by_its_source(serial):
+    from robochar.fidelity.run_behaviour import speech_provenance
+
+    run_dir, _ = serial
+    profiles = profile_grid(CONFIG.n_profiles, CONFIG.seed)
+    counts = speech_provenance(run_dir, profiles)
+    assert sum(counts.values()) == 8 * 3 and set(counts) <= set(PROVENANCES)
+    traces = [json.loads(line)["trace"] for p in profiles
+              for line in (part_dir(run_dir, p.name) / "trace.jsonl").read_text().splitlines()]
+    assert counts.get("composed", 0) == sum(t["provenance"]["speech"] == "composed" for t in traces)

@@ -1,5 +1,6 @@
-"""The committed inventory run of the embedded model (data/fidelity/recorded/inventory-local-s0: the full IPIP-NEO-120
-on 30 profiles): complete, and its summary is what the scoring makes of its raw answers (no LLM needed to check it)."""
+"""The committed fidelity runs of the embedded model: the inventory (data/fidelity/recorded/inventory-local-s0, the full
+IPIP-NEO-120 on 30 profiles) and the behaviour (behaviour-local-s0, 30 profiles x every situation). Each is complete,
+and its summary is what the scoring makes of its raw answers or observed rows (no LLM needed to check it)."""
 
 import json
 
@@ -12,6 +13,7 @@ from robochar.fidelity.run_inventory import read_sheets, summarise_run
 from robochar.personality import TRAITS
 
 RUN = DATA_DIR / "fidelity" / "recorded" / "inventory-local-s0"
+BEHAVIOUR = DATA_DIR / "fidelity" / "recorded" / "behaviour-local-s0"
 
 
 def test_the_recorded_inventory_run_is_complete_and_its_summary_follows_from_its_answers():
@@ -44,3 +46,35 @@ def test_a_sheet_missing_from_the_log_is_named(tmp_path):
                    encoding="utf-8")
     with pytest.raises(ValueError, match=f"{profiles[0].name}.*reversed"):
         read_sheets(log, profiles)
+
+
+def test_the_recorded_behaviour_run_is_complete_and_its_summary_follows_from_its_rows():
+    from robochar.fidelity.behaviour import OBSERVABLES, load_situations
+    from robochar.fidelity.run_behaviour import part_dir, read_jsonl, speech_provenance, summarise_run
+
+    config = json.loads((BEHAVIOUR / "config.json").read_text(encoding="utf-8"))["config"]
+    assert config["backend"] == "local" and config["n_profiles"] >= 30 and config["n_situations"] == 0
+    assert config["behaviour"] and not config["inventory"] and (BEHAVIOUR / "DONE").is_file()
+    profiles = profile_grid(config["n_profiles"], config["seed"])
+    situations = load_situations()
+    assert len(situations) >= 20
+    rows = read_jsonl(BEHAVIOUR / "behaviour_rows.jsonl")
+    assert [(r["profile"], r["situation"]) for r in rows] == [(p.name, k) for p in profiles
+                                                             for k in range(len(situations))]
+    assert all(set(OBSERVABLES) <= set(r) for r in rows)
+    for p in profiles:
+        part = part_dir(BEHAVIOUR, p.name)
+        assert (part / "DONE").is_file() and read_jsonl(part / "rows.jsonl") == [r for r in rows
+                                                                                  if r["profile"] == p.name]
+        traces = read_jsonl(part / "trace.jsonl")
+        assert [t["trace"]["action"]["name"] for t in traces] == [r["action"] for r in rows if r["profile"] == p.name]
+        assert [t["trace"]["speech"] for t in traces] == [r["speech"] for r in rows if r["profile"] == p.name]
+        calls = read_jsonl(part / "llm_calls.jsonl")
+        assert {c["stage"] for c in calls} == {"appraisal", "action"}
+        assert {c["backend"] for c in calls} == {"local"}
+    assert sum(speech_provenance(BEHAVIOUR, profiles).values()) == len(rows)
+
+    recorded = json.loads((BEHAVIOUR / "behaviour.json").read_text(encoding="utf-8"))
+    again = summarise_run(BEHAVIOUR)
+    assert recorded["n_turns"] == again["n_turns"] == len(rows)
+    assert json.dumps(again["traits"]) == json.dumps(recorded["traits"])  # NaN-safe

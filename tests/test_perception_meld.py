@@ -2,7 +2,8 @@
 
 First measurement (benchmarks/perception.py --quick, dev utterances 0-299): words head sentiment macro-F1 0.621,
 emotion macro-F1 0.395; Perception.analyse (coarse seven emotions) sentiment macro-F1 0.544, emotion 0.340.
-With the "top" spread at weight 0.7 (chosen on held-out train), the whole dev split: analyse emotion 0.356.
+With the "top" spread at weight 0.7 and the neutral shrink 1.0 (chosen on held-out train), the whole dev split:
+analyse sentiment macro-F1 0.560, emotion 0.362.
 """
 
 import numpy as np
@@ -112,3 +113,26 @@ def test_a_given_words_head_replaces_the_shipped_one():
     assert mine.words["emotion"]["joy"] > 0.99 and mine.words["sentiment"]["positive"] > 0.99
     assert default.words["emotion"]["joy"] < 0.9
     assert mine.valence > default.valence
+
+
+def test_without_cues_words_the_head_reads_as_neutral_carry_less_valence():
+    """``words_neutral_shrink``: without cues the words' valence is scaled by 1 - k * P(neutral) of the head; with
+    cues it is not; 0 turns it off; a value outside [0, 1] names the field and the range."""
+    from robochar.perception.core import PerceptionConfig
+
+    shipped = WordsHead.load(WORDS_HEAD_PATH)
+    d = shipped.w_sent.shape[0]
+    half = WordsHead(shipped.mean, shipped.std, np.zeros((d, 3)), np.array([-30.0, 0.0, 0.0]),  # P(neu) = P(pos)
+                     shipped.w_emo, shipped.b_emo)
+    text = "The report is on the table."
+    off = Perception(PerceptionConfig(words_neutral_shrink=0.0), words_head=half)
+    on = Perception(words_head=half)
+    assert on.config.words_neutral_shrink == 1.0
+    plain = off.analyse(text)
+    shrunk = on.analyse(text)
+    assert plain.words["sentiment"]["neutral"] == pytest.approx(0.5, abs=1e-3)
+    assert shrunk.valence == pytest.approx(plain.valence * 0.5, abs=1e-3) and shrunk.valence > 0
+    cues = "Leans on the counter."
+    assert on.analyse(text, cues).valence == off.analyse(text, cues).valence
+    with pytest.raises(ValueError, match=r"words_neutral_shrink must be in \[0, 1\], got 1.5"):
+        Perception(PerceptionConfig(words_neutral_shrink=1.5))

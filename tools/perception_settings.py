@@ -6,7 +6,7 @@ on 80 % of MELD train, split by dialogue with the same seed, and scores on the o
 
 * sentiment macro-F1 of the three-class valence (`valence_class(neutral_band)`) of the blend
   `words_head_weight * (P(pos) - P(neg)) + (1 - words_head_weight) * VADER`, per weight and band, next to the
-  head's own argmax;
+  head's own argmax, and of the blend scaled by `1 - words_neutral_shrink * P(neutral)`, per shrink and band;
 * emotion macro-F1 of `analyse()`'s top category mapped to MELD (as `benchmarks/perception.py` does), per
   `words_emotion_spread` and `words_emotion_weight`, next to the head's own argmax and to the head's argmax taken
   through the category round trip (each MELD emotion to its first category in `meld_map.yaml` and back: the best a
@@ -40,6 +40,7 @@ HEAD_WEIGHTS = (0.6, 0.7, 0.8, 0.9, 1.0)
 BANDS = (0.1, 0.15, 0.2, 0.25, 0.3)
 EMOTION_WEIGHTS = (0.5, 0.7, 0.9, 1.0)
 SPREADS = ("reading", "top")
+SHRINKS = (0.0, 0.5, 1.0)
 
 
 def main() -> None:
@@ -92,6 +93,14 @@ def main() -> None:
     round_trip = [to_meld[spread[MELD_EMOTIONS[i]][0]] for i in p_emo.argmax(axis=1)]
     print(f"emotion macro-F1, the head's argmax {macro_f1(y_emo[val], p_emo.argmax(axis=1), range(7)):.3f}; "
           f"through the category round trip {macro_f1([MELD_EMOTIONS[i] for i in y_emo[val]], round_trip, MELD_EMOTIONS):.3f}")
+    print(f"with words_neutral_shrink k (rows) at words_head_weight {PerceptionConfig.words_head_weight}: the blend "
+          "scaled by 1 - k * P(neutral), by neutral_band (columns)")
+    blend = PerceptionConfig.words_head_weight * head_v + (1.0 - PerceptionConfig.words_head_weight) * vader_v
+    for k in SHRINKS:
+        shrunk = blend * (1.0 - k * p_sent[:, 1])
+        cells = [macro_f1(gold, np.where(shrunk > b, 2, np.where(shrunk < -b, 0, 1)), (0, 1, 2)) for b in BANDS]
+        print(f"  {k:<5} " + "".join(f"{c:>7.3f}" for c in cells))
+
     print("emotion macro-F1 of analyse()'s top category mapped to MELD, by words_emotion_spread and words_emotion_weight")
     for how in SPREADS:
         for w in EMOTION_WEIGHTS:
@@ -99,6 +108,13 @@ def main() -> None:
             config = dataclasses.replace(PerceptionConfig(), words_emotion_weight=w, words_emotion_spread=how)
             out = evaluate_meld(Perception(config, words_head=head), held_rows)
             print(f"  {how:<8} {w:<5} analyse {out['emotion']['perception']['macro_f1']:.3f}", flush=True)
+    config = dataclasses.replace(PerceptionConfig(), words_neutral_shrink=0.0)
+    out = evaluate_meld(Perception(config, words_head=head), held_rows)
+    print(f"  the defaults with words_neutral_shrink 0: emotion {out['emotion']['perception']['macro_f1']:.3f}, "
+          f"sentiment {out['sentiment']['perception']['macro_f1']:.3f}")
+    out = evaluate_meld(Perception(PerceptionConfig(), words_head=head), held_rows)
+    print(f"  the defaults: emotion {out['emotion']['perception']['macro_f1']:.3f}, "
+          f"sentiment {out['sentiment']['perception']['macro_f1']:.3f}", flush=True)
 
 
 if __name__ == "__main__":

@@ -181,3 +181,14 @@ def summarise_run(run_dir: str | Path) -> dict:
         raise ValueError(f"{run_dir}: no finished behaviour part for profiles {missing}")
     rows = [r for p in profiles for r in read_jsonl(part_dir(run_dir, p.name) / "rows.jsonl")]
     return recovery(profiles, rows, seed=config["seed"], n_boot=config["n_boot"])
+
+
+def speech_provenance(run_dir: str | Path, profiles) -> dict[str, int]:
+    """How many behaviour turns' speech each source wrote (``"llm"``, ``"composed"`` from structure, ...), read from
+    the parts' traces: the share of what a person heard that the LLM itself wrote."""
+    counts: dict[str, int] = {}
+    for p in profiles:
+        for line in read_jsonl(part_dir(run_dir, p.name) / "trace.jsonl"):
+            source = line["trace"]["provenance"]["speech"]
+            counts[source] = counts.get(source, 0) + 1
+    return dict(sorted(counts.items()))

@@ -78,6 +78,9 @@ class PerceptionConfig:
             :data:`MELD_SPREADS`): ``"top"``, all of it to the category the words' own reading (lexicon and
             prototypes) ranks highest among them; ``"reading"``, in proportion to that reading (equally where it gives
             them nothing). Chosen on held-out MELD *train* dialogues (``tools/perception_settings.py``).
+        words_neutral_shrink: Without cues (the words are the only evidence), the words' valence is scaled by
+            ``1 - words_neutral_shrink * P(neutral)`` of the words head: words the head reads as neutral carry little
+            valence (0: off). Chosen on held-out MELD *train* dialogues; with cues the valence is unchanged.
     """
 
     lexicon_weight: float = 0.65
@@ -102,6 +105,7 @@ class PerceptionConfig:
     words_head_weight: float = 0.8
     words_emotion_weight: float = 0.7
     words_emotion_spread: str = "top"
+    words_neutral_shrink: float = 1.0
 
 
 @dataclass
@@ -213,6 +217,9 @@ class Perception:
         data_dir = Path(data_dir or PERCEPTION_DIR)
         emotions = _load_yaml(str(data_dir / "emotions.yaml"))["emotions"]
         self.labels: list[str] = list(emotions)
+        if not 0.0 <= self.config.words_neutral_shrink <= 1.0:
+            raise ValueError(f"PerceptionConfig.words_neutral_shrink must be in [0, 1], "
+                             f"got {self.config.words_neutral_shrink!r}")
         if self.config.words_emotion_spread not in MELD_SPREADS:
             raise ValueError(f"PerceptionConfig.words_emotion_spread must be one of {list(MELD_SPREADS)}, "
                              f"got {self.config.words_emotion_spread!r}")
@@ -458,6 +465,8 @@ class Perception:
             cue_v = cue_a = None
             sarcasm_score, sarcasm, mismatch, terms = 0.0, False, 0.0, []
             valence = self._words_read(words_v, head_v)
+            if head_v is not None:
+                valence *= 1.0 - cfg.words_neutral_shrink * float(sent[0, 1])
             arousal = float(np.clip((probs @ self.arousals) * 0.5 + word_arousal, -1.0, 1.0))
         if sarcasm:
             target = np.zeros(len(self.labels))
