@@ -144,6 +144,7 @@ def run_fidelity(config: FidelityConfig, run_dir: str | Path, *, workers: int = 
     if config.inventory and config.backend != STRUCTURE_BACKEND and resume and (run_dir / "inventory.json").exists():
         out["inventory"] = json.loads((run_dir / "inventory.json").read_text(encoding="utf-8"))
     elif config.inventory and config.backend != STRUCTURE_BACKEND:
+        (run_dir / "inventory_answers.jsonl").unlink(missing_ok=True)  # a resumed, unfinished inventory starts over
         items = load_inventory()
         if config.items_per_trait < 24:
             items = quick_subset(items, config.items_per_trait)
