@@ -19,13 +19,13 @@ Usage:
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from robochar.experiments.sweep import auto_workers  # noqa: E402
 from robochar.fidelity.behaviour import format_recovery  # noqa: E402
 from robochar.fidelity.run import FidelityConfig, run_fidelity  # noqa: E402
 from robochar.fidelity.run_inventory import ANCHORS, format_table  # noqa: E402
@@ -45,7 +45,7 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=1, help="behaviour profiles at once (0: one per core)")
     parser.add_argument("--resume", action="store_true", help="continue the run folder (same settings)")
     args = parser.parse_args()
-    workers = args.workers or max(1, min(os.cpu_count() or 1, 4))
+    workers = args.workers or auto_workers(args.profiles or 30)
     quick = dict(n_profiles=10, items_per_trait=4, n_situations=6, n_boot=500) if args.quick else {}
     given = dict(n_profiles=args.profiles, items_per_trait=args.items_per_trait, n_situations=args.situations)
     config = FidelityConfig(backend=args.backend, seed=args.seed, inventory=not args.no_inventory,

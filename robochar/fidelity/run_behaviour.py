@@ -30,6 +30,7 @@ from multiprocessing import get_context
 from pathlib import Path
 
 from robochar.experiments.runfolder import DONE_MARKER, git_info
+from robochar.experiments.sweep import threads_per_run
 
 PARTS_DIR = "behaviour"
 
@@ -111,7 +112,7 @@ def run_profiles(config, run_dir: str | Path, profiles, workers: int = 1, n_thre
             if progress:
                 progress(name, count, len(profiles))
     else:
-        threads = n_threads or max(1, (os.cpu_count() or 1) // workers)
+        threads = n_threads or threads_per_run(workers)
         with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
             futures = [pool.submit(run_profile, config_dict, i, str(run_dir), threads) for i in todo]
             for future in as_completed(futures):

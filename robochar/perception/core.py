@@ -73,7 +73,7 @@ class PerceptionConfig:
         words_emotion_weight: Without cues, share of the head's emotion (spread over the categories by
             ``data/perception/meld_map.yaml``) in the emotion distribution read from the words. Chosen with
             ``words_emotion_spread`` on held-out MELD *train* dialogues (the best cell of
-            ``tools/perception_settings.py``'s grid; MELD dev not read).
+            ``tools/perception_settings.py``'s grid; MELD dev read only after the choice).
         words_emotion_spread: How a MELD emotion's mass is spread over its categories (one of
             :data:`MELD_SPREADS`): ``"top"``, all of it to the category the words' own reading (lexicon and
             prototypes) ranks highest among them; ``"reading"``, in proportion to that reading (equally where it gives
