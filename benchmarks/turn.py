@@ -41,6 +41,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from llm_local import raw_rates  # noqa: E402  (benchmarks/ is not a package)
 
 from robochar import DATA_DIR  # noqa: E402
+from robochar.action_prompt import ACTION_PROMPTS  # noqa: E402
 from robochar.character import Character, CharacterConfig  # noqa: E402
 from robochar.clock import SimTime  # noqa: E402
 from robochar.llm import StructuredLLM, make_chat_model  # noqa: E402
@@ -174,8 +175,8 @@ def main() -> None:
                         help="llama-cpp-python's sampler chain: the grammar over the whole vocabulary at every token")
     parser.add_argument("--rate-tokens", type=int, default=512, help="prompt tokens of each rate measurement")
     parser.add_argument("--grammar-probe", action="store_true", help="measure the grammar against a plain decode")
-    parser.add_argument("--action-prompt", default="separate", choices=["separate", "continuation"],
-                        help="layout of the action call (CharacterConfig.action_prompt)")
+    parser.add_argument("--action-prompt", default=CharacterConfig.action_prompt, choices=ACTION_PROMPTS,
+                        help="layout of the turn's two calls (CharacterConfig.action_prompt)")
     parser.add_argument("--exact-history", action="store_true",
                         help="give the model's replies back as the tokens it sampled (ChatLlamaCppLocal.exact_history)")
     parser.add_argument("--json", help="also write the numbers to this file")

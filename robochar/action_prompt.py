@@ -1,9 +1,11 @@
-"""The messages of the action call (LLM call 2): a request of its own, or the appraisal conversation continued.
+"""The messages of the action call (LLM call 2) in the layouts before the shared one.
 
-Two layouts, chosen by ``CharacterConfig.action_prompt``:
+Three layouts, chosen by ``CharacterConfig.action_prompt``:
 
-* ``"separate"`` (default; the layout of the recorded sweep): the action's own system prompt (``action_system``)
-  and one human message (``action``) that repeats the event and the memories.
+* ``"shared"`` (default): one system prompt and one context for both calls of the turn, each call's own request
+  last; built by :mod:`robochar.turn_prompt`, not here.
+* ``"separate"`` (the layout of the sweeps recorded before ``"shared"``): the action's own system prompt
+  (``action_system``) and one human message (``action``) that repeats the event and the memories.
 * ``"continuation"``: the appraisal's messages, the appraisal reply as the assistant's turn, then one human message
   (``action_continue``) with the action instructions, the appraisal summary, the emotion and mood and the offered
   actions. The event and the memories are not repeated, and the whole appraisal exchange is a prefix that a
@@ -25,7 +27,7 @@ from robochar.prompts import render
 
 __all__ = ["ACTION_PROMPTS", "ActionPromptParts", "action_messages", "check_action_prompt", "salvage_action_reply"]
 
-ACTION_PROMPTS = ("separate", "continuation")
+ACTION_PROMPTS = ("shared", "separate", "continuation")
 
 
 def check_action_prompt(layout: str) -> str:
@@ -78,7 +80,8 @@ def action_messages(layout: str, parts: ActionPromptParts, appraisal_messages: S
     Returns:
         The messages, system message first.
     """
-    check_action_prompt(layout)
+    if check_action_prompt(layout) == "shared":
+        raise ValueError("action_messages: the shared layout is built by robochar.turn_prompt.TurnPrompt")
     if layout == "continuation" and appraisal_reply and appraisal_messages:
         human = render("action_continue", speaker=parts.speaker, feel=parts.feel, note=parts.note,
                        appraisal=parts.appraisal, affect=parts.affect, actions=parts.actions)

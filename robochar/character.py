@@ -51,6 +51,7 @@ from robochar.expression import (TextGuardConfig, compose_meaning, compose_speec
                                  tidy_text, unusable_reason)
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
+from robochar.turn_prompt import TurnPrompt, action_catalog, offered_actions, oldest_first
 
 
 def part_of_day(hour: float) -> str:
@@ -73,9 +74,11 @@ class CharacterConfig:
         max_memory_chars: Characters of memory text per memory in prompts.
         max_thought_chars, max_speech_chars: Bounds of the action reply's strings.
         max_llm_calls: The per-turn budget in the normal path (repairs are counted and noted if they exceed it).
-        action_prompt: Layout of the action call (:data:`robochar.action_prompt.ACTION_PROMPTS`): ``"separate"``
-            (its own system prompt, the event and memories repeated) or ``"continuation"`` (the appraisal
-            conversation continued; only the new message is evaluated by a prefix-caching backend).
+        action_prompt: Layout of the turn's two calls (:data:`robochar.action_prompt.ACTION_PROMPTS`): ``"shared"``
+            (one system prompt and one context for both calls, each call's own request last: a prefix-caching
+            backend evaluates the system prompt once and the context once per turn; :mod:`robochar.turn_prompt`),
+            ``"separate"`` (each call its own system prompt, the event and memories repeated; the layout before
+            ``"shared"``) or ``"continuation"`` (the separate appraisal, then its conversation continued).
     """
 
     memory: bool = True
@@ -86,7 +89,7 @@ class CharacterConfig:
     max_thought_chars: int = 240
     max_speech_chars: int = 180
     max_llm_calls: int = 2
-    action_prompt: str = "separate"
+    action_prompt: str = "shared"
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     appraisal: AppraisalConfig = field(default_factory=AppraisalConfig)
     affect: EmotionConfig = field(default_factory=EmotionConfig)
@@ -253,10 +256,18 @@ class Character:
         candidates = [n for n, _ in features.top(cfg.perception.top_k)] if features else None
         mood_text = self._mood_text(mood_before)
         schema = make_appraisal_schema(candidates, memory_ids, emotion=cfg.emotion, config=cfg.appraisal)
-        messages = appraisal_messages(profile_text=profile_text, percept_text=percept_text,
-                                      perception_text=features.summary() if features else "",
-                                      memories_text=memories_text, mood_text=mood_text, candidates=candidates,
-                                      emotion=cfg.emotion, note=note)
+        turn_prompt = None
+        if cfg.action_prompt == "shared":
+            turn_prompt = TurnPrompt(
+                name=self.profile.name, profile_text=profile_text, catalog=action_catalog(self.action_space),
+                memories=self._memories_text(oldest_first(raw_hits)), percept=percept_text, note=note,
+                perception=features.summary() if features else "", mood=mood_text, emotion=cfg.emotion)
+            messages = turn_prompt.appraisal_messages(candidates)
+        else:
+            messages = appraisal_messages(profile_text=profile_text, percept_text=percept_text,
+                                          perception_text=features.summary() if features else "",
+                                          memories_text=memories_text, mood_text=mood_text, candidates=candidates,
+                                          emotion=cfg.emotion, note=note)
         try:
             reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
             appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
@@ -287,7 +298,7 @@ class Character:
         ranked = self._rank(percept.scene_objects, appraisal, emotion)
         choice, thought, speech, provenance, structure_only = self._act(
             percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning,
-            exchange)
+            exchange, turn_prompt)
         provenance["intended_meaning"] = meaning_prov
         structure_only["intended_meaning"] = so_meaning
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
@@ -351,10 +362,11 @@ class Character:
         return percept.describe() if self.config.emotion else f'{percept.speaker}: "{percept.utterance}"'
 
     def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes, so_meaning,
-             exchange=((), None)):
+             exchange=((), None), turn_prompt: TurnPrompt | None = None):
         """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts).
 
-        ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues."""
+        ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues;
+        ``turn_prompt`` the shared layout's system prompt and context."""
         cfg, space = self.config, self.action_space
         names = [n for n, _ in ranked]
         scene = percept.scene_objects
@@ -365,7 +377,11 @@ class Character:
             note=self._note("action", flags, percept.speaker), appraisal=appraisal.summary(), affect=affect,
             feel=render("action_feel").rstrip("\n") if cfg.emotion else "", memories=memories_text,
             actions=space.describe(names, scene), speaker=percept.speaker)
-        messages = action_messages(cfg.action_prompt, parts, *exchange)
+        if turn_prompt is not None:
+            note = parts.note if parts.note != self._note("appraisal", flags, percept.speaker) else ""
+            messages = turn_prompt.action_messages(parts.appraisal, affect, offered_actions(space, names, scene), note)
+        else:
+            messages = action_messages(cfg.action_prompt, parts, *exchange)
         schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
         failed = False
         try:

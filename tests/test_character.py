@@ -118,7 +118,10 @@ def test_emotion_off_has_no_perception_or_affect_and_the_same_prompts(bella, per
     full = scripted(appraisal_reply(), action_reply("speak_only", "I'm right here, Ella."))
     Character(bella, full, config=CharacterConfig(memory=False), perception=perception).step(percept())
     for a, b in zip(no_emotion.calls, full.calls):
-        assert a.messages[0] == b.messages[0]                     # system prompt (profile included) identical
+        # the system prompt (profile and both calls' instructions) lacks only the emotion stage's own instructions
+        sys_a, sys_b = set(a.messages[0][1].splitlines()), set(b.messages[0][1].splitlines())
+        assert sys_b - sys_a and all("human_emotion" in line or "what you feel" in line for line in sys_b - sys_a)
+        assert all(line.startswith("- thought:") and "what you detect" in line for line in sys_a - sys_b)
         extra = set(a.messages[1][1].splitlines()) - set(b.messages[1][1].splitlines())
         actions = set(ch.action_space.actions)
         assert all(line.startswith(("Ella:", "Your appraisal:")) or "what you detect" in line

@@ -133,3 +133,45 @@ def test_the_reply_does_not_depend_on_the_thread_count():
         replies[threads] = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": schema}).content
     assert parse_reply(replies[1], appraisal_model())[0] is not None
     assert replies[1] == replies[2]
+
+
+def test_enum_values_are_read_as_json_string_literals():
+    from robochar.llm.schema_fill import _enum_literals
+
+    schema = appraisal_model().model_json_schema()
+    defs = schema.get("$defs", {})
+    props = schema["properties"]
+    assert _enum_literals(props["urgency"], defs) == ['"none"', '"low"', '"medium"', '"high"']
+    assert _enum_literals(props["goal_congruence"], defs)[0] == '"very_negative"'
+    assert _enum_literals({"const": 'say "hi"'}, {}) == ['"say \\"hi\\""']
+    assert _enum_literals(props["intended_meaning"], defs) is None  # a free string is decoded
+    assert _enum_literals(props["memory_ids_used"], defs) is None  # an array of choices is decoded
+    assert _enum_literals({"enum": [1, 2]}, {}) is None  # not strings
+
+
+@pytest.mark.embedded
+def test_enum_values_decode_until_the_choice_is_made_and_the_rest_is_forced():
+    """Jump-forward for string enums: the opening quote is forced, a token is sampled under a grammar of the values
+    still open, and once one value is left its rest (and the closing quote) is written without sampling. Values
+    that share a prefix (very_negative / very_positive) need a second sampled token; a one-value enum needs none."""
+    from pydantic import create_model
+    from typing import Literal
+
+    model = create_model("Choices", urgency=(Literal["none", "low", "medium", "high"], ...),
+                         goal_congruence=(Literal["very_negative", "negative", "neutral", "positive",
+                                                  "very_positive"], ...),
+                         agency=(Literal["self", "human", "other", "circumstance"], ...),
+                         only=(Literal["kitchen"], ...), quote=(Literal['say "hi"', "say 'bye'"], ...))
+    schema = model.model_json_schema()
+    chat = ChatLlamaCppLocal(seed=0)
+    chat.pool().clear()
+    reply = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": schema})
+    data = json.loads(reply.content)
+    assert list(data) == list(schema["properties"]) and model.model_validate(data)
+    assert data["only"] == "kitchen"
+    structure = reply.response_metadata["structure"]
+    assert structure["values"] == 5
+    # at most two sampled tokens per open choice, none for the one-value enum (without jump-forward: 3-7 each)
+    assert 4 <= structure["decoded_tokens"] <= 8, structure
+    again = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": schema})
+    assert again.content == reply.content  # warm cache, same seed: the same reply

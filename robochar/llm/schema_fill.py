@@ -84,6 +84,43 @@ def _value_grammar(sub: dict[str, Any], defs: dict[str, Any]) -> Any:
     return _GRAMMAR_CACHE[key]
 
 
+def _enum_literals(sub: dict[str, Any], defs: dict[str, Any]) -> list[str] | None:
+    """The JSON texts of a string enum's values (``["\"low\"", ...]``), or ``None`` for any other sub-schema."""
+    ref = sub.get("$ref")
+    if isinstance(ref, str) and ref.startswith("#/$defs/"):
+        sub = defs.get(ref.split("/")[-1], {})
+    values = sub.get("enum") if "enum" in sub else ([sub["const"]] if "const" in sub else None)
+    if not values or not all(isinstance(v, str) for v in values) or set(sub) - {"enum", "const", "type", "title",
+                                                                                   "description"}:
+        return None
+    return [json.dumps(v) for v in values]
+
+
+def _choice_grammar(suffixes: list[str]) -> Any:
+    """A grammar matching exactly one of ``suffixes`` (the rest of each enum value still open)."""
+    from llama_cpp import LlamaGrammar
+
+    key = "choice\x00" + "\x00".join(suffixes)
+    if key not in _GRAMMAR_CACHE:
+        literals = " | ".join('"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"' for x in suffixes)
+        _GRAMMAR_CACHE[key] = LlamaGrammar.from_string(f"root ::= {literals}", verbose=False)
+    return _GRAMMAR_CACHE[key]
+
+
+def _sample_token(llama: Any, tokens: list[int], grammar: Any, sampling: dict[str, Any]) -> int:
+    """One token after ``tokens`` under ``grammar``, drawn as ``create_completion`` draws it (same seed handling,
+    same sampler settings), without evaluating it (it is evaluated with whatever is appended next)."""
+    import random
+
+    prime_prefix(llama, tokens)
+    seed = sampling.get("seed")
+    llama.set_seed(seed if seed is not None else random.Random(llama._seed).randint(0, 2**32))
+    for token in llama.generate(tokens, temp=sampling.get("temperature", 0.8), top_p=sampling.get("top_p", 0.95),
+                                repeat_penalty=sampling.get("repeat_penalty", 1.0), grammar=grammar):
+        return int(token)
+    raise RuntimeError("the model generated no token")
+
+
 def _value_budget(sub: dict[str, Any], defs: dict[str, Any], budget: BudgetConfig) -> int:
     schema = dict(sub)
     if defs:
@@ -123,6 +160,11 @@ def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sa
 
     for index, (name, sub) in enumerate(schema["properties"].items()):
         force(("{" if index == 0 else ", ") + json.dumps(name) + ":")
+        literals = _enum_literals(sub, defs)
+        if literals is not None:
+            tokens = _fill_choice(llama, tokens, literals, sampling, result, pieces, force)
+            result.values += 1
+            continue
         start = len(tokens)
         prime_prefix(llama, tokens)
         out = llama.create_completion(prompt=tokens, grammar=_value_grammar(sub, defs),
@@ -149,6 +191,30 @@ def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sa
     if llama.detokenize(reply).decode("utf-8", "replace") == result.text:
         result.reply_tokens = reply
     return result
+
+
+def _fill_choice(llama: Any, tokens: list[int], literals: list[str], sampling: dict[str, Any], result: FillResult,
+                 pieces: list[str], force: Any) -> list[int]:
+    """Writes one of ``literals`` (JSON strings): the opening quote is forced, tokens are sampled under a grammar of
+    the values still open until only one is left, and its rest is forced (jump-forward decoding of an enum)."""
+    if len(literals) == 1:
+        force(" " + literals[0])
+        return tokens
+    force(' "')
+    written = '"'
+    while True:
+        open_values = [x for x in literals if x.startswith(written)]
+        if written in open_values:
+            return tokens
+        if len(open_values) == 1:
+            force(open_values[0][len(written):])
+            return tokens
+        token = _sample_token(llama, tokens, _choice_grammar([x[len(written):] for x in open_values]), sampling)
+        text = llama.detokenize([token], prev_tokens=tokens).decode("utf-8", "replace")
+        tokens.append(token)
+        pieces.append(text)
+        result.decoded_tokens += 1
+        written += text
 
 
 def chat_prompt_tokens(llama: Any, messages: list[dict[str, str]],
