@@ -72,7 +72,8 @@ def local_chat(args):
     return chat.model_copy(update={"n_slots": args.slots, "n_batch": args.n_batch, "n_ubatch": args.n_ubatch or
                                    args.n_batch, "flash_attn": args.flash_attn,
                                    "grammar_check_first": not args.grammar_everywhere,
-                                   "fill_structure": not args.no_fill, "exact_history": args.exact_history})
+                                   "fill_structure": not args.no_fill, "jump_enums": not args.no_jump_enums,
+                                   "exact_history": args.exact_history})
 
 
 class RateMeter:
@@ -171,6 +172,8 @@ def main() -> None:
     parser.add_argument("--flash-attn", action="store_true")
     parser.add_argument("--no-fill", action="store_true",
                         help="decode the whole reply under one grammar instead of filling the schema's values")
+    parser.add_argument("--no-jump-enums", action="store_true",
+                        help="decode every token of an enum value instead of forcing it once the choice is made")
     parser.add_argument("--grammar-everywhere", action="store_true",
                         help="llama-cpp-python's sampler chain: the grammar over the whole vocabulary at every token")
     parser.add_argument("--rate-tokens", type=int, default=512, help="prompt tokens of each rate measurement")
@@ -252,7 +255,8 @@ def main() -> None:
         "backend": llm.backend, "model": llm.model, "robots": args.robots, "turns": len(turns),
         "levers": {"slots": args.slots, "n_batch": args.n_batch, "n_ubatch": args.n_ubatch or args.n_batch,
                    "flash_attn": args.flash_attn, "grammar_check_first": not args.grammar_everywhere,
-                   "fill_structure": not args.no_fill, "action_prompt": args.action_prompt,
+                   "fill_structure": not args.no_fill, "jump_enums": not args.no_jump_enums,
+                   "action_prompt": args.action_prompt,
                    "exact_history": args.exact_history},
         "model_load_s": load_s, "perception_init_s": perception_init_s,
         "rates_median": rates, "rate_samples": len(meter.samples) if meter else 0,

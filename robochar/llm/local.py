@@ -188,6 +188,9 @@ class ChatLlamaCppLocal(BaseChatModel):
     fill_structure: bool = True
     """Replies to an object schema: write the JSON structure and decode only the values, each under its own
     grammar (:mod:`robochar.llm.schema_fill`); False: decode the whole reply under one grammar."""
+    jump_enums: bool = True
+    """With ``fill_structure``: a string enum's value is sampled only until one value is left and the rest is
+    written (:func:`robochar.llm.schema_fill.fill_schema`); False: every token of it is decoded."""
     grammar_check_first: bool = True
     """Check a schema's grammar on the sampled token first, over the whole vocabulary only when it is rejected
     (llama.cpp's own server does this); False: llama-cpp-python's chain (grammar over every token, every step)."""
@@ -326,7 +329,7 @@ class ChatLlamaCppLocal(BaseChatModel):
     def _fill(self, llama: Any, prompt: list[int], schema: dict[str, Any], call: dict[str, Any]) -> dict[str, Any]:
         """One reply by :func:`~robochar.llm.schema_fill.fill_schema`, shaped like a chat completion."""
         sampling = {k: call[k] for k in ("temperature", "top_p", "repeat_penalty", "seed")}
-        filled = fill_schema(llama, prompt, schema, sampling, self.budget)
+        filled = fill_schema(llama, prompt, schema, sampling, self.budget, jump_enums=self.jump_enums)
         if self.exact_history and filled.reply_tokens:
             self._sampled[filled.text] = filled.reply_tokens
             while len(self._sampled) > _SAMPLED_KEPT:

@@ -8,6 +8,13 @@ context, and decodes only each property's value under a grammar of that property
 guidance and SGLang's "jump-forward" decoding). The result is a JSON object with every property of the schema in
 the schema's order, each value valid for its sub-schema; it is validated like any other reply.
 
+A string enum (a ``Literal``: the appraisal's levels, the person's emotion) goes one step further: its opening
+quote is written, a token is sampled under a grammar of the values still open, and as soon as one value is left its
+rest and the closing quote are written too (``"circumstance"`` costs one sampled token instead of six and an end
+token; ``very_negative`` / ``very_positive`` need two). After the opening quote, each sampled token is drawn from
+the same distribution as under the value's own grammar, so what changes is how many tokens are decoded
+(``jump_enums``).
+
 Only top-level objects with ``properties`` are filled; any other schema returns ``None`` and the caller decodes
 the whole reply under one grammar. Optional properties are always written (an array may be ``[]``).
 """
@@ -132,7 +139,7 @@ def _value_budget(sub: dict[str, Any], defs: dict[str, Any], budget: BudgetConfi
 
 
 def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sampling: dict[str, Any],
-                budget: BudgetConfig = BudgetConfig()) -> FillResult | None:
+                budget: BudgetConfig = BudgetConfig(), jump_enums: bool = True) -> FillResult | None:
     """Writes a reply to ``schema`` after ``prompt_tokens``, decoding only the property values.
 
     Args:
@@ -141,6 +148,8 @@ def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sa
         schema: The reply's JSON schema; see :func:`fillable`.
         sampling: ``temperature``, ``top_p``, ``repeat_penalty``, ``seed`` as for ``create_completion``.
         budget: Sizes each value's ``max_tokens`` from its sub-schema.
+        jump_enums: A string enum's value is sampled only until one value is left, and the rest is written
+            (jump-forward); False: it is decoded under its grammar like any other value.
 
     Returns:
         The filled reply, or ``None`` when ``schema`` is not fillable.
@@ -160,7 +169,7 @@ def fill_schema(llama: Any, prompt_tokens: list[int], schema: dict[str, Any], sa
 
     for index, (name, sub) in enumerate(schema["properties"].items()):
         force(("{" if index == 0 else ", ") + json.dumps(name) + ":")
-        literals = _enum_literals(sub, defs)
+        literals = _enum_literals(sub, defs) if jump_enums else None
         if literals is not None:
             tokens = _fill_choice(llama, tokens, literals, sampling, result, pieces, force)
             result.values += 1
