@@ -407,3 +407,41 @@ def test_action_prompt_layouts_separate_and_continuation(bella, perception):
     assert [role for role, _ in fallback.calls[-1].messages] == ["system", "human"]
     with pytest.raises(ValueError, match="action_prompt.*separate, continuation"):
         CharacterConfig(action_prompt="chat")
+
+
+def test_shared_layout_both_calls_share_the_prompt_up_to_their_request(bella, perception, tmp_path):
+    """The default layout: the appraisal and the action call have the same system prompt and the same context (the
+    memories oldest first, the event, perception, mood); each adds only its request at the end. Turn after turn the
+    system prompt is the same, and a memory retrieved again keeps its place (so a prefix cache holds it)."""
+    from robochar.memory import MemoryStore
+
+    assert CharacterConfig().action_prompt == "shared"
+    store = MemoryStore(tmp_path / "mem", robot="bella")
+    store.add_episode(time=SimTime(1, 9.0), speaker="Ella", utterance="I love jasmine tea after an exam.",
+                      importance=8)
+    store.add_episode(time=SimTime(1, 20.0), speaker="Ella", utterance="My exam went badly, I need ice cream.",
+                      importance=8)
+    llm = scripted(appraisal_reply(), action_reply(), appraisal_reply(), action_reply())
+    ch = Character(bella, llm, memory=store, perception=perception, seed=2)
+    ch.step(percept(t=SimTime(2, 15.0)))
+    second = ch.step(percept(t=SimTime(3, 15.0)))
+    appraisal1, action1, appraisal2, action2 = llm.calls
+    for appraisal, action in ((appraisal1, action1), (appraisal2, action2)):
+        assert [r for r, _ in appraisal.messages] == [r for r, _ in action.messages] == ["system", "human"]
+        assert appraisal.messages[0] == action.messages[0]
+        a_human, b_human = appraisal.messages[1][1], action.messages[1][1]
+        shared = a_human[: a_human.index("The person's emotion is one of")]
+        assert b_human.startswith(shared) and "What happened:" in shared and "What you remember:" in shared
+        assert "Actions you can take now" in b_human[len(shared):] and "Your appraisal:" in b_human[len(shared):]
+        assert "Appraise the event now." not in b_human
+    assert appraisal1.messages[0] == appraisal2.messages[0]  # one system prompt for the whole run
+    # memories in the prompt in the order they were stored, whatever their retrieval scores
+    memory_block = appraisal2.messages[1][1].split("What happened:")[0]
+    positions = [memory_block.find(text) for text in ("jasmine tea after an exam", "exam went badly")]
+    assert -1 not in positions and positions == sorted(positions)
+    prompt_order = sorted(second.retrieved, key=lambda r: memory_block.find(f"[{r.id}]"))
+    assert [r.id for r in prompt_order] != [r.id for r in second.retrieved]  # the trace keeps the score order
+    with pytest.raises(ValueError, match="shared layout is built by robochar.turn_prompt"):
+        from robochar.action_prompt import ActionPromptParts, action_messages
+
+        action_messages("shared", ActionPromptParts(*[""] * 10))
