@@ -51,7 +51,7 @@ from robochar.expression import (TextGuardConfig, compose_meaning, compose_speec
                                  tidy_text, unusable_reason)
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
-from robochar.turn_prompt import TurnPrompt, action_catalog, offered_actions, oldest_first
+from robochar.turn_prompt import TurnPrompt, offered_actions, oldest_first
 
 
 def part_of_day(hour: float) -> str:
@@ -259,7 +259,7 @@ class Character:
         turn_prompt = None
         if cfg.action_prompt == "shared":
             turn_prompt = TurnPrompt(
-                name=self.profile.name, profile_text=profile_text, catalog=action_catalog(self.action_space),
+                name=self.profile.name, profile_text=profile_text,
                 memories=self._memories_text(oldest_first(raw_hits)), percept=percept_text, note=note,
                 perception=features.summary() if features else "", mood=mood_text, emotion=cfg.emotion)
             messages = turn_prompt.appraisal_messages(candidates)

@@ -3,9 +3,9 @@
 A turn asks the LLM twice (the appraisal, then the action). In this layout (``CharacterConfig.action_prompt``, the
 default) both calls are one prompt up to their last part:
 
-1. the system prompt (``turn_system``): who the robot is, the instructions of both calls and the catalogue of every
-   action it knows. It is the same in every call of a robot, so it is evaluated once per run and then read from the
-   cache;
+1. the system prompt (``turn_system``): who the robot is and the instructions of both calls. It is the same in every
+   call of a robot, so it is evaluated once per run and then read from the cache (a catalogue of every action here
+   was measured and dropped: the deeper context made every later token slower, ``docs/llm.md``);
 2. the turn's context (``turn_context``): the retrieved memories (in the order they were stored, oldest first, so a
    memory retrieved again sits where it sat before), the event, perception and mood. It is the same in both calls of
    a turn;
@@ -27,24 +27,11 @@ from langchain_core.messages import BaseMessage, HumanMessage, SystemMessage
 
 from robochar.prompts import render
 
-__all__ = ["TurnPrompt", "action_catalog", "offered_actions", "oldest_first"]
+__all__ = ["TurnPrompt", "offered_actions", "oldest_first"]
 
 #: An argument with more allowed values than this is offered as "a thing at hand" (the reply grammar still holds
 #: it to the allowed values); shorter lists are spelled out.
 MAX_LISTED_VALUES = 6
-
-
-def action_catalog(space) -> str:
-    """Prompt lines of every action of ``space`` with its description and the names of its arguments.
-
-    Args:
-        space: A :class:`robochar.actions.ActionSpace`.
-    """
-    lines = []
-    for name, spec in space.actions.items():
-        args = ", ".join(spec.arguments)
-        lines.append(f"- {name}: {spec.description}" + (f" (arguments: {args})" if args else ""))
-    return "\n".join(lines)
 
 
 def offered_actions(space, names: Sequence[str], scene: Sequence[str]) -> str:
@@ -87,7 +74,6 @@ class TurnPrompt:
     Attributes:
         name: The robot's name.
         profile_text: The profile block.
-        catalog: :func:`action_catalog` of the robot's action space.
         memories: The retrieved memories as text, oldest first.
         percept: The event as the robot perceives it, with place and time.
         note: Notes on the input (empty utterance, suspected injection), or "".
@@ -98,7 +84,6 @@ class TurnPrompt:
 
     name: str
     profile_text: str
-    catalog: str
     memories: str
     percept: str
     note: str

@@ -22,6 +22,7 @@ the whole reply under one grammar. Optional properties are always written (an ar
 from __future__ import annotations
 
 import json
+import random
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -117,8 +118,6 @@ def _choice_grammar(suffixes: list[str]) -> Any:
 def _sample_token(llama: Any, tokens: list[int], grammar: Any, sampling: dict[str, Any]) -> int:
     """One token after ``tokens`` under ``grammar``, drawn as ``create_completion`` draws it (same seed handling,
     same sampler settings), without evaluating it (it is evaluated with whatever is appended next)."""
-    import random
-
     prime_prefix(llama, tokens)
     seed = sampling.get("seed")
     llama.set_seed(seed if seed is not None else random.Random(llama._seed).randint(0, 2**32))
