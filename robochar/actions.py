@@ -241,13 +241,24 @@ class ActionSpace:
         return choice
 
     # ------------------------------------------------------------------------------------------------ LLM
-    def describe(self, names: list[str], scene: list[str]) -> str:
-        """Prompt lines: one per action with its argument options."""
+    def describe(self, names: list[str], scene: list[str], max_listed: int | None = None,
+                 many: str = "a thing at hand") -> str:
+        """Prompt lines: one per action with its argument options.
+
+        Args:
+            names: The actions, in the order to list them.
+            scene: The objects in the scene (they bound the argument options).
+            max_listed: An argument with more options than this is shown as ``many`` instead of the list (the reply
+                schema still holds it to the options); ``None``: every option is listed.
+            many: The text for such an argument.
+        """
+        def shown(values: list) -> str:
+            return many if max_listed is not None and len(values) > max_listed else "|".join(map(str, values))
+
         lines = []
         for n in names:
             spec = self.actions[n]
-            opts = "; ".join(f"{a}: {'|'.join(map(str, self.allowed_values(s.type, scene)))}"
-                             for a, s in spec.arguments.items())
+            opts = "; ".join(f"{a}: {shown(self.allowed_values(s.type, scene))}" for a, s in spec.arguments.items())
             lines.append(f"- {n}: {spec.description}" + (f" ({opts})" if opts else ""))
         return "\n".join(lines)
 

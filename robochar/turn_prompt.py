@@ -46,16 +46,9 @@ def offered_actions(space, names: Sequence[str], scene: Sequence[str]) -> str:
         scene: The objects in the scene.
     """
     at_hand = [o for o in scene if o in space.objects]
-    lines = [f"Things at hand: {', '.join(at_hand) if at_hand else '(none)'}.",
-             "Actions you can take now, the most fitting first:"]
-    for name in names:
-        opts = []
-        for arg, spec in space.actions[name].arguments.items():
-            values = [str(v) for v in space.allowed_values(spec.type, list(scene))]
-            shown = "a thing at hand" if len(values) > MAX_LISTED_VALUES else "|".join(values)
-            opts.append(f"{arg}: {shown}")
-        lines.append(f"- {name}: {space.actions[name].description}" + (f" ({'; '.join(opts)})" if opts else ""))
-    return "\n".join(lines)
+    header = [f"Things at hand: {', '.join(at_hand) if at_hand else '(none)'}.",
+              "Actions you can take now, the most fitting first:"]
+    return "\n".join(header + [space.describe(list(names), list(scene), max_listed=MAX_LISTED_VALUES)])
 
 
 def oldest_first(hits: Sequence) -> list:

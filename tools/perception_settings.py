@@ -43,6 +43,11 @@ SPREADS = ("reading", "top")
 SHRINKS = (0.0, 0.5, 1.0)
 
 
+def three_classes(valence: np.ndarray, band: float) -> np.ndarray:
+    """0 negative, 1 neutral, 2 positive for each valence, with ``band`` as the neutral half-width (shape kept)."""
+    return np.where(valence > band, 2, np.where(valence < -band, 0, 1))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--meld", type=Path, default=None, help="folder with train_sent_emo.csv")
@@ -83,7 +88,7 @@ def main() -> None:
     print("        " + "".join(f"{b:>7}" for b in BANDS))
     for w in HEAD_WEIGHTS:
         blend = w * head_v + (1.0 - w) * vader_v
-        cells = [macro_f1(gold, np.where(blend > b, 2, np.where(blend < -b, 0, 1)), (0, 1, 2)) for b in BANDS]
+        cells = [macro_f1(gold, three_classes(blend, b), (0, 1, 2)) for b in BANDS]
         print(f"  {w:<5} " + "".join(f"{c:>7.3f}" for c in cells))
 
     held_rows = [r for r, v in zip(rows, val) if v]
@@ -98,7 +103,7 @@ def main() -> None:
     blend = PerceptionConfig.words_head_weight * head_v + (1.0 - PerceptionConfig.words_head_weight) * vader_v
     for k in SHRINKS:
         shrunk = blend * (1.0 - k * p_sent[:, 1])
-        cells = [macro_f1(gold, np.where(shrunk > b, 2, np.where(shrunk < -b, 0, 1)), (0, 1, 2)) for b in BANDS]
+        cells = [macro_f1(gold, three_classes(shrunk, b), (0, 1, 2)) for b in BANDS]
         print(f"  {k:<5} " + "".join(f"{c:>7.3f}" for c in cells))
 
     print("emotion macro-F1 of analyse()'s top category mapped to MELD, by words_emotion_spread and words_emotion_weight")
