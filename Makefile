@@ -26,6 +26,8 @@ LLAMA_PIN := $(shell grep -i -m1 '^llama[-_]cpp[-_]python==' environment.txt)
 # Outside the checkout (like pip's own cache), so every clone on this machine reuses it; a new machine builds it once.
 LLAMA_WHEEL_CACHE ?= $(or $(XDG_CACHE_HOME),$(HOME)/.cache)/robochar/llama-wheels
 LLAMA_WHEELS := $(LLAMA_WHEEL_CACHE)/$(shell echo '$(LLAMA_PIN) $(LLAMA_CMAKE_ARGS)' | md5sum | cut -c1-12)
+# Installed by an older recipe but left out of environment.txt on purpose (tests/test_environment.py says why).
+LEFT_OUT := rfc3987-syntax lark
 export MUJOCO_GL ?= egl
 export HF_HUB_OFFLINE := 1
 export ANONYMIZED_TELEMETRY := False
@@ -65,6 +67,8 @@ $(STAMP): environment.txt pyproject.toml tools/system-packages.txt
 	        -w $(LLAMA_WHEELS) && echo "$(LLAMA_CMAKE_ARGS)" > $(LLAMA_WHEELS)/cmake_args.txt; }
 	$(BIN)/python -m pip install --quiet --no-deps --force-reinstall $(LLAMA_WHEELS)/*.whl
 	$(BIN)/python -m pip install --no-deps -r environment.txt
+	@# left out on purpose (tests/test_environment.py, UNUSED_DECLARED): removed from a venv made before
+	$(BIN)/python -m pip uninstall --quiet --yes $(LEFT_OUT) 2>/dev/null || true
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name $(KERNEL) --display-name "robochar (.venv)" >/dev/null
 	LLAMA_AVX512=$(LLAMA_AVX512) $(BIN)/python tools/check_env.py

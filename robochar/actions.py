@@ -18,10 +18,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Union
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 from robochar.motion import MotionParams
 from robochar.objects import extend_argument_types, extend_objects, why_not_allowed
 
@@ -290,7 +289,7 @@ class ActionSpace:
 def load_action_space(path: str | Path | None = None) -> ActionSpace:
     """Load ``data/action_space.yaml`` (or ``path``)."""
     with open(path or ACTION_SPACE_PATH, encoding="utf-8") as fh:
-        return ActionSpace(yaml.safe_load(fh))
+        return ActionSpace(yamlio.safe_load(fh))
 
 
 # ---------------------------------------------------------------------------------------------------- motion

@@ -51,6 +51,8 @@ def build_parser() -> argparse.ArgumentParser:
     figures.add_argument("--kernel", default="robochar", help="Jupyter kernel for papermill")
     figures.add_argument("--execution-timeout", type=float, default=None, metavar="SECONDS",
                          help="papermill's per-cell limit (default: none)")
+    figures.add_argument("--workers", type=int, default=0,
+                         help="figure notebooks at once (default 0: one per core, at most 4)")
     return parser
 
 
@@ -70,19 +72,16 @@ def _run(args: argparse.Namespace) -> int:
 def _figures(args: argparse.Namespace) -> int:
     from robochar.experiments.run import resolve_path
     from robochar.experiments.runfolder import find_runs, write_summary
-    from robochar.experiments.sweep import EXECUTED_DIR, FIGURE_NOTEBOOKS, execute_notebook
+    from robochar.experiments.sweep import FIGURE_NOTEBOOKS, SweepConfig, auto_workers, run_figure_notebooks
 
     runs_dir = resolve_path(args.runs_dir)
     if not find_runs(runs_dir):
         print(f"robochar figures: no finished run under {runs_dir}", file=sys.stderr)
         return 2
     write_summary(runs_dir)
-    done = []
-    for notebook in FIGURE_NOTEBOOKS:
-        out = str(runs_dir / EXECUTED_DIR / Path(notebook).name)
-        execute_notebook(notebook, out, {"runs_dir": str(runs_dir), "out_dir": str(resolve_path(args.out_dir))},
-                         args.kernel, args.execution_timeout)
-        done.append(out)
+    cfg = SweepConfig(runs_dir=str(runs_dir), out_dir=args.out_dir, kernel=args.kernel,
+                      execution_timeout_s=args.execution_timeout, progress=False)
+    done = run_figure_notebooks(cfg, args.workers or auto_workers(len(FIGURE_NOTEBOOKS)))
     print(json.dumps({"figures": done}, indent=2))
     return 0
 

@@ -16,9 +16,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 
 EXPRESSION_FILE = DATA_DIR / "expression.yaml"
 _WORD = re.compile(r"[a-z0-9']+")
@@ -107,7 +105,7 @@ def load_phrases(path: Path = EXPRESSION_FILE) -> dict:
     That every action of the action space and every emotion family has a line is asserted by
     ``tests/test_expression.py``; a missing one falls back to the ``speak_only`` / ``neutral`` line.
     """
-    data = yaml.safe_load(Path(path).read_text())
+    data = yamlio.safe_load(Path(path).read_text())
     for key in ("openers", "actions", "reactions"):
         if key not in data:
             raise ValueError(f"{path}: missing top-level field {key!r} (fields: openers, actions, reactions)")

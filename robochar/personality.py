@@ -23,7 +23,7 @@ import yaml
 from langchain_core.messages import HumanMessage, SystemMessage
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, create_model, field_validator
 
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 from robochar.prompts import read, render
 
 __all__ = [
@@ -194,7 +194,7 @@ def load_personality(name: str, folder: Path = PERSONALITY_DIR) -> CharacterProf
         path = Path(folder) / f"{name.strip().lower()}.yaml"
         if not path.is_file():
             raise ValueError(f"unknown personality {name!r}; available: {', '.join(available_personalities(folder))}")
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    data = yamlio.safe_load(path.read_text(encoding="utf-8"))
     if not isinstance(data, dict):
         raise ValueError(f"{path}: expected a mapping of profile fields, got {type(data).__name__}")
     return CharacterProfile.model_validate(data)
@@ -302,7 +302,7 @@ def marker_choices(traits: BigFive) -> list[str]:
 @lru_cache(maxsize=1)
 def level_hints() -> dict[str, dict[str, str]]:
     """What each trait looks like at its low, middle and high end (``prompts/personality_level_hints.txt``)."""
-    table = yaml.safe_load(read("personality_level_hints"))
+    table = yamlio.safe_load(read("personality_level_hints"))
     for trait in TRAITS:
         if set(table.get(trait, {})) != {"low", "medium", "high"}:
             raise ValueError(f"personality_level_hints: {trait} needs exactly the keys low, medium, high")
@@ -324,7 +324,7 @@ def _trait_guide() -> str:
 @lru_cache(maxsize=1)
 def trait_markers() -> dict[str, dict[str, frozenset[str]]]:
     """Trait-marker adjectives per trait and pole (``prompts/personality_trait_markers.txt``)."""
-    table = yaml.safe_load(read("personality_trait_markers"))
+    table = yamlio.safe_load(read("personality_trait_markers"))
     return {trait: {pole: frozenset(table[trait][pole]) for pole in ("high", "low")} for trait in TRAITS}
 
 

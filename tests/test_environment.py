@@ -29,6 +29,9 @@ UNUSED_DECLARED = {
     "torch": "through sentence-transformers (above)",
     "transformers": "through sentence-transformers (above)",
     "textblob": "nrclex declares it for its own text API; robochar reads only the NRC lexicon file in the nrclex wheel",
+    "rfc3987-syntax": "jupyter-events asks for jsonschema[format-nongpl], whose IRI format check it is; when installed, "
+                      "importing jsonschema (chromadb and nbformat do) builds 38 lark parsers, 2.4-3.5 s in every run, "
+                      "kernel and test process; without it jsonschema skips the iri / iri-reference formats only",
 }
 #: Pinned although no declared root requires them, and why.
 NOT_REACHED = {
@@ -122,6 +125,17 @@ def test_the_venv_holds_the_pinned_versions():
         if Version(installed) != Version(pinned[name]):
             wrong.append(f"{name}: pinned {pinned[name]}, installed {installed}")
     assert not wrong, "\n".join(wrong)
+
+
+def test_nothing_left_out_on_purpose_is_installed():
+    """What :data:`UNUSED_DECLARED` keeps out is not in the venv (`make venv` removes it from an older venv)."""
+    present = []
+    for name in UNUSED_DECLARED:
+        try:
+            present.append(f"{name}=={metadata.version(name)}: {UNUSED_DECLARED[name]}")
+        except metadata.PackageNotFoundError:
+            continue
+    assert not present, "installed although left out on purpose:\n" + "\n".join(present)
 
 
 def test_environment_txt_is_sorted_and_has_no_duplicates():

@@ -12,7 +12,7 @@ from test_experiments import fake_run
 
 from robochar.experiments import figures as F
 from robochar.experiments.runfolder import find_runs
-from robochar.experiments.sweep import FIGURE_NOTEBOOKS, execute_notebook
+from robochar.experiments.sweep import FIGURE_NOTEBOOKS, SweepConfig, run_figure_notebooks
 
 ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "no_memory"))
 SCENARIOS = ["III", "IV"]
@@ -50,8 +50,8 @@ def test_figure_data_comes_from_the_run_folders(runs_dir):
 @pytest.mark.notebook
 def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
     out = tmp_path / "figures"
-    for nb in FIGURE_NOTEBOOKS:
-        execute_notebook(nb, str(tmp_path / Path(nb).name), {"runs_dir": str(runs_dir), "out_dir": str(out)})
+    executed = run_figure_notebooks(SweepConfig(runs_dir=str(runs_dir), out_dir=str(out)), workers=2)  # 2 at once
+    assert [Path(p).name for p in executed] == [Path(nb).name for nb in FIGURE_NOTEBOOKS]
     expected = ["table1_from_runs", "fig5_scenario_III", "fig6_scenario_IV", "fig_affect", "fig_ablation",
                 "fig_internal", "fig_actions", "fig_claims"]
     for name in expected:
@@ -59,7 +59,7 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
             f = out / f"{name}.{ext}"
             assert f.is_file() and f.stat().st_size > 5000, f
     manifest = json.loads((out / "manifest.json").read_text())
-    assert sorted(manifest) == sorted(expected)
+    assert list(manifest) == sorted(expected)  # every notebook's entry, whichever finished first
     run_ids = sorted(r["config"]["run_id"] for r in find_runs(runs_dir))
     assert sorted(r["run_id"] for r in manifest["fig5_scenario_III"]["runs"]) == run_ids
     readme = (out / "README.md").read_text()
@@ -68,6 +68,29 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
     claims = (out / "claims.md").read_text()
     assert claims.count("\n| ") >= 5 and "inconclusive" in claims  # one seed: nothing can be claimed
     assert "(n=" in (out / "metrics_summary.md").read_text()
+
+
+def _record_many(out: str, runs_dir: str, prefix: str, n: int) -> None:
+    runs = find_runs(Path(runs_dir))
+    for i in range(n):
+        F.record_figure(out, f"{prefix}{i:02d}", runs, "test", f"caption {prefix}{i}", [Path(f"{prefix}{i:02d}.png")])
+
+
+def test_figures_recorded_from_several_processes_at_once_are_all_kept(runs_dir, tmp_path):
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("spawn")
+    procs = [ctx.Process(target=_record_many, args=(str(tmp_path), str(runs_dir), prefix, 15)) for prefix in "abc"]
+    for p in procs:
+        p.start()
+    for p in procs:
+        p.join(120)
+        assert p.exitcode == 0
+    manifest = json.loads((tmp_path / F.MANIFEST).read_text())
+    expected = sorted(f"{prefix}{i:02d}" for prefix in "abc" for i in range(15))
+    assert list(manifest) == expected  # no read-modify-write lost another process's entry; sorted by name
+    readme = (tmp_path / "README.md").read_text()
+    assert all(f"## {name}" in readme for name in expected)
 
 
 def test_no_figure_module_switches_the_matplotlib_backend():

@@ -135,6 +135,28 @@ def test_the_reply_does_not_depend_on_the_thread_count():
     assert replies[1] == replies[2]
 
 
+@pytest.mark.embedded
+def test_the_thread_count_follows_the_threads_file_between_calls(tmp_path, monkeypatch):
+    """A model loaded with 1 thread runs the next call with the count in $ROBOCHAR_LLM_THREADS_FILE (what the sweep
+    writes when a run is left alone), logs it, and still gives the same reply; an empty or malformed file means the
+    count it was loaded with."""
+    from robochar.llm.local_pool import ENV_THREADS_FILE
+
+    schema = appraisal_model().model_json_schema()
+    threads_file = tmp_path / "threads"
+    monkeypatch.setenv(ENV_THREADS_FILE, str(threads_file))
+    chat = ChatLlamaCppLocal(seed=5, n_threads=1, n_slots=1)
+    replies = {}
+    for content in ("", "2", "not a number", "1"):
+        threads_file.write_text(content)
+        chat.pool().clear()
+        reply = chat.invoke(MESSAGES, response_format={"type": "json_object", "schema": schema})
+        replies[content] = reply.content
+        assert reply.response_metadata["n_threads"] == chat.call_stats[-1].n_threads
+    assert [s.n_threads for s in chat.call_stats] == [1, 2, 1, 1]  # empty or malformed: the count it was loaded with
+    assert len(set(replies.values())) == 1
+
+
 def test_enum_values_are_read_as_json_string_literals():
     from robochar.llm.schema_fill import _enum_literals
 

@@ -120,3 +120,26 @@ def test_parallel_local_runs_share_the_cores_and_bad_settings_name_the_field(tmp
     from robochar.experiments.__main__ import build_parser
 
     assert build_parser().parse_args([]).workers == 0 and build_parser().parse_args([]).threads is None
+
+
+def test_the_last_runs_take_the_cores_back(tmp_path, monkeypatch):
+    """The sweep's workers pass the live-threads file to their kernels; a run reads it at every LLM call."""
+    import os
+
+    from robochar.experiments.sweep import THREADS_FILE, _executor, write_threads
+    from robochar.llm.local_pool import ENV_THREADS_FILE, live_threads
+
+    threads_file = tmp_path / "_notebooks" / THREADS_FILE
+    write_threads(threads_file, 1)
+    executor, client = _executor(SweepConfig(workers=2, runs_dir=str(tmp_path)), threads_file)
+    with executor:
+        seen = executor.submit(os.getenv, ENV_THREADS_FILE).result(timeout=60)
+    assert client is None and seen == str(threads_file)  # what papermill's kernels inherit
+    assert ENV_THREADS_FILE not in os.environ  # the sweep's own process is left as it was
+    monkeypatch.setenv(ENV_THREADS_FILE, seen)
+    assert live_threads(1) == 1
+    write_threads(threads_file, 2)  # one run left on 2 cores
+    assert live_threads(1) == 2 and threads_file.read_text() == "2\n"
+    assert not list(threads_file.parent.glob("*.tmp"))  # written by rename
+    threads_file.unlink()
+    assert live_threads(1) == 1  # no file: the count the model was loaded with

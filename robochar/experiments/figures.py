@@ -6,6 +6,7 @@ The metric figures (outcomes with intervals, internal diagnostics, claims, affec
 
 from __future__ import annotations
 
+import fcntl
 import json
 import textwrap
 from collections import OrderedDict
@@ -25,6 +26,7 @@ PANEL_ROWS = (("Thought", "thought"), ("Action", "action"), ("Speech", "speech")
 COMPOSED_MARK = "[composed from structure] "  # prefix of a text the pipeline composed (not the LLM's words)
 SENTENCE_END = (".", "!", "?", "\u2026", '"', "'", "\u201d", ")")
 MANIFEST = "manifest.json"
+MANIFEST_LOCK = ".manifest.lock"
 
 
 def run_label(run: dict[str, Any], with_backend: bool = False) -> str:
@@ -241,17 +243,26 @@ def scenario_figure_name(runs: list[dict[str, Any]], scenario_id: str) -> str:
 
 def record_figure(out_dir: str | Path, name: str, runs: list[dict[str, Any]], notebook: str, caption: str,
                   files: list[Path]) -> None:
-    """Note in ``out_dir/manifest.json`` which runs made a figure, and rewrite ``out_dir/README.md`` from it."""
+    """Note in ``out_dir/manifest.json`` which runs made a figure, and rewrite ``out_dir/README.md`` from it.
+
+    Safe when several figure notebooks write to the same ``out_dir`` at once (the sweep runs them in parallel): the
+    read-modify-write holds an exclusive lock on ``out_dir/.manifest.lock``; the entries are kept sorted by name, so
+    the file does not depend on which notebook finished first.
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / MANIFEST
-    manifest = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
-    manifest[name] = {"caption": caption, "notebook": notebook, "files": [Path(f).name for f in files],
-                      "runs": [{"run_id": r["config"]["run_id"], **_model_of(r), "seed": r["config"]["seed"],
-                                "git_sha": r["config"].get("git", {}).get("sha", "unknown"),
-                                "dirty": r["config"].get("git", {}).get("dirty")} for r in runs]}
-    write_json(path, manifest)
-    write_readme(out_dir, manifest)
+    entry = {"caption": caption, "notebook": notebook, "files": [Path(f).name for f in files],
+             "runs": [{"run_id": r["config"]["run_id"], **_model_of(r), "seed": r["config"]["seed"],
+                       "git_sha": r["config"].get("git", {}).get("sha", "unknown"),
+                       "dirty": r["config"].get("git", {}).get("dirty")} for r in runs]}
+    with open(out_dir / MANIFEST_LOCK, "a", encoding="utf-8") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file is closed
+        manifest = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+        manifest[name] = entry
+        manifest = dict(sorted(manifest.items()))
+        write_json(path, manifest)
+        write_readme(out_dir, manifest)
 
 
 def _model_of(run: dict[str, Any]) -> dict[str, str]:

@@ -15,7 +15,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 from robochar.clock import SimTime
 from robochar.objects import BUILTIN_OVERRIDES, StoryObject, extend_argument_types, extend_objects
 from robochar.percept import Percept
@@ -38,7 +38,7 @@ class ScenarioFileError(ValueError):
 
 @lru_cache(maxsize=8)
 def _action_space(path: str) -> dict:
-    return yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    return yamlio.safe_load(Path(path).read_text(encoding="utf-8"))
 
 
 #: Names a story object may not take (the named places on the counter).
@@ -427,7 +427,7 @@ def load_scenario_file(path: str | Path, action_space: str | Path = DEFAULT_ACTI
     if not path.is_file():
         raise ScenarioFileError(f"{path}: scenario file not found")
     try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+        raw = yamlio.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError as exc:
         raise ScenarioFileError(f"{path}: not valid YAML: {exc}") from exc
     if not isinstance(raw, dict):

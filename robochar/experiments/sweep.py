@@ -7,7 +7,9 @@ worker and no scheduler the notebooks execute one after the other from this proc
 cores: each gets ``cores // workers`` llama.cpp threads (at least one). On 2 cores two one-thread runs do more than
 one two-thread run, because a decode step of the 135M model is too small to keep two threads busy (measured:
 prompt 150-165 and decode 42-44 tokens/s together, against 121-132 and 25-29 for one process with two threads),
-and the replies are the same at any thread count. The executed notebooks are kept in
+and the replies are the same at any thread count. When fewer runs are left than run at once, the sweep writes the
+new share to ``<runs_dir>/_notebooks/llm_threads`` and the runs still going use it from their next LLM call
+(:func:`robochar.llm.local_pool.live_threads`; each call logs its ``n_threads``). The executed notebooks are kept in
 ``<runs_dir>/_notebooks/``.
 """
 
@@ -64,7 +66,8 @@ class SweepConfig:
         replay_log_dir: For ``replay``: folder of recorded runs (``<dir>/<run id>/llm_calls.jsonl``); default
             ``data/recorded``.
         recorded_backend: The backend a replay reproduces.
-        workers: Parallel runs on this machine (ProcessPoolExecutor) when > 1; ``0``: :func:`auto_workers`.
+        workers: Parallel runs on this machine (ProcessPoolExecutor) when > 1; ``0``: :func:`auto_workers`. The
+            figure notebooks afterwards run as many at once (``0``: one per core).
         dask_address: A Dask distributed scheduler address; overrides ``workers``.
         kernel: Jupyter kernel for papermill.
         figures: Execute the figure notebooks after the runs.
@@ -173,13 +176,36 @@ def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], ker
     return output
 
 
-def _executor(cfg: SweepConfig) -> tuple[Executor, Any]:
+#: In ``<runs_dir>/_notebooks/``: the llama.cpp threads each local run uses from its next call on
+#: (:data:`robochar.llm.local_pool.ENV_THREADS_FILE`).
+THREADS_FILE = "llm_threads"
+
+
+def write_threads(path: Path, threads: int) -> None:
+    """Write the live thread count atomically (a run reading it never sees a half-written file)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(f"{int(threads)}\n", encoding="utf-8")
+    tmp.replace(path)
+
+
+def _set_environment(values: dict[str, str]) -> None:
+    """Worker initializer: environment for the notebook kernels this worker starts (papermill passes its own)."""
+    os.environ.update(values)
+
+
+def _executor(cfg: SweepConfig, threads_file: Path | None = None) -> tuple[Executor, Any]:
     if cfg.dask_address:
         from distributed import Client
 
         client = Client(cfg.dask_address)
         return client.get_executor(), client
-    return ProcessPoolExecutor(max_workers=cfg.workers), None
+    if threads_file is None:
+        return ProcessPoolExecutor(max_workers=cfg.workers), None
+    from robochar.llm.local_pool import ENV_THREADS_FILE
+
+    return ProcessPoolExecutor(max_workers=cfg.workers, initializer=_set_environment,
+                               initargs=({ENV_THREADS_FILE: str(threads_file)},)), None
 
 
 def _outcomes(cfg: SweepConfig, todo: list[RunConfig], executed: Path) -> Iterator[tuple[RunConfig, BaseException | None]]:
@@ -195,12 +221,20 @@ def _outcomes(cfg: SweepConfig, todo: list[RunConfig], executed: Path) -> Iterat
             except Exception as exc:  # noqa: BLE001 - reported per run, the sweep goes on
                 yield rc, exc
         return
-    executor, client = _executor(cfg)
+    threads_file = None
+    if not cfg.dask_address and cfg.n_threads is None and any(rc.backend == "local" for rc in todo):
+        threads_file = executed / THREADS_FILE
+        write_threads(threads_file, threads_per_run(cfg.workers))
+    executor, client = _executor(cfg, threads_file)
     try:
         futures = {executor.submit(execute_notebook, INTERACTION_NOTEBOOK, out, notebook_parameters(rc), cfg.kernel,
                                    cfg.execution_timeout_s): rc
                    for rc, out in jobs}
+        left = len(futures)
         for fut in as_completed(futures):
+            left -= 1
+            if threads_file is not None and 0 < left < cfg.workers:  # a core was given back: the last runs take it
+                write_threads(threads_file, threads_per_run(left))
             yield futures[fut], fut.exception()
     finally:
         executor.shutdown(wait=True)
@@ -267,6 +301,42 @@ def resolve_parallelism(cfg: SweepConfig, todo: list[RunConfig]) -> SweepConfig:
     return dataclasses.replace(cfg, workers=workers)
 
 
+def run_figure_notebooks(cfg: SweepConfig, workers: int = 1) -> list[str]:
+    """Execute :data:`FIGURE_NOTEBOOKS` on ``cfg.runs_dir``'s runs of ``cfg``'s story, saving to ``cfg.out_dir``
+    (``cfg.kernel``, ``cfg.execution_timeout_s`` per cell).
+
+    Args:
+        workers: Notebooks at once (a ``ProcessPoolExecutor`` when > 1; they share ``out_dir/manifest.json``, which
+            :func:`robochar.experiments.figures.record_figure` writes under a lock). Measured on 2 idle cores: the
+            six take 110 s one after the other, most of it matplotlib and the judge's embedder, one core each.
+
+    Returns:
+        The executed notebooks' paths, in the order of :data:`FIGURE_NOTEBOOKS`.
+
+    Raises:
+        Exception: The first failed notebook's error (papermill's ``PapermillExecutionError``), after the others
+            finished.
+    """
+    from robochar.experiments.scenarios import load_scenario_file
+
+    story = load_scenario_file(resolve_path(cfg.scenario_file)).name  # the figures show this story's runs
+    runs_dir = resolve_path(cfg.runs_dir)
+    params = {"runs_dir": str(runs_dir), "out_dir": str(resolve_path(cfg.out_dir)), "scenario_name": story}
+    jobs = [(nb, str(runs_dir / EXECUTED_DIR / Path(nb).name)) for nb in FIGURE_NOTEBOOKS]
+    if workers <= 1:
+        for nb, out in jobs:
+            execute_notebook(nb, out, params, cfg.kernel, cfg.execution_timeout_s)
+        return [out for _, out in jobs]
+    with ProcessPoolExecutor(max_workers=min(workers, len(jobs))) as pool:
+        futures = [pool.submit(execute_notebook, nb, out, params, cfg.kernel, cfg.execution_timeout_s)
+                   for nb, out in jobs]
+        errors = [f.exception() for f in futures]
+    for exc in errors:
+        if exc is not None:
+            raise exc
+    return [out for _, out in jobs]
+
+
 def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
     """Run the grid (skipping finished runs), write the sweep summary, then run the figure notebooks.
 
@@ -277,6 +347,7 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
     """
     t0 = time.perf_counter()
     todo, skip = plan(cfg)
+    figure_workers = cfg.workers or auto_workers(len(FIGURE_NOTEBOOKS))
     cfg = resolve_parallelism(cfg, todo)
     runs_dir = resolve_path(cfg.runs_dir)
     executed = runs_dir / EXECUTED_DIR
@@ -296,16 +367,7 @@ def run_sweep(cfg: SweepConfig) -> dict[str, Any]:
             rf.mark_broken(Path(rc.run_dir), failed[run_id])
     summary = rf.write_summary(runs_dir)
     summary_md = sweep_summary(cfg)
-    figures = []
-    if cfg.figures:
-        from robochar.experiments.scenarios import load_scenario_file
-
-        story = load_scenario_file(resolve_path(cfg.scenario_file)).name  # the figures show this story's runs
-        for nb in FIGURE_NOTEBOOKS:
-            out = str(executed / Path(nb).name)
-            execute_notebook(nb, out, {"runs_dir": str(runs_dir), "out_dir": str(resolve_path(cfg.out_dir)),
-                                       "scenario_name": story}, cfg.kernel)
-            figures.append(out)
+    figures = run_figure_notebooks(cfg, figure_workers) if cfg.figures else []
     return {"done": sorted(done), "skipped": sorted(Path(r.run_dir).name for r in skip), "failed": failed,
             "summary": str(summary), "summary_md": None if summary_md is None else str(summary_md),
             "figures": figures, "seconds": round(time.perf_counter() - t0, 1)}

@@ -21,13 +21,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from langchain_core.language_models.chat_models import BaseChatModel
 from langchain_core.messages import AIMessage
 from langchain_core.outputs import ChatGeneration, ChatResult
 from langchain_core.runnables import RunnableLambda
 
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 from robochar.fidelity.profiles import targets
 from robochar.fidelity.stats import bootstrap_ci, spearman
 from robochar.personality import TRAITS
@@ -44,7 +43,7 @@ def load_situations(path: str | Path = SITUATIONS_PATH) -> list:
     from robochar.clock import SimTime
     from robochar.percept import Percept
 
-    data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    data = yamlio.safe_load(Path(path).read_text(encoding="utf-8"))
     return [Percept(data["speaker"], s["utterance"], s["cues"], time=SimTime(*s["time"]),
                     scene_objects=list(s["scene"])) for s in data["situations"]]
 

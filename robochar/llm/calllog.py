@@ -32,6 +32,7 @@ class CallRecord:
         finish_reason: The backend's finish reason (``"stop"``, ``"length"``, ...), if reported.
         structured_output: How a server backend carried the schema (``json_schema``, ``json_mode``,
             ``function_calling``); ``None`` for in-process backends.
+        n_threads: CPU threads the local model ran the request with (``None``: not a local call, or not known).
     """
 
     stage: str
@@ -49,6 +50,7 @@ class CallRecord:
     latency_s: float = 0.0
     finish_reason: str | None = None
     structured_output: str | None = None
+    n_threads: int | None = None
 
     @property
     def ok(self) -> bool:

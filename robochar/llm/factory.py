@@ -73,7 +73,7 @@ class LLMSettings:
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
             raise ValueError(f"backend {self.backend!r} unknown; allowed: {', '.join(BACKENDS)}")
-        from robochar.llm.servers import STRUCTURED_METHODS
+        from robochar.llm.structured_methods import STRUCTURED_METHODS
 
         if self.structured_output not in STRUCTURED_METHODS:
             raise ValueError(f"structured_output {self.structured_output!r} unknown; allowed: "

@@ -319,7 +319,7 @@ class ChatLlamaCppLocal(BaseChatModel):
             self._stats.append(call_stats(slot, llama, response.get("usage"), time.perf_counter() - start))
         choice = response["choices"][0]
         metadata = {"model_name": self.model_name, "finish_reason": choice.get("finish_reason"),
-                    "max_tokens": call["max_tokens"]}
+                    "max_tokens": call["max_tokens"], "n_threads": self._stats[-1].n_threads}
         if fill:
             metadata["structure"] = response["structure"]
         message = AIMessage(content=choice["message"].get("content") or "",

@@ -24,7 +24,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "perf_counters"]
+__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "live_threads",
+           "perf_counters"]
 
 #: OpenMP threads that sleep instead of spinning while waiting. llama.cpp's OpenMP build spins by default, which
 #: on a shared 2-core machine slowed decoding ~15x (0.8 vs 12.8 tokens/s measured); set before llama_cpp loads.
@@ -54,6 +55,26 @@ def default_threads() -> int:
     if value < 1:
         raise ValueError(f"{ENV_THREADS} must be an integer >= 1 (llama.cpp threads), got {raw!r}")
     return value
+
+
+#: Environment variable naming a file that holds the llama.cpp thread count to use from the next call on (one
+#: integer). The sweep writes it when fewer runs are left than run at once, so the last runs take the cores the
+#: finished ones gave back; unset: the thread count stays the one the model was loaded with.
+ENV_THREADS_FILE = "ROBOCHAR_LLM_THREADS_FILE"
+
+
+def live_threads(loaded: int) -> int:
+    """The thread count for the next call: the integer in ``$ROBOCHAR_LLM_THREADS_FILE`` when that is set and holds
+    one >= 1, else ``loaded``, the count the model was loaded with (also for a missing, empty or malformed file).
+    The reply is the same at any thread count, so this is a speed setting only."""
+    path = os.environ.get(ENV_THREADS_FILE, "").strip()
+    if not path:
+        return loaded
+    try:
+        value = int(Path(path).read_text(encoding="utf-8").strip())
+    except (OSError, ValueError):
+        return loaded
+    return value if value >= 1 else loaded
 
 
 @dataclass(frozen=True)
@@ -97,6 +118,7 @@ class CallStats:
         other_s: ``total_s - prompt_s - decode_s``: sampling, the grammar, tokenising, the chat template, Python.
         forced_tokens: Of ``completion_tokens``, those written by schema filling rather than decoded (they are
             evaluated in prompt batches and counted in ``evaluated_tokens``).
+        n_threads: llama.cpp threads the call ran with (0: unknown).
     """
 
     slot: int
@@ -108,6 +130,7 @@ class CallStats:
     decode_s: float
     total_s: float
     forced_tokens: int = 0
+    n_threads: int = 0
     other_s: float = field(init=False)
 
     def __post_init__(self) -> None:
@@ -146,6 +169,7 @@ class _Slot:
     llama: Any
     text: str = ""  # the last request of this context, as serialised messages
     tick: int = 0  # when it was last used (0: never)
+    threads: int = 0  # llama.cpp threads it runs with now (0: as loaded)
 
 
 class ContextPool:
@@ -208,7 +232,8 @@ class ContextPool:
 
     @contextmanager
     def use(self, text: str) -> Iterator[tuple[int, Any]]:
-        """Hold the pool's lock and the context chosen for ``text``; its perf counters are reset on entry.
+        """Hold the pool's lock and the context chosen for ``text``; its perf counters are reset on entry and its
+        thread count set to :func:`live_threads`.
 
         Args:
             text: The request's serialised messages (the prefix key).
@@ -223,6 +248,10 @@ class ContextPool:
             slot = self.slots[index]
             self._tick += 1
             slot.text, slot.tick = text, self._tick
+            threads = live_threads(self.key.n_threads)
+            if threads != (slot.threads or self.key.n_threads):
+                llama_cpp.llama_set_n_threads(slot.llama.ctx, threads, threads)
+            slot.threads = threads
             llama_cpp.llama_perf_context_reset(slot.llama.ctx)
             yield index, slot.llama
 
@@ -233,9 +262,12 @@ def call_stats(slot: int, llama: Any, usage: dict[str, Any] | None, total_s: flo
     usage = usage or {}
     prompt = int(usage.get("prompt_tokens", n_p))
     forced = int(usage.get("forced_tokens", 0))  # structure appended by schema filling: evaluated as prompt batches
+    import llama_cpp
+
     return CallStats(slot=slot, prompt_tokens=prompt, evaluated_tokens=n_p, reused_tokens=max(0, prompt + forced - n_p),
                      prompt_s=t_p / 1000.0, completion_tokens=int(usage.get("completion_tokens", n_e)),
-                     decode_s=t_e / 1000.0, total_s=total_s, forced_tokens=forced)
+                     decode_s=t_e / 1000.0, total_s=total_s, forced_tokens=forced,
+                     n_threads=int(llama_cpp.llama_n_threads(llama.ctx)))
 
 
 def prime_prefix(llama: Any, tokens: list[int]) -> None:

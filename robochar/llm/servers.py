@@ -32,27 +32,18 @@ from langchain_core.outputs import ChatResult
 from langchain_ollama import ChatOllama
 from langchain_openai import ChatOpenAI
 
+from robochar.llm.structured_methods import AUTO_ORDER, STRUCTURED_METHODS, check_method
 
 __all__ = ["AUTO_ORDER", "STRUCTURED_METHODS", "ChatOllamaBounded", "ChatOpenAICompatible", "cached_method",
            "forget_methods", "invoke_structured", "is_unsupported_format_error"]
 
 logger = logging.getLogger(__name__)
 
-STRUCTURED_METHODS = ("auto", "json_schema", "json_mode", "function_calling")
-#: The order ``auto`` tries.
-AUTO_ORDER = ("json_schema", "json_mode", "function_calling")
 #: HTTP statuses with which servers reject a request format they do not support (llama-cpp-python: 500).
 _UNSUPPORTED_STATUS = (400, 404, 415, 422, 500, 501)
 _UNSUPPORTED_TEXT = re.compile(r"response_format|json_schema|json_object|tool_choice|\btools?\b|function", re.I)
 _METHODS: dict[tuple[str, str], str] = {}
 _METHODS_LOCK = threading.Lock()
-
-
-def check_method(method: str) -> str:
-    """``method`` if it is one of :data:`STRUCTURED_METHODS`, else a ``ValueError`` naming the allowed ones."""
-    if method not in STRUCTURED_METHODS:
-        raise ValueError(f"structured_output {method!r} unknown; allowed: {', '.join(STRUCTURED_METHODS)}")
-    return method
 
 
 class ChatOpenAICompatible(ChatOpenAI):

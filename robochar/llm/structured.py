@@ -181,6 +181,7 @@ class StructuredLLM:
             record.completion_tokens = int(usage.get("output_tokens", 0))
             record.finish_reason = reply.response_metadata.get("finish_reason")
             record.model = str(reply.response_metadata.get("model_name") or self.model)
+            record.n_threads = reply.response_metadata.get("n_threads")
             parsed, errors = parse_reply(raw, schema)
             if parsed is not None:
                 record.parsed = parsed.model_dump(mode="json")

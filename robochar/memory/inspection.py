@@ -11,8 +11,8 @@ import json
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import yaml
 
+from robochar import yamlio
 from robochar.clock import SimTime
 from robochar.memory.records import KINDS, RELATIONS, decode_metadata, short_hash, validate_metadata
 
@@ -154,7 +154,7 @@ def load_seed(store: "MemoryStore", path: str | Path) -> list[str]:
         ValueError: A bad entry (names the entry, the field and the allowed keys or values); nothing is written.
     """
     path = Path(path)
-    doc = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    doc = yamlio.safe_load(path.read_text(encoding="utf-8")) or {}
     entries = doc.get("memories") if isinstance(doc, dict) else None
     if not isinstance(entries, list):
         raise ValueError(f"{path}: expected a mapping with a 'memories' list")

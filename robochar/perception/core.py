@@ -25,9 +25,8 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 from robochar.percept import MAX_UTTERANCE_CHARS, Percept
 from robochar.perception.words import MELD_EMOTIONS, SENTIMENTS
 
@@ -184,7 +183,7 @@ def _pattern(term: str) -> str:
 @lru_cache(maxsize=4)
 def _load_yaml(path: str) -> dict:
     with open(path, encoding="utf-8") as fh:
-        return yaml.safe_load(fh)
+        return yamlio.safe_load(fh)
 
 
 @lru_cache(maxsize=4)

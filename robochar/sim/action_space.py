@@ -10,9 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
-from robochar import DATA_DIR
+from robochar import DATA_DIR, yamlio
 from robochar.objects import extend_argument_types, extend_objects, why_not_allowed
 
 ACTION_SPACE_PATH = DATA_DIR / "action_space.yaml"
@@ -96,4 +94,4 @@ def _parse(raw: dict, where: str, story_objects: dict | None = None,
 
 def load_arm_action_space(path: Path = ACTION_SPACE_PATH) -> ArmActionSpace:
     """Parse the action space file (schema at its top)."""
-    return _parse(yaml.safe_load(Path(path).read_text()), str(path))
+    return _parse(yamlio.safe_load(Path(path).read_text()), str(path))
