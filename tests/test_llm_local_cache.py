@@ -40,7 +40,9 @@ def test_kv_reuse_does_not_change_replies():
     first = [system, HumanMessage("Ella says: 'I failed my exam.' Reply in one sentence.")]
     second = [system, HumanMessage("Ella says: 'I passed my exam!' Reply in one sentence.")]
     # its own pool (another n_ctx): the single-context setting must not carry over to the other tests' pool
-    chat = make_chat_model("local", seed=3).model_copy(update={"n_slots": 1, "max_tokens": 24, "n_ctx": 2048})
+    # (no saved system-message state: this test is about the context's own cache)
+    chat = make_chat_model("local", seed=3).model_copy(update={"n_slots": 1, "max_tokens": 24, "n_ctx": 2048,
+                                                                "prefix_cache": False})
     chat.pool().clear()
     cold = chat.invoke(second).content
     assert chat.call_stats[-1].reused_tokens == 0
@@ -120,3 +122,64 @@ def test_exact_history_continues_after_the_models_own_reply_from_the_kv_cache():
         if exact:  # the prompt and every reply token but the closing brace (never evaluated) are in the cache
             assert reused[exact] >= first.prompt_tokens + completion - 2
     assert reused[True] >= reused[False]
+
+
+_SAVE_IN_CHILD = """
+import sys
+from langchain_core.messages import HumanMessage, SystemMessage
+from robochar.llm import make_chat_model
+chat = make_chat_model("local", seed=2).model_copy(update={"n_slots": 1, "max_tokens": 16})
+print(chat.invoke([SystemMessage(sys.argv[1]), HumanMessage(sys.argv[2])]).content)
+"""
+
+
+@pytest.mark.embedded
+def test_a_system_message_evaluated_by_one_process_is_loaded_by_the_next(tmp_path, monkeypatch):
+    """The KV state of a system message is saved by the process that evaluates it first and loaded by a later one:
+    the later call evaluates only the rest, and the reply is the one a cold evaluation gives. A state file that
+    does not hold the prompt's tokens is ignored; the folder keeps only the most recently used files."""
+    import subprocess
+    import sys
+
+    from langchain_core.messages import HumanMessage, SystemMessage
+
+    from robochar.llm import make_chat_model
+    from robochar.llm.prefix_cache import ENV_PREFIX_CACHE, MIN_TOKENS, PrefixStateCache, stable_prefix_len
+
+    folder = tmp_path / "kv"
+    monkeypatch.setenv(ENV_PREFIX_CACHE, str(folder))
+    system = "You are a kitchen robot with a warm personality; you remember what matters to Ella. " * 6
+    ask = "Ella says: 'My exam is tomorrow.' Reply in one sentence."
+    child = subprocess.run([sys.executable, "-c", _SAVE_IN_CHILD, system, ask], capture_output=True, text=True,
+                           timeout=600, check=True)
+    (saved,) = folder.glob("*.kv")  # one state: the system message's
+
+    chat = make_chat_model("local", seed=2).model_copy(update={"n_slots": 1, "max_tokens": 16})
+    chat.pool().clear()
+    loaded = chat.invoke([SystemMessage(system), HumanMessage(ask)]).content
+    stats = chat.call_stats[-1]
+    llama = chat.pool().first()
+    stable = stable_prefix_len(llama, llama.tokenize(f"<|im_start|>system\n{system}<|im_end|>\n".encode(),
+                                                     add_bos=False, special=True))
+    assert stable >= MIN_TOKENS and stats.reused_tokens >= stable  # the system message was not evaluated
+    assert loaded == child.stdout.rstrip("\n")
+
+    cold_chat = chat.model_copy(update={"prefix_cache": False})
+    cold_chat.pool().clear()
+    assert cold_chat.invoke([SystemMessage(system), HumanMessage(ask)]).content == loaded
+    assert cold_chat.call_stats[-1].reused_tokens == 0
+
+    saved.write_bytes(saved.read_bytes()[:40])  # a broken file: ignored, the prompt is evaluated
+    chat.pool().clear()
+    assert chat.invoke([SystemMessage(system), HumanMessage(ask)]).content == loaded
+    assert chat.call_stats[-1].reused_tokens == 0
+
+    cache = PrefixStateCache(folder, llama)
+    for i in range(5):
+        (folder / f"old{i}.kv").write_bytes(b"x")
+    cache.prune(keep=2)
+    assert len(list(folder.glob("*.kv"))) == 2
+    monkeypatch.setenv(ENV_PREFIX_CACHE, "off")
+    from robochar.llm.prefix_cache import default_folder
+
+    assert default_folder() is None

@@ -36,6 +36,7 @@ from robochar.llm.budget import BudgetConfig, UnboundedSchemaError, schema_token
 from robochar.llm.local_pool import (OMP_WAIT_POLICY, CallStats, ContextPool, PoolKey, call_stats, default_threads,
                                      prime_prefix)
 from robochar.llm.model_files import WEIGHT_CHOICES, resolve_weights
+from robochar.llm.prefix_cache import PrefixStateCache, default_folder, restore_stable_prefix
 from robochar.llm.schema_fill import chat_prompt_tokens, fill_schema, fillable
 
 __all__ = ["OMP_WAIT_POLICY", "ChatLlamaCppLocal", "embedded_model_path", "get_llama", "get_pool", "loaded_models"]
@@ -201,6 +202,9 @@ class ChatLlamaCppLocal(BaseChatModel):
     """Give an assistant message that this model wrote with schema filling back as the tokens it sampled (not its
     text re-tokenised), so a schema-filled request that continues the conversation reuses the whole KV cache; off by
     default (it changes what a repair request evaluates, so recorded runs with repairs would not be reproduced)."""
+    prefix_cache: bool = True
+    """Load the KV state of a system message that another process already evaluated, and save the ones evaluated
+    here (:mod:`robochar.llm.prefix_cache`; the folder: ``ROBOCHAR_LLM_PREFIX_CACHE``, ``off`` for none)."""
     _stats: list[CallStats] = PrivateAttr(default_factory=list)
     _sampled: dict[str, list[int]] = PrivateAttr(default_factory=dict)
     _loaded_path: Path | None = PrivateAttr(default=None)
@@ -231,6 +235,15 @@ class ChatLlamaCppLocal(BaseChatModel):
                 pass
             self._loaded_path = resolve_weights(self.model_path, self.weights, embedded)
         return self._loaded_path
+
+    def _prefix_states(self, llama: Any) -> PrefixStateCache | None:
+        pool = self.pool()
+        if not self.prefix_cache:
+            return None
+        if pool.prefix_states is None:
+            folder = default_folder()
+            pool.prefix_states = PrefixStateCache(folder, llama) if folder is not None else False
+        return pool.prefix_states or None
 
     def pool(self) -> ContextPool:
         """The process-wide context pool this chat model runs on."""
@@ -309,6 +322,8 @@ class ChatLlamaCppLocal(BaseChatModel):
                 prompt = chat_prompt_tokens(llama, converted, self._sampled if self.exact_history else None)
             except ValueError:  # no chat template in the GGUF: llama-cpp-python's fallback format, not filled
                 prompt = None
+            if prompt is not None and converted and converted[0]["role"] == "system":
+                restore_stable_prefix(llama, prompt, self._prefix_states(llama))
             fill = self.fill_structure and fillable(schema) and prompt is not None
             if fill:
                 response = self._fill(llama, prompt, schema, call)
