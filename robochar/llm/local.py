@@ -237,13 +237,13 @@ class ChatLlamaCppLocal(BaseChatModel):
         return self._loaded_path
 
     def _prefix_states(self, llama: Any) -> PrefixStateCache | None:
-        pool = self.pool()
-        if not self.prefix_cache:
+        folder = default_folder() if self.prefix_cache else None  # read at every call, like the threads file
+        if folder is None:
             return None
-        if pool.prefix_states is None:
-            folder = default_folder()
-            pool.prefix_states = PrefixStateCache(folder, llama) if folder is not None else False
-        return pool.prefix_states or None
+        states = self.pool().prefix_states
+        if folder not in states:
+            states[folder] = PrefixStateCache(folder, llama)
+        return states[folder]
 
     def pool(self) -> ContextPool:
         """The process-wide context pool this chat model runs on."""

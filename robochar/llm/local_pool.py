@@ -188,7 +188,7 @@ class ContextPool:
         self.lock = threading.Lock()  # one call at a time: the CPU is the bottleneck anyway
         self.slots: list[_Slot] = []
         self._tick = 0
-        self.prefix_states: Any = None  # the PrefixStateCache of this model (False: none), set on first use
+        self.prefix_states: dict[Path, Any] = {}  # folder -> the PrefixStateCache of this model there
 
     def load_context(self) -> Any:
         """A new ``llama_cpp.Llama`` with the pool's configuration (not part of the pool)."""
