@@ -24,8 +24,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "live_threads",
-           "perf_counters"]
+__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "hold_exactly",
+           "live_threads", "perf_counters", "prime_prefix"]
 
 #: OpenMP threads that sleep instead of spinning while waiting. llama.cpp's OpenMP build spins by default, which
 #: on a shared 2-core machine slowed decoding ~15x (0.8 vs 12.8 tokens/s measured); set before llama_cpp loads.
@@ -288,12 +288,18 @@ def prime_prefix(llama: Any, tokens: list[int]) -> None:
     keep = len(tokens) - 1
     if keep <= 0:
         return
+    hold_exactly(llama, tokens[:keep])
+
+
+def hold_exactly(llama: Any, tokens: Sequence[int]) -> None:
+    """Leave ``llama``'s KV cache holding exactly ``tokens``: the longest common prefix with what it holds is kept,
+    the rest of the cache dropped, and the remaining tokens evaluated."""
     cached = [int(t) for t in llama.input_ids[: llama.n_tokens]]
-    common = common_prefix_len(cached, list(tokens[:keep]))
+    common = common_prefix_len(cached, list(tokens))
     if common < llama.n_tokens:
         if not llama._ctx.kv_cache_seq_rm(-1, common, -1):
             llama.reset()
             common = 0
         llama.n_tokens = common
-    if common < keep:
-        llama.eval(tokens[common:keep])
+    if common < len(tokens):
+        llama.eval(list(tokens[common:]))

@@ -29,6 +29,8 @@ from typing import Any
 
 import numpy as np
 
+from robochar.llm.local_pool import hold_exactly
+
 __all__ = ["ENV_PREFIX_CACHE", "PrefixStateCache", "default_folder", "restore_stable_prefix", "stable_prefix_len"]
 
 logger = logging.getLogger(__name__)
@@ -179,15 +181,7 @@ def restore_stable_prefix(llama: Any, tokens: list[int], cache: PrefixStateCache
         return "cached"
     if cache.load(llama, prefix):
         return "loaded"
-    common = 0
-    while common < min(len(held), stable) and held[common] == prefix[common]:
-        common += 1
-    if common < llama.n_tokens:
-        if not llama._ctx.kv_cache_seq_rm(-1, common, -1):
-            llama.reset()
-            common = 0
-        llama.n_tokens = common
-    llama.eval(prefix[common:])
+    hold_exactly(llama, prefix)
     try:
         cache.save(llama, prefix)
     except OSError as err:  # a read-only or full disk: the call goes on without a saved state
