@@ -74,6 +74,10 @@ def _figures(args: argparse.Namespace) -> int:
     from robochar.experiments.runfolder import find_runs, write_summary
     from robochar.experiments.sweep import FIGURE_NOTEBOOKS, SweepConfig, auto_workers, run_figure_notebooks
 
+    if args.workers < 0:
+        print(f"robochar figures: --workers must be an integer >= 0 (0: one per core), got {args.workers}",
+              file=sys.stderr)
+        return 2
     runs_dir = resolve_path(args.runs_dir)
     if not find_runs(runs_dir):
         print(f"robochar figures: no finished run under {runs_dir}", file=sys.stderr)

@@ -143,3 +143,10 @@ def test_the_last_runs_take_the_cores_back(tmp_path, monkeypatch):
     assert not list(threads_file.parent.glob("*.tmp"))  # written by rename
     threads_file.unlink()
     assert live_threads(1) == 1  # no file: the count the model was loaded with
+
+
+def test_figures_command_refuses_a_negative_worker_count(tmp_path, capsys):
+    from robochar.cli import main
+
+    assert main(["figures", "--runs-dir", str(tmp_path), "--workers", "-1"]) == 2
+    assert "--workers must be an integer >= 0" in capsys.readouterr().err

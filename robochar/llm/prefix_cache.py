@@ -92,7 +92,8 @@ class PrefixStateCache:
 
     def load(self, llama: Any, tokens: list[int]) -> bool:
         """Put the saved state of ``tokens`` into ``llama``'s KV cache (replacing what it held); False if there is
-        none or it does not hold exactly these tokens (the cache is then left empty)."""
+        none or it does not hold exactly these tokens (the context is then as it was), or if llama.cpp refuses it
+        (the context is then empty)."""
         import ctypes
 
         import llama_cpp
