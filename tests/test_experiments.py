@@ -18,7 +18,7 @@ from langchain_core.outputs import ChatResult
 from langchain_core.runnables import RunnableLambda
 
 from robochar import DATA_DIR
-from robochar.experiments import RunConfig, canonical, load_run, run_experiment
+from robochar.experiments import RunConfig, canonical, load_run, run_differences, run_experiment
 from robochar.experiments.run import parse_ablation
 from robochar.experiments.runfolder import git_info, read_jsonl
 
@@ -259,6 +259,22 @@ def test_arm_executes_every_chosen_action(tmp_path):
     assert load_run(run_dir)["metrics"]["scenarios"]["III"]["arm_success"] == row["arm"]["success"]
 
 
+def test_run_differences_allow_float_noise_only():
+    """A recording from another CPU may differ in the last digits of a float, nothing else."""
+    ours = [{"step": {"retrieved": [{"id": "a", "score": 4.215876142}], "speech": "Hi."}, "latency_s": 1.0}]
+    theirs = [{"step": {"retrieved": [{"id": "a", "score": 4.215876279}], "speech": "Hi."}, "latency_s": 9.0}]
+    assert run_differences(ours, theirs) == []
+    assert run_differences(ours, theirs, tolerance=(0.0, 0.0)) == ["$[0].step.retrieved[0].score: 4.215876142 != "
+                                                                   "4.215876279"]
+    theirs[0]["step"]["retrieved"][0]["score"] = 4.23
+    assert run_differences(ours, theirs) == ["$[0].step.retrieved[0].score: 4.215876142 != 4.23"]
+    theirs[0]["step"]["retrieved"][0].update(score=4.215876142, id="b")
+    assert run_differences(ours, theirs) == ["$[0].step.retrieved[0].id: 'a' != 'b'"]
+    assert run_differences([1, (2, 3.0)], [1, (2, 3.0), 4]) == ["$: 2 items != 3"]
+    assert run_differences({"n": 2}, {"n": 3}) == ["$.n: 2 != 3"]
+    assert run_differences({"ok": True}, {"ok": 1}) == ["$.ok: True != 1"]
+
+
 RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/llm_calls.jsonl")
                   if (p.parent / "trace.jsonl").is_file())
 
@@ -290,14 +306,15 @@ def test_every_recorded_run_replays_exactly(tmp_path):
     assert len(replayed) == len(RECORDED) >= 15
     for recorded, again in zip(RECORDED, map(Path, replayed)):
         assert again.name.startswith(recorded.name.replace("-local-", "-replay-"))
-        assert canonical(read_jsonl(again / "trace.jsonl")) == canonical(read_jsonl(recorded / "trace.jsonl")), \
-            recorded.name
+        # the recording may come from another CPU: floats within CROSS_MACHINE_TOLERANCE, everything else equal
+        assert not run_differences(read_jsonl(again / "trace.jsonl"), read_jsonl(recorded / "trace.jsonl")), \
+            (recorded.name, run_differences(read_jsonl(again / "trace.jsonl"), read_jsonl(recorded / "trace.jsonl")))
         metrics = [{k: v for k, v in json.loads((d / "metrics.json").read_text()).items()
                     if k not in ("run_id", "backend")} for d in (again, recorded)]  # the replay's own names
-        assert canonical(metrics[0]) == canonical(metrics[1]), recorded.name
+        assert not run_differences(*metrics), (recorded.name, run_differences(*metrics))
         reflections = [[(r["day"], r["result"], r["llm_calls"], [c["request_hash"] for c in r["calls"]])
                         for r in read_jsonl(d / "reflections.jsonl")] for d in (again, recorded)]
-        assert canonical(reflections[0]) == canonical(reflections[1]), recorded.name
+        assert not run_differences(*reflections), (recorded.name, run_differences(*reflections))
 
 
 def test_git_info_outside_a_checkout_is_unknown(tmp_path):

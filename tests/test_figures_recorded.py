@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import re
 import shutil
 import subprocess
 import sys
+import zlib
 from pathlib import Path
 
 import nbformat
@@ -80,9 +82,48 @@ def test_committed_outputs_pass_strict_nbval_on_the_recorded_sweep(tmp_path):
     assert_same_figures(out, COMMITTED_MANIFEST.parent, manifest)
 
 
+_PDF_STREAM = re.compile(rb"stream\r?\n(.*?)\r?\nendstream", re.S)
+_PDF_NUMBER = re.compile(rb"-?\d+\.\d+|-?\d+")
+
+
+def pdf_differences(ours: bytes, theirs: bytes, points: float = 0.01, limit: int = 5) -> list[str]:
+    """Where two matplotlib PDFs draw differently: their streams (drawing commands, fonts, images) decompressed,
+    equal except for numbers that differ by at most ``points`` (0.01 pt = 1/7200 inch, far below what can be seen).
+
+    A value computed with the embedder moves by ~1e-7 between CPUs (runfolder.CROSS_MACHINE_TOLERANCE), and a
+    marker drawn from it by ~5e-4 pt, which changes the compressed bytes; any visible change is still reported.
+    """
+    def streams(pdf: bytes) -> list[bytes]:
+        out = []
+        for match in _PDF_STREAM.finditer(pdf):
+            try:
+                out.append(zlib.decompress(match.group(1)))
+            except zlib.error:
+                out.append(match.group(1))
+        return out or [pdf]
+
+    a, b = streams(ours), streams(theirs)
+    if len(a) != len(b):
+        return [f"{len(a)} streams != {len(b)}"]
+    found: list[str] = []
+    for index, (x, y) in enumerate(zip(a, b)):
+        if x == y:
+            continue
+        if _PDF_NUMBER.split(x) != _PDF_NUMBER.split(y):
+            found.append(f"stream {index}: the drawing commands differ")
+        else:
+            moved = [(u, v) for u, v in zip(_PDF_NUMBER.findall(x), _PDF_NUMBER.findall(y))
+                     if u != v and abs(float(u) - float(v)) > points]
+            found += [f"stream {index}: {u.decode()} != {v.decode()}" for u, v in moved[:limit]]
+        if len(found) >= limit:
+            break
+    return found[:limit]
+
+
 def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> None:
     """Every figure file of the manifest regenerated from the recorded runs equals the committed one: PNGs pixel by
-    pixel, PDFs byte by byte (they carry no creation date), and the claims and metrics tables as text."""
+    pixel, PDFs drawing command by drawing command (positions to 0.01 pt, see :func:`pdf_differences`), and the
+    claims and metrics tables as text."""
     from matplotlib.image import imread
 
     compared = 0
@@ -93,6 +134,9 @@ def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> N
             if f.endswith(".png"):
                 a, b = imread(new), imread(old)
                 assert a.shape == b.shape and (a == b).all(), f"{f}: pixels differ from the committed figure"
+            elif f.endswith(".pdf"):
+                assert not pdf_differences(new.read_bytes(), old.read_bytes()), \
+                    (f, pdf_differences(new.read_bytes(), old.read_bytes()))
             else:
                 assert new.read_bytes() == old.read_bytes(), f"{f}: differs from the committed file"
             compared += 1
@@ -101,6 +145,19 @@ def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> N
             assert (regenerated / table).read_text() == (committed / table).read_text(), table
             compared += 1
     assert compared >= 2 * len(manifest)
+
+
+def test_pdf_differences_ignore_float_noise_but_not_a_moved_mark():
+    def pdf(commands: bytes) -> bytes:
+        return b"%PDF-1.4\n1 0 obj\nstream\n" + zlib.compress(commands) + b"\nendstream\nendobj\n%%EOF\n"
+
+    drawn = pdf(b"526.430503 68.223088 m\n529.430503 71.223088 l\nS")
+    assert pdf_differences(pdf(b"526.430973 68.223088 m\n529.430973 71.223088 l\nS"), drawn) == []
+    assert pdf_differences(pdf(b"526.530503 68.223088 m\n529.430503 71.223088 l\nS"), drawn) == [
+        "stream 0: 526.530503 != 526.430503"]
+    assert pdf_differences(pdf(b"526.430503 68.223088 m\n529.430503 71.223088 l\nf"), drawn) == [
+        "stream 0: the drawing commands differ"]
+    assert pdf_differences(drawn + pdf(b"0 0 m"), drawn) == ["2 streams != 1"]
 
 
 @pytest.mark.notebook

@@ -11,7 +11,7 @@ import pytest
 
 from robochar import DATA_DIR
 from robochar.experiments.metrics import compute_run_metrics, default_embedder, scenario_file_of
-from robochar.experiments.runfolder import canonical, load_run
+from robochar.experiments.runfolder import load_run, run_differences
 
 RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/metrics.json"))
 
@@ -36,8 +36,11 @@ def test_recorded_metrics_are_regenerated_from_the_trace(run_dir: Path):
     again = compute_run_metrics(run["trace"], run["reflections"], {k: recorded.get(k) for k in keep},
                                 embedder=embedder)
     assert recorded.get("judge_version") == again["judge_version"], "recorded with an older judge: re-record"
-    assert canonical(_comparable(again)) == canonical(_comparable(recorded))
+    # the recording may come from another CPU, whose embedder differs in the 7th digit: floats within tolerance
+    assert not run_differences(_comparable(again), _comparable(recorded)), \
+        run_differences(_comparable(again), _comparable(recorded))
     # and judged again from the trace with this checkout's gold, the same numbers
     rejudged = compute_run_metrics(run["trace"], run["reflections"], {k: recorded.get(k) for k in keep},
                                    sfile=scenario_file_of(run), embedder=embedder, rejudge=True)
-    assert canonical(_comparable(rejudged["scenarios"])) == canonical(_comparable(recorded["scenarios"]))
+    assert not run_differences(_comparable(rejudged["scenarios"]), _comparable(recorded["scenarios"])), \
+        run_differences(_comparable(rejudged["scenarios"]), _comparable(recorded["scenarios"]))

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import os
 import platform
 import shutil
@@ -201,6 +202,63 @@ def canonical(data: Any) -> Any:
 
 #: Decimal places at which two runs' floats must agree (see :func:`canonical`).
 CANONICAL_DECIMALS = 9
+
+#: Relative and absolute tolerance at which :func:`run_differences` takes two floats as equal: the embedder's int8
+#: kernels are chosen by onnxruntime from the CPU's instruction set, so the same text embeds to vectors that differ
+#: in the 7th digit between two CPUs (seen between an Intel machine with AVX-512 VNNI and an AMD one with AVX2 only:
+#: retrieval scores and the judge's margins moved by 1e-7 to 4e-7, while every LLM reply, retrieved memory, action
+#: and verdict was the same).
+CROSS_MACHINE_TOLERANCE = (1e-5, 1e-6)
+
+
+def run_differences(ours: Any, theirs: Any, tolerance: tuple[float, float] = CROSS_MACHINE_TOLERANCE,
+                    limit: int = 10, path: str = "") -> list[str]:
+    """Where two run records (traces, metrics, reflections) differ, after :func:`canonical`.
+
+    Everything must be equal except floats, which may differ by the relative / absolute ``tolerance``
+    (``(0, 0)``: exactly). Use it to compare a run with one recorded on another machine; on one machine the same
+    seed gives the same record exactly (``canonical(a) == canonical(b)``).
+
+    Args:
+        ours: A run record (JSON-like: dicts, lists, strings, numbers).
+        theirs: The record to compare with.
+        tolerance: (relative, absolute) tolerance for floats.
+        limit: Stop after this many differences.
+        path: Prefix of the reported paths.
+
+    Returns:
+        Up to ``limit`` lines ``"<path>: <ours> != <theirs>"``; empty when the records agree.
+    """
+    out: list[str] = []
+    _differences(canonical(ours), canonical(theirs), tolerance, limit, path or "$", out)
+    return out
+
+
+def _differences(a: Any, b: Any, tolerance: tuple[float, float], limit: int, path: str, out: list[str]) -> None:
+    if len(out) >= limit:
+        return
+    if isinstance(a, bool) or isinstance(b, bool) or not (isinstance(a, (int, float)) and isinstance(b, (int, float))):
+        if type(a) is not type(b):
+            out.append(f"{path}: {a!r:.80} != {b!r:.80}")
+        elif isinstance(a, dict):
+            for key in sorted(set(a) | set(b), key=str):
+                if key not in a or key not in b:
+                    out.append(f"{path}.{key}: only in {'theirs' if key in b else 'ours'}")
+                else:
+                    _differences(a[key], b[key], tolerance, limit, f"{path}.{key}", out)
+        elif isinstance(a, (list, tuple)):
+            if len(a) != len(b):
+                out.append(f"{path}: {len(a)} items != {len(b)}")
+            for i, (x, y) in enumerate(zip(a, b)):
+                _differences(x, y, tolerance, limit, f"{path}[{i}]", out)
+        elif a != b:
+            out.append(f"{path}: {a!r:.80} != {b!r:.80}")
+        return
+    if isinstance(a, int) and isinstance(b, int):
+        if a != b:
+            out.append(f"{path}: {a} != {b}")
+    elif not math.isclose(a, b, rel_tol=tolerance[0], abs_tol=tolerance[1]):
+        out.append(f"{path}: {a!r} != {b!r}")
 
 
 def load_run(run_dir: str | Path) -> dict[str, Any]:
