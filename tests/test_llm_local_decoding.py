@@ -155,6 +155,10 @@ def test_the_thread_count_follows_the_threads_file_between_calls(tmp_path, monke
         assert reply.response_metadata["n_threads"] == chat.call_stats[-1].n_threads
     assert [s.n_threads for s in chat.call_stats] == [1, 2, 1, 1]  # empty or malformed: the count it was loaded with
     assert len(set(replies.values())) == 1
+    threads_file.write_text("2")
+    streamed = list(chat.model_copy(update={"max_tokens": 8}).stream("Say hi"))
+    last = [c for c in streamed if c.response_metadata.get("finish_reason")]
+    assert last and last[-1].response_metadata["n_threads"] == 2  # the streamed path reports it too
 
 
 def test_enum_values_are_read_as_json_string_literals():

@@ -367,6 +367,8 @@ class ChatLlamaCppLocal(BaseChatModel):
         converted = _to_llama_messages(messages)
         completion_tokens = 0
         with self.pool().use(_prefix_key(converted)) as (_, llama):
+            import llama_cpp  # loaded with the model by the pool
+
             for part in llama.create_chat_completion(messages=converted, stream=True, **call):
                 choice = part["choices"][0]
                 text = choice.get("delta", {}).get("content") or ""
@@ -380,7 +382,8 @@ class ChatLlamaCppLocal(BaseChatModel):
                                 "completion_tokens": completion_tokens}) if finish else None
                 chunk = ChatGenerationChunk(message=AIMessageChunk(
                     content=text, usage_metadata=usage,
-                    response_metadata={"finish_reason": finish, "model_name": self.model_name} if finish else {},
+                    response_metadata={"finish_reason": finish, "model_name": self.model_name,
+                                       "n_threads": int(llama_cpp.llama_n_threads(llama.ctx))} if finish else {},
                 ))
                 if run_manager and text:
                     run_manager.on_llm_new_token(text, chunk=chunk)
