@@ -307,14 +307,14 @@ def test_every_recorded_run_replays_exactly(tmp_path):
     for recorded, again in zip(RECORDED, map(Path, replayed)):
         assert again.name.startswith(recorded.name.replace("-local-", "-replay-"))
         # the recording may come from another CPU: floats within CROSS_MACHINE_TOLERANCE, everything else equal
-        assert not run_differences(read_jsonl(again / "trace.jsonl"), read_jsonl(recorded / "trace.jsonl")), \
-            (recorded.name, run_differences(read_jsonl(again / "trace.jsonl"), read_jsonl(recorded / "trace.jsonl")))
+        traces = [read_jsonl(d / "trace.jsonl") for d in (again, recorded)]
         metrics = [{k: v for k, v in json.loads((d / "metrics.json").read_text()).items()
                     if k not in ("run_id", "backend")} for d in (again, recorded)]  # the replay's own names
-        assert not run_differences(*metrics), (recorded.name, run_differences(*metrics))
         reflections = [[(r["day"], r["result"], r["llm_calls"], [c["request_hash"] for c in r["calls"]])
                         for r in read_jsonl(d / "reflections.jsonl")] for d in (again, recorded)]
-        assert not run_differences(*reflections), (recorded.name, run_differences(*reflections))
+        for what, pair in (("trace", traces), ("metrics", metrics), ("reflections", reflections)):
+            differences = run_differences(*pair)
+            assert not differences, (recorded.name, what, differences)
 
 
 def test_git_info_outside_a_checkout_is_unknown(tmp_path):

@@ -135,8 +135,8 @@ def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> N
                 a, b = imread(new), imread(old)
                 assert a.shape == b.shape and (a == b).all(), f"{f}: pixels differ from the committed figure"
             elif f.endswith(".pdf"):
-                assert not pdf_differences(new.read_bytes(), old.read_bytes()), \
-                    (f, pdf_differences(new.read_bytes(), old.read_bytes()))
+                differences = pdf_differences(new.read_bytes(), old.read_bytes())
+                assert not differences, (f, differences)
             else:
                 assert new.read_bytes() == old.read_bytes(), f"{f}: differs from the committed file"
             compared += 1

@@ -37,10 +37,10 @@ def test_recorded_metrics_are_regenerated_from_the_trace(run_dir: Path):
                                 embedder=embedder)
     assert recorded.get("judge_version") == again["judge_version"], "recorded with an older judge: re-record"
     # the recording may come from another CPU, whose embedder differs in the 7th digit: floats within tolerance
-    assert not run_differences(_comparable(again), _comparable(recorded)), \
-        run_differences(_comparable(again), _comparable(recorded))
+    differences = run_differences(_comparable(again), _comparable(recorded))
+    assert not differences, differences
     # and judged again from the trace with this checkout's gold, the same numbers
     rejudged = compute_run_metrics(run["trace"], run["reflections"], {k: recorded.get(k) for k in keep},
                                    sfile=scenario_file_of(run), embedder=embedder, rejudge=True)
-    assert not run_differences(_comparable(rejudged["scenarios"]), _comparable(recorded["scenarios"])), \
-        run_differences(_comparable(rejudged["scenarios"]), _comparable(recorded["scenarios"]))
+    differences = run_differences(_comparable(rejudged["scenarios"]), _comparable(recorded["scenarios"]))
+    assert not differences, differences
