@@ -45,10 +45,11 @@ from robochar.appraisal import (
 )
 from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
 from robochar.llm import LLMOutputError
-from robochar.percept import Percept
+from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
 from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, cut_at_word,
                                  tidy_text, unusable_reason)
+from robochar import prompt_parts
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 from robochar.turn_prompt import TurnPrompt, offered_actions, oldest_first
@@ -144,48 +145,6 @@ class Character:
         return self._perception
 
     # ------------------------------------------------------------------------------------------------ helpers
-    def _screen(self, percept: Percept) -> tuple[Percept, list[str], list[str]]:
-        """Validate and clean the percept; returns (clean percept, flags, notes)."""
-        if not isinstance(percept, Percept):
-            raise TypeError(f"step() takes a robochar.percept.Percept, got {type(percept).__name__}")
-        if not isinstance(percept.speaker, str) or not percept.speaker.strip():
-            raise ValueError(f"Percept.speaker must be a non-empty string, got {percept.speaker!r}")
-        for name in ("utterance", "cues", "location"):
-            if not isinstance(getattr(percept, name), str):
-                raise TypeError(f"Percept.{name} must be a str, got {type(getattr(percept, name)).__name__}")
-        flags, notes = [], []
-        limit = self.config.perception.max_utterance_chars
-        utterance, cues = percept.utterance.strip(), percept.cues.strip()
-        if len(utterance) > limit:
-            flags.append("truncated_utterance")
-            notes.append(f"utterance truncated from {len(utterance)} to {limit} characters")
-            utterance = utterance[:limit]
-        cues = cues[:limit]
-        if not utterance:
-            flags.append("empty_utterance")
-        known, unknown = self.action_space.known_objects(list(percept.scene_objects))
-        if unknown:
-            flags.append("unknown_objects")
-            notes.append(f"ignored unknown scene objects {unknown}; known objects: {sorted(self.action_space.objects)}")
-        if percept.speaker not in self._speakers:
-            flags.append("new_speaker")
-        clean = Percept(percept.speaker.strip(), utterance, cues, percept.location, percept.time, known)
-        if self._last_hours is not None and clean.time.hours < self._last_hours:
-            notes.append(f"time went backwards ({clean.time} is before the last turn); mood not decayed")
-        return clean, flags, notes
-
-    def _profile_text(self) -> str:
-        """The profile for prompts: name, traits, extra words, description and speaking style (short prompts decode
-        faster on the embedded model; the per-trait behaviour texts are left to the profile file)."""
-        p = self.profile
-        lines = [f"Name: {p.name}",
-                 "Big Five: " + ", ".join(f"{t} {lvl}" for t, lvl in p.traits.as_labels().items())]
-        if p.extra_specification:
-            lines.append("Extra specification: " + ", ".join(p.extra_specification))
-        lines += [f"Description: {p.description}"] if p.description else []
-        lines += [f"Speaking style: {p.speaking_style}"] if p.speaking_style else []
-        return "\n".join(lines)
-
     def _retrieval_query(self, percept: Percept, features) -> str:
         """The memory query: the percept plus the situation the robot is in.
 
@@ -201,12 +160,6 @@ class Character:
         if percept.speaker in self._last_meaning:
             parts.append(f"Last time: {self._last_meaning[percept.speaker]}")
         return " ".join(parts)
-
-    def _memories_text(self, retrieved: list[RetrievedMemory]) -> str:
-        if not retrieved:
-            return "(nothing)"
-        n = self.config.max_memory_chars
-        return "\n".join(f"[{r.id}] {r.text[:n]}" for r in retrieved)
 
     def _rank(self, scene: list[str], appraisal, emotion) -> list[list]:
         desires = intent_desires(appraisal, emotion, self.traits, self.config.ranking)
@@ -225,7 +178,8 @@ class Character:
         """
         t0 = time.perf_counter()
         cfg = self.config
-        percept, flags, notes = self._screen(percept)
+        percept, flags, notes = screen_percept(percept, self.action_space, cfg.perception.max_utterance_chars,
+                                               self._speakers, self._last_hours)
         call_index = len(self.llm.calls)
         now = percept.time
 
@@ -247,20 +201,21 @@ class Character:
             raw_hits = self.memory.retrieve(query, now=now, k=cfg.retrieve_k)
             retrieved = [RetrievedMemory.from_retrieved(r) for r in raw_hits]
         memory_ids = [r.id for r in retrieved]
-        memories_text = self._memories_text(retrieved)
+        memories_text = prompt_parts.memories_text(retrieved, cfg.max_memory_chars)
 
         # ---- appraisal (LLM call 1)
         percept_text = f"{self._percept_text(percept)} ({percept.location}, {percept.time})"
-        profile_text = self._profile_text()
+        profile_text = prompt_parts.profile_text(self.profile)
         note = self._note("appraisal", flags, percept.speaker)
         candidates = [n for n, _ in features.top(cfg.perception.top_k)] if features else None
-        mood_text = self._mood_text(mood_before)
+        mood_text = prompt_parts.mood_text(mood_before)
         schema = make_appraisal_schema(candidates, memory_ids, emotion=cfg.emotion, config=cfg.appraisal)
         turn_prompt = None
         if cfg.action_prompt == "shared":
             turn_prompt = TurnPrompt(
                 name=self.profile.name, profile_text=profile_text,
-                memories=self._memories_text(oldest_first(raw_hits)), percept=percept_text, note=note,
+                memories=prompt_parts.memories_text(oldest_first(raw_hits), cfg.max_memory_chars),
+                percept=percept_text, note=note,
                 perception=features.summary() if features else "", mood=mood_text, emotion=cfg.emotion)
             messages = turn_prompt.appraisal_messages(candidates)
         else:
@@ -339,13 +294,6 @@ class Character:
         return "\n".join(parts)
 
     @staticmethod
-    def _mood_text(mood: PAD | None) -> str:
-        if mood is None:
-            return "(none)"
-        return f"{mood.label()} (pleasure {mood.pleasure:+.2f}, arousal {mood.arousal:+.2f}, " \
-               f"dominance {mood.dominance:+.2f})"
-
-    @staticmethod
     def _previous_valence(hits, speaker: str) -> float | None:
         """The person's valence at the latest retrieved episode with them, as the robot perceived it (their reaction's
         if one was recorded)."""
@@ -371,7 +319,7 @@ class Character:
         names = [n for n, _ in ranked]
         scene = percept.scene_objects
         affect = render("action_affect", emotion=emotion.describe() if emotion else "",
-                        mood=self._mood_text(mood)) if cfg.emotion else ""
+                        mood=prompt_parts.mood_text(mood)) if cfg.emotion else ""
         parts = ActionPromptParts(
             name=self.profile.name, profile_text=profile_text, percept_text=self._percept_text(percept),
             note=self._note("action", flags, percept.speaker), appraisal=appraisal.summary(), affect=affect,

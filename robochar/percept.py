@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import asdict, dataclass, field
+from typing import Any
 
 from robochar.clock import SimTime
 
@@ -44,3 +46,48 @@ class Percept:
         """The percept the way the paper writes it: ``[cues] "utterance"``."""
         cue = f"[{self.cues}] " if self.cues else ""
         return f'{self.speaker}: {cue}"{self.utterance}"'
+
+
+def screen_percept(percept: Percept, action_space: Any, max_chars: int, known_speakers: Collection[str],
+                   last_hours: float | None) -> tuple[Percept, list[str], list[str]]:
+    """Validate and clean a percept before a turn uses it.
+
+    Args:
+        percept: What the robot perceives.
+        action_space: The :class:`robochar.actions.ActionSpace` whose objects the scene may name.
+        max_chars: Longest utterance (and cue text) kept; longer ones are cut, with a flag.
+        known_speakers: Speakers of earlier turns (a new one is flagged).
+        last_hours: Simulated hours of the last turn, or None for the first.
+
+    Returns:
+        (the clean percept, flags, notes): unknown scene objects are dropped, texts stripped and bounded.
+
+    Raises:
+        TypeError, ValueError: A malformed percept (names the field).
+    """
+    if not isinstance(percept, Percept):
+        raise TypeError(f"step() takes a robochar.percept.Percept, got {type(percept).__name__}")
+    if not isinstance(percept.speaker, str) or not percept.speaker.strip():
+        raise ValueError(f"Percept.speaker must be a non-empty string, got {percept.speaker!r}")
+    for name in ("utterance", "cues", "location"):
+        if not isinstance(getattr(percept, name), str):
+            raise TypeError(f"Percept.{name} must be a str, got {type(getattr(percept, name)).__name__}")
+    flags, notes = [], []
+    utterance, cues = percept.utterance.strip(), percept.cues.strip()
+    if len(utterance) > max_chars:
+        flags.append("truncated_utterance")
+        notes.append(f"utterance truncated from {len(utterance)} to {max_chars} characters")
+        utterance = utterance[:max_chars]
+    cues = cues[:max_chars]
+    if not utterance:
+        flags.append("empty_utterance")
+    known, unknown = action_space.known_objects(list(percept.scene_objects))
+    if unknown:
+        flags.append("unknown_objects")
+        notes.append(f"ignored unknown scene objects {unknown}; known objects: {sorted(action_space.objects)}")
+    if percept.speaker not in known_speakers:
+        flags.append("new_speaker")
+    clean = Percept(percept.speaker.strip(), utterance, cues, percept.location, percept.time, known)
+    if last_hours is not None and clean.time.hours < last_hours:
+        notes.append(f"time went backwards ({clean.time} is before the last turn); mood not decayed")
+    return clean, flags, notes
