@@ -48,7 +48,7 @@ from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
 from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, cut_at_word,
-                                 tidy_text, unusable_reason)
+                                 settle_texts, unusable_reason)
 from robochar import prompt_parts
 from robochar.prompts import render
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
@@ -360,20 +360,10 @@ class Character:
                 percept.speaker, appraisal.human_emotion, appraisal.sarcasm, so_meaning,
                 emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
                 space.actions[choice.name].description, self._defining_trait()), cfg.max_thought_chars)}
-        thought, speech = tidy_text(thought), tidy_text(speech)
-        prompt = _prompt_text(messages)
-        provenance = {}
-        for key, text in (("speech", speech), ("thought", thought)):
-            bad = unusable_reason(text, prompt)
-            if bad:
-                provenance[key] = "fallback" if failed else "composed"
-                notes.append(f"{key} composed from structure: the LLM's {bad}")
-            else:
-                provenance[key] = "llm"
-        speech = structure_only["speech"] if provenance["speech"] != "llm" else cut_at_word(speech, cfg.max_speech_chars)
-        thought = (structure_only["thought"] if provenance["thought"] != "llm"
-                   else cut_at_word(thought, cfg.max_thought_chars))
-        return choice, thought, speech, provenance, structure_only
+        texts, provenance = settle_texts({"speech": speech, "thought": thought}, structure_only, _prompt_text(messages),
+                                         {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
+                                         failed)
+        return choice, texts["thought"], texts["speech"], provenance, structure_only
 
     def _defining_trait(self) -> tuple[str, str] | None:
         """The trait furthest from Medium, as (trait, level label); None for an all-Medium (neutral) profile."""

@@ -222,3 +222,30 @@ def tidy_text(text: str) -> str:
         seen.add(key)
         out.append(clause)
     return "".join(out).strip().rstrip(",;")
+
+
+def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str, max_chars: dict[str, int],
+                 notes: list[str], failed: bool = False) -> tuple[dict[str, str], dict[str, str]]:
+    """The texts a turn shows: each LLM-written text that passes the guard, else the text composed from structure.
+
+    Args:
+        written: Field name -> the LLM's text (e.g. ``{"speech": ..., "thought": ...}``), in the order notes are kept.
+        composed: Field name -> the structure-only text for that field.
+        prompt: The prompt the LLM answered (an echo of it is not the LLM's own text).
+        max_chars: Field name -> longest text kept (cut at a word).
+        notes: The turn's notes; a note is appended for each composed field.
+        failed: The reply was invalid after repairs (a composed field is then a ``fallback``).
+
+    Returns:
+        (field -> text, field -> provenance ``llm`` / ``composed`` / ``fallback``).
+    """
+    texts, provenance = {}, {}
+    for key, text in written.items():
+        text = tidy_text(text)
+        bad = unusable_reason(text, prompt)
+        if bad:
+            provenance[key], texts[key] = ("fallback" if failed else "composed"), composed[key]
+            notes.append(f"{key} composed from structure: the LLM's {bad}")
+        else:
+            provenance[key], texts[key] = "llm", cut_at_word(text, max_chars[key])
+    return texts, provenance

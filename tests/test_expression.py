@@ -6,7 +6,7 @@ import pytest
 from robochar.actions import load_action_space
 from robochar.emotion import EMOTION_PAD
 from robochar.expression import (compose_meaning, compose_speech, compose_thought, cut_at_word, echo_fraction,
-                                 load_phrases, unusable_reason)
+                                 load_phrases, settle_texts, unusable_reason)
 from robochar.prompts import render
 
 PROMPT = render("action", percept='Ella: [Looks concerned and stressed.] "It\'s just too much."', note="",
@@ -101,3 +101,16 @@ def test_a_cut_text_ends_at_a_word_boundary(limit):
     assert len(cut) <= limit and text.startswith(cut)
     assert len(cut) == len(text) or not text[len(cut)].isalnum()  # the next character is not inside a word
     assert cut == text or cut[-1] not in " ,;:"
+
+
+def test_settled_texts_keep_the_llms_usable_text_and_compose_the_rest():
+    composed = {"speech": "Here is a cup of tea, Ella.", "thought": "Ella seems stressed; I brew tea."}
+    speech = REAL_SPEECH[0] + " " + REAL_SPEECH[0]  # a looping reply: the repeat is dropped
+    notes = []
+    texts, provenance = settle_texts({"speech": speech, "thought": ECHOES[1]}, composed, PROMPT,
+                                     {"speech": 40, "thought": 200}, notes)
+    assert provenance == {"speech": "llm", "thought": "composed"}
+    assert texts["thought"] == composed["thought"] and len(notes) == 1 and notes[0].startswith("thought composed")
+    assert texts["speech"] == cut_at_word(REAL_SPEECH[0], 40) and len(texts["speech"]) <= 40
+    texts, provenance = settle_texts({"speech": ECHOES[0]}, composed, PROMPT, {"speech": 180}, notes, failed=True)
+    assert provenance == {"speech": "fallback"} and texts["speech"] == composed["speech"]
