@@ -273,6 +273,8 @@ def test_run_differences_allow_float_noise_only():
     assert run_differences([1, (2, 3.0)], [1, (2, 3.0), 4]) == ["$: 2 items != 3"]
     assert run_differences({"n": 2}, {"n": 3}) == ["$.n: 2 != 3"]
     assert run_differences({"ok": True}, {"ok": 1}) == ["$.ok: True != 1"]
+    with pytest.raises(ValueError, match="tolerance"):
+        run_differences(ours, theirs, tolerance=(-1e-6, 0.0))
 
 
 RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/llm_calls.jsonl")

@@ -229,6 +229,9 @@ def run_differences(ours: Any, theirs: Any, tolerance: tuple[float, float] = CRO
     Returns:
         Up to ``limit`` lines ``"<path>: <ours> != <theirs>"``; empty when the records agree.
     """
+    if (len(tolerance) != 2 or any(isinstance(t, bool) or not isinstance(t, (int, float)) or t < 0
+                                   for t in tolerance)):
+        raise ValueError(f"run_differences: 'tolerance' must be (relative, absolute), both >= 0, got {tolerance!r}")
     out: list[str] = []
     _differences(canonical(ours), canonical(theirs), tolerance, limit, path or "$", out)
     return out
