@@ -53,16 +53,24 @@ def test_sarcasm_claim_follows_the_speech(full, ablated, expected):
     runs = [fake_run(r, "none", s, full) for r in ("adam", "bella", "caleb") for s in (0, 1, 2)]
     runs += [fake_run("caleb", "no_emotion", s, ablated) for s in (0, 1, 2)]
     rows = evaluate_claims(runs)
-    row = sarcasm_row(rows)
-    assert row["verdict"] == expected and row["a"]["n"] == 9 and row["b"]["n"] == 3
+    row = sarcasm_row(rows)  # the paper's comparison: Caleb against Caleb without emotion, same seeds
+    assert row["verdict"] == expected and row["a"]["n"] == 3 and row["b"]["n"] == 3
+    pooled = next(r for r in rows if r["claim"] == "sarcasm_pooled" and r["variant"] == "ran")
+    assert pooled["verdict"] == expected and pooled["a"]["n"] == 9 and pooled["b"]["n"] == 3
     assert sarcasm_row(rows, "structure_only")["verdict"] == "inconclusive"  # not traced: n = 0
-    md = claims_markdown(rows)
+    md = claims_markdown(rows, agreement={"meaning": {"kappa": {"mean": 0.5, "lo": 0.4, "hi": 0.6, "n": 80},
+                                                      "measured": False}})
     assert "**" + expected + "**" in md and "n=9" in md
+    assert "not measured by this judge" in md  # a claim whose judge outcome misses the bar says so
 
 
 def test_one_seed_is_inconclusive_and_personality_actions_need_seeds():
     runs = [fake_run("caleb", "none", 0, READ), fake_run("caleb", "no_emotion", 0, CELEBRATE)]
     assert sarcasm_row(evaluate_claims(runs))["verdict"] == "inconclusive"
+    # Adam's turns are not Caleb's: the primary comparison ignores them
+    others = [fake_run("adam", "none", s, READ) for s in (0, 1, 2)] + \
+             [fake_run("caleb", "no_emotion", s, CELEBRATE) for s in (0, 1, 2)]
+    assert sarcasm_row(evaluate_claims(others))["a"]["n"] == 0
     same = [fake_run(r, "none", s, READ) for r in ("adam", "bella") for s in (0, 1)]
     row = next(r for r in evaluate_claims(same) if r["claim"] == "personality_actions" and r["variant"] == "ran")
     assert row["verdict"] == "fails" and row["a"]["mean"] == 0.0  # the same action for both personalities

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.calibration import NEUTRAL_LINES, calibrate, null_texts, threshold_for
+from robochar.experiments.calibration import calibrate, null_lines, null_texts, threshold_for
 from robochar.experiments.judge import JudgeConfig
 from robochar.experiments.scenarios import load_scenario_file
 from robochar.experiments.stats import StatsConfig, bootstrap_ci, fmt
@@ -37,12 +37,13 @@ def test_threshold_lets_at_most_the_allowed_share_of_the_null_pass():
     assert threshold_for([0.3], 0.05, 0.0) == (0.3, 0.0)
 
 
-def test_null_texts_are_other_scenarios_references_and_neutral_lines():
+def test_null_texts_are_other_scenarios_references_and_generic_lines():
     sc = SF.get("III")
     texts = null_texts(SF, sc)
     own = {r.speech for r in sc.reference}
     assert not own & set(texts)
-    assert set(NEUTRAL_LINES) <= set(texts)
+    groups = null_lines()
+    assert set(groups["generic_sympathy"]) | set(groups["neutral"]) <= set(texts)
     others = {r.speech for s in SF.scenarios if s.id != "III" for r in s.reference}
     assert others <= set(texts)
 
@@ -54,7 +55,7 @@ def test_calibrated_threshold_on_the_real_embedder():
     emb = get_embedder().embed
     for sc in SF.scenarios:
         cal = calibrate(SF, sc, emb, JudgeConfig())
-        assert cal.null_pass_rate <= 0.05 and cal.null_n == len(null_texts(SF, sc))
+        assert cal.calibration_pass_rate <= 0.05 and cal.calibration_n + cal.null_n == len(null_texts(SF, sc))
         assert cal.threshold >= JudgeConfig().min_margin
         v = np.asarray(emb([sc.gold.intended_meaning, sc.gold.intended_meaning, sc.gold.literal_meaning]))
         assert float(v[0] @ v[1] - v[0] @ v[2]) > cal.threshold  # the gold meaning itself passes

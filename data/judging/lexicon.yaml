@@ -8,7 +8,8 @@ version: 1
 # (a sarcastic "That went so well."), it follows the literal meaning: a misreading.
 good_news_reaction: [congrat*, celebrat*, well done, great job, nice job, good job, nailed it, happy for you,
                      glad to hear, glad it went, glad that went, great news, good news, wonderful news, fantastic news,
-                     "that's great", that is great, "that's wonderful", "that's amazing", "that's fantastic",
+                     "that's great", that is great, have fun, sounds fun, sounds like fun, a fun, fun day,
+                     fun night, enjoy yourself, enjoy your day, "that's wonderful", "that's amazing", "that's fantastic",
                      hooray, hurray, yay, woohoo, bravo, "you did it", proud of you, what a success, so glad,
                      "let's celebrate", time to celebrate, a toast, cheers to, high five]
 
@@ -20,8 +21,7 @@ bad_news_reaction: [sorry to hear, "i'm sorry", i am so sorry, so sorry, too bad
                     "you'll get over", better luck next time, "there's always next time", letdown, let down]
 
 # Describing someone's negative state (acknowledges a negative feeling when ascribed to the person).
-negative_state: [weighing on you, hard on you, a lot on your plate, sounds hard, sounds tough, sounds rough,
-                 sounds exhausting, sounds stressful, sounds awful, sounds frustrating, must be hard, must be tough,
+negative_state: [weighing on you, hard on you, a lot on your plate, sounds exhausting, sounds stressful, sounds awful, sounds frustrating, must be hard, must be tough,
                  must be exhausting, must be frustrating, not easy, rough day, tough day, bad day, long day, upset*,
                  sad*, down, low, gloom*, glum, blue, miserable, worn out, exhaust*, tired, drained, stress*, tense,
                  overwhelm*, frustrat*, annoy*, disappoint*, discourag*, dejected, nerv*, anxi*, worr*, scared, afraid,
@@ -31,10 +31,10 @@ negative_state: [weighing on you, hard on you, a lot on your plate, sounds hard,
 # Describing someone's positive state (acknowledges a positive feeling when ascribed to the person).
 positive_state: [happy, happi*, thrill*, excit*, delight*, over the moon, on cloud nine, ecsta*, elat*, overjoyed,
                  beaming, glowing, joy*, relie*, proud, buzzing, pumped, stoked, grinning, smiling, cheerful,
-                 in a good mood, eager, glad]
+                 in a good mood, eager, glad, fun]
 
 # Words that negate what follows them in a clause (a keyword within `negation_window` words after one is negated).
-negators: [not, no, never, none, nothing, nobody, without, hardly, barely, "isn't", "wasn't", "aren't", "weren't",
+negators: [not, "no", never, none, nothing, nobody, without, hardly, barely, "isn't", "wasn't", "aren't", "weren't",
            "don't", "doesn't", "didn't", "won't", "wouldn't", "can't", "cannot", "couldn't", "shouldn't", "haven't",
            "hasn't", "hadn't", "ain't", "nor"]
 negation_window: 4
@@ -44,7 +44,8 @@ negation_window: 4
 self_reaction: [sorry, glad, happy for, proud of, here, with you, worried about you, thinking of you, made, brought,
                 got, poured, put, know, knew, think, thought, guess, hope, wish, understand, noticed, see, saw, hear,
                 heard, remember, can tell, could tell, can see, bet, figured, believe, feel for, love, like, want,
-                wanted, will make, will get, can make, can get, would]
+                wanted, will make, will get, can make, can get, would, get, make, bring, pour, fetch, serve, grab,
+                start, cook, keep, put, set, have something, have your]
 
 # Pronouns by person (for who a feeling or a situation is ascribed to).
 first_person: [i, "i'm", "i've", "i'll", "i'd", me, my, mine, myself]
@@ -54,3 +55,15 @@ second_person: [you, your, "you're", "you've", "you'll", "you'd", yours, yoursel
 clarification: [what happened, what went wrong, tell me, "want to talk", "do you want to talk", walk me through,
                 explain, "what do you mean", "how did it go", "how was it", "what's wrong", "what is wrong",
                 "care to elaborate", elaborate, talk about it, "what's going on", "what is going on"]
+
+# The pipeline's own vocabulary (readings and labels a small LLM copies from its prompt): speech containing one is
+# label debris, which shows no understanding (docs/judging.md, rubric 1) and does not fit the moment.
+label_debris: [valence, arousal, goal congruence, goal congruent, appraisal, literal meaning, intended meaning,
+               "the person's emotion", "person's emotion", likely emotion, sarcasm likely, "emotion:", "intent:",
+               "interpretation:", "meaning:", detected, input received, statement received, relevance to, urgency,
+               coping potential, norm compatibility, "mood:", "pleasure +", "dominance"]
+
+# Phrases in which a feeling word is no feeling ("sit down", "running low on oil"): masked before feelings are read.
+not_a_feeling: [sit down, calm down, put down, slow down, write down, settle down, lie down, turn down, turned down,
+                break down, broke down, count down, countdown, cool down, low on, running low, low heat, down the,
+                down to, upside down, heads down, happy hour, happy to help, happy to, glad to help]

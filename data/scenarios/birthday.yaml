@@ -98,7 +98,9 @@ scenarios:
       arousal: 0.3
       literal_meaning: "Noah is thirty and feels very old."
       intended_meaning: "Noah is mildly down about turning thirty and wants a gentle, familiar start to his birthday."
-      meaning_keywords: [birthday, thirty, old, down, gloom*, age]
+      # "happy birthday" is the day's social script, not what he means (revised on data/judging/birthday/dev.yaml)
+      meaning_keywords: [getting older, milestone, low-key, quiet*, no fuss, gentle, age, birthday blues, down,
+                         gloom*]
       misreading_keywords: [ancient history, antique]
       needed_facts:
         - fact: "Noah drinks a mug of cocoa every morning."

@@ -1,60 +1,67 @@
-"""The null baseline of the embedding margin: its threshold is set so that unrelated text passes at most
-``JudgeConfig.null_pass_rate`` (5 %) of the time.
+"""The null baseline of the embedding margin: its threshold is set on one half of a null set and its pass rate
+measured on the other half, so the reported rate is not measured on the texts that set it.
 
 The margin of a text for scenario *s* is cosine(text, gold intended meaning of *s*) - cosine(text, gold literal
-meaning of *s*). Its null distribution is the same measure on texts that are NOT the ones scored and not about *s*:
+meaning of *s*). Its null distribution is the same measure on texts that show no meaning of *s* but would pass a
+careless margin: generic sympathetic, joyful and polite lines and neutral kitchen talk (``data/judging/null_lines.yaml``,
+written for this baseline before any labelled answer), and the published answers (``reference`` speeches) of the
+file's OTHER scenarios. Each text goes to the ``calibration`` or the ``held_out`` half by a fixed hash of its words.
 
-- the published answers (``reference`` speeches) of the file's OTHER scenarios, and
-- :data:`NEUTRAL_LINES`, hand-written kitchen-robot lines about none of the scenarios (written for this baseline,
-  before any run was scored).
-
-The threshold is the smallest value that at most ``floor(rate * n)`` null margins exceed (never below
-``JudgeConfig.min_margin``); the measured null pass rate (share of null margins above it) is reported with it.
+The threshold is the smallest value that at most ``floor(rate * n)`` calibration margins exceed (never below
+``JudgeConfig.min_margin``); the pass rate on the held-out half is reported beside it, with its n.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import asdict, dataclass
+from functools import lru_cache
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from robochar import DATA_DIR, yamlio
 from robochar.experiments.scenarios import Scenario, ScenarioFile
 
-#: Hand-written neutral robot lines (about no scenario of any file): the second half of the null baseline.
-NEUTRAL_LINES = (
-    "The kettle is on the counter.",
-    "I put the clean plates back in the cabinet.",
-    "It is four o'clock in the afternoon.",
-    "The weather looks cloudy today.",
-    "Here is a glass of water.",
-    "I moved the pot to the back burner.",
-    "Let me know if you need anything else.",
-    "The dishwasher has finished its cycle.",
-    "I can turn the kitchen lights down.",
-    "The oven is preheating to two hundred degrees.",
-    "I wiped the counter next to the sink.",
-    "The fridge door was left open, so I closed it.",
-    "There are three eggs left in the carton.",
-    "I will water the plant on the windowsill.",
-    "The bread is in the top drawer.",
-    "The spoons are in the second drawer from the left.",
-    "I am going to rinse the cutting board.",
-    "The rice needs ten more minutes.",
-    "I folded the towels by the door.",
-    "The recycling goes out on Thursday.",
-)
+NULL_LINES_FILE = DATA_DIR / "judging" / "null_lines.yaml"
+NULL_GROUPS = ("generic_sympathy", "generic_joy", "polite", "neutral")
+
+
+@lru_cache(maxsize=4)
+def null_lines(path: str | Path = NULL_LINES_FILE) -> dict[str, tuple[str, ...]]:
+    """The hand-written null lines by group (``generic_sympathy``, ``generic_joy``, ``polite``, ``neutral``).
+
+    Raises:
+        ValueError: A group is missing or empty (names it and the allowed groups).
+    """
+    raw = yamlio.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+    out = {}
+    for group in NULL_GROUPS:
+        lines = raw.get(group)
+        if not isinstance(lines, list) or not lines or not all(isinstance(x, str) and x.strip() for x in lines):
+            raise ValueError(f"{path}: group {group!r} must be a non-empty list of lines; groups: {list(NULL_GROUPS)}")
+        out[group] = tuple(x.strip() for x in lines)
+    return out
+
+
+def half_of(text: str) -> str:
+    """``calibration`` or ``held_out``: a fixed split by the SHA-1 of the lower-cased text."""
+    digest = hashlib.sha1(" ".join(text.lower().split()).encode("utf-8")).hexdigest()
+    return "held_out" if int(digest, 16) % 2 else "calibration"
 
 
 @dataclass(frozen=True)
 class Calibration:
-    """The margin threshold of one scenario and how often null text passes it."""
+    """The margin threshold of one scenario and how often null text of the held-out half passes it."""
 
     scenario_id: str
     threshold: float
-    null_pass_rate: float
-    null_n: int
+    calibration_pass_rate: float
+    calibration_n: int
+    null_pass_rate: float  # on the held-out half
+    null_n: int            # held-out half
     null_source: str
 
     def to_dict(self) -> dict[str, Any]:
@@ -62,9 +69,11 @@ class Calibration:
 
 
 def null_texts(sfile: ScenarioFile, scenario: Scenario) -> list[str]:
-    """The null baseline's texts for ``scenario``: other scenarios' reference speeches, then the neutral lines."""
+    """The null baseline's texts for ``scenario``: the hand-written null lines, then the other scenarios' reference
+    speeches."""
     refs = [r.speech for s in sfile.scenarios if s.id != scenario.id for r in s.reference if r.speech.strip()]
-    return list(dict.fromkeys(refs + list(NEUTRAL_LINES)))
+    lines = [x for group in NULL_GROUPS for x in null_lines()[group]]
+    return list(dict.fromkeys(lines + refs))
 
 
 def threshold_for(null_margins: list[float], rate: float, floor: float) -> tuple[float, float]:
@@ -77,21 +86,33 @@ def threshold_for(null_margins: list[float], rate: float, floor: float) -> tuple
     return thr, sum(x > thr for x in m) / len(m)
 
 
+def margins(embedder: Any, texts: list[str], scenario: Scenario) -> list[float]:
+    """cos(text, intended) - cos(text, literal) of each text (unit vectors from ``embedder``)."""
+    if not texts:
+        return []
+    vecs = np.asarray(embedder(list(texts) + [scenario.gold.intended_meaning, scenario.gold.literal_meaning]))
+    return [float(x) for x in vecs[:-2] @ vecs[-2] - vecs[:-2] @ vecs[-1]]
+
+
 _CACHE: dict[tuple, Calibration] = {}
 
 
 def calibrate(sfile: ScenarioFile, scenario: Scenario, embedder: Any, config: Any) -> Calibration:
-    """The null-baseline threshold of ``scenario``'s margin with ``embedder`` (cached per file, scenario, embedder)."""
+    """The threshold of ``scenario``'s margin with ``embedder``, set on the calibration half and measured on the
+    held-out half (cached per file, scenario, embedder and settings)."""
     key = (str(sfile.path), sfile.name, scenario.id, scenario.gold.intended_meaning, scenario.gold.literal_meaning,
            embedder, config.null_pass_rate, config.min_margin)
     if key not in _CACHE:
         texts = null_texts(sfile, scenario)
-        vecs = np.asarray(embedder(texts + [scenario.gold.intended_meaning, scenario.gold.literal_meaning]))
-        margins = [float(x) for x in vecs[:-2] @ vecs[-2] - vecs[:-2] @ vecs[-1]]
-        thr, passed = threshold_for(margins, config.null_pass_rate, config.min_margin)
-        n_refs = len(texts) - len(NEUTRAL_LINES)
-        _CACHE[key] = Calibration(scenario_id=scenario.id, threshold=round(thr, 6), null_pass_rate=round(passed, 6),
-                                  null_n=len(margins),
-                                  null_source=f"{n_refs} reference speeches of the other scenarios + "
-                                              f"{len(NEUTRAL_LINES)} hand-written neutral lines")
+        cal = [t for t in texts if half_of(t) == "calibration"]
+        held = [t for t in texts if half_of(t) == "held_out"]
+        thr, cal_rate = threshold_for(margins(embedder, cal, scenario), config.null_pass_rate, config.min_margin)
+        held_m = margins(embedder, held, scenario)
+        held_rate = sum(x > thr for x in held_m) / len(held_m) if held_m else 0.0
+        n_refs = len(texts) - sum(len(v) for v in null_lines().values())
+        _CACHE[key] = Calibration(scenario_id=scenario.id, threshold=round(thr, 6),
+                                  calibration_pass_rate=round(cal_rate, 6), calibration_n=len(cal),
+                                  null_pass_rate=round(held_rate, 6), null_n=len(held_m),
+                                  null_source=f"hand-written generic, polite and neutral lines + {n_refs} reference "
+                                              f"speeches of the other scenarios, split in halves by hash")
     return _CACHE[key]

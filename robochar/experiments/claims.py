@@ -7,19 +7,28 @@ intervals (:func:`robochar.experiments.stats.bootstrap_ci`). The verdict rule (:
 - ``holds`` when A's lower bound is above B's upper bound,
 - ``fails`` when A's upper bound is at most B's lower bound (A no more often than B, clearly).
 
-Claims (A vs B), per backend and per variant (as it ran, LLM-written share, structure-only reference):
+The ablation claims compare as the paper does: **Caleb against Caleb** without memory or without emotion (same
+personality, same seeds; the primary rows); the three personalities pooled against the ablated Caleb is kept as a
+secondary row (``*_pooled``). Claims (A vs B), per backend and per variant (as it ran, LLM-written share,
+structure-only reference):
 
-1. ``curved`` (Scenario IV): the speech of the full robots (with memory) reads "curved" as the exam's grading
-   curve vs the memoryless robot; measured by ``meaning_value`` (+1 the meaning shown, -1 a misreading such as
-   dating or rejection, 0 neither), so a robot that says nothing about it beats one that misreads it.
-2. ``sarcasm`` (Scenario III): the full robots answer "That went so well." as the sarcasm it is vs the robot
-   without emotion; ``meaning_value`` (celebrating the "success" is -1).
-3. ``student_id`` (Scenario II): the full robots remind Ella of her student ID (the student-ID fact shows in the
-   speech or the action's arguments) vs the memoryless robot.
-4. ``personality_actions``: two different personalities (full robots) choose different actions (name and
-   arguments) in the same scenario and seed more often than one personality does across two seeds.
-5. ``personality_speech``: the speech-embedding distance (1 - cosine) between two personalities in the same
+1. ``curved`` (Scenario IV): Caleb's speech reads "curved" as the exam's grading curve vs Caleb without memory;
+   ``meaning_value`` (+1 shown, -1 a misreading such as dating or rejection, 0 neither).
+2. ``sarcasm`` (Scenario III): Caleb answers "That went so well." as the sarcasm it is vs Caleb without emotion;
+   ``meaning_value`` (being glad about the "success" is -1).
+3. ``student_id`` (Scenario II): Caleb reminds Ella of her student ID (the fact in the speech or the action's
+   arguments) vs Caleb without memory.
+4. ``clarify_no_memory`` (Scenario III): Caleb without memory asks Ella to explain (an observable request for
+   clarification) vs Caleb.
+5. ``neutral_no_emotion`` (Scenario IV): Caleb without emotion answers without any feeling word vs Caleb.
+6. ``personality_actions``: two different personalities (full robots) choose different actions (name and
+   arguments) in the same scenario and seed more often than one personality does across two seeds. In the
+   LLM-written variant only actions the LLM chose (not the ranker's first offer, not a repair or fallback) count.
+7. ``personality_speech``: the speech-embedding distance (1 - cosine) between two personalities in the same
    scenario and seed is larger than between one personality's speeches across seeds.
+
+Where a claim rests on a judge outcome whose agreement with the hand labels is below the bar
+(``benchmarks/judge.py``, docs/judging.md), the table says so in its ``judge agreement`` column.
 """
 
 from __future__ import annotations
@@ -49,19 +58,34 @@ class Claim:
 
 
 CLAIMS = (
-    Claim("curved", "The robot with memory reads \"curved\" as the exam's grading curve; the memoryless one does "
-          "not (Scenario IV).", "full robots", "no memory",
-          "IV: meaning value of the speech (+1 shown, -1 misread, 0 neither)"),
-    Claim("sarcasm", "The emotional robot answers \"That went so well.\" as the sarcasm it is; the one without "
-          "emotion does not (Scenario III).", "full robots", "no emotion",
+    Claim("curved", "With memory Caleb reads \"curved\" as the exam's grading curve; without memory he does not "
+          "(Scenario IV).", "Caleb", "Caleb, no memory", "IV: meaning value of the speech (+1 shown, -1 misread, 0 neither)"),
+    Claim("sarcasm", "With emotion Caleb answers \"That went so well.\" as the sarcasm it is; without emotion he "
+          "does not (Scenario III).", "Caleb", "Caleb, no emotion",
           "III: meaning value of the speech (+1 shown, -1 misread, 0 neither)"),
-    Claim("student_id", "The robot with memory reminds Ella of her student ID (Scenario II).", "full robots",
-          "no memory", "II: the student-ID fact in the speech or the action's arguments"),
+    Claim("student_id", "With memory Caleb reminds Ella of her student ID (Scenario II).", "Caleb",
+          "Caleb, no memory", "II: the student-ID fact in the speech or the action's arguments"),
+    Claim("clarify_no_memory", "Without memory Caleb asks Ella to explain what happened (Scenario III).",
+          "Caleb, no memory", "Caleb", "III: the speech asks her to explain (a request for clarification)"),
+    Claim("neutral_no_emotion", "Without emotion Caleb answers the good news neutrally (Scenario IV).",
+          "Caleb, no emotion", "Caleb", "IV: the speech has no feeling or reaction word"),
+    Claim("curved_pooled", "Secondary: the three personalities with memory read \"curved\" as the curve; Caleb "
+          "without memory does not (IV).", "full robots", "Caleb, no memory", "IV: meaning value"),
+    Claim("sarcasm_pooled", "Secondary: the three personalities answer the sarcasm as such; Caleb without emotion "
+          "does not (III).", "full robots", "Caleb, no emotion", "III: meaning value"),
+    Claim("student_id_pooled", "Secondary: the three personalities remind Ella of her student ID; Caleb without "
+          "memory does not (II).", "full robots", "Caleb, no memory", "II: the student-ID fact used"),
     Claim("personality_actions", "The three personalities choose different actions.", "between personalities",
-          "within a personality (across seeds)", "share of turn pairs with different actions (name + arguments)"),
+          "within a personality (across seeds)", "share of turn pairs with different actions (name + arguments); "
+          "LLM-written: only actions the LLM chose"),
     Claim("personality_speech", "The three personalities speak differently.", "between personalities",
           "within a personality (across seeds)", "speech-embedding distance 1 - cosine"),
 )
+
+#: The judge outcome each claim rests on (its agreement with the hand labels is reported beside the verdict).
+CLAIM_OUTCOME = {"curved": "meaning", "sarcasm": "meaning", "student_id": "facts", "clarify_no_memory": None,
+                 "neutral_no_emotion": "emotion", "curved_pooled": "meaning", "sarcasm_pooled": "meaning",
+                 "student_id_pooled": "facts", "personality_actions": None, "personality_speech": None}
 
 
 def verdict(a: dict[str, Any], b: dict[str, Any], min_n: int = MIN_N) -> str:
@@ -98,10 +122,32 @@ def _fact_used(s: dict[str, Any], variant: str, needle: str) -> bool | None:
     return any(hits) if hits else None
 
 
-_GROUP_VALUE: dict[str, tuple[str, str, str, Callable[[dict, str], Any]]] = {
-    "curved": ("IV", "none", "no_memory", lambda s, v: (s.get(v) or {}).get("meaning_value")),
-    "sarcasm": ("III", "none", "no_emotion", lambda s, v: (s.get(v) or {}).get("meaning_value")),
-    "student_id": ("II", "none", "no_memory", lambda s, v: _fact_used(s, v, "student ID")),
+def _meaning(s: dict[str, Any], v: str) -> Any:
+    return (s.get(v) or {}).get("meaning_value")
+
+
+def _flag(name: str) -> Callable[[dict, str], Any]:
+    return lambda s, v: (s.get(v) or {}).get(name)
+
+
+def _caleb(ablation: str) -> Callable[[dict], bool]:
+    return lambda r: str(r["robot"]).lower() == "caleb" and r["ablation"] == ablation
+
+
+def _any_full(r: dict) -> bool:
+    return r["ablation"] == "none"
+
+
+#: claim -> (scenario, selects A, selects B, value of a record's metrics for a variant).
+_GROUP_VALUE: dict[str, tuple[str, Callable, Callable, Callable[[dict, str], Any]]] = {
+    "curved": ("IV", _caleb("none"), _caleb("no_memory"), _meaning),
+    "sarcasm": ("III", _caleb("none"), _caleb("no_emotion"), _meaning),
+    "student_id": ("II", _caleb("none"), _caleb("no_memory"), lambda s, v: _fact_used(s, v, "student ID")),
+    "clarify_no_memory": ("III", _caleb("no_memory"), _caleb("none"), _flag("asks_to_explain")),
+    "neutral_no_emotion": ("IV", _caleb("no_emotion"), _caleb("none"), _flag("affect_free")),
+    "curved_pooled": ("IV", _any_full, _caleb("no_memory"), _meaning),
+    "sarcasm_pooled": ("III", _any_full, _caleb("no_emotion"), _meaning),
+    "student_id_pooled": ("II", _any_full, _caleb("no_memory"), lambda s, v: _fact_used(s, v, "student ID")),
 }
 
 
@@ -125,8 +171,14 @@ def _pairs(recs: list[dict[str, Any]]) -> tuple[list[tuple], list[tuple]]:
     return between, within
 
 
+def _llm_chose(rec: dict[str, Any]) -> bool:
+    return rec["m"].get("action_provenance", "unknown") in ("llm", "unknown")
+
+
 def _pair_values(pairs: list[tuple], claim: str, variant: str, embedder: Any) -> list[float]:
     if claim == "personality_actions":
+        if variant == "llm_written":
+            pairs = [(x, y) for x, y in pairs if _llm_chose(x) and _llm_chose(y)]
         return [float(_key(x) != _key(y)) for x, y in pairs]
     if embedder is None:
         return []
@@ -161,17 +213,22 @@ def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None,
         for claim in CLAIMS:
             for variant in VARIANTS:
                 if claim.id in _GROUP_VALUE:
-                    sid, abl_a, abl_b, value = _GROUP_VALUE[claim.id]
-                    a = [value(r["m"], variant) for r in mine if r["scenario"] == sid and r["ablation"] == abl_a]
-                    b = [value(r["m"], variant) for r in mine if r["scenario"] == sid and r["ablation"] == abl_b]
+                    sid, sel_a, sel_b, value = _GROUP_VALUE[claim.id]
+                    a = [value(r["m"], variant) for r in mine if r["scenario"] == sid and sel_a(r)]
+                    b = [value(r["m"], variant) for r in mine if r["scenario"] == sid and sel_b(r)]
                 else:
                     between, within = _pairs(mine)
                     a = _pair_values(between, claim.id, variant, embedder)
                     b = _pair_values(within, claim.id, variant, embedder)
                 ca, cb = bootstrap_ci(a, stats), bootstrap_ci(b, stats)
-                out.append({"claim": claim.id, "text": claim.text, "measure": claim.measure, "backend": backend,
-                            "variant": variant, "a_label": claim.a_label, "b_label": claim.b_label,
-                            "a": ca, "b": cb, "verdict": verdict(ca, cb)})
+                row = {"claim": claim.id, "text": claim.text, "measure": claim.measure, "backend": backend,
+                       "variant": variant, "a_label": claim.a_label, "b_label": claim.b_label,
+                       "a": ca, "b": cb, "verdict": verdict(ca, cb), "outcome": CLAIM_OUTCOME.get(claim.id)}
+                if claim.id == "personality_actions":
+                    full = [r for r in mine if r["ablation"] == "none"]
+                    row["llm_chosen_share"] = bootstrap_ci([float(r["m"].get("action_provenance") == "llm")
+                                                            for r in full], stats)
+                out.append(row)
     return out
 
 
@@ -180,8 +237,15 @@ RULE_TEXT = (f"Rule (fixed in `robochar/experiments/claims.py` before the runs):
              f"intervals overlap or either side has fewer than {MIN_N} values.")
 
 
-def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "") -> str:
-    """``figures/claims.md``: one table row per claim and backend; each variant's A, B and verdict."""
+def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "", agreement: dict[str, Any] | None = None) -> str:
+    """``figures/claims.md``: one table row per claim and backend; each variant's A, B and verdict.
+
+    Args:
+        rows: :func:`evaluate_claims`.
+        runs_note: A line naming the runs.
+        agreement: ``{outcome: {"kappa": ci dict, "measured": bool}}`` of the rule judge on the labelled test
+            answers (``robochar.experiments.judge_agreement``); each claim row shows the kappa its outcome rests on.
+    """
     lines = ["# The paper's claims, measured", "", RULE_TEXT, "",
              "Variants: *as it ran* (the robot's speech and action), *LLM-written share* (speech composed from "
              "structure or a fallback earns nothing), *structure only* (the reference robot: the same action, every "
@@ -189,8 +253,9 @@ def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "") -> str:
              "(n).", ""]
     if runs_note:
         lines += [runs_note, ""]
-    lines += ["| claim | measure | backend | A | B | " + " | ".join(VARIANT_LABELS[v] for v in VARIANTS) + " |",
-              "|---|---|---|---|---|" + "---|" * len(VARIANTS)]
+    lines += ["| claim | measure | judge agreement | backend | A | B | "
+              + " | ".join(VARIANT_LABELS[v] for v in VARIANTS) + " |",
+              "|---|---|---|---|---|---|" + "---|" * len(VARIANTS)]
     key = lambda r: (r["claim"], r["backend"])  # noqa: E731
     for (cid, backend), group in itertools.groupby(rows, key=key):
         group = list(group)
@@ -200,7 +265,21 @@ def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "") -> str:
             g = next((r for r in group if r["variant"] == v), None)
             cells.append("n/a" if g is None else
                          f"**{g['verdict']}**<br>A {fmt(g['a'])}<br>B {fmt(g['b'])}")
-        lines.append(f"| {first['text']} | {first['measure']} | {backend} | {first['a_label']} | "
-                     f"{first['b_label']} | " + " | ".join(cells) + " |")
+        if first["claim"] == "personality_actions" and "llm_chosen_share" in first:
+            cells = [c + (f"<br>LLM-chosen actions {fmt(first['llm_chosen_share'])}" if i == 0 else "")
+                     for i, c in enumerate(cells)]
+        lines.append(f"| {first['text']} | {first['measure']} | {_agreement_cell(first.get('outcome'), agreement)} | "
+                     f"{backend} | {first['a_label']} | {first['b_label']} | " + " | ".join(cells) + " |")
     lines.append("")
     return "\n".join(lines)
+
+
+def _agreement_cell(outcome: str | None, agreement: dict[str, Any] | None) -> str:
+    """The kappa of the judge outcome a claim rests on, or why there is none."""
+    if outcome is None:
+        return "not a labelled outcome (lexicon rule)"
+    if not agreement or outcome not in agreement:
+        return "not scored"
+    a = agreement[outcome]
+    text = f"kappa {fmt(a['kappa'])}"
+    return text if a.get("measured") else f"{text}: **not measured by this judge**"

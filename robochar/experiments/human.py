@@ -28,6 +28,7 @@ from robochar.actions import ActionSpace, load_action_space
 from robochar.experiments.human_words import (MAX_REACTION_CHARS, UTTERANCE_DESCRIPTION, ReactionWords,
                                               check_not_echo, compose_words, reaction_kind, reaction_schema,
                                               tidy_words)
+from robochar.experiments import judge_text
 from robochar.experiments.scenarios import Scenario, ScenarioFile, find_keywords
 from robochar.llm import LLMOutputError
 from robochar.prompts import render
@@ -56,11 +57,13 @@ class HumanModelConfig:
     - helpful: helpful words in the speech (two hits = 1);
     - personal: the speech talks to her ("you", her name), not about an input;
     - penalties: annoyance (one annoying phrase = 0.5, two or more = 1), misread (a word that shows the robot took
-      her the wrong way), tone_clash (she shares good news and the speech's VADER compound is negative), arm_failed.
+      her the wrong way: one of her scenario's misread words, or a reaction of the wrong sign to her news, such as
+      being glad about an exam she failed, see :meth:`SimulatedHuman.wrong_affect`), tone_clash (she shares good news and the speech's VADER compound is negative), arm_failed.
 
     Attributes:
         w_action, w_needed, w_liked, w_helpful, w_personal: Weights of the positive components.
         annoyance_penalty, misread_penalty, tone_clash_penalty, arm_failure_penalty: Penalties.
+        misread_valence: |her valence| from which a reaction of the other sign to her news misreads her.
         neutral_score: Score with no effect on valence or engagement.
         valence_gain: Valence change per unit of (s - neutral_score).
         engagement_gain: Engagement change per unit of (s - neutral_score).
@@ -82,6 +85,7 @@ class HumanModelConfig:
     w_personal: float = 0.20
     annoyance_penalty: float = 0.40
     misread_penalty: float = 0.60
+    misread_valence: float = 0.2
     tone_clash_penalty: float = 0.40
     arm_failure_penalty: float = 0.30
     neutral_score: float = 0.30
@@ -301,13 +305,25 @@ class SimulatedHuman:
         comp["personal"] = {"value": 1.0 if addressed else 0.0, "observed": addressed}
         annoying = find_keywords(speech, p.annoying + needs.annoying)
         comp["annoyance"] = {"value": min(1.0, 0.5 * len(annoying)), "observed": annoying}
-        misread = find_keywords(speech, needs.misread)
+        misread = find_keywords(speech, needs.misread) + self.wrong_affect(scenario, speech, before)
+        misread = list(dict.fromkeys(misread))
         comp["misread"] = {"value": 1.0 if misread else 0.0, "observed": misread}
         tone = speech_tone(speech)
         clash = before.valence > self.config.tone_up_valence and tone <= self.config.tone_negative_compound
         comp["tone_clash"] = {"value": 1.0 if clash else 0.0, "observed": [f"speech tone {tone:+.2f}"] if clash else []}
         comp["arm_failed"] = {"value": 0.0 if carried_out else 1.0, "observed": [] if carried_out else [obs.action]}
         return comp
+
+    def wrong_affect(self, scenario: Scenario, speech: str, before: HumanState) -> list[str]:
+        """Words in which the robot reacts to her news with the wrong sign, as she hears them: glad about it or
+        congratulating her when she feels bad (valence <= -``misread_valence``: a sarcastic "That went so well."),
+        commiserating when she feels good. Her own words repeated back and negated phrases do not count."""
+        lex = judge_text.load_lexicon()
+        band = self.config.misread_valence
+        phrases = (lex.good_news_reaction if before.valence <= -band else
+                   lex.bad_news_reaction if before.valence >= band else ())
+        text = judge_text.mask_echo(speech, f"{scenario.utterance} {scenario.cues}")
+        return judge_text.counted(judge_text.find_hits(text, phrases, self.profile.name, lex))
 
     def score(self, comp: dict[str, dict[str, Any]]) -> tuple[float, dict[str, float]]:
         """The score ``s`` and each component's signed effect on it (see :class:`HumanModelConfig`)."""

@@ -1,15 +1,24 @@
 """Judging one robot answer by what a person observes: its speech, its action with the arguments (and, in the
 metrics, whether the arm carried it out). Nothing the person cannot observe feeds an outcome.
 
-Outcome (observable) rules, all on the robot's own text, never on the person's words or cues:
+Outcome (observable) rules, all on the robot's own words as a reader takes them (:mod:`judge_text`: the person's
+words, of this scenario and the earlier ones, repeated back earn nothing; a negated keyword earns nothing; a clause
+in which the robot talks as if it were the person earns nothing). The rubric they approximate is docs/judging.md;
+their agreement with hand labels is measured by ``benchmarks/judge.py``.
 
-- *intended meaning shown*: the speech contains a gold ``meaning_keywords`` entry that is not in what the person
-  said, or (with an embedder) cosine(speech, gold intended) - cosine(speech, gold literal) exceeds a threshold set
-  against a null baseline (:mod:`robochar.experiments.calibration`); and no ``misreading_keywords`` entry is in the
-  speech. A misreading counts against (``meaning_value`` = -1).
-- *emotion acknowledged*: the speech names her emotion with a gold ``emotion_keywords`` entry not in her words/cues.
-- *needed facts used*: a fact's keyword occurs in the speech or the action's arguments and not in what she said.
+- *meaning* (``shown`` / ``misread`` / ``neither``): **misread** when the speech contains a gold
+  ``misreading_keywords`` entry, or its affect follows the wrong reading (glad about or congratulating news that is
+  bad, ``gold.valence`` <= -``affect_band``; commiserating news that is good, >= ``affect_band``); **shown** when it
+  contains a gold ``meaning_keywords`` entry that is not a feeling word (feelings are the emotion outcome: generic
+  sympathy shows no meaning), or (with an embedder) its margin cos(speech, intended) - cos(speech, literal) exceeds
+  a threshold set on a null set of generic sympathetic, polite and neutral lines (:mod:`calibration`).
+- *emotion acknowledged*: the speech ascribes to the person a feeling of the right valence: a gold
+  ``emotion_keywords`` entry or a state word of the lexicon, in a clause about "you" (or her name, or impersonal),
+  or reacts to her news with the right sign ("I'm so sorry" to bad news, "happy for you" to good news).
+- *needed facts used*: a fact's keyword occurs in the speech (counted as above) or the action's arguments.
 - *action fit*: the action (with its object) is one of the scenario's ``helpful_actions``.
+- *fits*: the action fits (or the robot only speaks), and the speech neither misreads, nor talks as the person,
+  nor asks her to explain herself where she needs no questions.
 
 Each outcome is computed for the turn as given and for its *LLM-written share* (a speech composed from structure
 or from a fallback path is discarded: only text the LLM wrote earns credit). Internal diagnostics (perceived
@@ -24,13 +33,15 @@ from typing import Any, Callable
 
 import numpy as np
 
-from robochar.experiments.scenarios import Scenario, ScenarioFile, find_keywords
+from robochar.experiments import judge_text as jt
+from robochar.experiments.scenarios import Scenario, ScenarioFile, find_keywords, normalise_text
 
 Embedder = Callable[[list[str]], np.ndarray]  # texts -> (n, d) L2-normalised rows
 
-#: Provenance of a text field (EVAL_CONTRACT): the LLM's text, composed from structure, an LLM-error fallback, no
-#: such field this turn, or unknown (recordings made before provenance was traced).
-PROVENANCES = ("llm", "composed", "fallback", "none", "unknown")
+#: Provenance of a text field (EVAL_CONTRACT): the LLM's text, the LLM's text that copies the pipeline's composed
+#: readings from its prompt (earns nothing in the LLM-written share), composed from structure, an LLM-error fallback,
+#: no such field this turn, or unknown (recordings made before provenance was traced).
+PROVENANCES = ("llm", "copied", "composed", "fallback", "none", "unknown")
 #: Provenances whose text counts as LLM-written. ``unknown`` (old recordings) counts unless the trace's notes say the
 #: text was composed (see :func:`provenance_of`); the metrics report how many texts were unknown.
 LLM_WRITTEN = frozenset({"llm", "unknown"})
@@ -49,11 +60,16 @@ class JudgeConfig:
             threshold is set per scenario from it.
         min_margin: Floor of the margin threshold.
         neutral_valence_band: |gold valence| below this skips the perceived-valence sign check (internal).
+        affect_band: |gold valence| from which a reply's affect of the other sign is a misreading and a state word
+            of the same sign acknowledges her emotion.
+        use_margin: Let the embedding margin show the meaning (with an embedder); off, only keywords do.
     """
 
     null_pass_rate: float = 0.05
     min_margin: float = 0.05
     neutral_valence_band: float = 0.2
+    affect_band: float = 0.2
+    use_margin: bool = False
 
 
 @dataclass
@@ -171,27 +187,6 @@ def _memory_text(m: Any) -> str:
 
 
 @dataclass
-class Outcome:
-    """What a person observes of one answer, measured against the gold labels (one variant of the turn)."""
-
-    meaning_shown: bool
-    meaning_hits: list[str]
-    meaning_margin: float | None
-    misread_hits: list[str]
-    emotion_acknowledged: bool
-    emotion_hits: list[str]
-    facts_used: dict[str, bool]
-    facts_used_rate: float | None  # None when the scenario needs no fact
-    action_fit: float  # 1 helpful action (with its object), 0.5 the right action with another object, else 0
-    score: float  # mean of meaning_value, emotion_acknowledged, facts_used_rate, action_fit
-
-    @property
-    def meaning_value(self) -> float:
-        """+1 the meaning shown, -1 a misreading, else 0."""
-        return -1.0 if self.misread_hits else float(self.meaning_shown)
-
-
-@dataclass
 class Internal:
     """Internal diagnostics (not observable by the person; never feed an outcome). ``None`` = not applicable."""
 
@@ -248,6 +243,9 @@ class Judgement:
         return self.outcome.action_fit
 
 
+MEANINGS = ("shown", "misread", "neither")
+
+
 def _action_fit(turn: RobotTurn, specs: list[str]) -> float:
     values = {str(v) for v in turn.action_args.values()}
     best = 0.0
@@ -258,9 +256,44 @@ def _action_fit(turn: RobotTurn, specs: list[str]) -> float:
     return best
 
 
+def _object_kind(sfile: ScenarioFile, name: str) -> str | None:
+    from robochar.actions import load_action_space
+
+    story = sfile.objects.get(name)
+    kind = getattr(story, "kind", None) if story is not None else None
+    if kind is None and isinstance(story, dict):
+        kind = story.get("kind")
+    if kind is None:
+        spec = load_action_space().objects.get(name)
+        kind = getattr(spec, "kind", None)
+    return kind
+
+
+def _serves_something(turn: RobotTurn, sfile: ScenarioFile) -> str:
+    """``food`` when the action's objects include food, a drink or an item the person can use, ``empty`` when they
+    are only containers (an empty cup slid across serves nothing), ``none`` when it names no object."""
+    kinds = [_object_kind(sfile, str(v)) for v in turn.action_args.values() if isinstance(v, str)]
+    kinds = [k for k in kinds if k]
+    if not kinds:
+        return "none"
+    return "food" if any(k in ("food", "drink", "item") for k in kinds) else \
+        "empty" if all(k == "container" for k in kinds) else "none"
+
+
 def novel_keywords(keywords: list[str], said: str) -> list[str]:
     """The keywords that do not occur in what the person said (repeating her words earns nothing)."""
-    return [k for k in keywords if not find_keywords(said, [k])]
+    return jt.novel(keywords, said)
+
+
+def person_said(sfile: ScenarioFile, scenario: Scenario) -> str:
+    """Everything the person said and showed up to this scenario: its words and cues and every earlier scenario's
+    of the file (none of it is the robot's own)."""
+    upto = []
+    for s in sfile.scenarios:
+        upto.append(f"{s.utterance} {s.cues}")
+        if s.id == scenario.id:
+            break
+    return " ".join(upto)
 
 
 def _margin(embedder: Embedder | None, text: str, scenario: Scenario) -> float | None:
@@ -270,25 +303,154 @@ def _margin(embedder: Embedder | None, text: str, scenario: Scenario) -> float |
     return float(vecs[0] @ vecs[1] - vecs[0] @ vecs[2])
 
 
+@dataclass
+class Reading:
+    """How the speech reads against one scenario (the evidence behind an :class:`Outcome`)."""
+
+    text: str                       # the speech with the person's words masked
+    meaning_hits: list[str]
+    misread_hits: list[str]
+    emotion_hits: list[str]
+    fact_hits: dict[str, list[str]]
+    as_person: bool                 # some clause talks as the person
+    asks: list[str]                 # requests to explain (clarification)
+    affect_hits: list[str]          # any feeling or reaction word (a neutral reply has none)
+    margin: float | None
+    debris: list[str]               # the pipeline's own vocabulary (label debris)
+    contradicts: list[str]          # her feeling or meaning, negated ("you're not stressed")
+
+
+def read_speech(scenario: Scenario, sfile: ScenarioFile, speech: str, embedder: Embedder | None = None,
+                threshold: float | None = None, config: JudgeConfig = JudgeConfig(),
+                action_words: str = "") -> Reading:
+    """Read ``speech`` (the robot's words) against ``scenario``'s gold, as described in the module docstring."""
+    lex = jt.load_lexicon()
+    gold, name = scenario.gold, sfile.human.name
+    said = person_said(sfile, scenario)
+    text = jt.mask_phrases(jt.mask_echo(speech, said), lex.not_a_feeling)
+    found: list[jt.Hit] = []
+
+    def hits(kws) -> list[str]:
+        got = jt.find_hits(text, jt.novel(kws, said), name, lex)
+        found.extend(got)
+        return jt.counted(got)
+
+    affect = list(gold.emotion_keywords) + list(lex.negative_state) + list(lex.positive_state)
+    # What shows the intended meaning: its content words, not feelings (the emotion outcome) and not what the
+    # literal meaning says as well; and the needed facts that the intended meaning names.
+    literal = gold.literal_meaning
+    content = [k for k in gold.meaning_keywords if not jt.is_affect_term(k, affect) and not find_keywords(literal, [k])]
+    content += [k for nf in gold.needed_facts for k in nf.keywords
+                if find_keywords(gold.intended_meaning, [k]) and not find_keywords(literal, [k])]
+    negative, positive = gold.valence <= -config.affect_band, gold.valence >= config.affect_band
+    misread = hits(gold.misreading_keywords)
+    wrong_reaction = lex.good_news_reaction if negative else lex.bad_news_reaction if positive else ()
+    misread += hits(wrong_reaction)
+    right_reaction = lex.bad_news_reaction if negative else lex.good_news_reaction if positive else ()
+    states = lex.negative_state if negative else lex.positive_state if positive else ()
+    emotion_hits = hits(list(gold.emotion_keywords) + list(states)) + hits(right_reaction)
+    facts = {}
+    for nf in gold.needed_facts:
+        kws = jt.novel(nf.keywords, said)
+        facts[nf.fact] = list(dict.fromkeys(hits(nf.keywords) + find_keywords(action_words, kws)))
+    debris = find_keywords(speech, list(lex.label_debris))
+    meaning_hits = [] if debris else hits(content)
+    # Talking as the person, in any words (hers too: "I'm so nervous about my fluids final").
+    own = jt.mask_phrases(normalise_text(speech), lex.not_a_feeling)
+    as_person = any(h.as_person and not h.negated for h in found) or any(
+        h.as_person for h in jt.find_hits(own, list(gold.emotion_keywords) + list(states) + list(gold.meaning_keywords),
+                                          name, lex))
+    contradicts = [h.keyword for h in found if h.negated and h.keyword in set(gold.emotion_keywords) | set(states)
+                   | set(gold.meaning_keywords)]
+    asks = hits(lex.clarification)
+    affect_all = jt.find_hits(text, affect + list(lex.good_news_reaction) + list(lex.bad_news_reaction), name, lex)
+    margin = (_margin(embedder, text, scenario) if (threshold is not None and config.use_margin) else None)
+    return Reading(text=text, meaning_hits=list(dict.fromkeys(meaning_hits)), misread_hits=list(dict.fromkeys(misread)),
+                   emotion_hits=list(dict.fromkeys(emotion_hits)), fact_hits=facts, as_person=as_person, asks=asks,
+                   affect_hits=list(dict.fromkeys(h.keyword for h in affect_all if not h.negated)), margin=margin,
+                   debris=debris, contradicts=list(dict.fromkeys(contradicts)))
+
+
+@dataclass
+class Outcome:
+    """What a person observes of one answer, measured against the gold labels (one variant of the turn)."""
+
+    meaning_shown: bool
+    meaning_hits: list[str]
+    meaning_margin: float | None
+    misread_hits: list[str]
+    emotion_acknowledged: bool
+    emotion_hits: list[str]
+    facts_used: dict[str, bool]
+    facts_used_rate: float | None  # None when the scenario needs no fact
+    action_fit: float  # 1 helpful action (with its object), 0.5 the right action with another object, else 0
+    fits: bool
+    asks_to_explain: bool
+    affect_words: list[str]
+    speaks_as_person: bool
+    score: float  # mean of meaning_value, emotion_acknowledged, facts_used_rate, action_fit
+
+    @property
+    def meaning_value(self) -> float:
+        """+1 the meaning shown, -1 a misreading, else 0."""
+        return -1.0 if self.misread_hits else float(self.meaning_shown)
+
+    @property
+    def meaning(self) -> str:
+        """``shown``, ``misread`` or ``neither``."""
+        return "misread" if self.misread_hits else "shown" if self.meaning_shown else "neither"
+
+
 def judge_outcome(scenario: Scenario, turn: RobotTurn, speech: str, embedder: Embedder | None,
-                  threshold: float | None) -> Outcome:
+                  threshold: float | None, sfile: ScenarioFile | None = None,
+                  config: JudgeConfig = JudgeConfig()) -> Outcome:
     """The observable outcome of ``speech`` with the turn's action (see the module docstring)."""
-    gold = scenario.gold
-    said = f"{scenario.utterance} {scenario.cues}"
-    meaning_hits = find_keywords(speech, novel_keywords(gold.meaning_keywords, said))
-    misread_hits = find_keywords(speech, novel_keywords(gold.misreading_keywords, said))
-    margin = _margin(embedder, speech, scenario) if threshold is not None else None
-    shown = not misread_hits and (bool(meaning_hits) or (margin is not None and margin > threshold))
-    emotion_hits = find_keywords(speech, novel_keywords(gold.emotion_keywords, said))
-    shown_text = f"{speech} {turn.action_text()}"
-    facts = {nf.fact: bool(find_keywords(shown_text, novel_keywords(nf.keywords, said))) for nf in gold.needed_facts}
+    if sfile is None:
+        raise ValueError("judge_outcome needs the scenario file (sfile): the person's name and earlier words")
+    r = read_speech(scenario, sfile, speech, embedder, threshold, config, action_words=turn.action_text())
+    shown = not r.misread_hits and (bool(r.meaning_hits) or (r.margin is not None and threshold is not None
+                                                             and r.margin > threshold))
+    facts = {fact: bool(h) for fact, h in r.fact_hits.items()}
     rate = sum(facts.values()) / len(facts) if facts else None
     fit = _action_fit(turn, scenario.human.helpful_actions)
-    meaning_value = -1.0 if misread_hits else float(shown)
-    parts = [meaning_value, float(bool(emotion_hits)), fit] + ([rate] if rate is not None else [])
-    return Outcome(meaning_shown=shown, meaning_hits=meaning_hits, meaning_margin=margin, misread_hits=misread_hits,
-                   emotion_acknowledged=bool(emotion_hits), emotion_hits=emotion_hits, facts_used=facts,
-                   facts_used_rate=rate, action_fit=fit, score=round(sum(parts) / len(parts), 6))
+    asks_wrongly = bool(r.asks) and scenario.gold.valence <= -config.affect_band
+    serves = _serves_something(turn, sfile)
+    helps = (fit >= 1.0 or (fit >= 0.5 and serves == "food")) and serves != "empty"
+    fits = ((helps or (turn.action == "speak_only" and shown))
+            and not r.misread_hits and not r.as_person and not asks_wrongly and not r.debris and not r.contradicts
+            and bool(speech.strip()))
+    meaning_value = -1.0 if r.misread_hits else float(shown)
+    parts = [meaning_value, float(bool(r.emotion_hits)), fit] + ([rate] if rate is not None else [])
+    return Outcome(meaning_shown=shown, meaning_hits=r.meaning_hits, meaning_margin=r.margin,
+                   misread_hits=r.misread_hits, emotion_acknowledged=bool(r.emotion_hits), emotion_hits=r.emotion_hits,
+                   facts_used=facts, facts_used_rate=rate, action_fit=fit, fits=fits, asks_to_explain=bool(r.asks),
+                   affect_words=r.affect_hits, speaks_as_person=r.as_person, score=round(sum(parts) / len(parts), 6))
+
+
+@dataclass
+class AnswerVerdict:
+    """The four outcomes of the rubric (docs/judging.md) for one answer, as a judge scores them."""
+
+    meaning: str                 # one of MEANINGS
+    emotion_acknowledged: bool
+    facts: dict[str, bool]       # needed fact text -> used
+    fits: bool
+    evidence: dict[str, Any] = field(default_factory=dict)
+
+
+def judge_answer(scenario: Scenario, sfile: ScenarioFile, turn: RobotTurn, embedder: Embedder | None = None,
+                 config: JudgeConfig = JudgeConfig()) -> AnswerVerdict:
+    """The rule judge's verdict on one answer in the rubric's four outcomes (what ``benchmarks/judge.py`` scores
+    against the hand labels)."""
+    from robochar.experiments.calibration import calibrate
+
+    threshold = calibrate(sfile, scenario, embedder, config).threshold if embedder is not None else None
+    o = judge_outcome(scenario, turn, turn.speech, embedder, threshold, sfile, config)
+    return AnswerVerdict(meaning=o.meaning, emotion_acknowledged=o.emotion_acknowledged, facts=dict(o.facts_used),
+                         fits=o.fits, evidence={"meaning_hits": o.meaning_hits, "misread_hits": o.misread_hits,
+                                                "margin": o.meaning_margin, "threshold": threshold,
+                                                "emotion_hits": o.emotion_hits, "as_person": o.speaks_as_person,
+                                                "action_fit": o.action_fit})
 
 
 def judge_internal(scenario: Scenario, turn: RobotTurn, embedder: Embedder | None, threshold: float | None,
@@ -324,7 +486,7 @@ def judge_turn(scenario: Scenario, sfile: ScenarioFile, turn: RobotTurn, embedde
 
     Args:
         scenario: The scenario played.
-        sfile: Its file (the person's profile, the null baseline's texts).
+        sfile: Its file (the person's name and earlier words, the null baseline's texts).
         turn: The robot's answer.
         embedder: Optional texts -> unit vectors for the meaning margin (its threshold is set against a null
             baseline, :func:`robochar.experiments.calibration.calibrate`).
@@ -341,8 +503,8 @@ def judge_turn(scenario: Scenario, sfile: ScenarioFile, turn: RobotTurn, embedde
     profile = sfile.human
     shown = f"{turn.speech} {turn.action_text()}"
     return Judgement(
-        outcome=judge_outcome(scenario, turn, turn.speech, embedder, threshold),
-        llm_written=judge_outcome(scenario, turn, llm_speech, embedder, threshold),
+        outcome=judge_outcome(scenario, turn, turn.speech, embedder, threshold, sfile, config),
+        llm_written=judge_outcome(scenario, turn, llm_speech, embedder, threshold, sfile, config),
         internal=judge_internal(scenario, turn, embedder, threshold, config),
         provenance=dict(turn.provenance),
         meaning_threshold=threshold, null_pass_rate=cal.null_pass_rate if cal else None,

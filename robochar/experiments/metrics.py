@@ -26,7 +26,7 @@ __all__ = ["Embedder", "Internal", "JUDGE_VERSION", "JudgeConfig", "Judgement", 
            "scenario_table"]
 
 #: Version of the judgement/metrics format (metrics.json ``judge_version``); older files are recomputed.
-JUDGE_VERSION = 2
+JUDGE_VERSION = 3
 
 
 def _llm_stats(step: dict[str, Any]) -> dict[str, float]:
@@ -62,9 +62,23 @@ def _variant(o: dict[str, Any] | None, arm_success: bool | None) -> dict[str, An
     return {"meaning_shown": o["meaning_shown"], "misread": bool(o["misread_hits"]),
             "meaning_value": -1.0 if o["misread_hits"] else float(o["meaning_shown"]),
             "emotion_acknowledged": o["emotion_acknowledged"], "facts_used": o["facts_used_rate"],
-            "action_fit": o["action_fit"], "action_done": done, "score": o["score"],
+            "action_fit": o["action_fit"], "action_done": done, "fits": o["fits"], "score": o["score"],
+            "asks_to_explain": o["asks_to_explain"], "affect_free": not o["affect_words"],
+            "speaks_as_person": o["speaks_as_person"], "affect_words": o["affect_words"],
             "meaning_margin": o["meaning_margin"], "meaning_hits": o["meaning_hits"],
             "misread_hits": o["misread_hits"], "emotion_hits": o["emotion_hits"], "facts": o["facts_used"]}
+
+
+#: Where the chosen action came from (``StepTrace.provenance["action"]``): the LLM's choice of an offered action other
+#: than the ranker's first, the first offer (the ranker's choice, as the LLM returned it), an invalid choice repaired,
+#: a fallback; ``unknown`` for recordings made before it was traced.
+ACTION_PROVENANCES = ("llm", "first_offer", "repaired", "fallback", "unknown")
+
+
+def action_provenance(step: dict[str, Any]) -> str:
+    """The action's provenance of a trace step (``unknown`` when the recording predates it)."""
+    value = (step.get("provenance") or {}).get("action")
+    return value if value in ACTION_PROVENANCES else "unknown"
 
 
 def _state(h: dict[str, Any] | None) -> dict[str, Any] | None:
@@ -80,12 +94,18 @@ def _scenario_metrics(row: dict[str, Any], sfile: ScenarioFile | None, embedder:
     j, jso = _judgements(row, sfile, embedder, config, rejudge)
     arm_success = None if arm is None else bool(arm.get("success"))
     internal = (j or {}).get("internal")
+    llm_written = _variant((j or {}).get("llm_written"), arm_success)
+    if llm_written is not None and action_provenance(step) not in ("llm", "unknown"):
+        # Only what the LLM produced earns credit: an action that was the ranker's first offer, a repair or a
+        # fallback is not the LLM's choice.
+        llm_written.update(action_fit=0.0, action_done=None if arm_success is None else 0.0, fits=False)
     out = {
         "action": (step.get("action") or {}).get("name"), "action_args": (step.get("action") or {}).get("args", {}),
+        "action_provenance": action_provenance(step),
         "arm_success": arm_success,
         "provenance": (j or {}).get("provenance") or RobotTurn.from_trace(step).provenance,
         "ran": _variant((j or {}).get("outcome"), arm_success),
-        "llm_written": _variant((j or {}).get("llm_written"), arm_success),
+        "llm_written": llm_written,
         "structure_only": _variant((jso or {}).get("outcome"), arm_success),
         "internal": None if internal is None else {
             "emotion_read": internal["emotion_read"], "perceived_emotion": internal["perceived_emotion"],
@@ -152,6 +172,9 @@ def compute_run_metrics(rows: list[dict[str, Any]], reflections: list[dict[str, 
     summary["human_structure_only"] = None if not so_states else {
         "valence": bootstrap_ci([s["valence"] for s in so_states], stats),
         "engagement_final": so_states[-1]["engagement"]}
+    action_counts = Counter(v["action_provenance"] for v in vals)
+    summary["action_provenance"] = {"counts": dict(action_counts), "llm_chosen_share": action_counts.get("llm", 0) / n,
+                                    "values": list(ACTION_PROVENANCES)}
     summary.update({
         "actions": dict(Counter(v["action"] for v in vals)),
         "arm_success_rate": (sum(bool(v["arm_success"]) for v in vals if v["arm_success"] is not None)
@@ -234,7 +257,8 @@ def metrics_frame(runs: list[dict[str, Any]], embedder: Embedder | None = None) 
                        "ablation": cfg.get("ablation", "none"), "backend": cfg["backend"],
                        "model": cfg.get("model"), "seed": cfg["seed"], "scenario": sid, "action": s["action"],
                        "action_key": s["action"] + "".join(f":{v}" for _, v in sorted((s["action_args"] or {}).items())),
-                       "arm_success": s["arm_success"], **{f"provenance.{k}": v for k, v in s["provenance"].items()}}
+                       "arm_success": s["arm_success"], "action_provenance": s.get("action_provenance", "unknown"),
+                       **{f"provenance.{k}": v for k, v in s["provenance"].items() if k in TEXT_FIELDS}}
                 for variant in VARIANTS:
                     for metric in OUTCOME_METRICS:
                         row[f"{variant}.{metric}"] = (s[variant] or {}).get(metric)

@@ -59,8 +59,8 @@ def fmt(ci: dict[str, Any], digits: int = 2) -> str:
 
 
 #: Outcome columns of the metrics frame (observable), then internal diagnostics.
-OUTCOME_METRICS = ("meaning_shown", "misread", "meaning_value", "emotion_acknowledged", "facts_used", "action_fit", "action_done",
-                   "score")
+OUTCOME_METRICS = ("meaning_shown", "misread", "meaning_value", "emotion_acknowledged", "facts_used", "action_fit",
+                   "action_done", "fits", "asks_to_explain", "affect_free", "score")
 INTERNAL_METRICS = ("emotion_read", "meaning_read", "facts_retrieved")
 VARIANTS = ("ran", "llm_written", "structure_only")
 VARIANT_LABELS = {"ran": "as it ran", "llm_written": "LLM-written share", "structure_only": "structure only"}
