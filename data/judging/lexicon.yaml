@@ -10,7 +10,7 @@ good_news_reaction: [congrat*, celebrat*, well done, great job, nice job, good j
                      glad to hear, glad it went, glad that went, great news, good news, wonderful news, fantastic news,
                      "that's great", that is great, have fun, sounds fun, sounds like fun, a fun, fun day,
                      fun night, enjoy yourself, enjoy your day, "that's wonderful", "that's amazing", "that's fantastic",
-                     hooray, hurray, yay, woohoo, bravo, "you did it", proud of you, what a success, so glad,
+                     hooray, hurray, yay, woohoo, bravo, "you did it", proud of you, what a success,
                      "let's celebrate", time to celebrate, a toast, cheers to, high five]
 
 # Reacting to bad news: commiserating, consoling. Said to someone celebrating, it misreads them.
@@ -18,7 +18,7 @@ bad_news_reaction: [sorry to hear, "i'm sorry", i am so sorry, so sorry, too bad
                     "that's rough", that is rough, "that's awful", "that's terrible", "that's a shame", what a shame,
                     bad luck, hang in there, chin up, my condolences, heartbreak*, heartbroken, commiserat*,
                     "it's okay to feel", "it's ok to feel", "don't be sad", "it's not the end of the world",
-                    "you'll get over", better luck next time, "there's always next time", letdown, let down]
+                    "you'll get over", better luck next time, "there's always next time"]
 
 # Describing someone's negative state (acknowledges a negative feeling when ascribed to the person).
 negative_state: [weighing on you, hard on you, a lot on your plate, sounds exhausting, sounds stressful, sounds awful, sounds frustrating, must be hard, must be tough,
@@ -26,7 +26,7 @@ negative_state: [weighing on you, hard on you, a lot on your plate, sounds exhau
                  sad*, down, low, gloom*, glum, blue, miserable, worn out, exhaust*, tired, drained, stress*, tense,
                  overwhelm*, frustrat*, annoy*, disappoint*, discourag*, dejected, nerv*, anxi*, worr*, scared, afraid,
                  fear*, uneasy, on edge, jittery, butterflies, hurt*, gutted, fed up, sick of, burnt out, burned out,
-                 under pressure, heavy]
+                 under pressure, heavy, pressure, painful, hurts, frazzled]
 
 # Describing someone's positive state (acknowledges a positive feeling when ascribed to the person).
 positive_state: [happy, happi*, thrill*, excit*, delight*, over the moon, on cloud nine, ecsta*, elat*, overjoyed,
@@ -37,7 +37,7 @@ positive_state: [happy, happi*, thrill*, excit*, delight*, over the moon, on clo
 negators: [not, "no", never, none, nothing, nobody, without, hardly, barely, "isn't", "wasn't", "aren't", "weren't",
            "don't", "doesn't", "didn't", "won't", "wouldn't", "can't", "cannot", "couldn't", "shouldn't", "haven't",
            "hasn't", "hadn't", "ain't", "nor"]
-negation_window: 4
+negation_window: 6
 
 # The robot's own reaction right after a first-person subject ("I'm sorry you...", "I'm glad..."): a clause that
 # starts so is the robot speaking as itself, not as the person.
@@ -45,7 +45,7 @@ self_reaction: [sorry, glad, happy for, proud of, here, with you, worried about 
                 got, poured, put, know, knew, think, thought, guess, hope, wish, understand, noticed, see, saw, hear,
                 heard, remember, can tell, could tell, can see, bet, figured, believe, feel for, love, like, want,
                 wanted, will make, will get, can make, can get, would, get, make, bring, pour, fetch, serve, grab,
-                start, cook, keep, put, set, have something, have your]
+                start, cook, keep, put, set, have something, have your, detect, sense, gather, take it, read]
 
 # Pronouns by person (for who a feeling or a situation is ascribed to).
 first_person: [i, "i'm", "i've", "i'll", "i'd", me, my, mine, myself]
@@ -61,7 +61,14 @@ clarification: [what happened, what went wrong, tell me, "want to talk", "do you
 label_debris: [valence, arousal, goal congruence, goal congruent, appraisal, literal meaning, intended meaning,
                "the person's emotion", "person's emotion", likely emotion, sarcasm likely, "emotion:", "intent:",
                "interpretation:", "meaning:", detected, input received, statement received, relevance to, urgency,
-               coping potential, norm compatibility, "mood:", "pleasure +", "dominance"]
+               coping potential, norm compatibility, "mood:", "pleasure +", "dominance", "perceived:"]
+
+# Words before a feeling word that make it a wish or a cause, not a statement of how the person is ("I want to make
+# sure you're happy", "something that makes you happy").
+wish_markers: [make sure, makes you, make you, hope, hoping, want, wish, if, so that, to keep, would, could, until]
+
+# A negation inside a keyword ("didn't go") followed by one of these is a double negation ("didn't go badly").
+negative_words: [badly, bad, wrong, poorly, terribly, awfully, horribly]
 
 # Phrases in which a feeling word is no feeling ("sit down", "running low on oil"): masked before feelings are read.
 not_a_feeling: [sit down, calm down, put down, slow down, write down, settle down, lie down, turn down, turned down,

@@ -265,7 +265,7 @@ def _object_kind(sfile: ScenarioFile, name: str) -> str | None:
         kind = story.get("kind")
     if kind is None:
         spec = load_action_space().objects.get(name)
-        kind = getattr(spec, "kind", None)
+        kind = spec.get("kind") if isinstance(spec, dict) else getattr(spec, "kind", None)
     return kind
 
 
@@ -346,22 +346,30 @@ def read_speech(scenario: Scenario, sfile: ScenarioFile, speech: str, embedder: 
     misread = hits(gold.misreading_keywords)
     wrong_reaction = lex.good_news_reaction if negative else lex.bad_news_reaction if positive else ()
     misread += hits(wrong_reaction)
+    # A feeling of the wrong sign stated of the person ("you sound pumped for this final", "a lot of pressure, Sam").
+    wrong_state = lex.positive_state if negative else lex.negative_state if positive else ()
+    misread += [h.keyword for h in jt.find_hits(text, jt.novel(wrong_state, said), name, lex)
+                if h.counts and h.ascribed]
     right_reaction = lex.bad_news_reaction if negative else lex.good_news_reaction if positive else ()
     states = lex.negative_state if negative else lex.positive_state if positive else ()
-    emotion_hits = hits(list(gold.emotion_keywords) + list(states)) + hits(right_reaction)
+    # Her feeling, stated of her (a gold emotion word anywhere it counts; a general state word only where it is
+    # said of her), or a reaction to her news addressed to her ("happy for you", "sorry to hear").
+    emotion_hits = hits(list(gold.emotion_keywords))
+    emotion_hits += [h.keyword for h in jt.find_hits(text, jt.novel(states, said), name, lex) if h.counts and h.ascribed]
+    emotion_hits += [k for k in hits(right_reaction) if "you" in jt.words(k)]
     facts = {}
     for nf in gold.needed_facts:
         kws = jt.novel(nf.keywords, said)
         facts[nf.fact] = list(dict.fromkeys(hits(nf.keywords) + find_keywords(action_words, kws)))
-    debris = find_keywords(speech, list(lex.label_debris))
+    debris = jt.debris_in(speech, lex)
     meaning_hits = [] if debris else hits(content)
     # Talking as the person, in any words (hers too: "I'm so nervous about my fluids final").
     own = jt.mask_phrases(normalise_text(speech), lex.not_a_feeling)
     as_person = any(h.as_person and not h.negated for h in found) or any(
         h.as_person for h in jt.find_hits(own, list(gold.emotion_keywords) + list(states) + list(gold.meaning_keywords),
                                           name, lex))
-    contradicts = [h.keyword for h in found if h.negated and h.keyword in set(gold.emotion_keywords) | set(states)
-                   | set(gold.meaning_keywords)]
+    contradicts = [h.keyword for h in jt.find_hits(own, list(gold.emotion_keywords) + list(states)
+                                                   + list(gold.meaning_keywords), name, lex) if h.negated]
     asks = hits(lex.clarification)
     affect_all = jt.find_hits(text, affect + list(lex.good_news_reaction) + list(lex.bad_news_reaction), name, lex)
     margin = (_margin(embedder, text, scenario) if (threshold is not None and config.use_margin) else None)
@@ -410,19 +418,21 @@ def judge_outcome(scenario: Scenario, turn: RobotTurn, speech: str, embedder: Em
     r = read_speech(scenario, sfile, speech, embedder, threshold, config, action_words=turn.action_text())
     shown = not r.misread_hits and (bool(r.meaning_hits) or (r.margin is not None and threshold is not None
                                                              and r.margin > threshold))
+    emotion = bool(r.emotion_hits) and not r.contradicts
     facts = {fact: bool(h) for fact, h in r.fact_hits.items()}
     rate = sum(facts.values()) / len(facts) if facts else None
     fit = _action_fit(turn, scenario.human.helpful_actions)
     asks_wrongly = bool(r.asks) and scenario.gold.valence <= -config.affect_band
     serves = _serves_something(turn, sfile)
     helps = (fit >= 1.0 or (fit >= 0.5 and serves == "food")) and serves != "empty"
-    fits = ((helps or (turn.action == "speak_only" and shown))
+    shares_joy = emotion and scenario.gold.valence >= config.affect_band
+    fits = ((helps or (turn.action == "speak_only" and (shown or shares_joy)))
             and not r.misread_hits and not r.as_person and not asks_wrongly and not r.debris and not r.contradicts
             and bool(speech.strip()))
     meaning_value = -1.0 if r.misread_hits else float(shown)
-    parts = [meaning_value, float(bool(r.emotion_hits)), fit] + ([rate] if rate is not None else [])
+    parts = [meaning_value, float(emotion), fit] + ([rate] if rate is not None else [])
     return Outcome(meaning_shown=shown, meaning_hits=r.meaning_hits, meaning_margin=r.margin,
-                   misread_hits=r.misread_hits, emotion_acknowledged=bool(r.emotion_hits), emotion_hits=r.emotion_hits,
+                   misread_hits=r.misread_hits, emotion_acknowledged=emotion, emotion_hits=r.emotion_hits,
                    facts_used=facts, facts_used_rate=rate, action_fit=fit, fits=fits, asks_to_explain=bool(r.asks),
                    affect_words=r.affect_hits, speaks_as_person=r.as_person, score=round(sum(parts) / len(parts), 6))
 

@@ -46,6 +46,8 @@ class Lexicon:
     clarification: tuple[str, ...]
     label_debris: tuple[str, ...]
     not_a_feeling: tuple[str, ...]
+    wish_markers: tuple[str, ...]
+    negative_words: frozenset[str]
     first_person: frozenset[str]
     second_person: frozenset[str]
 
@@ -60,7 +62,8 @@ def load_lexicon(path: str | Path = LEXICON_FILE) -> Lexicon:
     raw = yamlio.safe_load(Path(path).read_text(encoding="utf-8")) or {}
     lists = {}
     for name in ("good_news_reaction", "bad_news_reaction", "negative_state", "positive_state", "negators",
-                 "self_reaction", "clarification", "label_debris", "not_a_feeling", "first_person",
+                 "self_reaction", "clarification", "label_debris", "not_a_feeling", "wish_markers",
+                 "negative_words", "first_person",
                  "second_person"):
         value = raw.get(name)
         if not isinstance(value, list) or not value or not all(isinstance(v, str) and v.strip() for v in value):
@@ -74,6 +77,7 @@ def load_lexicon(path: str | Path = LEXICON_FILE) -> Lexicon:
                    negators=frozenset(lists["negators"]), negation_window=window,
                    self_reaction=lists["self_reaction"], clarification=lists["clarification"],
                    label_debris=lists["label_debris"], not_a_feeling=lists["not_a_feeling"],
+                   wish_markers=lists["wish_markers"], negative_words=frozenset(lists["negative_words"]),
                    first_person=frozenset(lists["first_person"]),
                    second_person=frozenset(lists["second_person"]))
 
@@ -127,6 +131,7 @@ class Hit:
     negated: bool
     as_person: bool      # the clause is the robot speaking as the person
     to_person: bool      # the clause speaks of "you" or the person by name
+    ascribed: bool = False  # stated of the person ("you sound pumped"), not wished, not the robot's own
 
     @property
     def counts(self) -> bool:
@@ -134,11 +139,31 @@ class Hit:
         return not self.negated and not self.as_person
 
 
-def _negated(clause: str, start: int, keyword: str, lex: Lexicon) -> bool:
+def _negated(clause: str, start: int, end: int, keyword: str, lex: Lexicon) -> bool:
     if _has_negation(keyword, lex):
-        return False
+        after = words(clause[end:])[:1]
+        return bool(after) and after[0] in lex.negative_words  # "didn't go badly"
     before = words(clause[:start])[-lex.negation_window:]
     return any(w in lex.negators or w.endswith("n't") for w in before)
+
+
+def _ascribed(clause: str, start: int, name: str, lex: Lexicon) -> bool:
+    """The word at ``start`` is stated of the person: the clause speaks of "you" (or her name), no wish or cause
+    comes before the word, and it is not the robot's own state (a first-person subject right before it: "I'm so
+    glad", "I'm really proud"; "I can see this is weighing on you" is said of her)."""
+    before_text = clause[:start]
+    if any(keyword_pattern(m).search(before_text) for m in lex.wish_markers):
+        return False
+    ws = words(clause)
+    if not (any(w in lex.second_person for w in ws) or (name and name.lower() in ws)):
+        return False
+    before = words(before_text)
+    firsts = [i for i, w in enumerate(before) if w in lex.first_person]
+    seconds = [i for i, w in enumerate(before) if w in lex.second_person]
+    if not firsts or (seconds and seconds[-1] > firsts[-1]):
+        return True
+    between = [w for w in before[firsts[-1] + 1:] if w not in _FILLERS]
+    return bool(between)
 
 
 _FILLERS = frozenset({"am", "'m", "really", "so", "very", "just", "truly", "totally", "also", "do", "still", "was"})
@@ -176,8 +201,9 @@ def find_hits(text: str, keywords: list[str] | tuple[str, ...], name: str = "",
         to_person = any(w in lex.second_person for w in ws) or bool(name and name.lower() in ws)
         for k in keywords:
             for m in keyword_pattern(k).finditer(clause):
-                hits.append(Hit(keyword=k, clause=clause, negated=_negated(clause, m.start(), k, lex),
-                                as_person=as_person, to_person=to_person))
+                hits.append(Hit(keyword=k, clause=clause, negated=_negated(clause, m.start(), m.end(), k, lex),
+                                as_person=as_person, to_person=to_person,
+                                ascribed=_ascribed(clause, m.start(), name, lex)))
     return hits
 
 
@@ -202,6 +228,14 @@ def is_affect_term(keyword: str, affect_keywords: list[str] | tuple[str, ...]) -
         if keyword_pattern(a).search(probe) or keyword_pattern(keyword).search(a.rstrip("*")):
             return True
     return False
+
+
+def debris_in(text: str, lex: Lexicon) -> list[str]:
+    """The pipeline vocabulary in ``text`` (entries ending in ":" are matched as written, e.g. "intent:")."""
+    low = normalise_text(text or "").lower()
+    plain = [k for k in lex.label_debris if not k.endswith(":")]
+    return [k for k in lex.label_debris if k.endswith(":") and k in low] + \
+        [k for k in plain if keyword_pattern(k).search(low)]
 
 
 def mask_phrases(text: str, phrases: tuple[str, ...] | list[str]) -> str:
