@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 from langchain_core.messages import AIMessage, BaseMessage, HumanMessage, SystemMessage
 
+from robochar.prompt_parts import appraisal_line
 from robochar.prompts import render
 
 __all__ = ["ACTION_PROMPTS", "ActionPromptParts", "action_messages", "check_action_prompt", "salvage_action_reply"]
@@ -46,7 +47,8 @@ class ActionPromptParts:
         profile_text: The profile block of the system prompt.
         percept_text: The event as the robot perceives it.
         note: Notes on the input (empty utterance, suspected injection), or "".
-        appraisal: The appraisal summary (:meth:`robochar.appraisal.Appraisal.summary`).
+        appraisal: The appraisal summary (:meth:`robochar.appraisal.Appraisal.summary`), or "" to leave the
+            appraisal line out.
         affect: The emotion and mood lines, or "" without emotion.
         feel: The thought instruction's feeling clause, or "" without emotion.
         memories: The retrieved memories as text.
@@ -84,12 +86,12 @@ def action_messages(layout: str, parts: ActionPromptParts, appraisal_messages: S
         raise ValueError("action_messages: the shared layout is built by robochar.turn_prompt.TurnPrompt")
     if layout == "continuation" and appraisal_reply and appraisal_messages:
         human = render("action_continue", speaker=parts.speaker, feel=parts.feel, note=parts.note,
-                       appraisal=parts.appraisal, affect=parts.affect, actions=parts.actions)
+                       appraisal_line=appraisal_line(parts.appraisal), affect=parts.affect, actions=parts.actions)
         return [*appraisal_messages, AIMessage(content=appraisal_reply), HumanMessage(content=human)]
     system = render("action_system", name=parts.name, profile=parts.profile_text)
-    human = render("action", percept=parts.percept_text, note=parts.note, appraisal=parts.appraisal,
-                   affect=parts.affect, feel=parts.feel, memories=parts.memories, actions=parts.actions,
-                   speaker=parts.speaker)
+    human = render("action", percept=parts.percept_text, note=parts.note,
+                   appraisal_line=appraisal_line(parts.appraisal), affect=parts.affect, feel=parts.feel,
+                   memories=parts.memories, actions=parts.actions, speaker=parts.speaker)
     return [SystemMessage(content=system), HumanMessage(content=human)]
 
 

@@ -108,13 +108,19 @@ class Appraisal:
         span = config.importance_max - config.importance_min
         return int(round(config.importance_min + span * strength))
 
-    def summary(self) -> str:
-        """One or two sentences for the action prompt and the memory episode."""
+    def summary(self, meaning: bool = True) -> str:
+        """One or two sentences for the action prompt and the memory episode.
+
+        Args:
+            meaning: Start with the intended meaning (False: the rest only, e.g. when the emotionless robot's meaning
+                was composed by the pipeline and must not reach its prompt).
+        """
         who = f"{self.human_emotion} (valence {self.human_valence:+.2f})" if self.human_emotion else "not perceived"
-        sarcasm = " The words are sarcastic." if self.sarcasm else ""
-        return (f"Meaning: {self.intended_meaning}{sarcasm} Their emotion: {who}. Goal congruence "
-                f"{self.goal_congruence:+.2f}, relevance to them {self.relevance_human:.2f}, urgency "
-                f"{self.urgency:.2f}, caused by {self.agency}.")
+        head = f"Meaning: {self.intended_meaning}" if meaning else ""
+        sarcasm = "The words are sarcastic." if self.sarcasm else ""
+        rest = (f"Their emotion: {who}. Goal congruence {self.goal_congruence:+.2f}, relevance to them "
+                f"{self.relevance_human:.2f}, urgency {self.urgency:.2f}, caused by {self.agency}.")
+        return " ".join(part for part in (head, sarcasm, rest) if part)
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -7,9 +7,13 @@ touches the store; ``emotion=False`` never builds perception (no cues in what th
 emotion or valence, no emotion, no mood) but uses the same prompts, the same action ranking (minus its affect terms)
 and the same composed fallback texts; ``personality=False`` uses the neutral profile.
 
-Every text field of the trace carries its provenance (``StepTrace.provenance``: ``llm``, ``composed``, ``fallback``
-or ``none``), and every turn also records what the pipeline composes from structure alone
-(``StepTrace.structure_only``: the "structure only" reference robot, same action, every LLM text discarded).
+Every text field of the trace carries its provenance (``StepTrace.provenance``: ``llm``, ``copied``, ``composed``,
+``fallback`` or ``none``), and so does the action (``provenance["action"]``: ``llm``, ``first_offer``, ``repaired`` or
+``fallback``); every turn also records what the pipeline composes from structure alone (``StepTrace.structure_only``:
+the "structure only" reference robot, same action, every LLM text discarded). A text is ``copied`` when it passed the
+guard but copies the pipeline's readings from its prompt (:mod:`robochar.readings`). The emotionless robot's prompts
+hold only what it perceives and its own LLM appraisal: a meaning the pipeline composed for it is kept in the trace
+but never shown to it (nor stored in its memory).
 
 Example:
     >>> ch = Character(load_personality("Caleb"), llm, memory=store, seed=0)        # doctest: +SKIP
@@ -47,10 +51,11 @@ from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, m
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
-from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, cut_at_word,
-                                 settle_texts, unusable_reason)
+from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, copy_note,
+                                 cut_at_word, settle_texts, unusable_reason)
 from robochar import prompt_parts
 from robochar.prompts import render
+from robochar.readings import BLANK, blank_parts, blank_turn_prompt, readings_text
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 from robochar.turn_prompt import TurnPrompt, offered_actions, oldest_first
 
@@ -204,33 +209,36 @@ class Character:
         memories_text = prompt_parts.memories_text(retrieved, cfg.max_memory_chars)
 
         # ---- appraisal (LLM call 1)
-        percept_text = f"{self._percept_text(percept)} ({percept.location}, {percept.time})"
+        percept_text = self._percept_line(percept)
         profile_text = prompt_parts.profile_text(self.profile)
         note = self._note("appraisal", flags, percept.speaker)
         candidates = [n for n, _ in features.top(cfg.perception.top_k)] if features else None
         mood_text = prompt_parts.mood_text(mood_before)
+        perception_text = features.summary() if features else ""
         schema = make_appraisal_schema(candidates, memory_ids, emotion=cfg.emotion, config=cfg.appraisal)
         turn_prompt = None
         if cfg.action_prompt == "shared":
             turn_prompt = TurnPrompt(
                 name=self.profile.name, profile_text=profile_text,
                 memories=prompt_parts.memories_text(oldest_first(raw_hits), cfg.max_memory_chars),
-                percept=percept_text, note=note,
-                perception=features.summary() if features else "", mood=mood_text, emotion=cfg.emotion)
+                percept=percept_text, note=note, perception=perception_text, mood=mood_text, emotion=cfg.emotion)
             messages = turn_prompt.appraisal_messages(candidates)
+            blanked = blank_turn_prompt(turn_prompt).appraisal_messages(candidates)
         else:
+            shared = dict(perception_text=perception_text, mood_text=mood_text, candidates=candidates,
+                          emotion=cfg.emotion, note=note)
             messages = appraisal_messages(profile_text=profile_text, percept_text=percept_text,
-                                          perception_text=features.summary() if features else "",
-                                          memories_text=memories_text, mood_text=mood_text, candidates=candidates,
-                                          emotion=cfg.emotion, note=note)
+                                          memories_text=memories_text, **shared)
+            blanked = appraisal_messages(profile_text=BLANK, percept_text=BLANK, memories_text=BLANK, **shared)
         try:
             reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
             appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
-            exchange = (messages, self.llm.calls[-1].raw)
+            raw = self.llm.calls[-1].raw
         except LLMOutputError as err:
             appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
-            exchange = (messages, None)
+            raw = None
             notes += appraisal.notes
+        exchange, blanked_exchange = (messages, raw), (blanked, raw)
         # The structure-only meaning: perception's emotion and sarcasm flag (or the words at face value), no LLM text.
         so_meaning = compose_meaning(percept.speaker, percept.utterance, appraisal.human_emotion, appraisal.sarcasm)
         if appraisal.source == "fallback":
@@ -241,6 +249,10 @@ class Character:
             if bad:
                 appraisal.intended_meaning, meaning_prov = so_meaning, "composed"
                 notes.append(f"intended meaning composed from structure: the LLM's {bad}")
+            elif copy_note("intended_meaning", appraisal.intended_meaning, readings_text(blanked), notes,
+                           "\n".join((profile_text, memories_text, percept_text))):
+                meaning_prov = "copied"
+        summaries = self._appraisal_summaries(appraisal, meaning_prov)
 
         # ---- emotion and mood (no LLM)
         emotion = mood_after = None
@@ -253,14 +265,14 @@ class Character:
         ranked = self._rank(percept.scene_objects, appraisal, emotion)
         choice, thought, speech, provenance, structure_only = self._act(
             percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning,
-            exchange, turn_prompt)
+            exchange, turn_prompt, summaries, blanked_exchange)
         provenance["intended_meaning"] = meaning_prov
         structure_only["intended_meaning"] = so_meaning
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
 
         episode_id = None
         if self.memory is not None:
-            episode_id = self._store(percept, appraisal, emotion, choice, speech)
+            episode_id = self._store(percept, appraisal, summaries[0], emotion, choice, speech)
 
         calls = self._call_stats(call_index)
         if sum(1 for c in calls if c["attempt"] == 0) > cfg.max_llm_calls:
@@ -309,27 +321,58 @@ class Character:
         """The percept as the robot perceives it: with its cues, or (emotion off) the words only."""
         return percept.describe() if self.config.emotion else f'{percept.speaker}: "{percept.utterance}"'
 
+    def _percept_line(self, percept: Percept) -> str:
+        """The percept as perceived, with place and time (the event in the appraisal prompt and the shared one)."""
+        return f"{self._percept_text(percept)} ({percept.location}, {percept.time})"
+
+    def _appraisal_summaries(self, appraisal, meaning_prov: str) -> tuple[str, str]:
+        """The appraisal summary (shown, reading): as the action call shows it and the episode stores it, and as a
+        reading of the pipeline's for the copy check.
+
+        The robot with emotion is shown the whole summary. The emotionless robot sees only what it perceives and its
+        own LLM appraisal: a meaning the pipeline composed (``composed``, ``fallback``) is left out, and a fallen-back
+        appraisal (nothing of the LLM's) is not shown at all. As a reading for the copy check the LLM's own meaning
+        (``llm``) is left out: repeating its own words is not copying the pipeline.
+        """
+        own = meaning_prov in ("llm", "copied")
+        if self.config.emotion or own:
+            shown = appraisal.summary()
+        else:
+            shown = "" if appraisal.source == "fallback" else appraisal.summary(meaning=False)
+        reading = appraisal.summary(meaning=False) if shown and meaning_prov == "llm" else shown
+        return shown, reading
+
     def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes, so_meaning,
-             exchange=((), None), turn_prompt: TurnPrompt | None = None):
+             exchange=((), None), turn_prompt: TurnPrompt | None = None, summaries: tuple[str, str] | None = None,
+             blanked_exchange=((), None)):
         """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts).
 
-        ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues;
-        ``turn_prompt`` the shared layout's system prompt and context."""
+        ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues, and
+        ``blanked_exchange`` the same with the appraisal prompt's blanked parts (:mod:`robochar.readings`);
+        ``turn_prompt`` the shared layout's system prompt and context; ``summaries`` the appraisal as shown and as a
+        reading (:meth:`_appraisal_summaries`; default: the whole summary)."""
         cfg, space = self.config, self.action_space
         names = [n for n, _ in ranked]
         scene = percept.scene_objects
+        shown, reading = summaries or (appraisal.summary(), appraisal.summary())
         affect = render("action_affect", emotion=emotion.describe() if emotion else "",
                         mood=prompt_parts.mood_text(mood)) if cfg.emotion else ""
         parts = ActionPromptParts(
             name=self.profile.name, profile_text=profile_text, percept_text=self._percept_text(percept),
-            note=self._note("action", flags, percept.speaker), appraisal=appraisal.summary(), affect=affect,
+            note=self._note("action", flags, percept.speaker), appraisal=shown, affect=affect,
             feel=render("action_feel").rstrip("\n") if cfg.emotion else "", memories=memories_text,
             actions=space.describe(names, scene), speaker=percept.speaker)
+        offered = offered_actions(space, names, scene)
         if turn_prompt is not None:
             note = parts.note if parts.note != self._note("appraisal", flags, percept.speaker) else ""
-            messages = turn_prompt.action_messages(parts.appraisal, affect, offered_actions(space, names, scene), note)
+            messages = turn_prompt.action_messages(parts.appraisal, affect, offered, note)
+            blanked = blank_turn_prompt(turn_prompt).action_messages(reading, affect, BLANK, note)
         else:
             messages = action_messages(cfg.action_prompt, parts, *exchange)
+            blanked = action_messages(cfg.action_prompt, blank_parts(parts, reading), *blanked_exchange)
+        # What the LLM may draw on besides the readings: its profile, memories, the event, the actions, its own meaning.
+        others = [profile_text, memories_text, self._percept_line(percept), parts.actions, offered]
+        others += [appraisal.intended_meaning] if reading != shown else []  # shown, but the LLM's own words
         schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
         failed = False
         try:
@@ -341,13 +384,18 @@ class Character:
             failed = True
             name, args, thought, speech = salvage_action_reply(err.raw_text)
             notes.append(f"action LLM reply invalid after repairs ({'; '.join(err.errors)}); salvaging raw text")
+        # Where the action came from (trace.ACTION_PROVENANCES). The reply schema holds a valid reply to the offered
+        # actions and their allowed values, so a repair only ever follows a salvaged reply.
         try:
             choice = space.validate(name, args, scene)
+            action_prov = "fallback" if failed else "first_offer" if choice.name == names[0] else "llm"
         except ActionValidationError as err:
             choice = space.repair(name, args, scene)
             if choice is not None:
+                action_prov = "repaired"
                 notes.append(f"action repaired: {'; '.join(choice.notes)}")
             else:
+                action_prov = "fallback"
                 reason = f"invalid action {name!r} with {args!r}: {err}"
                 choice = ActionChoice(FALLBACK_ACTION, {}, fallback_reason=reason)
                 notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
@@ -362,7 +410,8 @@ class Character:
                 space.actions[choice.name].description, self._defining_trait()), cfg.max_thought_chars)}
         texts, provenance = settle_texts({"speech": speech, "thought": thought}, structure_only, _prompt_text(messages),
                                          {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
-                                         failed)
+                                         failed, readings=readings_text(blanked), others="\n".join(others))
+        provenance["action"] = action_prov
         return choice, texts["thought"], texts["speech"], provenance, structure_only
 
     def _defining_trait(self) -> tuple[str, str] | None:
@@ -371,12 +420,13 @@ class Character:
         trait, unit = max(self.traits.items(), key=lambda kv: abs(kv[1] - 0.5))
         return None if abs(unit - 0.5) < 1e-9 else (trait, labels[trait])
 
-    def _store(self, percept, appraisal, emotion, choice, speech) -> str:
+    def _store(self, percept, appraisal, summary: str, emotion, choice, speech) -> str:
+        """Store the turn's episode; ``summary`` is the appraisal as the action call showed it."""
         objects = [v for v in choice.args.values() if isinstance(v, str) and v in self.action_space.objects]
         return self.memory.add_episode(
             time=percept.time, speaker=percept.speaker, utterance=percept.utterance or "(said nothing)",
             cues=percept.cues if self.config.emotion else "", human_emotion=appraisal.human_emotion or "",
-            human_valence=float(appraisal.human_valence), appraisal_summary=appraisal.summary(),
+            human_valence=float(appraisal.human_valence), appraisal_summary=summary,
             robot_emotion=emotion.name if emotion else "", action=choice, speech=speech,
             importance=appraisal.importance(self.config.appraisal), people=[percept.speaker], objects=objects,
             location=percept.location)

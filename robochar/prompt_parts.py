@@ -1,4 +1,5 @@
-"""The pieces of text every prompt layout of a turn is made of: the profile, the retrieved memories and the mood.
+"""The pieces of text every prompt layout of a turn is made of: the profile, the retrieved memories, the mood and the
+appraisal line of the action call.
 
 The three layouts (``CharacterConfig.action_prompt``: shared, separate, continuation) put them in different places;
 the texts themselves are the same, so they are written here once.
@@ -10,8 +11,9 @@ from collections.abc import Sequence
 from typing import Any
 
 from robochar.emotion import PAD
+from robochar.prompts import render
 
-__all__ = ["memories_text", "mood_text", "profile_text"]
+__all__ = ["appraisal_line", "memories_text", "mood_text", "profile_text"]
 
 
 def profile_text(profile: Any) -> str:
@@ -50,3 +52,14 @@ def mood_text(mood: PAD | None) -> str:
         return "(none)"
     return f"{mood.label()} (pleasure {mood.pleasure:+.2f}, arousal {mood.arousal:+.2f}, " \
            f"dominance {mood.dominance:+.2f})"
+
+
+def appraisal_line(summary: str) -> str:
+    """The action call's appraisal line (template ``action_appraisal``: ``Your appraisal: <summary>`` and a newline),
+    or "" when there is no summary to show (the emotionless robot whose appraisal fell back: nothing of the LLM's is
+    left to show).
+
+    Args:
+        summary: The appraisal as the action call shows it (:meth:`robochar.appraisal.Appraisal.summary`), or "".
+    """
+    return render("action_appraisal", appraisal=summary) if summary else ""

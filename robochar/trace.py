@@ -14,11 +14,26 @@ from robochar.motion import MotionParams
 from robochar.percept import Percept
 from robochar.perception import PerceptionFeatures
 
-#: Values of :attr:`StepTrace.provenance`: the LLM's text passed by the guard; composed from structure because the
-#: LLM's text was unusable; an LLM error path (fallback appraisal, invalid action reply); no such field this turn.
-PROVENANCES = ("llm", "composed", "fallback", "none")
+#: Values of :attr:`StepTrace.provenance` for a text: the LLM's text passed by the guard; the LLM's text passed the
+#: guard but copies the pipeline's composed readings from its prompt (kept as written,
+#: :func:`robochar.expression.is_copy`); composed from structure because the LLM's text was unusable; an LLM error
+#: path (fallback appraisal, invalid action reply); no such field this turn.
+PROVENANCES = ("llm", "copied", "composed", "fallback", "none")
 #: The text fields that carry a provenance (and a structure-only version).
 TEXT_FIELDS = ("speech", "thought", "intended_meaning")
+#: Values of ``StepTrace.provenance["action"]``: the LLM's valid reply named an offered action other than the ranker's
+#: first offer; it named the ranker's first offer (indistinguishable from the ranker choosing); its action was
+#: invalid and ``ActionSpace.repair`` fixed it; the reply stayed invalid after the LLM layer's repairs and its action
+#: was salvaged from the raw text as it was, or nothing could be repaired (``speak_only``); no such key (recordings
+#: made before the action's provenance).
+ACTION_PROVENANCES = ("llm", "first_offer", "repaired", "fallback", "none")
+#: The key of :attr:`StepTrace.provenance` that says where the action came from.
+ACTION_FIELD = "action"
+
+
+def default_provenance() -> dict:
+    """Provenance before anything is known: ``"none"`` for every text field and the action."""
+    return {k: "none" for k in (*TEXT_FIELDS, ACTION_FIELD)}
 
 #: Keys of :attr:`StepTrace.llm_calls` entries.
 CALL_FIELDS = ("stage", "attempt", "ok", "prompt_tokens", "completion_tokens", "latency_s", "request_hash", "error")
@@ -64,7 +79,8 @@ class StepTrace:
         motion: How to move.
         thought: The first-person thought process (cut at a word boundary, never mid-word).
         speech: What the robot says.
-        provenance: ``{"speech", "thought", "intended_meaning"}`` -> one of :data:`PROVENANCES`.
+        provenance: ``{"speech", "thought", "intended_meaning"}`` -> one of :data:`PROVENANCES`, and ``"action"`` ->
+            one of :data:`ACTION_PROVENANCES` (recordings made before the action's provenance lack that key).
         structure_only: ``{"speech", "thought", "intended_meaning"}``: what the pipeline composes from structure
             this turn whether or not it was used (the "structure only" reference robot: same action and
             arguments, every LLM text discarded).
@@ -91,7 +107,7 @@ class StepTrace:
     motion: MotionParams
     thought: str
     speech: str
-    provenance: dict = field(default_factory=lambda: {k: "none" for k in TEXT_FIELDS})
+    provenance: dict = field(default_factory=default_provenance)
     structure_only: dict = field(default_factory=lambda: {k: "" for k in TEXT_FIELDS})
     episode_id: str | None = None
     llm_calls: list[dict] = field(default_factory=list)
@@ -134,7 +150,8 @@ class StepTrace:
             emotion=opt(EmotionState, d["emotion"]), mood_before=opt(PAD, d["mood_before"]),
             mood_after=opt(PAD, d["mood_after"]), action_candidates=[list(c) for c in d["action_candidates"]],
             action=ActionChoice.from_dict(d["action"]), motion=MotionParams(**d["motion"]), thought=d["thought"],
-            speech=d["speech"], provenance=dict(d.get("provenance") or {k: "none" for k in TEXT_FIELDS}),
-            structure_only=dict(d.get("structure_only") or {k: "" for k in TEXT_FIELDS}), episode_id=d.get("episode_id"), llm_calls=list(d.get("llm_calls", [])),
+            speech=d["speech"], provenance=dict(d.get("provenance") or default_provenance()),
+            structure_only=dict(d.get("structure_only") or {k: "" for k in TEXT_FIELDS}),
+            episode_id=d.get("episode_id"), llm_calls=list(d.get("llm_calls", [])),
             timing=dict(d.get("timing", {})), notes=list(d.get("notes", [])),
         )

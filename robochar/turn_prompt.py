@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 from langchain_core.messages import BaseMessage, HumanMessage, SystemMessage
 
+from robochar.prompt_parts import appraisal_line
 from robochar.prompts import render
 
 __all__ = ["TurnPrompt", "offered_actions", "oldest_first"]
@@ -108,12 +109,12 @@ class TurnPrompt:
         """The action call: the same system prompt and context, then its own request.
 
         Args:
-            appraisal: The appraisal summary.
+            appraisal: The appraisal summary, or "" to leave the appraisal line out.
             affect: The emotion and mood lines, or "" without emotion.
             actions: The actions offered now with their argument values, most fitting first.
             note: The action call's notes on the input, or "".
         """
         system, context = self._head()
-        tail = render("turn_action", appraisal=appraisal, affect=affect, note=f"{note}\n" if note else "",
-                      actions=actions)
+        tail = render("turn_action", appraisal_line=appraisal_line(appraisal), affect=affect,
+                      note=f"{note}\n" if note else "", actions=actions)
         return [system, HumanMessage(content=context.content + tail)]

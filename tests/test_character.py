@@ -295,7 +295,9 @@ def test_every_text_carries_its_provenance_and_the_structure_only_texts(bella, p
     ch = Character(bella, scripted(appraisal_reply(), action_reply()), config=CharacterConfig(memory=False),
                    perception=perception, seed=3)
     t = ch.step(percept())
-    assert t.provenance == {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
+    # slide_plate is offered, but not first (the ranker's first offer here is hand_over)
+    assert t.action_candidates[0][0] != "slide_plate"
+    assert t.provenance == {"speech": "llm", "thought": "llm", "intended_meaning": "llm", "action": "llm"}
     assert t.speech == "For emergency mood repairs." and t.appraisal.intended_meaning == "The exam went badly."
     so = t.to_dict()["structure_only"]
     assert set(so) == {"speech", "thought", "intended_meaning"} and all(so.values())
@@ -308,14 +310,16 @@ def test_every_text_carries_its_provenance_and_the_structure_only_texts(bella, p
     ch = Character(bella, scripted(appraisal_reply(intended_meaning="what the person really means, using the tone"),
                                    echo), config=CharacterConfig(memory=False), perception=perception, seed=3)
     t = ch.step(percept())
-    assert t.provenance == {"speech": "composed", "thought": "composed", "intended_meaning": "composed"}
+    assert t.provenance == {"speech": "composed", "thought": "composed", "intended_meaning": "composed",
+                            "action": "llm"}
     assert t.speech == t.structure_only["speech"] and t.thought == t.structure_only["thought"]
     assert t.appraisal.intended_meaning == t.structure_only["intended_meaning"]
     # LLM error paths are "fallback"
     ch = Character(bella, scripted('{"nonsense": 1}', "not json", max_repairs=0),
                    config=CharacterConfig(memory=False), perception=perception)
     t = ch.step(percept())
-    assert t.provenance == {"speech": "fallback", "thought": "fallback", "intended_meaning": "fallback"}
+    assert t.provenance == {"speech": "fallback", "thought": "fallback", "intended_meaning": "fallback",
+                            "action": "fallback"}
     again = StepTrace.from_dict(json.loads(json.dumps(t.to_dict())))
     assert again.provenance == t.provenance and again.structure_only == t.structure_only
 

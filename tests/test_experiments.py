@@ -117,8 +117,8 @@ def test_run_folder_is_complete(recorded):
     assert first["human"]["utterance_provenance"] == "llm"
     assert set(first["human_structure_only"]) == {"before", "state", "score", "components"}
     assert set(first["judgement_structure_only"]) == set(first["judgement"])
-    assert set(first["step"]["provenance"]) == set(first["step"]["structure_only"]) == {"speech", "thought",
-                                                                                          "intended_meaning"}
+    assert set(first["step"]["structure_only"]) == {"speech", "thought", "intended_meaning"}
+    assert set(first["step"]["provenance"]) == {"speech", "thought", "intended_meaning", "action"}
     assert first["step"]["structure_only"]["speech"] != first["step"]["speech"]   # the LLM's line was used here
     # what she observed, and how each observation moved her
     assert first["human"]["components"]["action"]["observed"] and "effect" in first["human"]["components"]["liked"]

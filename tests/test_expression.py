@@ -1,16 +1,19 @@
 """The text guard rejects what the small model echoes from its prompt; composition covers every action and emotion."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from robochar.actions import load_action_space
 from robochar.emotion import EMOTION_PAD
-from robochar.expression import (compose_meaning, compose_speech, compose_thought, cut_at_word, echo_fraction,
-                                 load_phrases, settle_texts, unusable_reason)
+from robochar.expression import (CopyGuardConfig, compose_meaning, compose_speech, compose_thought, content_segments,
+                                 copied_fraction, cut_at_word, echo_fraction, is_copy, load_phrases, settle_texts,
+                                 unusable_reason)
 from robochar.prompts import render
 
 PROMPT = render("action", percept='Ella: [Looks concerned and stressed.] "It\'s just too much."', note="",
-                appraisal="Meaning: stressed.", affect=render("action_affect", emotion="concern (0.6)", mood="calm"),
+                appraisal_line=render("action_appraisal", appraisal="Meaning: stressed."), affect=render("action_affect", emotion="concern (0.6)", mood="calm"),
                 feel=render("action_feel").rstrip(), memories="(none)",
                 actions="- brew_drink(drink): Brew a hot drink.", speaker="Ella")
 
@@ -114,3 +117,69 @@ def test_settled_texts_keep_the_llms_usable_text_and_compose_the_rest():
     assert texts["speech"] == cut_at_word(REAL_SPEECH[0], 40) and len(texts["speech"]) <= 40
     texts, provenance = settle_texts({"speech": ECHOES[0]}, composed, PROMPT, {"speech": 180}, notes, failed=True)
     assert provenance == {"speech": "fallback"} and texts["speech"] == composed["speech"]
+
+
+# ---- copies of the pipeline's composed readings (provenance "copied")
+#: The readings of two recorded turns (embedded SmolLM2-135M), as their action prompts held them.
+SARCASM_READINGS = ("Your appraisal: Meaning: sarcasm: 'That went so well' means the opposite; Ella is stressed The "
+                    "words are sarcastic. Their emotion: stressed (valence -0.67). Goal congruence -0.60, relevance "
+                    "to them 0.80, urgency 0.40, caused by circumstance.")
+EMOTION_FIELD = "- human_emotion: the person's emotion, one of the candidates named at the end."
+#: Recorded speeches that passed the guard but copy the readings of their prompt.
+RECORDED_COPIES = [
+    ("The words are sarcastic, and I'm not sure how to explain it.", SARCASM_READINGS),
+    ("The person's emotion is stressed, their goal congruence is sarcasm and their mood is calm and happy.",
+     f"{EMOTION_FIELD}\n{SARCASM_READINGS}\nYour mood: relaxed (pleasure +0.10, arousal -0.15, dominance +0.80)"),
+]
+
+
+@pytest.mark.parametrize("text,readings", RECORDED_COPIES)
+def test_recorded_copies_of_the_readings_are_copies(text, readings):
+    assert unusable_reason(text, readings) is None          # the echo guard lets them through
+    assert copied_fraction(text, readings) >= CopyGuardConfig().max_copied_fraction
+    assert is_copy(text, readings)
+
+
+def test_topical_speech_in_its_own_words_is_not_a_copy():
+    readings = "sarcasm: 'That went so well' means the opposite; Ella is stressed"
+    for speech in ("Sorry the exam went badly, Ella. Tea?", "So the exam did not go well? Sit down, I'll make tea.",
+                   "You sound stressed. Tea first, then we talk."):
+        assert copied_fraction(speech, readings) == 0.0 and not is_copy(speech, readings), speech
+    assert not is_copy("Sorry the exam went badly, Ella. Tea?", SARCASM_READINGS)
+
+
+def test_stopword_only_overlaps_are_not_copies():
+    readings = "It is what it is, and you are not the one who has to do it all on your own."
+    for text in ("It is what it is.", "You are not alone, and it is not all on you.", "I am here for you."):
+        assert copied_fraction(text, readings) == 0.0 and not is_copy(text, readings), text
+
+
+def test_content_words_drop_stopwords_and_possessives_and_split_underscores():
+    assert content_segments("The person's human_emotion: stressed (valence -0.67). Tea?") == [
+        ["person", "human", "emotion", "stressed", "valence", "0.67"], ["tea"]]
+    # n-grams never span a sentence end: "...sarcastic. Words..." shares nothing with "sarcastic words"
+    assert copied_fraction("It is sarcastic. Words fail me.", "sarcastic words") == 0.0
+
+
+def test_copy_bounds_are_configurable_and_others_are_not_counted():
+    text, readings = RECORDED_COPIES[0]
+    assert copied_fraction(text, readings) == pytest.approx(0.5)  # words sarcastic | sure explain
+    assert not is_copy(text, readings, CopyGuardConfig(max_copied_fraction=0.6))
+    assert not is_copy(text, readings, CopyGuardConfig(min_shared_ngrams=2))
+    # a bigram also found where the LLM may take it from (a memory, the person's words) is not counted as copied
+    assert not is_copy(text, readings, others="Ella said the words are sarcastic ones.")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        CopyGuardConfig().ngram = 3
+
+
+def test_settled_texts_tag_a_copy_and_keep_it_as_written():
+    composed = {"speech": "Here is a cup of tea, Ella.", "thought": "Ella seems stressed; I brew tea."}
+    copy, _ = RECORDED_COPIES[0]
+    notes = []
+    texts, provenance = settle_texts({"speech": copy, "thought": "Tea will help her more than words now."},
+                                     composed, PROMPT, {"speech": 180, "thought": 200}, notes,
+                                     readings=SARCASM_READINGS)
+    assert provenance == {"speech": "copied", "thought": "llm"} and texts["speech"] == copy
+    assert notes == ["speech copies the pipeline's composed text (fraction 0.50)"]
+    # without readings there is no copy check (the old behaviour)
+    assert settle_texts({"speech": copy}, composed, PROMPT, {"speech": 180}, [])[1] == {"speech": "llm"}

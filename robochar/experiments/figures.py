@@ -24,6 +24,9 @@ ABLATION_LABELS = {"none": "", "no_memory": "no memory", "no_emotion": "no emoti
 PANEL_ROWS = (("Thought", "thought"), ("Action", "action"), ("Speech", "speech"), ("Reaction", "reaction"),
               ("Paper's answer", "paper"))
 COMPOSED_MARK = "[composed from structure] "  # prefix of a text the pipeline composed (not the LLM's words)
+COPIED_MARK = "[copied from the pipeline] "  # prefix of an LLM text that copies the pipeline's readings in its prompt
+#: Provenance -> mark of a text that is not the LLM's own words (drawn grey in the scenario panels).
+NOT_OWN_MARKS = {"composed": COMPOSED_MARK, "fallback": COMPOSED_MARK, "copied": COPIED_MARK}
 SENTENCE_END = (".", "!", "?", "\u2026", '"', "'", "\u201d", ")")
 MANIFEST = "manifest.json"
 MANIFEST_LOCK = ".manifest.lock"
@@ -114,7 +117,7 @@ def whole_words(text: str) -> str:
 
 
 def _marked(text: str, provenance: str) -> str:
-    return (COMPOSED_MARK if provenance in ("composed", "fallback") else "") + text
+    return NOT_OWN_MARKS.get(provenance, "") + text
 
 
 def reference_for(run: dict[str, Any], scenario: Any) -> Any:
@@ -183,7 +186,7 @@ def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34
             ax = axes[j][i]
             ax.set_xticks([])
             ax.set_yticks([])
-            grey = (key in ("thought", "speech") and prov[key] in ("composed", "fallback")) or key == "paper"
+            grey = (key in ("thought", "speech") and prov[key] in NOT_OWN_MARKS) or key == "paper"
             ax.text(0.03, 0.97, wrapped[(i, key)], va="top", ha="left", fontsize=8, transform=ax.transAxes,
                     family="DejaVu Sans", color="0.45" if grey else "black",
                     style="italic" if key == "paper" else "normal")

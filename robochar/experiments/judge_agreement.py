@@ -258,3 +258,31 @@ def report_markdown(result: dict[str, Any] | list[dict[str, Any]]) -> str:
     lines += ["### generic sympathy credited with meaning shown", "", head,
               "| share | " + " | ".join(_cell(r["generic_sympathy_shown"]) for r in results) + " |", ""]
     return "\n".join(lines)
+
+
+#: The agreement the outcome metrics rest on: the current rule judge scored once on the part it was not designed on
+#: (``python benchmarks/judge.py --part test2 --out data/judging/agreement/rule_v2_test2.json``; docs/judging.md).
+CURRENT_AGREEMENT = DATA_DIR / "judging" / "agreement" / "rule_v2_test2.json"
+
+
+def committed_agreement(path: Path = CURRENT_AGREEMENT, judge: str = "rule") -> dict[str, dict[str, Any]]:
+    """``{outcome: {"kappa": {"mean", "lo", "hi", "n"}, "measured": bool}}`` of ``judge`` in a saved benchmark result
+    (the form :func:`robochar.experiments.claims.claims_markdown` shows beside each claim).
+
+    Raises:
+        FileNotFoundError: No saved result at ``path``.
+        ValueError: The file holds no result of ``judge`` (names the judges it holds).
+    """
+    import json
+
+    saved = json.loads(Path(path).read_text(encoding="utf-8"))
+    results = saved.get("results") or []
+    mine = next((r for r in results if r.get("judge") == judge), None)
+    if mine is None:
+        raise ValueError(f"{path}: no result of judge {judge!r}; judges: {[r.get('judge') for r in results]}")
+    out = {}
+    for name, o in mine["outcomes"].items():
+        k = o["kappa"]
+        out[name] = {"kappa": {"mean": k["value"], "lo": k["low"], "hi": k["high"], "n": o["n"]},
+                     "measured": bool(o["measured"]), "part": saved.get("part")}
+    return out

@@ -22,13 +22,18 @@ from robochar.personality import TRAITS
 
 #: Every ablation the pipeline accepts: none, each switch, and their combinations.
 ABLATION_CHOICES = ["none"] + ["+".join(c) for n in range(1, len(ABLATIONS) + 1) for c in combinations(ABLATIONS, n)]
-_COLOURS = {"llm": "#1b7837", "composed": "#b35806", "fallback": "#b2182b"}
+_COLOURS = {"llm": "#1b7837", "copied": "#8c6d1f", "composed": "#b35806", "fallback": "#b2182b",
+            "first_offer": "#4d7f99", "repaired": "#b35806"}
+#: Badge labels of the texts' and the action's provenance values.
+_LABELS = {"llm": "LLM-written", "copied": "copied from the pipeline", "composed": "composed",
+           "fallback": "fallback", "first_offer": "ranker's first offer", "repaired": "repaired"}
 _LAYOUT = W.Layout(width="auto")
 
 
 def provenance_badge(value: str) -> str:
-    """A small coloured HTML tag: LLM-written, composed from structure, or fallback."""
-    label = {"llm": "LLM-written", "composed": "composed", "fallback": "fallback"}.get(value, value)
+    """A small coloured HTML tag: LLM-written, copied from the pipeline's readings, composed from structure,
+    fallback; for the action also the ranker's first offer or repaired."""
+    label = _LABELS.get(value, value)
     return (f'<span class="robochar-prov robochar-prov-{value}" style="font-size:0.8em;color:white;'
             f'background:{_COLOURS.get(value, "#555")};border-radius:3px;padding:0 4px">{label}</span>')
 
@@ -39,6 +44,9 @@ def turn_html(view: TurnView) -> str:
     for heading, text in view.lines():
         if heading in ("speech", "thought"):
             body = f"{html.escape(getattr(view, heading))} {provenance_badge(view.provenance[heading])}"
+        elif heading == "action":  # the plain text's "[provenance]" becomes a badge
+            body = f"{html.escape(text.replace(f' [{view.action_provenance}]', ''))} " \
+                   f"{provenance_badge(view.action_provenance)}"
         elif heading == "appraisal":
             body = (f"{html.escape(view.meaning())} {provenance_badge(view.provenance['intended_meaning'])} "
                     f"<small>{html.escape(view.appraisal_terms())}</small>")

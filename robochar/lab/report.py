@@ -9,11 +9,13 @@ from robochar.lab.session import LabSession
 
 
 def session_metrics(session: LabSession) -> dict:
-    """Per turn: perceived emotion and sarcasm, the robot's emotion, the action, provenance; memory counts; calls."""
+    """Per turn: perceived emotion and sarcasm, the robot's emotion, the action, the texts' and the action's
+    provenance; memory counts; calls."""
     turns = [{"turn": v.index, "time": v.time, "said": v.said,
               "perceived_emotion": v.perception.get("emotion"), "sarcasm": v.perception.get("sarcasm"),
               "robot_emotion": v.emotion.get("name"), "mood": v.mood.get("label"),
               "action": v.action["name"], "args": v.action["args"], "provenance": v.provenance,
+              "action_provenance": v.action_provenance,
               "retrieved": [m["id"] for m in v.memories], "arm_success": None if v.arm is None else v.arm["success"]}
              for v in session.views]
     calls = session.llm.calls

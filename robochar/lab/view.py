@@ -1,8 +1,10 @@
 """What the lab notebook shows of one turn, computed from the trace (no widgets here), and the PAD mood plot.
 
 :func:`provenance` says for the speech, the thought and the intended meaning whether the LLM wrote them
-(``"llm"``), the pipeline composed them from structure (``"composed"``) or they are a fallback (``"fallback"``). It
-reads the trace's ``provenance`` field when the pipeline records one, and otherwise infers it from the trace's notes.
+(``"llm"``), the LLM copied them from the pipeline's readings in its prompt (``"copied"``), the pipeline composed them
+from structure (``"composed"``) or they are a fallback (``"fallback"``). It reads the trace's ``provenance`` field
+when the pipeline records one, and otherwise infers it from the trace's notes. :func:`action_provenance` says where
+the action came from (``robochar.trace.ACTION_PROVENANCES``; ``"none"`` for a recording made before it was traced).
 """
 
 from __future__ import annotations
@@ -10,8 +12,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-#: Provenance values.
-PROVENANCES = ("llm", "composed", "fallback")
+#: Provenance values of the texts.
+PROVENANCES = ("llm", "copied", "composed", "fallback")
+#: Provenance values of the action (``robochar.trace.ACTION_PROVENANCES``).
+ACTION_PROVENANCES = ("llm", "first_offer", "repaired", "fallback", "none")
 TEXTS = ("speech", "thought", "intended_meaning")
 #: Note prefixes of the pipeline that mark a text as not written by the LLM (robochar.character).
 _COMPOSED_NOTES = {"speech": "speech composed from structure", "thought": "thought composed from structure",
@@ -47,6 +51,12 @@ def provenance(step: dict) -> dict[str, str]:
     return out
 
 
+def action_provenance(step: dict) -> str:
+    """Where a trace step's action came from: one of :data:`ACTION_PROVENANCES` (``"none"`` when not traced)."""
+    value = (step.get("provenance") or {}).get("action", "none")
+    return value if value in ACTION_PROVENANCES else "none"
+
+
 @dataclass
 class TurnView:
     """One turn as the lab shows it (plain data: strings, numbers, lists and dicts).
@@ -63,6 +73,7 @@ class TurnView:
         action: {"name", "args", "fallback_reason"}.
         thought, speech: The texts.
         provenance: See :func:`provenance`.
+        action_provenance: See :func:`action_provenance`.
         arm: {"success", "reason", "duration_s"} of the arm's execution (None without the arm).
         flags, notes: The trace's input flags and notes.
     """
@@ -79,6 +90,7 @@ class TurnView:
     thought: str
     speech: str
     provenance: dict
+    action_provenance: str = "none"
     arm: dict | None = None
     flags: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
@@ -103,7 +115,7 @@ class TurnView:
         out.append(("memories", mems))
         args = ", ".join(f"{k}={v}" for k, v in self.action["args"].items())
         arm = "" if self.arm is None else f" · arm {'ok' if self.arm['success'] else 'failed: ' + str(self.arm['reason'])}"
-        out.append(("action", f"{self.action['name']}({args}){arm}"))
+        out.append(("action", f"{self.action['name']}({args}) [{self.action_provenance}]{arm}"))
         out.append(("thought", f"{self.thought} [{self.provenance['thought']}]"))
         out.append(("speech", f"{self.speech} [{self.provenance['speech']}]"))
         return out
@@ -156,7 +168,8 @@ def turn_view(index: int, step: dict, arm: dict | None = None) -> TurnView:
                   for r in step.get("retrieved", [])],
         action={"name": action["name"], "args": dict(action.get("args", {})),
                 "fallback_reason": action.get("fallback_reason")},
-        thought=step.get("thought", ""), speech=step.get("speech", ""), provenance=provenance(step), arm=arm,
+        thought=step.get("thought", ""), speech=step.get("speech", ""), provenance=provenance(step),
+        action_provenance=action_provenance(step), arm=arm,
         flags=list(step.get("flags", [])), notes=list(step.get("notes", [])))
 
 
