@@ -196,8 +196,8 @@ def _key(rec: dict[str, Any]) -> str:
     return m["action"] + "".join(f":{v}" for _, v in sorted((m["action_args"] or {}).items()))
 
 
-def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None,
-                    stats: StatsConfig = StatsConfig()) -> list[dict[str, Any]]:
+def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None, stats: StatsConfig = StatsConfig(),
+                    agreement: dict[str, Any] | None = None) -> list[dict[str, Any]]:
     """Every claim x backend x variant: A and B with intervals and the verdict.
 
     Args:
@@ -205,6 +205,9 @@ def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None,
         embedder: Texts -> unit vectors (the speech claim and, for older recordings, the judge's margin); without
             it the speech claim is inconclusive (n = 0).
         stats: Bootstrap settings.
+        agreement: The rule judge's agreement with the hand labels per outcome
+            (:func:`robochar.experiments.judge_agreement.committed_agreement`); each row's ``judge_agreement`` says
+            the kappa its outcome rests on, or that the outcome is not measured by this judge.
     """
     recs = records(runs, embedder)
     out = []
@@ -223,7 +226,8 @@ def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None,
                 ca, cb = bootstrap_ci(a, stats), bootstrap_ci(b, stats)
                 row = {"claim": claim.id, "text": claim.text, "measure": claim.measure, "backend": backend,
                        "variant": variant, "a_label": claim.a_label, "b_label": claim.b_label,
-                       "a": ca, "b": cb, "verdict": verdict(ca, cb), "outcome": CLAIM_OUTCOME.get(claim.id)}
+                       "a": ca, "b": cb, "verdict": verdict(ca, cb), "outcome": CLAIM_OUTCOME.get(claim.id),
+                       "judge_agreement": _agreement_cell(CLAIM_OUTCOME.get(claim.id), agreement).replace("**", "")}
                 if claim.id == "personality_actions":
                     full = [r for r in mine if r["ablation"] == "none"]
                     row["llm_chosen_share"] = bootstrap_ci([float(r["m"].get("action_provenance") == "llm")

@@ -130,10 +130,11 @@ def claims_figure(rows: list[dict[str, Any]]) -> plt.Figure:
                 ax.text(c["hi"] + 0.01, i + off, f"n={c['n']}", va="center", fontsize=6)
             ticks.append(f"{VARIANT_LABELS[r['variant']]}: {r['verdict']}")
         ax.set_yticks(range(len(group)), ticks, fontsize=8)
-        ax.set_xlim(-1.1 if cid in ("curved", "sarcasm") else -0.05, 1.15)
+        ax.set_xlim(-1.1 if cid.split("_pooled")[0] in ("curved", "sarcasm") else -0.05, 1.15)
         ax.grid(axis="x", alpha=0.3)
+        judge = f"; judge {group[0]['judge_agreement']}" if group[0].get("judge_agreement") else ""
         ax.set_title(f"{group[0]['text']} [{backend}]\no A = {group[0]['a_label']}, \u25a0 B = {group[0]['b_label']}; "
-                     f"{group[0]['measure']}", fontsize=8)
+                     f"{group[0]['measure']}{judge}", fontsize=8)
     axes[-1, 0].set_xlabel("rate / distance: mean with 95 % bootstrap CI")
     fig.tight_layout()
     return fig

@@ -94,7 +94,17 @@ def summarise(frame: Any, by: tuple[str, ...] = ("label", "backend"), config: St
             if col in g:
                 rows.append({**base, "kind": "internal", "variant": "internal", "metric": metric,
                              **bootstrap_ci(_values(g[col]), config)})
+        for metric, col, value in PROVENANCE_SHARES:
+            if col in g:
+                rows.append({**base, "kind": "provenance", "variant": "provenance", "metric": metric,
+                             **bootstrap_ci([v == value for v in g[col].tolist()], config)})
     return pd.DataFrame(rows)
+
+
+#: Provenance shares of the summary: (metric, frame column, value counted).
+PROVENANCE_SHARES = (("action chosen by the LLM (not the first offer, a repair or a fallback)", "action_provenance",
+                      "llm"),
+                     ("speech written by the LLM (not composed, copied or a fallback)", "provenance.speech", "llm"))
 
 
 def _values(series: Any) -> list[Any]:
@@ -118,6 +128,13 @@ def summary_markdown(summary: Any, title: str = "Metrics") -> str:
                 r = g[g["variant"] == v]
                 cells.append(fmt(r.iloc[0].to_dict()) if len(r) else "n/a")
             lines.append("| " + " | ".join(str(k) for k in keys) + " | " + " | ".join(cells) + " |")
+        lines.append("")
+    prov = summary[summary["kind"] == "provenance"]
+    if len(prov):
+        lines += ["## Provenance (who produced what the person observed)", "",
+                  "| " + " | ".join(groups) + " | share | value |", "|" + "---|" * (len(groups) + 2)]
+        for _, r in prov.iterrows():
+            lines.append("| " + " | ".join(str(r[c]) for c in groups) + f" | {r['metric']} | {fmt(r.to_dict())} |")
         lines.append("")
     internal = summary[summary["kind"] == "internal"]
     if len(internal):
