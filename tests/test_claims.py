@@ -78,3 +78,34 @@ def test_one_seed_is_inconclusive_and_personality_actions_need_seeds():
              [fake_run("bella", "none", s, READ) for s in (0, 1)]
     row = next(r for r in evaluate_claims(differ) if r["claim"] == "personality_actions" and r["variant"] == "ran")
     assert row["verdict"] == "holds" and row["a"]["n"] == 2 and row["b"]["n"] == 2
+
+
+def test_a_claim_on_an_unmeasured_outcome_is_reported_without_numbers():
+    runs = [fake_run("caleb", "none", s, READ) for s in (0, 1, 2)]
+    runs += [fake_run("caleb", "no_emotion", s, CELEBRATE) for s in (0, 1, 2)]
+    agreement = {"meaning": {"kappa": {"mean": 0.59, "lo": 0.46, "hi": 0.71, "n": 160}, "measured": False},
+                 "facts": {"kappa": {"mean": 0.89, "lo": 0.82, "hi": 0.94, "n": 160}, "measured": True}}
+    rows = evaluate_claims(runs, agreement=agreement)
+    row = sarcasm_row(rows)
+    assert row["verdict"] == "not measured by this judge" and row["rule_verdict"] == "holds"
+    sid = next(r for r in rows if r["claim"] == "student_id" and r["variant"] == "ran")
+    assert sid["verdict"] != "not measured by this judge"  # facts reach the bar
+    md = claims_markdown(rows, agreement=agreement)
+    line = next(x for x in md.splitlines() if "That went so well" in x and "| Caleb |" in x)
+    assert "not measured by this judge" in line and "A 1.00" not in line
+
+
+def test_the_summary_withholds_unmeasured_metrics():
+    import pandas as pd
+
+    from robochar.experiments.stats import summarise, summary_markdown
+
+    frame = pd.DataFrame([{"label": "Caleb", "backend": "local", "ran.meaning_value": 1.0, "ran.facts_used": 0.5},
+                          {"label": "Caleb", "backend": "local", "ran.meaning_value": 0.0, "ran.facts_used": 1.0}])
+    agreement = {"meaning": {"kappa": {"mean": 0.59, "lo": 0.46, "hi": 0.71, "n": 160}, "measured": False},
+                 "facts": {"kappa": {"mean": 0.89, "lo": 0.82, "hi": 0.94, "n": 160}, "measured": True}}
+    md = summary_markdown(summarise(frame), agreement=agreement)
+    meaning = next(x for x in md.splitlines() if "| meaning_value |" in x)
+    facts = next(x for x in md.splitlines() if "| facts_used |" in x)
+    assert "not measured by this judge" in meaning and "0.50 [" not in meaning
+    assert "0.75" in facts

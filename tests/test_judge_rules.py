@@ -121,3 +121,18 @@ def test_lexicon_errors_name_the_field(tmp_path):
     bad.write_text("version: 1\ngood_news_reaction: []\n", encoding="utf-8")
     with pytest.raises(ValueError, match="good_news_reaction"):
         jt.load_lexicon(bad)
+
+
+def test_the_committed_agreement_is_what_the_current_judge_computes(embedder):
+    """data/judging/agreement/rule_v2_test2.json (read by the claims table and metrics_summary.md) is the current
+    rule judge on the held-out part: a change to the judge fails here until the file is made again
+    (python benchmarks/judge.py --part test2 --out data/judging/agreement/rule_v2_test2.json)."""
+    from robochar.experiments.judge_agreement import (CURRENT_AGREEMENT, FunctionJudge, committed_agreement,
+                                                      evaluate, load_answers)
+
+    saved = committed_agreement(CURRENT_AGREEMENT)
+    fresh = evaluate(FunctionJudge(judge_answer, embedder=embedder), load_answers(("test2",)))
+    for outcome, a in saved.items():
+        got = fresh["outcomes"][outcome]
+        assert got["measured"] == a["measured"] and got["kappa"]["value"] == pytest.approx(a["kappa"]["mean"]), outcome
+    assert not saved["meaning"]["measured"]  # today's verdict: meaning is not measured by the rule judge

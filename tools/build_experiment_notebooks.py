@@ -164,7 +164,8 @@ def figures() -> None:
            "(the robot's perceived emotion, its appraisal's meaning, its retrieved memories) are a separate figure "
            "and never feed an outcome.",
            FIG_FRAME + "\n\n"
-           "fig = FM.outcome_figure(frame)\n"
+           "from robochar.experiments.judge_agreement import committed_agreement\n"
+           "fig = FM.outcome_figure(frame, agreement=committed_agreement())  # unmeasured outcomes say so\n"
            "files = F.save(fig, out, \"fig_ablation\")\n"
            "F.record_figure(out, \"fig_ablation\", runs, \"notebooks/13_fig_ablation.ipynb\",\n"
            "                \"Outcome metrics (observable: speech, action and its arguments) per robot, as it ran, \"\n"
@@ -207,8 +208,8 @@ def figures() -> None:
            "                \"The paper's claims: A and B with 95 % bootstrap CIs and the verdict by the fixed rule \"\n"
            "                \"(table: claims.md; every metric: metrics_summary.md).\", files)\n"
            "plt.show()\n"
-           "(out / \"metrics_summary.md\").write_text(summary_markdown(summarise(frame), f\"Metrics of {len(runs)} runs\"),\n"
-           "                                      encoding=\"utf-8\")\n"
+           "(out / \"metrics_summary.md\").write_text(summary_markdown(summarise(frame), f\"Metrics of {len(runs)} runs\",\n"
+           "                                                     agreement), encoding=\"utf-8\")\n"
            "display(Markdown((out / \"claims.md\").read_text(encoding=\"utf-8\")))\n"
            "calibration = {sid: c for r in runs for sid, c in run_metrics(r, embedder)[\"summary\"][\"calibration\"].items()}\n"
            "print(\"embedding-margin threshold per scenario (null baseline):\", calibration)")

@@ -44,6 +44,8 @@ from robochar.experiments.metrics import run_metrics
 from robochar.experiments.stats import VARIANT_LABELS, VARIANTS, StatsConfig, bootstrap_ci, fmt
 
 MIN_N = 2  # fewer values on either side: inconclusive
+#: The verdict of a claim whose judge outcome does not reach the agreement bar on held-out hand labels.
+NOT_MEASURED = "not measured by this judge"
 
 
 @dataclass(frozen=True)
@@ -228,6 +230,9 @@ def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None, stats: Sta
                        "variant": variant, "a_label": claim.a_label, "b_label": claim.b_label,
                        "a": ca, "b": cb, "verdict": verdict(ca, cb), "outcome": CLAIM_OUTCOME.get(claim.id),
                        "judge_agreement": _agreement_cell(CLAIM_OUTCOME.get(claim.id), agreement).replace("**", "")}
+                a_outcome = CLAIM_OUTCOME.get(claim.id)
+                if agreement and a_outcome in agreement and not agreement[a_outcome]["measured"]:
+                    row["rule_verdict"], row["verdict"] = row["verdict"], NOT_MEASURED
                 if claim.id == "personality_actions":
                     full = [r for r in mine if r["ablation"] == "none"]
                     row["llm_chosen_share"] = bootstrap_ci([float(r["m"].get("action_provenance") == "llm")
@@ -267,7 +272,7 @@ def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "", agreement: 
         cells = []
         for v in VARIANTS:
             g = next((r for r in group if r["variant"] == v), None)
-            cells.append("n/a" if g is None else
+            cells.append("n/a" if g is None else f"**{NOT_MEASURED}**" if g["verdict"] == NOT_MEASURED else
                          f"**{g['verdict']}**<br>A {fmt(g['a'])}<br>B {fmt(g['b'])}")
         if first["claim"] == "personality_actions" and "llm_chosen_share" in first:
             cells = [c + (f"<br>LLM-chosen actions {fmt(first['llm_chosen_share'])}" if i == 0 else "")

@@ -11,11 +11,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from robochar.experiments.stats import VARIANT_LABELS, VARIANTS, StatsConfig, bootstrap_ci
+from robochar.experiments.stats import VARIANT_LABELS, VARIANTS, StatsConfig, bootstrap_ci, not_measured
 
 OUTCOME_PANELS = (("meaning_shown", "intended meaning shown"), ("misread", "misreading (counts against)"),
                   ("emotion_acknowledged", "emotion acknowledged"),
-                  ("facts_used", "needed facts used"), ("action_fit", "action fit"))
+                  ("facts_used", "needed facts used"), ("fits", "fits the situation"), ("action_fit", "action fit"))
 INTERNAL_PANELS = (("emotion_read", "perceived emotion = gold"), ("meaning_read", "appraisal's meaning = gold"),
                    ("facts_retrieved", "needed facts retrieved"))
 VARIANT_STYLE = {"ran": {"color": "tab:blue"}, "llm_written": {"color": "tab:orange"},
@@ -39,11 +39,20 @@ def _bars(ax: plt.Axes, labels: list[str], series: list[tuple[str, list[dict[str
     ax.grid(axis="y", alpha=0.3)
 
 
-def outcome_figure(frame: pd.DataFrame, stats: StatsConfig = StatsConfig()) -> plt.Figure:
-    """Observable outcomes per robot (all scenarios x seeds): as it ran, the LLM-written share, structure only."""
+def outcome_figure(frame: pd.DataFrame, stats: StatsConfig = StatsConfig(),
+                   agreement: dict[str, Any] | None = None) -> plt.Figure:
+    """Observable outcomes per robot (all scenarios x seeds): as it ran, the LLM-written share, structure only. With
+    ``agreement``, a panel whose outcome the judge does not measure says so instead of drawing bars."""
     labels = list(dict.fromkeys(frame["label"]))
-    fig, axes = plt.subplots(1, len(OUTCOME_PANELS), figsize=(4.2 * len(OUTCOME_PANELS), 4.2), sharey=True)
+    fig, axes = plt.subplots(1, len(OUTCOME_PANELS), figsize=(3.6 * len(OUTCOME_PANELS), 4.2), sharey=True)
     for ax, (metric, title) in zip(axes, OUTCOME_PANELS):
+        why = not_measured(metric, agreement)
+        if why:
+            ax.text(0.5, 0.5, why.replace(" (", "\n("), ha="center", va="center", fontsize=8, wrap=True,
+                    transform=ax.transAxes)
+            ax.set_xticks([])
+            ax.set_title(title, fontsize=10)
+            continue
         series = []
         for v in VARIANTS:
             cis = [bootstrap_ci([x for x in frame.loc[frame["label"] == lab, f"{v}.{metric}"].tolist()
@@ -108,7 +117,8 @@ def affect_figure(frame: pd.DataFrame, stats: StatsConfig = StatsConfig()) -> pl
     return fig
 
 
-VERDICT_COLOURS = {"holds": "tab:green", "fails": "tab:red", "inconclusive": "0.5"}
+VERDICT_COLOURS = {"holds": "tab:green", "fails": "tab:red", "inconclusive": "0.5",
+                   "not measured by this judge": "0.8"}
 
 
 def claims_figure(rows: list[dict[str, Any]]) -> plt.Figure:
@@ -122,7 +132,7 @@ def claims_figure(rows: list[dict[str, Any]]) -> plt.Figure:
         for i, r in enumerate(group):
             for off, side, marker in ((-0.15, "a", "o"), (0.15, "b", "s")):
                 c = r[side]
-                if c["mean"] is None:
+                if c["mean"] is None or r["verdict"] == "not measured by this judge":
                     continue
                 ax.errorbar(c["mean"], i + off, xerr=[[c["mean"] - c["lo"]], [c["hi"] - c["mean"]]], fmt=marker,
                             color=VERDICT_COLOURS[r["verdict"]], capsize=3,

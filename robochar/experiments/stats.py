@@ -63,6 +63,26 @@ OUTCOME_METRICS = ("meaning_shown", "misread", "meaning_value", "emotion_acknowl
                    "action_done", "fits", "asks_to_explain", "affect_free", "score")
 INTERNAL_METRICS = ("emotion_read", "meaning_read", "facts_retrieved")
 VARIANTS = ("ran", "llm_written", "structure_only")
+#: The rubric outcome (docs/judging.md) each outcome metric rests on; a metric whose outcome the judge does not measure
+#: (kappa below the bar on held-out hand labels) is reported as "not measured by this judge", not as a number.
+#: ``action_fit``/``action_done`` read the action against the scenario's helpful actions only; ``asks_to_explain``
+#: and ``affect_free`` are lexicon rules with no labelled outcome.
+METRIC_OUTCOME = {"meaning_shown": "meaning", "misread": "meaning", "meaning_value": "meaning",
+                  "emotion_acknowledged": "emotion", "facts_used": "facts", "fits": "fits", "score": "meaning"}
+
+
+def not_measured(metric: str, agreement: dict[str, Any] | None) -> str | None:
+    """Why ``metric`` is not reported as a number (its outcome's kappa is below the bar), or None.
+
+    Args:
+        metric: An outcome metric (:data:`OUTCOME_METRICS`).
+        agreement: ``{outcome: {"kappa": ci, "measured": bool}}``
+            (:func:`robochar.experiments.judge_agreement.committed_agreement`); None: nothing is withheld.
+    """
+    outcome = METRIC_OUTCOME.get(metric)
+    if not agreement or outcome is None or outcome not in agreement or agreement[outcome]["measured"]:
+        return None
+    return f"not measured by this judge (kappa {fmt(agreement[outcome]['kappa'])} on held-out hand labels)"
 VARIANT_LABELS = {"ran": "as it ran", "llm_written": "LLM-written share", "structure_only": "structure only"}
 
 
@@ -111,8 +131,10 @@ def _values(series: Any) -> list[Any]:
     return [None if (v is None or (isinstance(v, float) and np.isnan(v))) else v for v in series.tolist()]
 
 
-def summary_markdown(summary: Any, title: str = "Metrics") -> str:
-    """The summary as Markdown tables: outcomes (each variant a column) then internal diagnostics (labelled)."""
+def summary_markdown(summary: Any, title: str = "Metrics", agreement: dict[str, Any] | None = None) -> str:
+    """The summary as Markdown tables: outcomes (each variant a column), provenance shares, then internal
+    diagnostics (labelled). With ``agreement``, a metric whose outcome the judge does not measure shows why instead
+    of a number (:func:`not_measured`)."""
     lines = [f"# {title}", "", "Mean [95 % bootstrap interval] (n = seeds x scenarios). Outcome metrics read only "
              "what the person observes (speech, action and its arguments, the arm's success); internal diagnostics "
              "are the robot's own readings, which the person never sees.", ""]
@@ -124,9 +146,10 @@ def summary_markdown(summary: Any, title: str = "Metrics") -> str:
                   "|" + "---|" * (len(groups) + 1 + len(VARIANTS))]
         for keys, g in out.groupby(groups + ["metric"], sort=False):
             cells = []
+            why = not_measured(keys[-1], agreement)
             for v in VARIANTS:
                 r = g[g["variant"] == v]
-                cells.append(fmt(r.iloc[0].to_dict()) if len(r) else "n/a")
+                cells.append(why if why else fmt(r.iloc[0].to_dict()) if len(r) else "n/a")
             lines.append("| " + " | ".join(str(k) for k in keys) + " | " + " | ".join(cells) + " |")
         lines.append("")
     prov = summary[summary["kind"] == "provenance"]
