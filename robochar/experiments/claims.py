@@ -86,8 +86,13 @@ CLAIMS = (
 
 #: The judge outcome each claim rests on (its agreement with the hand labels is reported beside the verdict).
 CLAIM_OUTCOME = {"curved": "meaning", "sarcasm": "meaning", "student_id": "facts", "clarify_no_memory": None,
-                 "neutral_no_emotion": "emotion", "curved_pooled": "meaning", "sarcasm_pooled": "meaning",
+                 "neutral_no_emotion": None, "curved_pooled": "meaning", "sarcasm_pooled": "meaning",
                  "student_id_pooled": "facts", "personality_actions": None, "personality_speech": None}
+#: What a claim without a labelled judge outcome reads.
+CLAIM_READS = {"clarify_no_memory": "lexicon rule (requests to explain); no labelled outcome",
+               "neutral_no_emotion": "lexicon rule (feeling and reaction words); no labelled outcome",
+               "personality_actions": "the actions' names and arguments (no judge)",
+               "personality_speech": "speech embeddings (no judge)"}
 
 
 def verdict(a: dict[str, Any], b: dict[str, Any], min_n: int = MIN_N) -> str:
@@ -229,7 +234,7 @@ def evaluate_claims(runs: list[dict[str, Any]], embedder: Any = None, stats: Sta
                 row = {"claim": claim.id, "text": claim.text, "measure": claim.measure, "backend": backend,
                        "variant": variant, "a_label": claim.a_label, "b_label": claim.b_label,
                        "a": ca, "b": cb, "verdict": verdict(ca, cb), "outcome": CLAIM_OUTCOME.get(claim.id),
-                       "judge_agreement": _agreement_cell(CLAIM_OUTCOME.get(claim.id), agreement).replace("**", "")}
+                       "judge_agreement": _agreement_cell(claim.id, agreement).replace("**", "")}
                 a_outcome = CLAIM_OUTCOME.get(claim.id)
                 if agreement and a_outcome in agreement and not agreement[a_outcome]["measured"]:
                     row["rule_verdict"], row["verdict"] = row["verdict"], NOT_MEASURED
@@ -257,9 +262,13 @@ def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "", agreement: 
     """
     lines = ["# The paper's claims, measured", "", RULE_TEXT, "",
              "Variants: *as it ran* (the robot's speech and action), *LLM-written share* (speech composed from "
-             "structure or a fallback earns nothing), *structure only* (the reference robot: the same action, every "
-             "LLM text discarded; n/a for recordings made before it was traced). Values: mean [95 % interval] "
-             "(n).", ""]
+             "structure, copied from the pipeline's own readings or a fallback earns nothing, and an action counts "
+             "only when the LLM chose it, not the ranker's first offer), *structure only* (the reference robot: the "
+             "same action, every LLM text discarded). Values: mean [95 % interval] (n).", "",
+             "Ablations as in the paper: Caleb against Caleb without memory or without emotion (same personality, "
+             "same seeds); the three personalities pooled are a secondary row. *Judge agreement*: Cohen's kappa of "
+             "the judge outcome a claim rests on, against hand labels it was not designed on (docs/judging.md); "
+             "below 0.7 the claim is **not measured by this judge**.", ""]
     if runs_note:
         lines += [runs_note, ""]
     lines += ["| claim | measure | judge agreement | backend | A | B | "
@@ -277,16 +286,17 @@ def claims_markdown(rows: list[dict[str, Any]], runs_note: str = "", agreement: 
         if first["claim"] == "personality_actions" and "llm_chosen_share" in first:
             cells = [c + (f"<br>LLM-chosen actions {fmt(first['llm_chosen_share'])}" if i == 0 else "")
                      for i, c in enumerate(cells)]
-        lines.append(f"| {first['text']} | {first['measure']} | {_agreement_cell(first.get('outcome'), agreement)} | "
+        lines.append(f"| {first['text']} | {first['measure']} | {_agreement_cell(first['claim'], agreement)} | "
                      f"{backend} | {first['a_label']} | {first['b_label']} | " + " | ".join(cells) + " |")
     lines.append("")
     return "\n".join(lines)
 
 
-def _agreement_cell(outcome: str | None, agreement: dict[str, Any] | None) -> str:
-    """The kappa of the judge outcome a claim rests on, or why there is none."""
+def _agreement_cell(claim_id: str, agreement: dict[str, Any] | None) -> str:
+    """The kappa of the judge outcome a claim rests on, or what the claim reads instead."""
+    outcome = CLAIM_OUTCOME.get(claim_id)
     if outcome is None:
-        return "not a labelled outcome (lexicon rule)"
+        return CLAIM_READS.get(claim_id, "no labelled outcome")
     if not agreement or outcome not in agreement:
         return "not scored"
     a = agreement[outcome]

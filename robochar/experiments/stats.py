@@ -140,6 +140,14 @@ def summary_markdown(summary: Any, title: str = "Metrics", agreement: dict[str, 
              "are the robot's own readings, which the person never sees.", ""]
     groups = [c for c in summary.columns if c not in ("kind", "variant", "metric", "mean", "lo", "hi", "n")]
     out = summary[summary["kind"] == "outcome"]
+    withheld = {}
+    for metric in dict.fromkeys(out["metric"]) if len(out) else ():
+        why = not_measured(metric, agreement)
+        if why:
+            withheld.setdefault(why, []).append(metric)
+    for why, metrics in withheld.items():
+        lines += [f"**{', '.join(metrics)}: {why}** (docs/judging.md); the rule's numbers are in each run's "
+                  "`metrics.json`, not reported here.", ""]
     if len(out):
         lines += ["## Outcome (observable)", "", "| " + " | ".join(groups) + " | metric | "
                   + " | ".join(VARIANT_LABELS[v] for v in VARIANTS) + " |",
@@ -149,7 +157,7 @@ def summary_markdown(summary: Any, title: str = "Metrics", agreement: dict[str, 
             why = not_measured(keys[-1], agreement)
             for v in VARIANTS:
                 r = g[g["variant"] == v]
-                cells.append(why if why else fmt(r.iloc[0].to_dict()) if len(r) else "n/a")
+                cells.append("not measured by this judge" if why else fmt(r.iloc[0].to_dict()) if len(r) else "n/a")
             lines.append("| " + " | ".join(str(k) for k in keys) + " | " + " | ".join(cells) + " |")
         lines.append("")
     prov = summary[summary["kind"] == "provenance"]
