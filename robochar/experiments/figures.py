@@ -201,7 +201,8 @@ def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34
     seeds = max(len(m) for m in groups.values())
     shown = f"Each robot's first seed of {seeds} is shown." if seeds > 1 else "One seed per robot."
     fig.suptitle(f"{first['title']}\n{person}: [{first['percept']['cues']}] \u201c{first['percept']['utterance']}\u201d"
-                 f"\nGrey {COMPOSED_MARK.strip()}: text the pipeline wrote, not the LLM. Bottom row: the paper's answer. "
+                 f"\nGrey {COMPOSED_MARK.strip()}: text the pipeline wrote, not the LLM; {COPIED_MARK.strip()}: the LLM's text "
+                 f"copying the pipeline's own readings. Bottom row: the paper's answer. "
                  f"{shown}",
                  fontsize=10)
     fig.tight_layout()
