@@ -131,6 +131,16 @@ def _values(series: Any) -> list[Any]:
     return [None if (v is None or (isinstance(v, float) and np.isnan(v))) else v for v in series.tolist()]
 
 
+def _value_table(rows: Any, groups: list[str], what: str, title: str) -> list[str]:
+    """A section of one value per row (group columns, the metric, mean [interval] (n)); nothing when empty."""
+    if not len(rows):
+        return []
+    lines = [f"## {title}", "", "| " + " | ".join(groups) + f" | {what} | value |", "|" + "---|" * (len(groups) + 2)]
+    for _, r in rows.iterrows():
+        lines.append("| " + " | ".join(str(r[c]) for c in groups) + f" | {r['metric']} | {fmt(r.to_dict())} |")
+    return lines + [""]
+
+
 def summary_markdown(summary: Any, title: str = "Metrics", agreement: dict[str, Any] | None = None) -> str:
     """The summary as Markdown tables: outcomes (each variant a column), provenance shares, then internal
     diagnostics (labelled). With ``agreement``, a metric whose outcome the judge does not measure shows why instead
@@ -160,18 +170,8 @@ def summary_markdown(summary: Any, title: str = "Metrics", agreement: dict[str, 
                 cells.append("not measured by this judge" if why else fmt(r.iloc[0].to_dict()) if len(r) else "n/a")
             lines.append("| " + " | ".join(str(k) for k in keys) + " | " + " | ".join(cells) + " |")
         lines.append("")
-    prov = summary[summary["kind"] == "provenance"]
-    if len(prov):
-        lines += ["## Provenance (who produced what the person observed)", "",
-                  "| " + " | ".join(groups) + " | share | value |", "|" + "---|" * (len(groups) + 2)]
-        for _, r in prov.iterrows():
-            lines.append("| " + " | ".join(str(r[c]) for c in groups) + f" | {r['metric']} | {fmt(r.to_dict())} |")
-        lines.append("")
-    internal = summary[summary["kind"] == "internal"]
-    if len(internal):
-        lines += ["## INTERNAL diagnostics (not observed by the person; never feed an outcome)", "",
-                  "| " + " | ".join(groups) + " | metric | value |", "|" + "---|" * (len(groups) + 2)]
-        for _, r in internal.iterrows():
-            lines.append("| " + " | ".join(str(r[c]) for c in groups) + f" | {r['metric']} | {fmt(r.to_dict())} |")
-        lines.append("")
+    lines += _value_table(summary[summary["kind"] == "provenance"], groups, "share",
+                          "Provenance (who produced what the person observed)")
+    lines += _value_table(summary[summary["kind"] == "internal"], groups, "metric",
+                          "INTERNAL diagnostics (not observed by the person; never feed an outcome)")
     return "\n".join(lines)
