@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -150,3 +151,33 @@ def test_figures_command_refuses_a_negative_worker_count(tmp_path, capsys):
 
     assert main(["figures", "--runs-dir", str(tmp_path), "--workers", "-1"]) == 2
     assert "--workers must be an integer >= 0" in capsys.readouterr().err
+
+
+def test_record_to_refuses_a_dirty_tree(monkeypatch, capsys, tmp_path):
+    import robochar.experiments.__main__ as cli
+
+    monkeypatch.setattr(cli, "git_info", lambda: {"sha": "f" * 40, "dirty": True})
+    monkeypatch.setattr(cli, "run_sweep", lambda cfg: pytest.fail("the sweep must not start"))
+    assert cli.main(["--record-to", str(tmp_path / "rec"), "--no-figures", "--runs-dir", str(tmp_path)]) == 2
+    assert "--record-to needs a clean commit" in capsys.readouterr().err
+    assert not (tmp_path / "rec").exists()
+
+
+def test_record_runs_refuses_runs_made_from_a_dirty_tree(recorded, tmp_path):
+    import shutil
+
+    shutil.copytree(recorded, tmp_path / "runs")  # the module's fixture stays as it is
+    cfg = SweepConfig(robots=["adam"], backends=["scripted"], seeds=[0], scenarios=["I"],
+                      runs_dir=str(tmp_path / "runs"), figures=False, progress=False)
+    runs = [rc for rc in grid(cfg) if Path(rc.run_dir).is_dir()]
+    assert runs, "the fixture's run folder"
+    config = Path(runs[0].run_dir) / "config.json"
+    data = json.loads(config.read_text())
+    data["git"] = {"sha": "f" * 40, "dirty": True}
+    config.write_text(json.dumps(data))
+    with pytest.raises(ValueError, match="dirty work tree: exam_week-adam-none-scripted-s0"):
+        record_runs(runs, tmp_path / "rec", require_clean=True)
+    assert not (tmp_path / "rec").exists()  # nothing copied
+    data["git"]["dirty"] = False
+    config.write_text(json.dumps(data))
+    assert [p.name for p in record_runs(runs, tmp_path / "rec", require_clean=True)] == [Path(runs[0].run_dir).name]

@@ -17,7 +17,7 @@ import sys
 
 from pathlib import Path
 
-from robochar.experiments.runfolder import is_finished
+from robochar.experiments.runfolder import git_info, is_finished
 from robochar.experiments.sweep import (DEFAULT_SEEDS, SweepConfig, grid, plan, record_runs, resolve_parallelism,
                                         run_sweep)
 
@@ -74,10 +74,19 @@ def main(argv: list[str] | None = None) -> int:
         for rc in grid(cfg):
             print(("skip " if rc in skip else "run  ") + rc.run_dir)
         return 0
+    if args.record_to and git_info().get("dirty") is not False:
+        print("python -m robochar.experiments: --record-to needs a clean commit (the work tree has uncommitted "
+              "changes, or is not a git checkout): commit first, so every recorded run names the code it ran",
+              file=sys.stderr)
+        return 2
     result = run_sweep(cfg)
     if args.record_to:
         finished = [rc for rc in grid(cfg) if is_finished(Path(rc.run_dir))]
-        result["recorded"] = [str(p) for p in record_runs(finished, args.record_to)]
+        try:
+            result["recorded"] = [str(p) for p in record_runs(finished, args.record_to, require_clean=True)]
+        except ValueError as err:
+            print(f"python -m robochar.experiments: {err}", file=sys.stderr)
+            return 2
     print(json.dumps(result, indent=2))
     return 1 if result["failed"] else 0
 

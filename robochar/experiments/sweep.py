@@ -254,12 +254,25 @@ def plan(cfg: SweepConfig) -> tuple[list[RunConfig], list[RunConfig]]:
 RECORDED_FILES = (rf.DONE_MARKER, rf.CALLS_FILE, rf.TRACE_FILE, rf.CONFIG_FILE, rf.METRICS_FILE, rf.REFLECTIONS_FILE, "seed", "git_sha")
 
 
-def record_runs(runs: list[RunConfig], dest: str | Path) -> list[Path]:
+def record_runs(runs: list[RunConfig], dest: str | Path, require_clean: bool = False) -> list[Path]:
     """Copy finished runs' call logs (and their trace, config, metrics) to ``dest/<run id>/`` for later replay.
+
+    Args:
+        runs: The runs to record.
+        dest: The recording folder (e.g. ``data/recorded``).
+        require_clean: Record only runs made from a clean commit (their ``config.json`` says ``git.dirty`` false);
+            checked for every run before anything is copied.
 
     Raises:
         FileNotFoundError: a run is not finished (nothing is copied for it).
+        ValueError: ``require_clean`` and a run was made from a dirty work tree (names it; nothing is copied).
     """
+    if require_clean:
+        dirty = [Path(rc.run_dir).name for rc in runs if rf.is_finished(Path(rc.run_dir))
+                 and ((rf.load_run(Path(rc.run_dir))["config"].get("git") or {}).get("dirty") is not False)]
+        if dirty:
+            raise ValueError(f"--record-to records only runs made from a clean commit; made from a dirty work tree: "
+                             f"{', '.join(dirty)} (commit, then run them again with --force)")
     out = []
     for rc in runs:
         src = Path(rc.run_dir)
