@@ -19,7 +19,7 @@ valence), then ``store.reflect(day, llm, now)`` runs and the facts it returns (n
 - precision = correct reflected facts / reflected facts; recall = expected facts of the day stated by some reflected
   fact of that day / expected facts. 95% intervals by bootstrap over days (``--seed``).
 
-Backends: ``structure`` (no LLM: every candidate kept, nobody's relation guessed, every undecided pair compatible;
+Backends: ``structure`` (no LLM: every candidate kept as worded, no insight, every undecided pair compatible;
 what the deterministic extraction alone carries), ``scripted`` (the same answers through ``StructuredLLM`` and the
 scripted chat model), or any ``make_chat_model`` spec (``local`` = embedded SmolLM2-135M).
 """
@@ -42,7 +42,7 @@ from robochar import DATA_DIR
 from robochar.clock import SimTime
 from robochar.memory import MemoryStore
 from robochar.memory.lexical import stem
-from robochar.memory.reflection import ContradictionJudgements, ReflectionSelection
+from robochar.memory.reflection import ContradictionJudgements, ReflectionReview
 
 DAYS = DATA_DIR / "memories" / "reflection_eval" / "nora_days.yaml"
 GROUPS = {"likes": "pref+", "comforted_by": "pref+", "dislikes": "pref-", "routine": "routine",
@@ -51,7 +51,7 @@ GROUPS = {"likes": "pref+", "comforted_by": "pref+", "dislikes": "pref-", "routi
 
 
 class StructureOnly:
-    """A reflection "LLM" that decides nothing: keeps every candidate, no insight, nobody's relation, pairs compatible.
+    """A reflection "LLM" that decides nothing: drops nothing, rewords nothing, no insight, pairs compatible.
 
     Anything with ``call(stage, schema, messages)`` can reflect; this one shows what the deterministic extraction
     carries alone. ``calls`` counts the calls as :class:`robochar.llm.StructuredLLM` does.
@@ -62,11 +62,11 @@ class StructureOnly:
 
     def call(self, stage: str, schema: Any, messages: list) -> Any:
         self.calls.append(stage)
-        if schema is ReflectionSelection:
-            return ReflectionSelection()
+        if schema is ReflectionReview:
+            return ReflectionReview()
         if schema is ContradictionJudgements:
             return ContradictionJudgements()
-        return schema.model_validate({f.alias: "other" for f in schema.model_fields.values()})
+        raise ValueError(f"unexpected reflection schema {schema.__name__} for stage {stage!r}")
 
 
 def make_llm(backend: str):
@@ -91,12 +91,12 @@ class _ScriptedNeutral:
 
     def call(self, stage: str, schema: Any, messages: list) -> Any:
         self.calls.append(stage)
-        if schema is ReflectionSelection:
-            reply = json.dumps({"drop": [], "insight": "", "insight_evidence": []})
+        if schema is ReflectionReview:
+            reply = json.dumps({"drop": [], "reword": [], "insight": "", "insight_evidence": []})
         elif schema is ContradictionJudgements:
             reply = json.dumps({"pairs": []})
         else:
-            reply = json.dumps({f.alias: "other" for f in schema.model_fields.values()})
+            raise ValueError(f"unexpected reflection schema {schema.__name__} for stage {stage!r}")
         return self._make(reply).call(stage=stage, schema=schema, messages=messages)
 
 
@@ -153,13 +153,15 @@ def evaluate(days_path: Path, backend: str, root: Path, limit: int = 0) -> dict:
         ids = store.reflect(int(day["day"]), llm, now=SimTime(int(day["day"]), 23.0))
         secs = time.perf_counter() - t0
         facts = [{"id": r["id"], "text": r["text"], "relation": r["metadata"]["relation"],
-                  "evidence": r["metadata"]["evidence"]} for r in store.get(ids)]
+                  "evidence": r["metadata"]["evidence"]} for r in (store.get(ids) if ids else [])]
         seen_expected += day["facts"]
         correct = [f for f in facts if any(matches(f, e) for e in seen_expected)]
         found = [e for e in day["facts"] if any(matches(f, e) for f in facts)]
+        rep = store.last_reflection  # what the review call dropped (checked) and which drops were ignored
         rows.append({"day": day["day"], "n_facts": len(facts), "n_correct": len(correct),
                      "n_expected": len(day["facts"]), "n_found": len(found), "seconds": secs,
-                     "facts": facts, "missed": [e["text"] for e in day["facts"] if e not in found]})
+                     "facts": facts, "missed": [e["text"] for e in day["facts"] if e not in found],
+                     "dropped": rep.dropped, "ignored": rep.ignored, "reworded": rep.reworded})
     return {"backend": backend, "rows": rows, "n_days": len(days)}
 
 
@@ -207,6 +209,12 @@ def main(argv: list[str] | None = None) -> list[dict]:
                     print(f"  day {row['day']}: " + " | ".join(f["text"] for f in row["facts"]))
                     for miss in row["missed"]:
                         print(f"    missed: {miss}")
+                    for d in row["dropped"]:
+                        print(f"    dropped ({d['reason']} {d['ref']}): {d['text']}")
+                    for d in row["ignored"]:
+                        print(f"    drop ignored ({d['reason']} {d['ref']}: {d['why']}): {d.get('text', '')}")
+                    for d in row["reworded"]:
+                        print(f"    reworded: {d['from']} -> {d['text']}")
     finally:
         shutil.rmtree(root, ignore_errors=True)
     if args.out:

@@ -1,5 +1,6 @@
 """Reflection (scripted LLM): facts with evidence, invented ids dropped, merge, supersede, the LLM call budget;
-describe and forget; the seed file. One test runs the real embedded model (marked ``embedded``)."""
+describe and forget; the seed file. One test runs the real embedded model (marked ``embedded``). The review step
+(drops with checked reasons, rewording, the typed error) is in ``test_memory_reflection_review.py``."""
 
 from __future__ import annotations
 
@@ -17,7 +18,7 @@ from robochar.memory import MemoryStore
 from robochar.memory.reflection import MAX_CALLS
 
 SEED = DATA_DIR / "memories" / "exam_week_seed.yaml"
-KEEP_ALL = json.dumps({"drop": [], "insight": "", "insight_evidence": []})
+KEEP_ALL = json.dumps({"drop": [], "reword": [], "insight": "", "insight_evidence": []})
 
 
 def scripted(*replies: str) -> StructuredLLM:
@@ -46,14 +47,14 @@ def texts(store: MemoryStore, ids: list[str]) -> list[str]:
 
 def test_reflect_turns_the_day_into_facts_with_evidence(store):
     eid = day1_dinner(store)
-    llm = scripted(KEEP_ALL, json.dumps({"Mike": "teacher"}))
+    llm = scripted(KEEP_ALL)
     ids = store.reflect(1, llm, now=SimTime(1, 23.0))
     facts = texts(store, ids)
     assert "Mike teaches Ella's fluids course." in facts
     assert "Jasmine tea comforts Ella when Ella feels stressed." in facts
     assert "Ella has a fluids final and feels stressed about it." in facts
     for rec in store.get(ids):
-        assert rec["kind"] == "semantic" and rec["metadata"]["evidence"] == [eid]
+        assert rec["kind"] == "semantic" and rec["metadata"]["evidence"] == [eid] == rec["metadata"]["sources"]
         assert rec["metadata"]["valid_from"] == SimTime(1, 23.0).hours
     assert len(llm.calls) <= MAX_CALLS
     # the facts are retrieved alongside episodes, for the question the robot faces four days later
@@ -61,36 +62,17 @@ def test_reflect_turns_the_day_into_facts_with_evidence(store):
     assert any(h.text == "Mike teaches Ella's fluids course." for h in hits)
 
 
-def test_invalid_selection_after_repairs_keeps_every_candidate(store):
-    """A selection that stays invalid (out-of-range candidate numbers, as SmolLM2-135M wrote in a recorded run)
-    does not end the day: every candidate fact is kept, no insight is added, and the failed attempts are logged."""
-    day1_dinner(store)
-    bad = json.dumps({"drop": [12, 0], "insight": "x", "insight_evidence": []})
-    llm = StructuredLLM(make_chat_model("scripted", replies=[bad, bad, json.dumps({"Mike": "teacher"})]),
-                        max_repairs=1)
-    ids = store.reflect(1, llm, now=SimTime(1, 23.0))
-    facts = texts(store, ids)
-    assert "Mike teaches Ella's fluids course." in facts
-    assert "Ella has a fluids final and feels stressed about it." in facts
-    assert "x" not in facts
-    selects = [c for c in llm.calls if c.stage == "memory_reflect_select"]
-    assert [c.ok for c in selects] == [False, False] and "drop" in selects[-1].error
-
-
-def test_llm_can_drop_candidates_and_invented_evidence_is_dropped(store):
+def test_insight_needs_real_evidence_and_invented_ids_are_dropped(store):
     eid = day1_dinner(store)
-    select = json.dumps({"drop": [1, 2, 3, 99], "insight": "Ella wants to review fluids together.",
+    review = json.dumps({"drop": [], "reword": [], "insight": "Ella wants to review fluids together.",
                          "insight_evidence": [eid, "ep-invented-by-the-model"]})
-    ids = store.reflect(1, scripted(select, json.dumps({"Mike": "other"})), now=SimTime(1, 23.0))
-    recs = store.get(ids)
-    insight = [r for r in recs if r["text"] == "Ella wants to review fluids together."]
+    ids = store.reflect(1, scripted(review), now=SimTime(1, 23.0))
+    insight = [r for r in store.get(ids) if r["text"] == "Ella wants to review fluids together."]
     assert insight and insight[0]["metadata"]["evidence"] == [eid]  # the invented id is gone
-    assert "Jasmine tea comforts Ella when Ella feels stressed." not in [r["text"] for r in recs]
-    # a person classified as "other" gets a neutral fact, never an invented relation
-    assert "Ella talked about Mike in connection with the fluids final." in [r["text"] for r in recs]
 
-    only_invented = json.dumps({"drop": [], "insight": "Ella hates Mondays.", "insight_evidence": ["ep-nope"]})
-    llm = scripted(only_invented, json.dumps({"Mike": "other"}), json.dumps({"pairs": []}))
+    only_invented = json.dumps({"drop": [], "reword": [], "insight": "Ella hates Mondays.",
+                                "insight_evidence": ["ep-nope"]})
+    llm = scripted(only_invented, json.dumps({"pairs": []}))
     ids2 = store.reflect(1, llm, now=SimTime(1, 23.5))
     assert len(llm.calls) <= MAX_CALLS
     assert "Ella hates Mondays." not in texts(store, ids2)
@@ -99,11 +81,11 @@ def test_llm_can_drop_candidates_and_invented_evidence_is_dropped(store):
 def test_duplicate_merges_instead_of_adding_twice(store):
     store.load_seed(SEED)
     first = day1_dinner(store)
-    ids1 = store.reflect(1, scripted(KEEP_ALL, json.dumps({"Mike": "other"})), now=SimTime(1, 23.0))
+    ids1 = store.reflect(1, scripted(KEEP_ALL), now=SimTime(1, 23.0))
     n_sem = store.count("semantic")
     strength = {r["id"]: r["metadata"]["strength"] for r in store.get(ids1)}
     # reflecting on the same day again adds nothing and does not inflate strength (no new evidence)
-    ids_again = store.reflect(1, scripted(KEEP_ALL, json.dumps({"Mike": "other"})), now=SimTime(1, 23.5))
+    ids_again = store.reflect(1, scripted(KEEP_ALL), now=SimTime(1, 23.5))
     assert sorted(ids_again) == sorted(ids1) and store.count("semantic") == n_sem
     assert {r["id"]: r["metadata"]["strength"] for r in store.get(ids1)} == strength
     # a new day with the same comfort: merged into the same memory, evidence union, strength up
@@ -157,11 +139,11 @@ def test_undecided_pair_asks_the_llm_and_its_verdict_is_applied(store):
     seed_vec, new_vec = get_embedder().embed([texts(store, ["seed-ella-likes-sparkling-juice"])[0], insight])
     cos = float(seed_vec @ new_vec)
     assert store.config.contradiction_cosine <= cos < store.config.merge_cosine  # precondition: an undecided pair
-    select = json.dumps({"drop": [], "insight": insight, "insight_evidence": [eid]})
+    review = json.dumps({"drop": [], "reword": [], "insight": insight, "insight_evidence": [eid]})
     pairs = json.dumps({"pairs": [{"pair": 1, "verdict": "contradicts"}]})
-    llm = scripted(select, pairs)
+    llm = scripted(review, pairs)
     ids = store.reflect(4, llm, now=SimTime(4, 23.0))
-    assert [c.stage for c in llm.calls] == ["memory_reflect_select", "memory_reflect_contradiction"]
+    assert [c.stage for c in llm.calls] == ["memory_reflect_review", "memory_reflect_contradiction"]
     new_id = [r["id"] for r in store.get(ids) if r["text"] == insight][0]
     assert store.get(["seed-ella-likes-sparkling-juice"])[0]["metadata"]["superseded_by"] == new_id
 
@@ -169,8 +151,7 @@ def test_undecided_pair_asks_the_llm_and_its_verdict_is_applied(store):
 def test_describe_and_forget(store):
     store.load_seed(SEED)
     eid = day1_dinner(store)
-    store.reflect(1, scripted(KEEP_ALL, json.dumps({"Mike": "teacher"})),
-                  now=SimTime(1, 23.0))
+    store.reflect(1, scripted(KEEP_ALL), now=SimTime(1, 23.0))
     text = store.describe(about="Ella")
     for needle in ("jasmine tea", "ice cream", "sparkling juice", "Mike teaches Ella's fluids course",
                    "student ID", "fluids final"):
@@ -224,23 +205,9 @@ def test_reflection_with_the_real_embedded_model(store):
     print([r["text"] for r in recs])
     for rec in recs:
         assert rec["metadata"]["evidence"] and set(rec["metadata"]["evidence"]) <= {eid}
-    assert any(r["metadata"]["subject"] == "Mike" for r in recs)  # the people call was answered for Mike
+    assert any(r["metadata"]["subject"] == "Mike" for r in recs)  # Mike, named in her words, is kept
     vec = get_embedder().embed(texts(store, ids))
     assert np.isfinite(vec).all()
-
-
-def test_people_schema_has_one_required_key_per_name():
-    from pydantic import ValidationError
-
-    from robochar.memory.reflection import people_schema
-
-    schema = people_schema(["Mike", "Dr. Lee"])
-    js = schema.model_json_schema()
-    assert sorted(js["properties"]) == ["Dr. Lee", "Mike"] and sorted(js["required"]) == ["Dr. Lee", "Mike"]
-    assert js["properties"]["Mike"]["enum"] == ["teacher", "friend", "family", "classmate", "colleague", "other"]
-    assert schema.model_validate({"Mike": "teacher", "Dr. Lee": "other"}).model_dump(by_alias=True)["Mike"] == "teacher"
-    with pytest.raises(ValidationError):
-        schema.model_validate({"Mike": "boyfriend", "Dr. Lee": "other"})
 
 
 def test_end_of_day_reflection_archives_faded_episodes(store):

@@ -18,7 +18,7 @@ SOURCES = ("turn", "seed", "reflection", "manual")
 #: Relations a semantic memory can state (subject -relation-> object). ``fact`` is free text.
 RELATIONS = ("likes", "dislikes", "comforted_by", "teacher", "friend", "family", "classmate", "colleague", "person",
              "concern", "event", "routine", "fact")
-LIST_FIELDS = ("people", "objects", "evidence")
+LIST_FIELDS = ("people", "objects", "evidence", "sources")
 LIST_SEPARATOR = ","
 
 
@@ -81,6 +81,7 @@ _SCHEMA: dict[str, tuple[Any, Any]] = {
     "people": ([], _names),
     "objects": ([], _names),
     "evidence": ([], _names),
+    "sources": ([], _names),  # episode ids a reflected fact was read from (the day's; evidence adds merges)
     "strength": (1.0, lambda m, n: _number(m, n, 1e-6)),
     "last_access_hours": (0.0, lambda m, n: _number(m, n, 0.0)),
     "valid_from": (0.0, lambda m, n: _number(m, n, 0.0)),

@@ -1,15 +1,20 @@
 """Daily reflection: the day's episodes become semantic memories (preferences, people, what comforted her).
 
-Structured for a small model (SmolLM2-135M): candidate facts are extracted deterministically from the episodes'
-typed fields (reactions and their valence, objects, people, topics such as "fluids final", stated likes); the LLM
-only filters and fills closed choices, in at most three calls:
+Structure proposes, the LLM may only object (for a small model, SmolLM2-135M): candidate facts are extracted
+deterministically from the episodes' words and typed fields (stated preferences and routines, every person named,
+what comforted or annoyed her from her perceived reaction, topics such as "fluids final"), each citing the episode
+ids it comes from (``sources``). Every candidate is KEPT unless the LLM gives a checkable reason to drop it, in at most
+two calls:
 
-1. ``memory_reflect_select``: which numbered candidates are wrong or trivial (dropped), plus at most one extra insight
-   of <= 120 characters citing episode ids (ids that do not exist are dropped; an insight without evidence is dropped).
-2. ``memory_reflect_people`` (only if someone besides the speaker was mentioned): each person's relation to the
-   speaker, from a closed list (teacher, friend, family, classmate, colleague, other); the schema has one key per
-   name, so the model cannot invent or blank a name.
-3. ``memory_reflect_contradiction`` (only for pairs the structured fields leave undecided): is a new fact the same
+1. ``memory_reflect_review``: drops, each with a reason from a closed set that code checks (``duplicate_of`` a live
+   memory id whose text overlaps the candidate's; ``contradicted_by`` another episode of the day whose words name the
+   candidate's object with the opposite polarity; ``not_about_the_person``: the candidate names none of the day's
+   speakers); rewordings, kept only if they keep the candidate's subject and object words and its negation; at most one
+   extra insight citing episode ids. A drop whose reason fails its check is ignored (the fact is kept) and noted in
+   :attr:`ReflectionReport.ignored`. A reply still invalid after the bounded repairs (the call log keeps its raw
+   text, the typed :class:`~robochar.llm.LLMOutputError` is caught here) objects to nothing: every candidate is kept
+   and :attr:`ReflectionReport.llm_errors` says so.
+2. ``memory_reflect_contradiction`` (only for pairs the structured fields leave undecided): is a new fact the same
    as, contradicting, or compatible with a similar stored one.
 
 Then each fact is merged into a near-duplicate (cosine >= ``merge_cosine``, or same subject/relation/object),
@@ -26,10 +31,11 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import numpy as np
 from langchain_core.messages import HumanMessage, SystemMessage
-from pydantic import BaseModel, Field, create_model
+from pydantic import BaseModel, Field
 
 from robochar.clock import SimTime
 from robochar.llm.errors import LLMOutputError
+from robochar.memory.lexical import tokens
 from robochar.memory.records import decode_metadata, words_of
 from robochar.memory.statements import statements
 from robochar.prompts import render
@@ -39,34 +45,73 @@ logger = logging.getLogger(__name__)
 if TYPE_CHECKING:
     from robochar.memory.store import MemoryStore
 
-MAX_CALLS = 3
+MAX_CALLS = 2
 _TOPIC = re.compile(r"\b([A-Za-z][A-Za-z-]{2,20})\s+(final|exam|midterm|test|quiz|course|class|interview|deadline)s?\b",
                     re.IGNORECASE)
 _TOPIC_STOP = {"the", "my", "a", "an", "this", "that", "our", "your", "his", "her", "their", "next", "last", "big"}
 _HELPED = re.compile(r"\b(helps?|helped|better|calm(s|er|ed)?|cheers? me|perfect|exactly what I needed)\b", re.IGNORECASE)
 _BRACKETS = re.compile(r"\[[^\]]*\]")
+#: her own words of liking: with the object I used named in them, she likes it ("dark chocolate, it's my favourite")
+_LIKING = re.compile(r"\b(I\s+(really\s+)?(love|like|adore)|my\s+favou?rite|favou?rite\s+of\s+mine)\b", re.IGNORECASE)
 PERSON_RELATIONS = ("teacher", "friend", "family", "classmate", "colleague", "other")
+#: words of school work: a person named in the same episode is read as a teacher (sets, grades or curves the exam)
+_SCHOOL = re.compile(r"\b(final|finals|exam|exams|midterm|course|class|lecture|professor|homework|assignment|grade[sd]?|"
+                     r"grading|curved?|syllabus|semester|quiz)\b", re.IGNORECASE)
+_CAP_WORD = re.compile(r"(?<![\w'])([A-Z][a-z]{1,20})(?:'s)?(?![\w'])")
+#: a capitalised word right after these is a place, not a person ("moving to Berlin", "in Paris"; not "talked to Mike")
+_PLACE_BEFORE = re.compile(r"\b(in|at|near|(mov\w*|go|going|gone|went|fly\w*|flew|travel\w*|trip|live[sd]?|living|"
+                           r"back)\s+(to|from|in))\s+$", re.IGNORECASE)
+#: capitalised words that are not names wherever they stand (pronouns, function words, interjections, days, months)
+NOT_NAMES = frozenset(
+    "i i'm i'll i've i'd im ok okay oh hey hi hello yes yeah no nope please thanks thank sorry wow well so and but or "
+    "if then the a an this that these those there here it its what why how when where who which whose you your we our "
+    "they their he she his her him them my me mine is are was were be do does did can could would should will shall "
+    "may might must not just also maybe good great fine nice sure right wait look let lets god gosh ugh hmm mom mum "
+    "dad mother father sister brother grandma grandpa auntie uncle doctor dr mr mrs ms prof professor coach sir madam "
+    "monday tuesday wednesday thursday friday saturday sunday today tomorrow yesterday tonight morning evening night "
+    "january february march april may june july august september october november december christmas easter "
+    "english french german spanish italian chinese japanese".split()
+)
+#: words after a sentence-initial capitalised word that make it a person ("Priya is coming", "Tom said ...")
+_PERSON_VERBS = frozenset(
+    "is was has had said says told asks asked called texted wants wanted thinks thought came comes gave gives will "
+    "keeps kept took takes made makes loves hates curved graded invited sent bought met brought wrote".split()
+)
+_NEGATIONS = re.compile(r"\b(not|no|never|none|nothing|n't|dont|don't|didn't|doesn't|won't|can't|cannot|isn't|wasn't|"
+                        r"aren't|hate[sd]?|dislike[sd]?|stop|anymore)\b|n't\b", re.IGNORECASE)
+_POSITIVE = re.compile(r"\b(love[sd]?|like[sd]?|enjoy(s|ed)?|adore[sd]?|favou?rite|prefer(s|red)?|best|great|"
+                       r"perfect|delicious|yum)\b", re.IGNORECASE)
+#: a ``duplicate_of`` memory must contain at least this share of the candidate's content words (and all of its
+#: subject and object words); "at least half" was chosen a priori, not fitted to the evaluation day logs
+DUPLICATE_OVERLAP = 0.5
 
 EpisodeId = Annotated[str, Field(max_length=48)]
+DropReason = Literal["duplicate_of", "contradicted_by", "not_about_the_person"]
 
 
-class ReflectionSelection(BaseModel):
-    """Reply of call 1: candidate numbers to drop, and at most one extra insight with its evidence ids."""
+class CandidateDrop(BaseModel):
+    """Drop candidate ``n`` for a reason code checks: ``ref`` is the memory id (duplicate_of) or episode id
+    (contradicted_by); empty for not_about_the_person."""
 
-    drop: list[Annotated[int, Field(ge=1, le=99)]] = Field(default_factory=list, max_length=12)
+    n: int = Field(ge=0, le=99)
+    reason: DropReason
+    ref: str = Field(default="", max_length=48)
+
+
+class CandidateReword(BaseModel):
+    """A clearer wording of kept candidate ``n`` (kept only if it keeps the candidate's subject and object words)."""
+
+    n: int = Field(ge=0, le=99)
+    text: str = Field(max_length=120)
+
+
+class ReflectionReview(BaseModel):
+    """Reply of call 1: drops with checkable reasons, rewordings, at most one extra insight with its evidence ids."""
+
+    drop: list[CandidateDrop] = Field(default_factory=list, max_length=8)
+    reword: list[CandidateReword] = Field(default_factory=list, max_length=4)
     insight: str = Field(default="", max_length=120)
     insight_evidence: list[EpisodeId] = Field(default_factory=list, max_length=3)
-
-
-def people_schema(names: list[str]) -> type[BaseModel]:
-    """Reply of call 2: one required key per person asked, each a closed choice of relation.
-
-    The keys are the names themselves, so constrained decoding writes every name exactly and a small model only has
-    to choose the relation (a free ``name`` field let SmolLM2-135M answer ``""``).
-    """
-    relation = Literal[PERSON_RELATIONS]  # type: ignore[valid-type]
-    fields = {f"person_{i}": (relation, Field(alias=name)) for i, name in enumerate(names)}
-    return create_model("PeopleRelations", **fields)  # type: ignore[call-overload]
 
 
 class PairJudgement(BaseModel):
@@ -75,9 +120,25 @@ class PairJudgement(BaseModel):
 
 
 class ContradictionJudgements(BaseModel):
-    """Reply of call 3: for each numbered pair (new fact, stored fact), the verdict."""
+    """Reply of call 2: for each numbered pair (new fact, stored fact), the verdict."""
 
     pairs: list[PairJudgement] = Field(default_factory=list, max_length=8)
+
+
+@dataclass
+class ReflectionReport:
+    """What one reflection did, for inspection (``MemoryStore.last_reflection``): the candidates, the drops that
+    passed their check, the drops that were ignored and why, the rewordings applied and rejected."""
+
+    day: int
+    candidates: list[dict] = field(default_factory=list)
+    dropped: list[dict] = field(default_factory=list)
+    ignored: list[dict] = field(default_factory=list)
+    reworded: list[dict] = field(default_factory=list)
+    reword_rejected: list[dict] = field(default_factory=list)
+    insight: str = ""
+    stored: list[str] = field(default_factory=list)
+    llm_errors: list[str] = field(default_factory=list)  # calls whose reply stayed invalid after the repairs
 
 
 @dataclass
@@ -117,14 +178,40 @@ def comfort(obj: str, who: str, feeling: str, common: dict) -> Candidate:
                      **common)
 
 
+def names_in(said: str, exclude: set[str]) -> list[str]:
+    """People named in what someone said: capitalised words that are not common words, days or months (:data:`NOT_NAMES`)
+    nor in ``exclude`` (the speaker, the robot, the objects of the action). A capitalised word that starts a sentence
+    counts only when a verb a person does follows it ("Priya is coming", "Tom said"), so "Thanks" or "Coffee" do not.
+    """
+    out: list[str] = []
+    low_ex = {e.lower() for e in exclude}
+    for sentence in re.findall(r"[^.!?…]+[.!?…]?", said):
+        stripped = sentence.lstrip(" \"'(-")
+        start = len(sentence) - len(stripped)
+        for m in _CAP_WORD.finditer(sentence):
+            w = m.group(1)
+            low = w.lower()
+            if low in NOT_NAMES or low.rstrip("s") in NOT_NAMES or low in low_ex or w in out:
+                continue  # (rstrip: plural days, "Fridays")
+            if _PLACE_BEFORE.search(sentence[:m.start()]):
+                continue
+            if m.start() == start:  # sentence-initial: a name only if a person's verb follows
+                nxt = re.match(r"\s+([a-z']+)", sentence[m.start() + len(w):])
+                if not nxt or nxt.group(1) not in _PERSON_VERBS:
+                    continue
+            out.append(w)
+    return out
+
+
 def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list[Candidate], dict[str, dict]]:
-    """Deterministic candidate facts from episodes (decoded records), and person -> context for call 2.
+    """Deterministic candidate facts from episodes (decoded records), each citing the episodes it comes from.
 
     Returns:
-        (candidates deduplicated by subject/relation/object with evidence merged, {person: {"topic", "evidence",
-        "lines"}}).
+        (candidates deduplicated by subject/relation/object with evidence merged, ranked by importance; {person:
+        {"topic", "evidence", "lines", "relation", ...}} for every person named who is not the speaker).
     """
     cfg = store.config
+    speakers = {r["metadata"].get("speaker", "") for r in episodes} - {""}  # a speaker is no one "mentioned"
     found: dict[tuple[str, str, str], Candidate] = {}
     people_ctx: dict[str, dict] = {}
     resolved: set[str] = set()  # people whose relation the words already state (no LLM call for them)
@@ -167,27 +254,42 @@ def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list
             elif act:
                 add(Candidate(f"When {who} feels {emotion}, it helps when I {act}.", relation="comforted_by",
                               obj=f.get("action", ""), polarity=1, **common))
+        if _LIKING.search(said):
+            for o in objs:
+                if set(tokens(words(o))) <= set(tokens(said)):
+                    add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
         if rv is not None and rv >= cfg.reflection_like_valence:
             for o in objs:
                 add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
-        if rv is not None and rv <= cfg.reflection_dislike_valence and objs:
+        went_down = rv is not None and hv - rv >= cfg.reflection_comfort_gain  # her reaction worse than before
+        if rv is not None and (rv <= cfg.reflection_dislike_valence or went_down) and objs:
             add(Candidate(f"{who} did not like the {words(objs[0])} I offered.", relation="dislikes", obj=objs[0],
                           polarity=-1, **common))
         if topic:
             feeling_txt = f" and feels {emotion} about it" if hv < 0 else ""
             add(Candidate(f"{who} has a {topic}{feeling_txt}.", relation="concern" if feeling_txt else "event",
                           obj=topic.replace(" ", "_"), polarity=0, **common))
-        for p in f.get("people") or []:
-            if p != who and p not in resolved and p.lower() not in (store.robot, "i", "me"):
-                ctx = people_ctx.setdefault(p, {"topic": "", "evidence": [], "lines": [], "speaker": who,
-                                                "importance": imp})
-                ctx["topic"] = ctx["topic"] or topic
-                ctx["evidence"].append(eid)
-                ctx["lines"].append(f.get("utterance", ""))
-                ctx["importance"] = max(ctx["importance"], imp)
-    ranked = sorted(found.values(), key=lambda c: (-c.importance, -len(c.evidence), c.text))
+        # every person named (her words, and the episode's people), with the relation the words show
+        exclude = {*speakers, store.robot, "i", "me", *(w for o in objs for w in words(o).split())}
+        named = [p for p in f.get("people") or [] if p.lower() not in {e.lower() for e in exclude}]
+        named += [p for p in names_in(said, exclude) if p not in named]
+        school = bool(_SCHOOL.search(said))
+        for p in named:
+            if p in resolved:
+                continue
+            ctx = people_ctx.setdefault(p, {"topic": "", "evidence": [], "lines": [], "speaker": who,
+                                            "importance": imp, "relation": "other"})
+            ctx["topic"] = ctx["topic"] or topic
+            ctx["evidence"].append(eid)
+            ctx["lines"].append(f.get("utterance", ""))
+            ctx["importance"] = max(ctx["importance"], imp)
+            if school:
+                ctx["relation"] = "teacher"
     people_ctx = {p: c for p, c in people_ctx.items() if p not in resolved}
-    return ranked[: cfg.reflection_max_candidates], dict(list(people_ctx.items())[: cfg.reflection_max_people])
+    for p, ctx in list(people_ctx.items())[: cfg.reflection_max_people]:
+        add(person_fact(p, ctx["relation"], ctx))
+    ranked = sorted(found.values(), key=lambda c: (-c.importance, -len(c.evidence), c.text))
+    return ranked[: cfg.reflection_max_candidates], people_ctx
 
 
 def person_fact(name: str, relation: str, ctx: dict) -> Candidate:
@@ -199,7 +301,7 @@ def person_fact(name: str, relation: str, ctx: dict) -> Candidate:
     elif relation in PERSON_RELATIONS[1:5]:
         text = f"{name} is {who}'s {relation}."
     else:
-        text = f"{who} talked about {name}" + (f" in connection with the {topic}." if topic else ".")
+        text = f"{name} is someone {who} mentioned" + (f" in connection with the {topic}." if topic else ".")
         relation = "person"
     return Candidate(text, subject=name, relation=relation, obj=who, polarity=0, evidence=sorted(set(ctx["evidence"])),
                      importance=ctx["importance"], people=[name, who], objects=[])
@@ -209,16 +311,91 @@ def _messages(template: str, **fields: Any) -> list:
     return [SystemMessage(content=render("memory_reflect_system")), HumanMessage(content=render(template, **fields))]
 
 
-def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]:
-    """Reflect on the episodes of ``day``; returns the new or merged semantic memory ids (at most 3 LLM calls).
+def _key_stems(c: Candidate) -> set[str]:
+    """The stemmed content words of a candidate's subject and object (what a rewording or a duplicate must keep)."""
+    return set(tokens(f"{c.subject} {words(c.obj)}"))
 
-    Ends with :meth:`MemoryStore.sweep` (memories whose retention has fallen below the threshold are archived).
+
+def _negated(text: str) -> bool:
+    return bool(_NEGATIONS.search(text))
+
+
+def _said(rec: dict) -> str:
+    """What the person said in an episode (utterance and reaction words, without the robot's speech or cues)."""
+    f = json.loads(rec["metadata"].get("fields_json") or "{}")
+    return f"{f.get('utterance', '')} {_BRACKETS.sub(' ', f.get('reaction') or '')}".replace('"', " ")
+
+
+def check_drop(c: Candidate, drop: CandidateDrop, episodes: dict[str, dict], live: dict[str, dict],
+               speakers: set[str]) -> str:
+    """Why a drop fails its check ("" if it passes).
+
+    - ``duplicate_of``: ``ref`` is a live (not superseded) semantic memory whose text has all the candidate's subject
+      and object words and at least :data:`DUPLICATE_OVERLAP` of its content words.
+    - ``contradicted_by``: ``ref`` is an episode of the day, not one the candidate was read from, whose words name the
+      candidate's object and carry the opposite polarity (a negation for a positive or neutral fact, a liking word for
+      a dislike).
+    - ``not_about_the_person``: the candidate names none of the day's speakers (in its text, subject, object or people).
+    """
+    if drop.reason == "duplicate_of":
+        rec = live.get(drop.ref)
+        if rec is None:
+            return f"no live memory with id {drop.ref!r}"
+        have, mine = set(tokens(rec["text"])), set(tokens(c.text))
+        if not _key_stems(c) <= have:
+            return f"memory {drop.ref} does not name {sorted(_key_stems(c) - have)}"
+        if len(mine & have) < DUPLICATE_OVERLAP * len(mine):
+            return f"memory {drop.ref} shares {len(mine & have)} of {len(mine)} content words"
+        return ""
+    if drop.reason == "contradicted_by":
+        rec = episodes.get(drop.ref)
+        if rec is None:
+            return f"no episode {drop.ref!r} on this day"
+        if drop.ref in c.evidence:
+            return f"episode {drop.ref} is where the candidate was read from"
+        said = _said(rec)
+        target = set(tokens(words(c.obj))) if c.obj else set(tokens(c.text)) - set(tokens(c.subject))
+        if not target or not target <= set(tokens(said)):
+            return f"episode {drop.ref} does not mention {sorted(target)}"
+        opposite = _POSITIVE.search(said) if c.polarity < 0 else _NEGATIONS.search(said)
+        return "" if opposite else f"episode {drop.ref} does not say the opposite"
+    names = {s.lower() for s in speakers}
+    mentioned = {w.lower() for w in re.findall(r"[A-Za-z]+", f"{c.text} {c.subject} {c.obj}")} | {
+        p.lower() for p in c.people}
+    return f"the candidate is about {sorted(names & mentioned)}" if names & mentioned else ""
+
+
+def check_reword(c: Candidate, text: str) -> str:
+    """Why a rewording is rejected ("" if kept): it must keep the subject and object words and the negation."""
+    text = text.strip()
+    if not text:
+        return "empty"
+    missing = _key_stems(c) - set(tokens(text))
+    if missing:
+        return f"drops {sorted(missing)}"
+    if _negated(text) != _negated(c.text):
+        return "changes the negation"
+    return ""
+
+
+def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]:
+    """Reflect on the episodes of ``day``; returns the new or merged semantic memory ids (at most 2 LLM calls).
+
+    Every candidate is kept unless the review call gives a drop reason that passes :func:`check_drop`; what was
+    dropped, ignored and reworded is in ``store.last_reflection`` (a :class:`ReflectionReport`). Ends with
+    :meth:`MemoryStore.sweep` (memories whose retention has fallen below the threshold are archived).
 
     Args:
         store: The memory store.
         day: Simulated day whose episodes are reflected on.
         llm: A :class:`robochar.llm.StructuredLLM` (anything with ``call(stage, schema, messages)``).
         now: Current simulated time (``valid_from`` of new memories).
+
+    A reply still invalid after the bounded repairs objects to nothing: every candidate is kept, the error is in
+    ``store.last_reflection.llm_errors`` and the raw replies in the call log.
+
+    Raises:
+        ValueError: ``day`` is not an integer >= 1.
     """
     if not isinstance(day, int) or isinstance(day, bool) or day < 1:
         raise ValueError(f"reflect: 'day' must be an integer >= 1, got {day!r}")
@@ -227,37 +404,74 @@ def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]
     episodes = [{"id": i, "text": d, "metadata": decode_metadata(m)}
                 for i, d, m in zip(got["ids"], got["documents"], got["metadatas"])]
     episodes.sort(key=lambda r: r["metadata"]["time_hours"])
+    report = ReflectionReport(day)
+    store.last_reflection = report
     if not episodes:
         return []
-    known_ids = {r["id"] for r in episodes}
-    candidates, people = extract_candidates(episodes, store)
+    by_id = {r["id"]: r for r in episodes}
+    speakers = {r["metadata"].get("speaker") for r in episodes if r["metadata"].get("speaker")}
+    candidates, _ = extract_candidates(episodes, store)
+    report.candidates = [{"n": n, "text": c.text, "relation": c.relation, "sources": c.evidence}
+                         for n, c in enumerate(candidates, 1)]
+    live = {r["id"]: r for r in store.records("semantic") if not r["metadata"].get("superseded_by")}
+    shown = _related_memories(store, candidates, live)
     ep_lines = "\n".join(f"- [{r['id']}] {r['text'][:300]}" for r in episodes)
-    cand_lines = "\n".join(f"{n}. {c.text}" for n, c in enumerate(candidates, 1)) or "(none)"
+    mem_lines = "\n".join(f"- [{i}] {live[i]['text'][:140]}" for i in shown) or "(none)"
+    cand_lines = "\n".join(f"{n}. {c.text} (from {', '.join(c.evidence)})" for n, c in enumerate(candidates, 1))
     try:
-        sel = llm.call(stage="memory_reflect_select", schema=ReflectionSelection,
-                       messages=_messages("memory_reflect_select", day=day, episodes=ep_lines, candidates=cand_lines))
-    except LLMOutputError as err:  # the failed attempts are in the call log; the day's facts are still kept
-        logger.warning("day %d: no valid reflection selection (%s); every candidate kept, no insight", day, err)
-        sel = ReflectionSelection()
-    dropped = {n for n in sel.drop if 1 <= n <= len(candidates)}
+        rev = llm.call(stage="memory_reflect_review", schema=ReflectionReview,
+                       messages=_messages("memory_reflect_review", day=day, episodes=ep_lines, memories=mem_lines,
+                                          candidates=cand_lines or "(none)"))
+    except LLMOutputError as err:  # an invalid objection is no objection: structure's candidates stand
+        report.llm_errors.append(f"memory_reflect_review: {'; '.join(err.errors)}")
+        logger.warning("day %d: review reply invalid after repairs; every candidate kept", day)
+        rev = ReflectionReview()
+    dropped: set[int] = set()
+    for d in rev.drop:
+        if not 1 <= d.n <= len(candidates):
+            report.ignored.append({**d.model_dump(), "why": "no such candidate"})
+            continue
+        why = check_drop(candidates[d.n - 1], d, by_id, live, speakers)
+        if why:
+            report.ignored.append({**d.model_dump(), "text": candidates[d.n - 1].text, "why": why})
+            logger.info("day %d: drop of %r ignored (%s: %s)", day, candidates[d.n - 1].text, d.reason, why)
+        else:
+            dropped.add(d.n)
+            report.dropped.append({**d.model_dump(), "text": candidates[d.n - 1].text})
+    for r in rev.reword:
+        if not 1 <= r.n <= len(candidates) or r.n in dropped:
+            continue
+        c = candidates[r.n - 1]
+        why = check_reword(c, r.text)
+        if why:
+            report.reword_rejected.append({"n": r.n, "text": r.text, "why": why})
+        else:
+            report.reworded.append({"n": r.n, "from": c.text, "text": r.text.strip()})
+            c.text = r.text.strip()
     facts = [c for n, c in enumerate(candidates, 1) if n not in dropped]
-    evidence = [e for e in sel.insight_evidence if e in known_ids]  # invented ids are dropped
-    if sel.insight.strip() and evidence:
-        imp = max(r["metadata"]["importance"] for r in episodes if r["id"] in evidence)
+    evidence = [e for e in rev.insight_evidence if e in by_id]  # invented ids are dropped
+    if rev.insight.strip() and evidence:
+        imp = max(by_id[e]["metadata"]["importance"] for e in evidence)
         speaker = episodes[0]["metadata"]["speaker"]
-        facts.append(Candidate(sel.insight.strip(), subject=speaker, relation="fact", evidence=evidence,
+        facts.append(Candidate(rev.insight.strip(), subject=speaker, relation="fact", evidence=evidence,
                                importance=imp, people=[speaker]))
-    if people:
-        ctx_lines = "\n".join(f"- {p}: mentioned by {c['speaker']} in: " + " | ".join(f'"{t}"' for t in c["lines"][:3])
-                              for p, c in people.items())
-        names = list(people)
-        rel = llm.call(stage="memory_reflect_people", schema=people_schema(names),
-                       messages=_messages("memory_reflect_people", people=ctx_lines, names=", ".join(names)))
-        answered = rel.model_dump(by_alias=True)  # {name: relation}; only the names asked can be keys
-        facts.extend(person_fact(p, answered.get(p, "other"), ctx) for p, ctx in people.items())
+        report.insight = rev.insight.strip()
     ids = _integrate(store, facts, llm, now)
+    report.stored = ids
     store.sweep(now)  # end of day: archive what has faded (moved, not deleted)
     return ids
+
+
+def _related_memories(store: "MemoryStore", candidates: list[Candidate], live: dict[str, dict], k: int = 5) -> list[str]:
+    """Ids of the live semantic memories nearest to the candidates (what a ``duplicate_of`` may point to)."""
+    if not candidates or not live:
+        return []
+    vecs = store._embedder.embed([c.text for c in candidates])
+    got = store.collection("semantic").get(ids=list(live), include=["embeddings"])
+    mat = np.asarray(got["embeddings"], dtype=np.float32)
+    best = (mat @ np.asarray(vecs, dtype=np.float32).T).max(axis=1)
+    order = np.argsort(-best, kind="stable")[:k]
+    return [got["ids"][i] for i in order]
 
 
 def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimTime) -> list[str]:
@@ -301,9 +515,13 @@ def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimT
     if asks:
         asks = asks[:8]
         pair_lines = "\n".join(f"{k}. NEW: {facts[n].text} | STORED: {r['text']}" for k, (n, r) in enumerate(asks, 1))
-        judged = llm.call(stage="memory_reflect_contradiction", schema=ContradictionJudgements,
-                          messages=_messages("memory_reflect_contradiction", pairs=pair_lines))
-        verdict = {j.pair: j.verdict for j in judged.pairs if 1 <= j.pair <= len(asks)}
+        try:
+            judged = llm.call(stage="memory_reflect_contradiction", schema=ContradictionJudgements,
+                              messages=_messages("memory_reflect_contradiction", pairs=pair_lines))
+            verdict = {j.pair: j.verdict for j in judged.pairs if 1 <= j.pair <= len(asks)}
+        except LLMOutputError as err:  # undecided pairs stay compatible: the new fact is added beside the old
+            report.llm_errors.append(f"memory_reflect_contradiction: {'; '.join(err.errors)}")
+            verdict = {}
         for k, (n, r) in enumerate(asks, 1):
             v = verdict.get(k, "compatible")
             decisions[n] = ("merge", r) if v == "same" else ("supersede", r) if v == "contradicts" else ("add", None)
@@ -316,7 +534,7 @@ def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimT
             continue
         new_id = store.add_fact(fact.text, now, subject=fact.subject, relation=fact.relation, obj=fact.obj,
                                 polarity=fact.polarity, evidence=fact.evidence, importance=fact.importance,
-                                people=fact.people, objects=fact.objects)
+                                people=fact.people, objects=fact.objects, sources=fact.evidence)
         if action == "supersede":
             old = dict(rec["metadata"], superseded_by=new_id, superseded_at=now.hours)
             store._update_metadata("semantic", [rec["id"]], [old])
@@ -329,6 +547,7 @@ def merge_into(store: "MemoryStore", rec: dict, fact: Candidate, now: SimTime) -
     m = dict(rec["metadata"])
     new_evidence = set(fact.evidence) - set(m["evidence"])
     m["evidence"] = sorted(set(m["evidence"]) | set(fact.evidence))
+    m["sources"] = sorted(set(m.get("sources") or []) | set(fact.evidence))
     m["people"] = sorted(set(m["people"]) | set(fact.people))
     m["objects"] = sorted(set(m["objects"]) | set(fact.objects))
     m["importance"] = max(float(m["importance"]), float(fact.importance))

@@ -50,7 +50,7 @@ _FEEL = re.compile(rf"\bI(?:'m|\s+am|\s+feel|'m\s+feeling)\s+(?:really\s+|so\s+|
 _HURTS = re.compile(r"\bmy\s+(\w+)\s+(hurts|aches|is sore|is killing me)\b", re.IGNORECASE)
 _WENT = re.compile(r"\b((?:the|my|mum's|mom's|her|his|our)\s+[\w' ]{2,40}?)\s+went\s+(great|well|badly|fine|"
                    r"terribly|wrong|okay|ok)\b", re.IGNORECASE)
-_COMING = re.compile(rf"\b{_NAME}\s+(?:is|'s)\s+(coming(?:\s+over|\s+by)?|moving|visiting)\s+(.{{0,50}}?){_END}")
+_COMING = re.compile(rf"\b{_NAME}(?:\s+is|\s*'s)\s+(coming(?:\s+over|\s+by)?|moving|visiting)\s+(.{{0,50}}?){_END}")
 _SENTENCE = re.compile(r"[^.!?]+[.!?]?")
 _SELF = {"i": "{who}", "i'm": "{who} is", "i've": "{who} has", "my": "{who}'s", "me": "{who}", "mine": "{who}'s",
          "myself": "{who}", "we": "{who} and I", "our": "our"}

@@ -80,6 +80,7 @@ class MemoryStore:
             self.path.mkdir(parents=True, exist_ok=True)
             self._client = chromadb.PersistentClient(path=str(self.path))
         self._embedder = get_embedder()
+        self.last_reflection = None  # the ReflectionReport of the latest reflect() (robochar.memory.reflection)
         ef = MiniLMEmbeddingFunction()
         hnsw = {"space": "cosine", "ef_construction": self.config.hnsw_ef_construction,
                 "ef_search": self.config.hnsw_ef_search, "max_neighbors": self.config.hnsw_max_neighbors}
@@ -296,7 +297,8 @@ class MemoryStore:
     def add_fact(self, text: str, now: SimTime, *, subject: str = "", relation: str = "fact", obj: str = "",
                  polarity: int = 0, evidence: Sequence[str] = (), importance: float = 5.0, people: Sequence[str] = (),
                  objects: Sequence[str] = (), strength: float | None = None, source: str = "reflection",
-                 fact_id: str | None = None, valence: float = 0.0, emotion: str = "") -> str:
+                 fact_id: str | None = None, valence: float = 0.0, emotion: str = "",
+                 sources: Sequence[str] = ()) -> str:
         """Store a semantic memory as is (no merge or contradiction check; see ``reflect``/``remember_fact``).
 
         Returns:
@@ -308,6 +310,7 @@ class MemoryStore:
                 "time_hours": now.hours, "importance": importance, "valence": valence, "emotion": emotion,
                 "subject": subject, "relation": relation, "object": obj, "polarity": polarity,
                 "people": list(people), "objects": list(objects), "evidence": list(evidence),
+                "sources": list(sources),
                 "strength": self.config.semantic_initial_strength_days if strength is None else strength,
                 "last_access_hours": now.hours, "valid_from": now.hours}
         validate_metadata(meta)
@@ -393,7 +396,7 @@ class MemoryStore:
 
     # ------------------------------------------------------------------------------------------------ higher level
     def reflect(self, day: int, llm: Any, now: SimTime) -> list[str]:
-        """Turn the episodes of ``day`` into semantic memories (<= 3 LLM calls); see :mod:`robochar.memory.reflection`."""
+        """Turn the episodes of ``day`` into semantic memories (<= 2 LLM calls); see :mod:`robochar.memory.reflection`."""
         from robochar.memory.reflection import reflect
 
         return reflect(self, day, llm, now)
