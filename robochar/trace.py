@@ -5,6 +5,7 @@ A run folder's ``trace.jsonl`` holds one :meth:`StepTrace.to_dict` per line; fig
 
 from __future__ import annotations
 
+import copy
 from dataclasses import asdict, dataclass, field
 
 from robochar.actions import ActionChoice
@@ -88,6 +89,10 @@ class StepTrace:
         llm_calls: Per-request stats of this turn's LLM calls (see :data:`CALL_FIELDS`).
         timing: {"total_s", "llm_s", "pipeline_s"} wall-clock seconds.
         notes: Fallbacks, repairs and other decisions, in order.
+        grounding: What :mod:`robochar.grounding` read this turn (:meth:`robochar.grounding.Grounding.to_dict`:
+            the request, the memories' proposals and vetoes with their memory ids, the first offer, and whether the
+            choice followed the request / the memory); None with grounding off (and in recordings made before it,
+            which lack the key; to_dict leaves the key out then).
     """
 
     step: int
@@ -113,6 +118,7 @@ class StepTrace:
     llm_calls: list[dict] = field(default_factory=list)
     timing: dict = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    grounding: dict | None = None
 
     @property
     def llm_time_s(self) -> float:
@@ -133,6 +139,8 @@ class StepTrace:
             "episode_id": self.episode_id, "llm_calls": [dict(c) for c in self.llm_calls],
             "timing": dict(self.timing), "notes": list(self.notes),
         }
+        if self.grounding is not None:
+            d["grounding"] = copy.deepcopy(self.grounding)
         if not include_timing:
             d["timing"] = {}
             d["llm_calls"] = [{k: v for k, v in c.items() if k != "latency_s"} for c in d["llm_calls"]]
@@ -153,5 +161,5 @@ class StepTrace:
             speech=d["speech"], provenance=dict(d.get("provenance") or default_provenance()),
             structure_only=dict(d.get("structure_only") or {k: "" for k in TEXT_FIELDS}),
             episode_id=d.get("episode_id"), llm_calls=list(d.get("llm_calls", [])),
-            timing=dict(d.get("timing", {})), notes=list(d.get("notes", [])),
+            timing=dict(d.get("timing", {})), notes=list(d.get("notes", [])), grounding=d.get("grounding"),
         )

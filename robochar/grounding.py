@@ -1,0 +1,491 @@
+"""Grounding the offered actions in what the robot is asked, perceives and remembers.
+
+Two inputs move an action (with its arguments) to the head of the list the ranker offers the LLM:
+
+1. **A request** in the person's words ("Could you make me a cocoa?", "Pour me a lemonade", "I'd like a tea"):
+   read by :func:`read_request` from request markers (an imperative verb first, "can you ...", "could you ...",
+   "please ...", "I'd like ...", "I want ...") and matched to the scene's objects (their names and descriptions,
+   then the offline embedder for a semantic match) and to the actions (their names and descriptions). A sentence
+   without a marker ("That went so well.") yields no request.
+2. **Memories retrieved this turn** (:func:`read_memories`): an object a memory names that is in the scene is
+   proposed (the student ID she forgot before, a liked drink, what comforted the person); what the person dislikes
+   or may not have (a negated mention, "no caffeine after 6 pm" when it is after 6 pm) is vetoed. A vetoed request is
+   answered with another value of the same kind (a liked one first) and the reason is recorded.
+
+:func:`ground` combines them with the ranker's scores (:func:`combine`); the LLM still chooses among what is offered.
+No story-specific word lists: everything is matched against the action space and the story's objects.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
+STOP = frozenset("a an the of to for me us my your her his our some any with and or in on at it this that "
+                 "please just one you i i'd i'm we be is are was".split())
+
+
+REQUEST_OFFERS = ("only", "first")
+
+
+@dataclass(frozen=True)
+class GroundingConfig:
+    """Markers, thresholds and weights of the grounding stage.
+
+    Attributes:
+        request_verbs: Verbs that make an imperative or a "can you ..." a request for an action.
+        openers: Polite request openers ("can you", ...); followed by a verb.
+        wishes: First-person wishes ("i'd like", ...); followed by what is wished for.
+        fillers: Words skipped at the start of a clause ("hey", "ok", ...).
+        negations: Words that, shortly before an object in a memory, make it a veto.
+        negation_window: Words after a negation within which an object or a rule term is vetoed.
+        kind_actions: Object kind -> actions that give the person such an object, preferred first (a drink poured
+            from a vessel other than itself is brewed, ``brewed_action``; one that is its own vessel is poured).
+        brewed_action, poured_action: The actions of drinks with and without a separate vessel.
+        semantic_object_min: Least cosine of a request's words to an object's name and description.
+        semantic_object_margin: Least lead of the best object's cosine over the next one's.
+        semantic_rule_min: Least cosine of a rule's term ("caffeine") to an object's description for a veto.
+        liked_relations: Semantic relations whose object is proposed.
+        reacted_min: Least reaction valence for an own turn's objects to be proposed again.
+        request_margin, memory_margin: Score added above the ranker's best for a request's and a memory's offer.
+        rank_weight: Weight of the ranker's score of a proposal's action; a proposal scores the memory's retrieval
+            score (relevance, importance, recency: what the memory system says matters now) plus this times that.
+        own_turn_weight: Factor on the score of a proposal from one of the robot's own turns (what helped then is a
+            weaker cue than what it knows about the person, and would otherwise repeat itself).
+        request_offer: How an explicit request is offered: ``only`` (the requested action, or its alternative when
+            a memory speaks against it, and ``speak_only`` to decline in words: the LLM still chooses, but a small
+            model cannot wander off to another action), or ``first`` (offered first among the ranker's).
+    """
+
+    request_verbs: tuple[str, ...] = ("make", "bring", "give", "pour", "open", "get", "hand", "fetch", "dance",
+                                      "brew", "serve", "pass", "slide", "show", "hold", "wave", "stir", "grab")
+    openers: tuple[str, ...] = ("can you", "could you", "would you", "will you", "can u")
+    wishes: tuple[str, ...] = ("i'd like", "i would like", "i want", "i'd love", "i would love", "i need")
+    fillers: tuple[str, ...] = ("hey", "hi", "ok", "okay", "so", "oh", "well", "and", "now", "robot", "um")
+    negations: tuple[str, ...] = ("not", "no", "never", "don't", "doesn't", "won't", "can't", "dislike", "dislikes",
+                                  "hate", "hates", "allergic", "avoid", "avoids", "without", "anymore")
+    negation_window: int = 4
+    kind_actions: tuple[tuple[str, tuple[str, ...]], ...] = (
+        ("food", ("serve_dish", "slide_plate", "hand_over")), ("item", ("hand_over", "fetch")),
+        ("container", ("hand_over", "fetch")), ("tool", ("hand_over", "hold_up")))
+    brewed_action: str = "brew_drink"
+    poured_action: str = "pour"
+    semantic_object_min: float = 0.45
+    semantic_object_margin: float = 0.08
+    semantic_rule_min: float = 0.5
+    liked_relations: tuple[str, ...] = ("likes", "comforted_by", "routine")
+    reacted_min: float = 0.3
+    request_margin: float = 2.0
+    memory_margin: float = 1.0
+    rank_weight: float = 1.0
+    own_turn_weight: float = 0.5
+    request_offer: str = "only"
+
+    def __post_init__(self) -> None:
+        if self.request_offer not in REQUEST_OFFERS:
+            raise ValueError(f"GroundingConfig.request_offer must be one of {list(REQUEST_OFFERS)}, "
+                             f"got {self.request_offer!r}")
+
+
+def words(text: str) -> list[str]:
+    """Lower-cased word tokens, typographic apostrophes normalised."""
+    return WORD.findall(text.lower().replace("\u2019", "'"))
+
+
+def stem(w: str) -> str:
+    """A crude stem: plural and past endings cut (``drinks`` -> ``drink``, ``made`` stays)."""
+    for end in ("ies", "es", "s", "ed", "ing"):
+        if len(w) > len(end) + 2 and w.endswith(end):
+            return w[: -len(end)] + ("y" if end == "ies" else "")
+    return w
+
+
+def _stems(tokens) -> set[str]:
+    return {stem(t) for t in tokens if t not in STOP}
+
+
+@dataclass
+class Grounding:
+    """What grounding read this turn (serialised as ``StepTrace.grounding``).
+
+    Attributes:
+        request: The request read ({text, action, args, score}) or None; a vetoed one has ``vetoed_by``, ``reason``
+            and ``alternative`` (the action and args offered instead, or None).
+        proposals: Memory proposals [{action, args, memory_id, text, score}], best first.
+        vetoes: [{object, memory_id, reason}].
+        first: The action offered first because of grounding ({action, args, source, why}) or None.
+        followed_request, followed_memory: Whether the chosen action (with its args) is the request's / the best
+            memory proposal's (None when there was none).
+        notes: Decisions taken after the LLM's reply (proposed arguments used).
+    """
+
+    request: dict | None = None
+    proposals: list[dict] = field(default_factory=list)
+    vetoes: list[dict] = field(default_factory=list)
+    first: dict | None = None
+    followed_request: bool | None = None
+    followed_memory: bool | None = None
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Grounding":
+        return cls(**d)
+
+
+class Grounder:
+    """Reads requests and memories against an action space and a scene.
+
+    Args:
+        space: The :class:`robochar.actions.ActionSpace` (with the story's objects).
+        config: Markers, thresholds and weights.
+        embed: ``texts -> unit vectors`` (default: :func:`robochar.embeddings.get_embedder`, loaded on first use).
+    """
+
+    def __init__(self, space, config: GroundingConfig | None = None, embed=None) -> None:
+        self.space, self.config, self._embed = space, config or GroundingConfig(), embed
+        self._cache: dict[str, np.ndarray] = {}
+        self._scene: list[str] = []
+
+    def embed(self, texts: list[str]) -> np.ndarray:
+        missing = [t for t in dict.fromkeys(texts) if t not in self._cache]
+        if missing:
+            if self._embed is None:
+                from robochar.embeddings import get_embedder
+                self._embed = get_embedder().embed
+            for t, v in zip(missing, self._embed(missing)):
+                self._cache[t] = np.asarray(v, dtype=np.float32)
+        return np.stack([self._cache[t] for t in texts])
+
+    def object_text(self, name: str) -> str:
+        return f"{name.replace('_', ' ')}: {self.space.objects[name].get('description', '')}"
+
+    # ------------------------------------------------------------------------------------------------ objects
+    def match_objects(self, tokens: list[str], text: str, scene: list[str], semantic: bool = True) -> list[tuple]:
+        """Scene objects named in ``tokens`` as (score, name), best first: all name words 1.0, a name word 0.7,
+        description words up to 0.5, the kind's word 0.6; else the embedder's best object, if its cosine is above
+        the threshold and clearly above the next object's."""
+        got, present = _stems(tokens), [o for o in dict.fromkeys(scene) if o in self.space.objects]
+        out = []
+        for o in present:
+            meta, name = self.space.objects[o], [stem(p) for p in o.split("_")]
+            desc = _stems(words(meta.get("description", ""))) - set(name)
+            if all(p in got for p in name):
+                s = 1.0
+            elif any(p in got and len(p) > 1 for p in name):
+                s = 0.7
+            else:
+                s = max(0.5 * len(desc & got) / max(1, len(desc)), 0.6 if stem(meta.get("kind", "")) in got else 0)
+            if s > 0:
+                out.append((round(s, 4), o))
+        if semantic and text.strip() and not any(s >= 0.7 for s, _ in out) and present:
+            vecs = self.embed([text] + [self.object_text(o) for o in present])
+            cos = sorted(zip((vecs[1:] @ vecs[0]).tolist(), present), reverse=True) + [(0.0, None)]
+            (c, o), second = cos[0], cos[1][0]
+            if c >= self.config.semantic_object_min and c - second >= self.config.semantic_object_margin:
+                out.append((round(float(c), 4), o))
+        best: dict[str, float] = {}
+        for sc, o in out:
+            best[o] = max(sc, best.get(o, 0.0))
+        return sorted(((sc, o) for o, sc in best.items()), key=lambda x: -x[0])
+
+    def giving_action(self, obj: str, available: list[str]) -> str | None:
+        """The action that gives the person ``obj``: a drink brewed or poured (by its vessel), else the first of its
+        kind's actions (``GroundingConfig.kind_actions``) that is available and takes ``obj``."""
+        meta = self.space.objects[obj]
+        if meta.get("kind") == "drink":
+            brewed = meta.get("vessel", obj) != obj
+            names = (self.config.brewed_action, self.config.poured_action)
+            names = names if brewed else names[::-1]
+        else:
+            names = dict(self.config.kind_actions).get(meta.get("kind"), ("hand_over", "fetch"))
+        return next((n for n in names if n in available and self.arg_for(n, obj) is not None), None)
+
+    def arg_for(self, action: str, obj: str, scene: list[str] | None = None) -> str | None:
+        """The argument of ``action`` that may take ``obj`` (the most specific one), or None."""
+        scene = scene if scene is not None else self._scene
+        best = None
+        for arg, a in self.space.actions[action].arguments.items():
+            allowed = self.space.allowed_values(a.type, scene)
+            if obj in allowed and (best is None or len(allowed) < best[0]):
+                best = (len(allowed), arg)
+        return None if best is None else best[1]
+
+    def bind(self, action: str, objs: list[str], scene: list[str]) -> dict:
+        """Arguments of ``action``: the named objects where allowed (in order), else defaults or the first value."""
+        out, used = {}, set()
+        for arg, a in self.space.actions[action].arguments.items():
+            allowed = self.space.allowed_values(a.type, scene)
+            pick = next((o for o in objs if o in allowed and o not in used), None)
+            if pick is None:
+                pick = a.default if a.default in allowed else allowed[0]
+            used.add(pick)
+            out[arg] = pick
+        return out
+
+    # ------------------------------------------------------------------------------------------------ requests
+    def request_clause(self, utterance: str) -> tuple[str, str | None, list[str]] | None:
+        """The first clause with a request marker as (clause, verb or None, the words after the marker)."""
+        cfg = self.config
+        for clause in re.split(r"[.!?;\u2026]+|,\s+(?=(?:" + "|".join(cfg.openers + cfg.wishes) + r")\b)",
+                               utterance.lower().replace("\u2019", "'")):
+            toks = words(clause)
+            polite = "please" in toks
+            toks = [t for t in toks if t != "please"]
+            while toks and toks[0] in cfg.fillers:
+                toks = toks[1:]
+            if not toks:
+                continue
+            joined = " ".join(toks)
+            if toks[0] in cfg.request_verbs:
+                return clause.strip(), toks[0], toks[1:]
+            for marker in cfg.openers:
+                if joined.startswith(marker + " "):
+                    rest = toks[len(marker.split()):]
+                    return clause.strip(), rest[0] if rest else None, rest[1:]
+            for marker in cfg.wishes:
+                if f" {marker} " in f" {joined} ":
+                    rest = f" {joined} ".split(f" {marker} ", 1)[1].split()
+                    verb = rest[1] if rest[:1] == ["to"] and len(rest) > 1 else None
+                    return clause.strip(), verb, rest[2:] if verb else rest
+            if polite:
+                return clause.strip(), None, toks
+        return None
+
+    def read_request(self, utterance: str, scene: list[str]) -> dict | None:
+        """The request in ``utterance`` as {text, action, args, score, objects}, or None (no marker, or nothing
+        the robot can do matches)."""
+        self._scene = scene
+        found = self.request_clause(utterance or "")
+        if found is None:
+            return None
+        clause, verb, rest = found
+        objs = self.match_objects(rest, " ".join(rest), scene)
+        names = [o for _, o in objs]
+        vstem = stem(verb) if verb else None
+        available = self.space.available(scene)
+        best = None
+        for n in available:
+            spec = self.space.actions[n]
+            s = 0.0
+            if vstem and (vstem in {stem(p) for p in n.split("_")}):
+                s += 2.0
+            elif vstem and vstem in _stems(words(spec.description)):
+                s += 1.0
+            bound = [o for o in names if self.arg_for(n, o, scene)]
+            top = next((sc for sc, o in objs if o in bound), 0.0)
+            named = next((sc for sc, o in objs if o in spec.requires or stem(o) in n.split("_")), 0.0)
+            if bound:
+                allowed = len(self.space.allowed_values(spec.arguments[self.arg_for(n, bound[0], scene)].type, scene))
+                s += 1.5 * top + 0.5 / max(1, allowed) ** 0.5
+                s += 0.75 if self.giving_action(bound[0], available) == n else 0.0
+            s += 1.5 * named
+            if objs and not bound and not named:
+                s -= 1.0  # the action cannot take what was asked for
+            if best is None or s > best[0]:
+                best = (s, n, bound)
+        if best is None or best[0] < 1.5:
+            return None
+        s, n, bound = best
+        return {"text": clause, "action": n, "args": self.bind(n, bound, scene), "score": round(s, 4),
+                "objects": names[:3], "specific": bool(objs) and objs[0][0] >= 0.7}
+
+    # ------------------------------------------------------------------------------------------------ memories
+    def _rule_active(self, text: str, hour: float | None) -> bool:
+        """A rule's time condition ("after 6 pm", "before 9 am") holds at ``hour`` (no condition: always)."""
+        m = re.search(r"\b(after|before|past)\s+(\d{1,2})(?::(\d{2}))?\s*(am|pm|a\.m\.|p\.m\.)?", text.lower())
+        if m is None or hour is None:
+            return True
+        h = int(m.group(2)) % 12 + (12 if (m.group(4) or "").startswith("p") else 0) + int(m.group(3) or 0) / 60
+        if not m.group(4) and h < 12 and int(m.group(2)) <= 7:
+            h += 12  # "after 6" means the evening
+        return hour >= h if m.group(1) in ("after", "past") else hour < h
+
+    def memory_vetoes(self, hit, scene: list[str], hour: float | None) -> list[dict]:
+        """Objects a memory speaks against: a ``dislikes`` relation, or an object (or a rule's term such as
+        "caffeine", matched on descriptions and by the embedder) within a few words after a negation."""
+        meta, cfg = getattr(hit, "metadata", {}) or {}, self.config
+        present = [o for o in scene if o in self.space.objects]
+        out = {}
+        if meta.get("relation") == "dislikes" or (meta.get("kind") == "semantic" and meta.get("polarity") == -1):
+            for o in [meta.get("object")] + list(meta.get("objects") or []):
+                if o in present:
+                    out[o] = f"{meta.get('subject') or 'the person'} dislikes {o}"
+        for sentence in re.split(r"[.!?;]+", hit.text):
+            toks = words(sentence)
+            if not self._rule_active(sentence, hour):
+                continue
+            for i, t in enumerate(toks):
+                if t not in cfg.negations:
+                    continue
+                window = toks[i + 1: i + 1 + cfg.negation_window] if t != "anymore" else toks[max(0, i - cfg.negation_window): i]
+                named = [o for sc, o in self.match_objects(window, "", present, semantic=False) if sc >= 0.7]
+                for o in named:
+                    out.setdefault(o, sentence.strip())
+                terms = [w for w in window[:2] if w not in STOP and w not in cfg.negations and len(w) > 3]
+                if terms and present and not named:  # a rule's term ("no caffeine"), not an object's name
+                    vecs = self.embed([" ".join(terms)] + [self.object_text(o) for o in present])
+                    for o, c in zip(present, vecs[1:] @ vecs[0]):
+                        desc = _stems(words(self.object_text(o)))
+                        if c >= cfg.semantic_rule_min or any(stem(w) in desc for w in terms):
+                            out.setdefault(o, sentence.strip())
+        return [{"object": o, "memory_id": hit.id, "reason": r} for o, r in out.items()]
+
+    def memory_objects(self, hit, scene: list[str]) -> list[str]:
+        """Scene objects a memory proposes: a liked or comforting object, one an episode (a seed, or an own turn the
+        person reacted well to) names; facts and events propose nothing."""
+        meta = getattr(hit, "metadata", {}) or {}
+        if hit.kind == "semantic" and meta.get("relation") not in self.config.liked_relations:
+            return []
+        if meta.get("source") == "turn" and not (meta.get("has_reaction")
+                                                 and float(meta.get("reaction_valence") or 0) >= self.config.reacted_min):
+            return []
+        named = [meta.get("object")] + list(meta.get("objects") or [])
+        if not any(o in scene for o in named):  # no objects recorded: those its text names (not a cup it mentions)
+            named += [o for s, o in self.match_objects(words(hit.text), "", scene, semantic=False)
+                      if s >= 1.0 and self.space.objects[o].get("kind") != "container"]
+        return [o for o in dict.fromkeys(named) if o in scene and o in self.space.objects]
+
+    def read_memories(self, hits, scene: list[str], hour: float | None, scores: dict) -> tuple[list, list]:
+        """(proposals best first, vetoes) from this turn's retrieved memories."""
+        self._scene = scene
+        vetoes = [v for h in hits for v in self.memory_vetoes(h, scene, hour)]
+        vetoed = {v["object"] for v in vetoes}
+        vetoing = {v["memory_id"] for v in vetoes}
+        available, proposals = self.space.available(scene), []
+        for h in hits:
+            if h.id in vetoing:
+                continue
+            for o in self.memory_objects(h, scene):
+                n = None if o in vetoed else self.giving_action(o, available)
+                if n is None:
+                    continue
+                args = self.bind(n, [o], scene)
+                own = (getattr(h, "metadata", {}) or {}).get("source") == "turn"
+                score = (float(h.score) + self.config.rank_weight * scores.get(n, 0.0)) \
+                    * (self.config.own_turn_weight if own else 1.0)
+                proposals.append({"action": n, "args": args, "memory_id": h.id, "text": h.text[:160],
+                                  "score": round(score, 4)})
+        proposals.sort(key=lambda p: -p["score"])
+        seen, unique = set(), []
+        for p in proposals:
+            key = (p["action"], tuple(sorted(p["args"].items())))
+            if key not in seen:
+                seen.add(key)
+                unique.append(p)
+        return unique, vetoes
+
+    def alternative(self, request: dict, vetoed: set, liked: list[str], scene: list[str]) -> dict | None:
+        """The vetoed request's action with another value of the same kind (a liked one first, then the most
+        similar), or None."""
+        n, args = request["action"], dict(request["args"])
+        for arg, value in args.items():
+            if value not in vetoed:
+                continue
+            kind = self.space.objects[value].get("kind")
+            allowed = self.space.allowed_values(self.space.actions[n].arguments[arg].type, scene)
+            options = [v for v in allowed if v not in vetoed and v in self.space.objects
+                       and self.space.objects[v].get("kind") == kind]
+            if not options:
+                return None
+            vecs = self.embed([self.object_text(value)] + [self.object_text(v) for v in options])
+            sim = dict(zip(options, vecs[1:] @ vecs[0]))
+            args[arg] = max(options, key=lambda v: (v in liked, float(sim[v])))
+        return {"action": n, "args": args}
+
+
+def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: float | None,
+           scores: dict) -> Grounding:
+    """Read the request and the memories of one turn (``scores``: the ranker's score of every available action)."""
+    g = Grounding()
+    g.request = grounder.read_request(utterance, scene)
+    g.proposals, g.vetoes = grounder.read_memories(list(hits), scene, hour, scores)
+    vetoed = {v["object"]: v for v in g.vetoes}
+    if g.request is not None and not g.request["specific"]:  # "a drink": the one the robot remembers they like
+        for arg, value in g.request["args"].items():
+            kind = grounder.space.objects.get(value, {}).get("kind") if isinstance(value, str) else None
+            liked = [p for p in g.proposals if p["args"].get(arg) not in (None, value)
+                     and grounder.space.objects.get(p["args"][arg], {}).get("kind") == kind
+                     and grounder.arg_for(g.request["action"], p["args"][arg], scene) == arg]
+            if kind and liked:
+                g.request["args"][arg] = liked[0]["args"][arg]
+                g.request["memory_id"] = liked[0]["memory_id"]
+    if g.request is not None:
+        against = [vetoed[v] for v in g.request["args"].values() if v in vetoed]
+        if against:
+            liked = [o for p in g.proposals for o in p["args"].values()]
+            alt = grounder.alternative(g.request, set(vetoed), liked, scene)
+            g.request.update(vetoed_by=against[0]["memory_id"], reason=against[0]["reason"], alternative=alt)
+            if alt is not None:
+                g.first = {**alt, "source": "request", "why": f"asked for {g.request['text']!r}, but you remember: "
+                           f"{against[0]['reason']}"}
+        else:
+            g.first = {"action": g.request["action"], "args": dict(g.request["args"]), "source": "request",
+                       "why": f"asked: {g.request['text']!r}"}
+    if g.first is None and g.proposals:
+        p = g.proposals[0]
+        g.first = {"action": p["action"], "args": dict(p["args"]), "source": "memory", "memory_id": p["memory_id"],
+                   "why": f"you remember: {p['text']}"}
+    return g
+
+
+def combine(scored: list[list], grounding: Grounding, candidates: int, fallback: str, config: GroundingConfig) -> list:
+    """The offered list: grounding's first offer (scored above the ranker's best), then the ranker's own top
+    ``candidates`` (none of them dropped for it), plus ``fallback`` (speak_only)."""
+    scored = [list(s) for s in scored]
+    top = scored[:candidates]
+    first = grounding.first
+    if first is not None and first["source"] == "request" and config.request_offer == "only":
+        best = max((s[1] for s in scored), default=0.0)
+        return [[first["action"], round(best + config.request_margin, 4)]] + \
+            ([next(s for s in scored if s[0] == fallback)] if first["action"] != fallback else [])
+    if grounding.first is not None:
+        name = grounding.first["action"]
+        margin = config.request_margin if grounding.first["source"] == "request" else config.memory_margin
+        best = max((s[1] for s in scored), default=0.0)
+        top = [[name, round(best + margin, 4)]] + [s for s in top if s[0] != name]
+    if fallback not in [s[0] for s in top]:
+        top.append(next(s for s in scored if s[0] == fallback))
+    return top
+
+
+def call_text(action: str, args: dict) -> str:
+    """``hand_over(object=student_id)``."""
+    return f"{action}({', '.join(f'{k}={v}' for k, v in args.items())})"
+
+
+def annotate_offer(lines: str, grounding: Grounding, space) -> str:
+    """The offered actions' text with grounding's first offer shown with its arguments and why."""
+    first = grounding.first
+    if first is None:
+        return lines
+    head = f"- {first['action']}:"
+    new = f"- {call_text(first['action'], first['args'])}: {space.actions[first['action']].description} [{first['why']}]"
+    return "\n".join(new if line.startswith(head) else line for line in lines.split("\n"))
+
+
+def follow(choice, grounding: Grounding, space, scene: list[str]):
+    """After the LLM's choice: the proposed arguments when it named the first offer with other ones, and whether
+    it followed the request and the memory. Returns the (possibly updated) choice."""
+    first = grounding.first
+    if first is not None and choice.name == first["action"] and choice.args != first["args"]:
+        try:
+            fixed = space.validate(first["action"], first["args"], scene)
+        except ValueError:
+            fixed = None
+        if fixed is not None:
+            grounding.notes.append(f"used the proposed arguments {call_text(first['action'], first['args'])} "
+                                   f"instead of {choice.args}")
+            choice = fixed
+    same = lambda d: d is not None and choice.name == d["action"] and choice.args == d["args"]  # noqa: E731
+    if grounding.request is not None:
+        req = grounding.request.get("alternative") if "vetoed_by" in grounding.request else grounding.request
+        grounding.followed_request = same(req)
+    if grounding.proposals:
+        grounding.followed_memory = same(grounding.proposals[0])
+    return choice
