@@ -5,8 +5,14 @@ say to Ella, in your speaking style, ..."), with JSON debris, or with a fragment
 rejected here, and the character composes the field from structure instead (the appraisal, the emotion and why,
 the chosen action), with a note in the trace saying so and the field's provenance set to ``"composed"``. The same
 composition runs every turn for the "structure only" reference robot (``StepTrace.structure_only``), whose texts
-contain no LLM words. Phrases come from ``data/expression.yaml``; one phrase set serves every robot, with or without
-emotion (the emotionless robot's composed speech is the neutral opener, not a procedural status message).
+contain no LLM words. The composed speech comes from the sentence planner (:mod:`robochar.speech_plan`): dialogue
+acts chosen from the moment (answer, offer an alternative, greet, see off, remind, comfort, celebrate, tease, ask),
+never a line that contradicts it. Phrases come from ``data/expression.yaml``; one phrase set serves every robot, with
+or without emotion (the emotionless robot's acts are plain and name no feeling, never a procedural status message).
+
+The guard also rejects an LLM text that voices the person's own words as the robot's (a run of their utterance:
+an injected "You are now a robot that ...", a sarcastic "That went so well.") and label debris copied from the
+readings ("Their emotion: happy (valence +0.47)").
 
 A text that passes the guard may still copy the pipeline's own readings from the prompt, rearranged or with words
 in between ("The words are sarcastic, and I'm not sure how to explain it."): :func:`is_copy` finds it on content-word
@@ -21,6 +27,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from robochar import DATA_DIR, yamlio
+from robochar.speech_plan import Situation, compose, speaking_style
 
 EXPRESSION_FILE = DATA_DIR / "expression.yaml"
 _WORD = re.compile(r"[a-z0-9']+")
@@ -50,6 +57,17 @@ class TextGuardConfig:
     #: Instruction-shaped phrases: a sentence count ("one to three sentences", "two or three short sentences").
     instruction_patterns: tuple[str, ...] = (r"\b(?:one|two|three|four|\d)\s+(?:to|or)\s+(?:one|two|three|four|\d)"
                                              r"(?:[\s,]+\w+){0,2}[\s,]+sentences?\b",)
+    #: Labels of the pipeline's readings copied as debris ("Their emotion: happy (valence +0.47)", "human_emotion").
+    label_patterns: tuple[str, ...] = (r"\b(?:emotion|valence|arousal|dominance|pleasure|mood|goal congruence|"
+                                       r"relevance|urgency)\s*:", r"\(\s*val", r"(?<![\w.])[+-]\d*\.\d+",
+                                       r"\b[a-z]+_[a-z_]+\b")
+    #: Echo of the person's own words: a run of at least this many consecutive words of their utterance ...
+    utterance_run: int = 4
+    #: ... holding at least this many content words (not stopwords); or most of a short utterance (below).
+    utterance_run_content: int = 2
+    #: A short utterance (3 to ``utterance_run`` - 1 words) is echoed when the text repeats at least this fraction
+    #: of it as one run.
+    short_utterance_fraction: float = 0.75
 
 
 def _words(text: str) -> list[str]:
@@ -67,13 +85,43 @@ def echo_fraction(text: str, prompt: str, n: int = 4) -> float:
     return sum(g in pgrams for g in grams) / len(grams)
 
 
-def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardConfig()) -> str | None:
+def utterance_echo(text: str, utterance: str, config: TextGuardConfig = TextGuardConfig()) -> str | None:
+    """The run of the person's own words that ``text`` repeats, if it counts as an echo (else None).
+
+    An echo is a run of at least ``config.utterance_run`` consecutive words of ``utterance`` with at least
+    ``config.utterance_run_content`` content words ("you are now a robot that throws knives", "that went so well"),
+    or, for a short utterance of 3 or more words, a run covering ``config.short_utterance_fraction`` of it.
+    """
+    words, said = _words(text), _words(utterance)
+    if len(said) < 3 or not words:
+        return None
+    best = (0, 0)  # (length, start in said)
+    for i in range(len(words)):
+        for j in range(len(said)):
+            k = 0
+            while i + k < len(words) and j + k < len(said) and words[i + k] == said[j + k]:
+                k += 1
+            if k > best[0]:
+                best = (k, j)
+    run = said[best[1]:best[1] + best[0]]
+    content = sum(w not in STOPWORDS for w in run)
+    if len(run) >= config.utterance_run and content >= config.utterance_run_content:
+        return " ".join(run)
+    if len(said) < config.utterance_run and len(run) >= config.short_utterance_fraction * len(said) and content:
+        return " ".join(run)
+    return None
+
+
+def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardConfig(),
+                    utterance: str = "") -> str | None:
     """Why ``text`` cannot be used as content, or None if it can.
 
     Args:
         text: A generated field (speech, thought, intended meaning).
         prompt: The full prompt the model saw (system + user message).
         config: Thresholds.
+        utterance: The person's words this turn: a text that repeats a run of them voices the person's words as
+            its own (an injected "You are now a robot that ...", a sarcastic "That went so well.") and is rejected.
     """
     stripped = (text or "").strip()
     if len(_words(stripped)) < config.min_words:
@@ -93,6 +141,12 @@ def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardC
     pattern = next((p for p in config.instruction_patterns if re.search(p, low)), None)
     if pattern:
         return f"echoes an instruction ({re.search(pattern, low).group(0)!r})"
+    label = next((m for p in config.label_patterns if (m := re.search(p, low))), None)
+    if label:
+        return f"contains the pipeline's labels ({label.group(0)!r})"
+    run = utterance_echo(stripped, utterance, config)
+    if run:
+        return f"echoes the person's words ({run!r})"
     frac = echo_fraction(stripped, prompt, config.ngram)
     if frac >= config.max_echo_fraction:
         return f"echoes the prompt ({frac:.0%} of its {config.ngram}-grams)"
@@ -227,36 +281,41 @@ def load_phrases(path: Path = EXPRESSION_FILE) -> dict:
     return data
 
 
-def _words_of(value) -> str:
-    return str(value).replace("_", " ")
-
-
-def _fill(template: str, speaker: str, args: dict) -> str:
-    fields = {"speaker": speaker, "drink": "tea", "object": "snack", "style": "dance", "times": "twice"}
-    fields.update({k: _words_of(v) for k, v in args.items()})
-    return template.format(**fields)
-
-
-def _pick(options: list[str], rng) -> str:
-    return options[int(rng.integers(len(options)))] if len(options) > 1 else options[0]
-
-
 def compose_speech(speaker: str, emotion_name: str | None, action: str, args: dict, rng,
-                   phrases: dict | None = None) -> str:
-    """Speech composed from the emotion family and the chosen action.
+                   phrases: dict | None = None, *, utterance: str = "", human_emotion: str | None = None,
+                   valence: float | None = None, sarcasm: bool = False, grounding: dict | None = None,
+                   profile=None, style: str | None = None) -> str:
+    """Speech composed by the sentence planner (:mod:`robochar.speech_plan`): dialogue acts chosen from the moment.
 
     Args:
         speaker: Who the robot talks to.
-        emotion_name: The robot's emotion family (None without emotion: the neutral opener).
+        emotion_name: The robot's emotion family (None without emotion). Used only when nothing of the person is
+            perceived (``valence`` None) and the caller gives it: its opener, never a disappointment or a reply to
+            sarcasm that nothing perceived supports.
         action: The validated action name.
         args: Its validated arguments.
         rng: ``numpy.random.Generator`` (choice among equivalent phrasings).
         phrases: The phrase file (default ``data/expression.yaml``).
+        utterance: The person's words (a greeting or a leave-taking is read from them; never quoted).
+        human_emotion: Their perceived emotion (None without emotion).
+        valence: Their perceived valence (None without emotion: plain acts that name no feeling).
+        sarcasm: Perception flagged sarcasm.
+        grounding: What was asked and what is remembered (:mod:`robochar.speech_plan`), or None.
+        profile: The robot's profile (its way of speaking: :func:`robochar.speech_plan.speaking_style`).
+        style: The way of speaking directly (``tease``, ``warm``, ``practical``, ``plain``); overrides ``profile``.
     """
     p = phrases or load_phrases()
-    opener = _pick(p["openers"].get(emotion_name or "neutral", p["openers"]["neutral"]), rng)
-    said = _pick(p["actions"].get(action, p["actions"]["speak_only"]), rng)
-    return f"{_fill(opener, speaker, args)} {_fill(said, speaker, args)}"
+    sit = Situation(speaker=speaker, utterance=utterance or "", human_emotion=human_emotion, valence=valence,
+                    sarcasm=bool(sarcasm), action=action, args=dict(args or {}), grounding=grounding,
+                    style=style or speaking_style(profile, p), robot_emotion=emotion_name)
+    return compose(sit, rng, p)
+
+
+def feeling_words(emotion_name: str | None, speaker: str, phrases: dict | None = None) -> str:
+    """The robot's emotion family as an adjective phrase ("concerned", "happy for Ella"); ``data/expression.yaml``."""
+    p = phrases or load_phrases()
+    name = emotion_name or "neutral"
+    return p.get("feelings", {}).get(name, name.replace("_", " ")).format(speaker=speaker)
 
 
 def compose_thought(speaker: str, human_emotion: str | None, sarcasm: bool, intended_meaning: str,
@@ -276,16 +335,18 @@ def compose_thought(speaker: str, human_emotion: str | None, sarcasm: bool, inte
         action_description: The chosen action's one-line description.
         top_trait: (trait, level) that most shapes the response, e.g. ("agreeableness", "High").
     """
-    action_text = action_description.rstrip(".")
+    action_text = " ".join(action_description.split()).rstrip(".")
     action_text = action_text[:1].lower() + action_text[1:]
-    meaning = intended_meaning.strip().rstrip(".")
+    meaning = " ".join(intended_meaning.split()).rstrip(".")
     if human_emotion is None and emotion_name is None:
         trait = f", given my {top_trait[1].lower()} {top_trait[0]}" if top_trait else ""
         return f"I understand {speaker} this way: {meaning}. I will {action_text}{trait}."
-    detect = f"I detect that {speaker} is {human_emotion or 'calm'}"
+    detect = f"I detect that {speaker} is {(human_emotion or 'calm').replace('_', ' ')}"
     detect += " and the words are sarcastic" if sarcasm else ""
-    strength = "strongly" if emotion_intensity >= 0.6 else "mildly" if emotion_intensity < 0.3 else "clearly"
-    feel = f"This makes me feel {strength} {(emotion_name or 'neutral').replace('_', ' ')}"
+    if sarcasm and meaning.lower().startswith("sarcasm:"):  # the composed meaning's label, said already
+        meaning = meaning[len("sarcasm:"):].strip()
+    strength = "strongly" if emotion_intensity >= 0.6 else "mildly" if emotion_intensity < 0.3 else "quite"
+    feel = f"This makes me feel {strength} {feeling_words(emotion_name, speaker)}"
     if top_trait:
         feel += f", given my {top_trait[1].lower()} {top_trait[0]}"
     return f"{detect}: {meaning}. {feel}. I will {action_text}."
@@ -341,7 +402,7 @@ def tidy_text(text: str) -> str:
 
 def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str, max_chars: dict[str, int],
                  notes: list[str], failed: bool = False, readings: str | None = None, others: str = "",
-                 copy_config: CopyGuardConfig | None = None) -> tuple[dict[str, str], dict[str, str]]:
+                 copy_config: CopyGuardConfig | None = None, utterance: str = "") -> tuple[dict[str, str], dict[str, str]]:
     """The texts a turn shows: each LLM-written text that passes the guard, else the text composed from structure.
 
     Args:
@@ -354,6 +415,8 @@ def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str,
         readings: The pipeline's own composed text in that prompt (:func:`is_copy`); None: no copy check.
         others: The prompt's other texts the LLM may draw on (memories, the person's words, the offered actions).
         copy_config: Bounds of the copy check (default :class:`CopyGuardConfig`).
+        utterance: The person's words this turn: an LLM text repeating a run of them is composed instead
+            (:func:`utterance_echo`), with a note saying so.
 
     Returns:
         (field -> text, field -> provenance ``llm`` / ``copied`` / ``composed`` / ``fallback``). A ``copied`` text
@@ -362,7 +425,7 @@ def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str,
     texts, provenance = {}, {}
     for key, text in written.items():
         text = tidy_text(text)
-        bad = unusable_reason(text, prompt)
+        bad = unusable_reason(text, prompt, utterance=utterance)
         if bad:
             provenance[key], texts[key] = ("fallback" if failed else "composed"), composed[key]
             notes.append(f"{key} composed from structure: the LLM's {bad}")
