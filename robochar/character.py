@@ -23,7 +23,7 @@ Example:
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
@@ -48,6 +48,7 @@ from robochar.appraisal import (
     make_appraisal_schema,
 )
 from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
+from robochar.grounding import Grounder, Grounding, GroundingConfig, annotate_offer, combine, follow, ground
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
@@ -85,6 +86,11 @@ class CharacterConfig:
             backend evaluates the system prompt once and the context once per turn; :mod:`robochar.turn_prompt`),
             ``"separate"`` (each call its own system prompt, the event and memories repeated; the layout before
             ``"shared"``) or ``"continuation"`` (the separate appraisal, then its conversation continued).
+        grounding: Ground the offered actions in the person's request and this turn's memories
+            (:mod:`robochar.grounding`): a request ("Could you make me a cocoa?") or a memory's proposal
+            (hand_over(object=student_id)) is offered first with its arguments, a disliked object is vetoed, and the
+            trace records it (``StepTrace.grounding``). False: the ranker's intents alone, as before grounding.
+        grounding_config: Markers, thresholds and weights of grounding.
     """
 
     memory: bool = True
@@ -101,6 +107,8 @@ class CharacterConfig:
     affect: EmotionConfig = field(default_factory=EmotionConfig)
     motion: MotionConfig = field(default_factory=MotionConfig)
     ranking: RankConfig = field(default_factory=RankConfig)
+    grounding: bool = True
+    grounding_config: GroundingConfig = field(default_factory=GroundingConfig)
 
     def __post_init__(self) -> None:
         check_action_prompt(self.action_prompt)
@@ -142,6 +150,7 @@ class Character:
         self._speakers: set[str] = set()
         self._last_meaning: dict[str, str] = {}  # speaker -> what the last turn with them was about
         self.steps = 0
+        self._grounder = Grounder(self.action_space, self.config.grounding_config) if self.config.grounding else None
 
     @property
     def perception(self) -> Perception:
@@ -166,9 +175,21 @@ class Character:
             parts.append(f"Last time: {self._last_meaning[percept.speaker]}")
         return " ".join(parts)
 
-    def _rank(self, scene: list[str], appraisal, emotion) -> list[list]:
-        desires = intent_desires(appraisal, emotion, self.traits, self.config.ranking)
-        return rank_actions(self.action_space, scene, desires, self.rng, self.config.ranking)
+    def _rank(self, scene: list[str], appraisal, emotion, percept: Percept | None = None,
+              hits=()) -> tuple[list[list], Grounding | None]:
+        """The offered actions, best first, and what grounding read (None with grounding off).
+
+        With grounding the ranker scores every available action (the same jitter draws), then the request's or a
+        retrieved memory's proposal goes first (:func:`robochar.grounding.combine`).
+        """
+        cfg = self.config
+        desires = intent_desires(appraisal, emotion, self.traits, cfg.ranking)
+        if self._grounder is None or percept is None:
+            return rank_actions(self.action_space, scene, desires, self.rng, cfg.ranking), None
+        every = rank_actions(self.action_space, scene, desires, self.rng,
+                             replace(cfg.ranking, candidates=len(self.action_space.actions)))
+        g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every})
+        return combine(every, g, cfg.ranking.candidates, FALLBACK_ACTION, cfg.grounding_config), g
 
     def _call_stats(self, start_index: int) -> list[dict]:
         return [{k: getattr(c, k) if k != "ok" else c.ok for k in CALL_FIELDS}
@@ -262,10 +283,10 @@ class Character:
             mood_after = push_mood(mood_before, emotion, cfg.affect.mood_push)
 
         # ---- action, speech, thought (LLM call 2)
-        ranked = self._rank(percept.scene_objects, appraisal, emotion)
+        ranked, grounding = self._rank(percept.scene_objects, appraisal, emotion, percept, raw_hits)
         choice, thought, speech, provenance, structure_only = self._act(
             percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning,
-            exchange, turn_prompt, summaries, blanked_exchange)
+            exchange, turn_prompt, summaries, blanked_exchange, grounding)
         provenance["intended_meaning"] = meaning_prov
         structure_only["intended_meaning"] = so_meaning
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
@@ -292,7 +313,7 @@ class Character:
             thought=thought, speech=speech, provenance=provenance, structure_only=structure_only,
             episode_id=episode_id, llm_calls=calls,
             timing={"total_s": round(total, 6), "llm_s": round(llm_s, 6), "pipeline_s": round(total - llm_s, 6)},
-            notes=notes,
+            notes=notes, grounding=None if grounding is None else grounding.to_dict(),
         )
         self.steps += 1
         return trace
@@ -344,13 +365,15 @@ class Character:
 
     def _act(self, percept, appraisal, emotion, mood, memories_text, ranked, profile_text, flags, notes, so_meaning,
              exchange=((), None), turn_prompt: TurnPrompt | None = None, summaries: tuple[str, str] | None = None,
-             blanked_exchange=((), None)):
+             blanked_exchange=((), None), grounding: Grounding | None = None):
         """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts).
 
         ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues, and
         ``blanked_exchange`` the same with the appraisal prompt's blanked parts (:mod:`robochar.readings`);
         ``turn_prompt`` the shared layout's system prompt and context; ``summaries`` the appraisal as shown and as a
-        reading (:meth:`_appraisal_summaries`; default: the whole summary)."""
+        reading (:meth:`_appraisal_summaries`; default: the whole summary); ``grounding`` what grounding read (its
+        first offer is shown with its arguments and why, and its arguments are used when the LLM names that action
+        with others)."""
         cfg, space = self.config, self.action_space
         names = [n for n, _ in ranked]
         scene = percept.scene_objects
@@ -363,6 +386,9 @@ class Character:
             feel=render("action_feel").rstrip("\n") if cfg.emotion else "", memories=memories_text,
             actions=space.describe(names, scene), speaker=percept.speaker)
         offered = offered_actions(space, names, scene)
+        if grounding is not None:
+            parts = replace(parts, actions=annotate_offer(parts.actions, grounding, space))
+            offered = annotate_offer(offered, grounding, space)
         if turn_prompt is not None:
             note = parts.note if parts.note != self._note("appraisal", flags, percept.speaker) else ""
             messages = turn_prompt.action_messages(parts.appraisal, affect, offered, note)
@@ -399,18 +425,26 @@ class Character:
                 reason = f"invalid action {name!r} with {args!r}: {err}"
                 choice = ActionChoice(FALLBACK_ACTION, {}, fallback_reason=reason)
                 notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
+        if grounding is not None:
+            before = len(grounding.notes)
+            choice = follow(choice, grounding, space, scene)
+            notes.extend(f"grounding: {n}" for n in grounding.notes[before:])
         # The structure-only texts of this turn (a per-turn RNG, so composing them never shifts the ranking jitter).
         rng = np.random.default_rng([self.seed, self.steps])
         structure_only = {
-            "speech": cut_at_word(compose_speech(percept.speaker, emotion.name if emotion else None, choice.name,
-                                                 choice.args, rng), cfg.max_speech_chars),
+            "speech": cut_at_word(compose_speech(
+                percept.speaker, emotion.name if emotion else None, choice.name, choice.args, rng,
+                utterance=percept.utterance, human_emotion=appraisal.human_emotion, sarcasm=appraisal.sarcasm,
+                valence=appraisal.human_valence if emotion else None, profile=self.profile,
+                grounding=grounding), cfg.max_speech_chars),
             "thought": cut_at_word(compose_thought(
                 percept.speaker, appraisal.human_emotion, appraisal.sarcasm, so_meaning,
                 emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
                 space.actions[choice.name].description, self._defining_trait()), cfg.max_thought_chars)}
         texts, provenance = settle_texts({"speech": speech, "thought": thought}, structure_only, _prompt_text(messages),
                                          {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
-                                         failed, readings=readings_text(blanked), others="\n".join(others))
+                                         failed, readings=readings_text(blanked), others="\n".join(others),
+                                         utterance=percept.utterance)
         provenance["action"] = action_prov
         return choice, texts["thought"], texts["speech"], provenance, structure_only
 

@@ -136,3 +136,10 @@ def test_the_committed_agreement_is_what_the_current_judge_computes(embedder):
         got = fresh["outcomes"][outcome]
         assert got["measured"] == a["measured"] and got["kappa"]["value"] == pytest.approx(a["kappa"]["mean"]), outcome
     assert not saved["meaning"]["measured"]  # today's verdict: meaning is not measured by the rule judge
+
+
+def test_a_reminder_phrased_with_dont_forget_uses_the_fact():
+    ii = SF.get("II")
+    fact = next(f.fact for f in ii.gold.needed_facts if "student ID" in f.fact)
+    assert judge_answer(ii, SF, turn("Good luck. Don't forget your student ID."), None).facts[fact]
+    assert not judge_answer(ii, SF, turn("You don't need your student ID today."), None).facts[fact]

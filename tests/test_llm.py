@@ -316,3 +316,14 @@ def test_thread_default_comes_from_the_environment(monkeypatch):
         monkeypatch.setenv(ENV_THREADS, bad)
         with pytest.raises(ValueError, match="ROBOCHAR_LLM_THREADS must be an integer >= 1"):
             LLMSettings()
+
+
+def test_a_replay_miss_survives_pickling():
+    """A miss in a sweep worker reaches the parent process as itself (not as a BrokenProcessPool)."""
+    import pickle
+
+    from robochar.llm.errors import ReplayMissError
+
+    err = pickle.loads(pickle.dumps(ReplayMissError("action", "abc123", "runs/x/llm_calls.jsonl")))
+    assert (err.stage, err.request_hash, err.log_path) == ("action", "abc123", "runs/x/llm_calls.jsonl")
+    assert "abc123" in str(err)

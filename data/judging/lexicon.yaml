@@ -38,6 +38,8 @@ negators: [not, "no", never, none, nothing, nobody, without, hardly, barely, "is
            "don't", "doesn't", "didn't", "won't", "wouldn't", "can't", "cannot", "couldn't", "shouldn't", "haven't",
            "hasn't", "hadn't", "ain't", "nor"]
 negation_window: 6
+# A negator right before one of these does not negate what follows ("don't forget your student ID" reminds of it).
+not_negating: [forget, worry, doubt, only, problem, wait, hesitate]
 
 # The robot's own reaction right after a first-person subject ("I'm sorry you...", "I'm glad..."): a clause that
 # starts so is the robot speaking as itself, not as the person.

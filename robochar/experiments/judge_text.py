@@ -42,6 +42,7 @@ class Lexicon:
     positive_state: tuple[str, ...]
     negators: frozenset[str]
     negation_window: int
+    not_negating: frozenset[str]
     self_reaction: tuple[str, ...]
     clarification: tuple[str, ...]
     label_debris: tuple[str, ...]
@@ -62,7 +63,7 @@ def load_lexicon(path: str | Path = LEXICON_FILE) -> Lexicon:
     raw = yamlio.safe_load(Path(path).read_text(encoding="utf-8")) or {}
     lists = {}
     for name in ("good_news_reaction", "bad_news_reaction", "negative_state", "positive_state", "negators",
-                 "self_reaction", "clarification", "label_debris", "not_a_feeling", "wish_markers",
+                 "self_reaction", "clarification", "label_debris", "not_a_feeling", "wish_markers", "not_negating",
                  "negative_words", "first_person",
                  "second_person"):
         value = raw.get(name)
@@ -75,6 +76,7 @@ def load_lexicon(path: str | Path = LEXICON_FILE) -> Lexicon:
     return Lexicon(good_news_reaction=lists["good_news_reaction"], bad_news_reaction=lists["bad_news_reaction"],
                    negative_state=lists["negative_state"], positive_state=lists["positive_state"],
                    negators=frozenset(lists["negators"]), negation_window=window,
+                   not_negating=frozenset(lists["not_negating"]),
                    self_reaction=lists["self_reaction"], clarification=lists["clarification"],
                    label_debris=lists["label_debris"], not_a_feeling=lists["not_a_feeling"],
                    wish_markers=lists["wish_markers"], negative_words=frozenset(lists["negative_words"]),
@@ -144,7 +146,9 @@ def _negated(clause: str, start: int, end: int, keyword: str, lex: Lexicon) -> b
         after = words(clause[end:])[:1]
         return bool(after) and after[0] in lex.negative_words  # "didn't go badly"
     before = words(clause[:start])[-lex.negation_window:]
-    return any(w in lex.negators or w.endswith("n't") for w in before)
+    return any((w in lex.negators or w.endswith("n't")) and not (i + 1 < len(before) and before[i + 1] in
+                                                                  lex.not_negating)
+               for i, w in enumerate(before))
 
 
 def _ascribed(clause: str, start: int, name: str, lex: Lexicon) -> bool:

@@ -42,6 +42,10 @@ class ReplayMissError(LookupError):
             "the prompt, stage or schema differs from the recorded run"
         )
 
+    def __reduce__(self):
+        # picklable with its fields, so a miss in a worker process reaches the sweep as itself
+        return (type(self), (self.stage, self.request_hash, self.log_path))
+
 
 class ScriptExhaustedError(RuntimeError):
     """The scripted backend was asked for more replies than it was given."""
