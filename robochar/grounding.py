@@ -28,7 +28,7 @@ STOP = frozenset("a an the of to for me us my your her his our some any with and
                  "please just one you i i'd i'm we be is are was".split())
 
 
-REQUEST_OFFERS = ("only", "first")
+REQUEST_OFFERS = ("only", "or_decline", "first")
 
 
 @dataclass(frozen=True)
@@ -55,9 +55,11 @@ class GroundingConfig:
             score (relevance, importance, recency: what the memory system says matters now) plus this times that.
         own_turn_weight: Factor on the score of a proposal from one of the robot's own turns (what helped then is a
             weaker cue than what it knows about the person, and would otherwise repeat itself).
-        request_offer: How an explicit request is offered: ``only`` (the requested action, or its alternative when
-            a memory speaks against it, and ``speak_only`` to decline in words: the LLM still chooses, but a small
-            model cannot wander off to another action), or ``first`` (offered first among the ranker's).
+        request_offer: How an explicit request is offered: ``only`` (the requested action alone, or its alternative
+            when a memory speaks against it: the structure honours it; the LLM still writes the words and may decline
+            in them), ``or_decline`` (that and ``speak_only``, so the LLM may decline by not acting: measured on the
+            embedded model, it took that way out in 3 of 4 requests of a check story), or ``first`` (offered first
+            among the ranker's offers: for a capable LLM).
     """
 
     request_verbs: tuple[str, ...] = ("make", "bring", "give", "pour", "open", "get", "hand", "fetch", "dance",
@@ -314,8 +316,10 @@ class Grounder:
         out = {}
         if meta.get("relation") == "dislikes" or (meta.get("kind") == "semantic" and meta.get("polarity") == -1):
             for o in [meta.get("object")] + list(meta.get("objects") or []):
-                if o in present:
-                    out[o] = f"{meta.get('subject') or 'the person'} dislikes {o}"
+                if o in present:  # the memory's own sentence says why, when it names the object
+                    said = [x.strip() for x in re.split(r"[.!?;]+", hit.text)
+                            if self.object_text(o).split(",")[0].lower() in x.lower() or o.replace("_", " ") in x.lower()]
+                    out[o] = said[0] if said else f"{meta.get('subject') or 'the person'} dislikes {o}"
         for sentence in re.split(r"[.!?;]+", hit.text):
             toks = words(sentence)
             if not self._rule_active(sentence, hour):
@@ -440,10 +444,11 @@ def combine(scored: list[list], grounding: Grounding, candidates: int, fallback:
     scored = [list(s) for s in scored]
     top = scored[:candidates]
     first = grounding.first
-    if first is not None and first["source"] == "request" and config.request_offer == "only":
+    if first is not None and first["source"] == "request" and config.request_offer in ("only", "or_decline"):
         best = max((s[1] for s in scored), default=0.0)
+        decline = config.request_offer == "or_decline" and first["action"] != fallback
         return [[first["action"], round(best + config.request_margin, 4)]] + \
-            ([next(s for s in scored if s[0] == fallback)] if first["action"] != fallback else [])
+            ([next(s for s in scored if s[0] == fallback)] if decline else [])
     if grounding.first is not None:
         name = grounding.first["action"]
         margin = config.request_margin if grounding.first["source"] == "request" else config.memory_margin

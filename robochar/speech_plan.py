@@ -50,7 +50,7 @@ def words_of(value) -> str:
 
 def clean_clause(text: str | None) -> str:
     """A free-text reason reduced to a clause fit to follow a colon ("" when it is not clean words)."""
-    text = " ".join(str(text or "").replace("_", " ").split()).rstrip(".!?;:, ")
+    text = " ".join(str(text or "").replace("_", " ").replace(": ", ", ").split()).rstrip(".!?;:, ")
     if not text or len(text) > 120 or not _CLEAN.match(text):
         return ""
     first = text.split()[0]
@@ -198,17 +198,21 @@ def plan(sit: Situation, rng, phrases: dict) -> list[tuple[str, str]]:
         followed = g.get("followed_request")
         if followed is None:
             followed = req_action == sit.action
-        if followed:
+        reason = clean_clause(g.get("alternative_reason"))
+        vetoed = g.get("alternative_reason") is not None
+        if followed and not vetoed:
             say("answer", acts["answer"])
             act_line(*((sit.action, sit.args) if req_action == sit.action else (req_action, req_args)))
-        else:
+            return out
+        if vetoed:  # a memory spoke against it: say so, and what instead (the alternative, when it was done)
             asked = _Filler(sit, {k: w for k, v in req_args.items() if (w := words_of(v))})
             verb = asked(phrases["speech"]["requests"].get(req_action, "do that"))
-            reason = clean_clause(g.get("alternative_reason"))
             say("alternative", acts["alternative"], "reason" if reason else "", request=verb, reason=reason)
-            say("alternative", acts["alternative_offer"])
-            act_line()
-        return out
+            if sit.action != "speak_only":
+                say("alternative", acts["alternative_offer"])
+                act_line()
+            return out
+        # not done, and nothing spoke against it: no refusal is claimed; the moment decides the words below
 
     tease = sit.style == "tease" and not plain
     if where == "greeting":

@@ -103,10 +103,16 @@ def test_a_request_is_offered_first_and_followed(birthday, perception):
     assert g["request"]["action"] == "brew_drink" and g["request"]["args"] == {"drink": "cocoa"}
     assert "make me a cocoa" in g["request"]["text"] and g["first"]["source"] == "request"
     assert g["followed_request"] is True and g["followed_memory"] is None and g["proposals"] == []
-    # the offer is shown with its arguments; by default a request is offered alone, with speak_only to decline
+    # the offer is shown with its arguments; by default a request is offered alone (the structure honours it)
     prompt = llm.calls[-1].messages[-1][1]
     assert "- brew_drink(drink=cocoa):" in prompt
-    assert [c[0] for c in t.action_candidates] == ["brew_drink", "speak_only"]
+    assert [c[0] for c in t.action_candidates] == ["brew_drink"]
+    decline = CharacterConfig(memory=False, grounding_config=GroundingConfig(request_offer="or_decline"))
+    llm = scripted(appraisal_reply(), reply("speak_only"), max_repairs=0)
+    ch = Character(load_personality("Caleb"), llm, config=decline, action_space=space, perception=perception, seed=0)
+    declined = ch.step(birthday_percept(birthday, "Could you make me a cocoa?"))
+    assert [c[0] for c in declined.action_candidates] == ["brew_drink", "speak_only"]
+    assert declined.action.name == "speak_only" and declined.grounding["followed_request"] is False
     again = StepTrace.from_dict(json.loads(json.dumps(t.to_dict())))
     assert again.grounding == g and again.to_dict() == t.to_dict()
     # request_offer="first": offered first among the ranker's, every one kept

@@ -255,3 +255,35 @@ def test_a_remembered_item_is_named_as_she_leaves_even_when_the_llm_took_another
                           grounding=grounding)
     assert "student ID" in leaving, leaving
     assert "student ID" not in home, home
+
+
+def test_no_refusal_is_claimed_when_nothing_spoke_against_the_request():
+    import numpy as np
+
+    from robochar.expression import compose_speech
+
+    asked = {"request": {"action": "pour", "args": {"drink": "orange_juice", "container": "glass"},
+                         "text": "pour her a glass of orange juice"}, "followed_request": False}
+    line = compose_speech("Joe", "joy", "speak_only", {}, np.random.default_rng(0),
+                          utterance="Mia is here! Pour her a glass of orange juice.", human_emotion="happy",
+                          valence=0.7, grounding=asked)
+    assert "can't" not in line.lower(), line
+    vetoed = {**asked, "alternative_reason": "Joe's doctor said no coffee after noon"}
+    line = compose_speech("Joe", "joy", "speak_only", {}, np.random.default_rng(0), utterance="Make me a coffee.",
+                          human_emotion="happy", valence=0.3, grounding=vetoed)
+    assert "can't" in line.lower() and "instead" not in line.lower(), line  # nothing offered instead: not said
+
+
+def test_an_alternative_done_says_why_not_sure():
+    import numpy as np
+
+    from robochar.expression import compose_speech
+
+    g = {"request": {"action": "brew_drink", "args": {"drink": "coffee"}, "text": "make me a coffee",
+                     "vetoed_by": "joe-no-coffee", "reason": "Joe's doctor said no coffee after noon",
+                     "alternative": {"action": "brew_drink", "args": {"drink": "rooibos"}}},
+         "followed_request": True}
+    line = compose_speech("Joe", "joy", "brew_drink", {"drink": "rooibos"}, np.random.default_rng(0),
+                          utterance="Could you make me a coffee, please?", human_emotion="content", valence=0.3,
+                          grounding=g)
+    assert "can't" in line.lower() and "coffee" in line and "rooibos" in line and not line.startswith("Sure"), line
