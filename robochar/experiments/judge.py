@@ -29,6 +29,7 @@ stage, and never feed an outcome. No text is added to what the robot produced (n
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from functools import lru_cache
 from typing import Any, Callable
 
 import numpy as np
@@ -256,17 +257,21 @@ def _action_fit(turn: RobotTurn, specs: list[str]) -> float:
     return best
 
 
-def _object_kind(sfile: ScenarioFile, name: str) -> str | None:
+@lru_cache(maxsize=1)
+def _builtin_kinds() -> dict[str, str | None]:
+    """The built-in kitchen objects' kinds (``data/action_space.yaml``, read once)."""
     from robochar.actions import load_action_space
 
+    return {n: (o.get("kind") if isinstance(o, dict) else getattr(o, "kind", None))
+            for n, o in load_action_space().objects.items()}
+
+
+def _object_kind(sfile: ScenarioFile, name: str) -> str | None:
     story = sfile.objects.get(name)
     kind = getattr(story, "kind", None) if story is not None else None
     if kind is None and isinstance(story, dict):
         kind = story.get("kind")
-    if kind is None:
-        spec = load_action_space().objects.get(name)
-        kind = spec.get("kind") if isinstance(spec, dict) else getattr(spec, "kind", None)
-    return kind
+    return kind if kind is not None else _builtin_kinds().get(name)
 
 
 def _serves_something(turn: RobotTurn, sfile: ScenarioFile) -> str:
