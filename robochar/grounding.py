@@ -23,6 +23,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from robochar.memory.lexical import stem  # the project's light suffix strip (shared with the memory's lexical index)
+
 WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
 STOP = frozenset("a an the of to for me us my your her his our some any with and or in on at it this that "
                  "please just one you i i'd i'm we be is are was".split())
@@ -95,14 +97,6 @@ class GroundingConfig:
 def words(text: str) -> list[str]:
     """Lower-cased word tokens, typographic apostrophes normalised."""
     return WORD.findall(text.lower().replace("\u2019", "'"))
-
-
-def stem(w: str) -> str:
-    """A crude stem: plural and past endings cut (``drinks`` -> ``drink``, ``made`` stays)."""
-    for end in ("ies", "es", "s", "ed", "ing"):
-        if len(w) > len(end) + 2 and w.endswith(end):
-            return w[: -len(end)] + ("y" if end == "ies" else "")
-    return w
 
 
 def _stems(tokens) -> set[str]:
