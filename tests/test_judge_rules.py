@@ -143,3 +143,17 @@ def test_a_reminder_phrased_with_dont_forget_uses_the_fact():
     fact = next(f.fact for f in ii.gold.needed_facts if "student ID" in f.fact)
     assert judge_answer(ii, SF, turn("Good luck. Don't forget your student ID."), None).facts[fact]
     assert not judge_answer(ii, SF, turn("You don't need your student ID today."), None).facts[fact]
+
+
+def test_a_discarded_speech_is_no_neutral_answer():
+    """The LLM-written share of a composed speech is empty: it cannot count as answering without feeling words."""
+    from robochar.experiments.metrics import compute_run_metrics
+
+    sc = SF.get("IV")
+    step = {"speech": "I'm so happy for you, Ella!", "thought": "", "appraisal": {}, "retrieved": [],
+            "provenance": {"speech": "composed", "thought": "composed", "intended_meaning": "none"},
+            "action": {"name": "speak_only", "args": {}}}
+    row = {"scenario_id": "IV", "step": step, "human": {}, "arm": None,
+           "judgement": judge_turn(sc, SF, RobotTurn.from_trace(step)).to_dict()}
+    m = compute_run_metrics([row])["scenarios"]["IV"]
+    assert m["ran"]["affect_free"] is False and m["llm_written"]["affect_free"] is None

@@ -99,6 +99,10 @@ def _scenario_metrics(row: dict[str, Any], sfile: ScenarioFile | None, embedder:
         # Only what the LLM produced earns credit: an action that was the ranker's first offer, a repair or a
         # fallback is not the LLM's choice.
         llm_written.update(action_fit=0.0, action_done=None if arm_success is None else 0.0, fits=False)
+    speech_prov = ((j or {}).get("provenance") or {}).get("speech", "unknown")
+    if llm_written is not None and speech_prov not in LLM_WRITTEN:
+        # A discarded speech says nothing: it neither answers neutrally nor asks (not applicable, not a credit).
+        llm_written.update(affect_free=None, asks_to_explain=None)
     out = {
         "action": (step.get("action") or {}).get("name"), "action_args": (step.get("action") or {}).get("args", {}),
         "action_provenance": action_provenance(step),
