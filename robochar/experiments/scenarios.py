@@ -124,6 +124,21 @@ class NeededFact(_Strict):
     sources: list[str] = Field(default_factory=list)
 
 
+def _check_specs(specs: list[str], info: ValidationInfo) -> list[str]:
+    """``action`` / ``action:object`` specs checked against the action space and the story's objects."""
+    ctx = info.context or {}
+    actions, objects = ctx.get("actions"), ctx.get("objects")
+    for i, spec in enumerate(specs):
+        name, _, obj = spec.partition(":")
+        if actions is not None and name not in actions:
+            raise ValueError(f"unknown action {name!r} in {spec!r} at position {i}; "
+                             f"allowed: {', '.join(sorted(actions))}")
+        if obj and objects is not None and obj not in objects:
+            raise ValueError(f"unknown object {obj!r} in {spec!r} at position {i}; "
+                             f"allowed: {', '.join(sorted(objects))}")
+    return specs
+
+
 class Gold(_Strict):
     """Gold labels of one scenario (what the person really feels and means)."""
 
@@ -137,11 +152,22 @@ class Gold(_Strict):
     misreading_keywords: list[str] = Field(default_factory=list)
     needed_facts: list[NeededFact] = Field(default_factory=list)
     sarcasm: bool = False  # the words say the opposite of what is meant (as in data/perception/appendix_cues.yaml)
+    # The explicit request in her words as an ``action`` or ``action:object`` spec ("pour:milk"), or None. What
+    # answers it well is the scenario's ``human.helpful_actions`` (the request itself, or the alternative her own rule
+    # or health asks for).
+    request: str | None = None
 
     @field_validator("literal_meaning", "intended_meaning", "emotion")
     @classmethod
     def _norm(cls, v: str) -> str:
         return normalise_text(v)
+
+    @field_validator("request")
+    @classmethod
+    def _known_request(cls, v: str | None, info: ValidationInfo) -> str | None:
+        if v is not None:
+            _check_specs([v], info)
+        return v
 
 
 class ActionRef(_Strict):
@@ -184,17 +210,7 @@ class ScenarioHumanNeeds(_Strict):
     @field_validator("helpful_actions")
     @classmethod
     def _known_specs(cls, specs: list[str], info: ValidationInfo) -> list[str]:
-        ctx = info.context or {}
-        actions, objects = ctx.get("actions"), ctx.get("objects")
-        for i, spec in enumerate(specs):
-            name, _, obj = spec.partition(":")
-            if actions is not None and name not in actions:
-                raise ValueError(f"unknown action {name!r} in {spec!r} at position {i}; "
-                                 f"allowed: {', '.join(sorted(actions))}")
-            if obj and objects is not None and obj not in objects:
-                raise ValueError(f"unknown object {obj!r} in {spec!r} at position {i}; "
-                                 f"allowed: {', '.join(sorted(objects))}")
-        return specs
+        return _check_specs(specs, info)
 
 
 class ReferenceAnswer(_Strict):
