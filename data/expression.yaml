@@ -132,6 +132,15 @@ speech:
       default: ["Hi, {speaker}!", "Hello, {speaker}!"]
     acknowledge:
       default: ["I hear you, {speaker}."]
+    # A bodily state perception read (data/perception/situation.yaml's states), said after the opening act.
+    notice:
+      tired: ["You look worn out, {speaker}.", "You look tired, {speaker}."]
+      hungry: ["You must be hungry, {speaker}."]
+      thirsty: ["You must be thirsty, {speaker}."]
+      cold: ["You look cold, {speaker}."]
+      unwell: ["You don't look well, {speaker}."]
+      relieved: ["That must be a relief, {speaker}."]
+      default: ["I can see that, {speaker}."]
     # Nothing is known of the moment and the robot only speaks.
     ask:
       default: ["What can I do for you, {speaker}?"]

@@ -176,7 +176,7 @@ class Character:
         return " ".join(parts)
 
     def _rank(self, scene: list[str], appraisal, emotion, percept: Percept | None = None,
-              hits=()) -> tuple[list[list], Grounding | None]:
+              hits=(), features=None) -> tuple[list[list], Grounding | None]:
         """The offered actions, best first, and what grounding read (None with grounding off).
 
         With grounding the ranker scores every available action (the same jitter draws), then the request's or a
@@ -188,7 +188,10 @@ class Character:
             return rank_actions(self.action_space, scene, desires, self.rng, cfg.ranking), None
         every = rank_actions(self.action_space, scene, desires, self.rng,
                              replace(cfg.ranking, candidates=len(self.action_space.actions)))
-        g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every})
+        states = list(features.states) if features is not None else []
+        needs = list((features.situation or {}).get("needs") or []) if features is not None else []
+        g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
+                   states=states, needs=needs)
         return combine(every, g, cfg.ranking.candidates, FALLBACK_ACTION, cfg.grounding_config), g
 
     def _call_stats(self, start_index: int) -> list[dict]:
@@ -283,7 +286,7 @@ class Character:
             mood_after = push_mood(mood_before, emotion, cfg.affect.mood_push)
 
         # ---- action, speech, thought (LLM call 2)
-        ranked, grounding = self._rank(percept.scene_objects, appraisal, emotion, percept, raw_hits)
+        ranked, grounding = self._rank(percept.scene_objects, appraisal, emotion, percept, raw_hits, features)
         choice, thought, speech, provenance, structure_only = self._act(
             percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning,
             exchange, turn_prompt, summaries, blanked_exchange, grounding)

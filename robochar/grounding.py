@@ -46,6 +46,7 @@ class GroundingConfig:
         negation_window: Words after a negation within which an object or a rule term is vetoed.
         kind_actions: Object kind -> actions that give the person such an object, preferred first (a drink poured
             from a vessel other than itself is brewed, ``brewed_action``; one that is its own vessel is poured).
+        kind_words: Object kind -> words that ask for any object of that kind ("something to eat": food).
         brewed_action, poured_action: The actions of drinks with and without a separate vessel.
         semantic_object_min: Least cosine of a request's words to an object's name and description.
         semantic_object_margin: Least lead of the best object's cosine over the next one's.
@@ -67,7 +68,8 @@ class GroundingConfig:
     request_verbs: tuple[str, ...] = ("make", "bring", "give", "pour", "open", "get", "hand", "fetch", "dance",
                                       "brew", "serve", "pass", "slide", "show", "hold", "wave", "stir", "grab")
     openers: tuple[str, ...] = ("can you", "could you", "would you", "will you", "can u")
-    wishes: tuple[str, ...] = ("i'd like", "i would like", "i want", "i'd love", "i would love", "i need")
+    wishes: tuple[str, ...] = ("i'd like", "i would like", "i want", "i'd love", "i would love", "i need",
+                               "could i have", "can i have", "may i have", "could i get", "can i get")
     fillers: tuple[str, ...] = ("hey", "hi", "ok", "okay", "so", "oh", "well", "and", "now", "robot", "um")
     negations: tuple[str, ...] = ("not", "no", "never", "don't", "doesn't", "won't", "can't", "dislike", "dislikes",
                                   "hate", "hates", "allergic", "avoid", "avoids", "without", "anymore")
@@ -75,6 +77,9 @@ class GroundingConfig:
     kind_actions: tuple[tuple[str, tuple[str, ...]], ...] = (
         ("food", ("serve_dish", "slide_plate", "hand_over")), ("item", ("hand_over", "fetch")),
         ("container", ("hand_over", "fetch")), ("tool", ("hand_over", "hold_up")))
+    kind_words: tuple[tuple[str, tuple[str, ...]], ...] = (
+        ("food", ("eat", "meal", "snack", "bite", "breakfast", "lunch", "dinner", "supper")),
+        ("drink", ("beverage", "thirsty")))
     brewed_action: str = "brew_drink"
     poured_action: str = "pour"
     semantic_object_min: float = 0.45
@@ -111,19 +116,25 @@ class Grounding:
         request: The request read ({text, action, args, score}) or None; a vetoed one has ``vetoed_by``, ``reason``
             and ``alternative`` (the action and args offered instead, or None).
         proposals: Memory proposals [{action, args, memory_id, text, score}], best first.
+        perceived: Proposals from what perception read of the person's state [{action, args, state, needs, score}]
+            (a tired person: a tea; a hungry one: food), best first.
+        states: The person's states perception read this turn (tired, hungry, ...).
         vetoes: [{object, memory_id, reason}].
         first: The action offered first because of grounding ({action, args, source, why}) or None.
-        followed_request, followed_memory: Whether the chosen action (with its args) is the request's / the best
-            memory proposal's (None when there was none).
+        followed_request, followed_memory, followed_perception: Whether the chosen action (with its args) is the
+            request's / the best memory proposal's / the best perceived-state proposal's (None when there was none).
         notes: Decisions taken after the LLM's reply (proposed arguments used).
     """
 
     request: dict | None = None
     proposals: list[dict] = field(default_factory=list)
+    perceived: list[dict] = field(default_factory=list)
+    states: list[str] = field(default_factory=list)
     vetoes: list[dict] = field(default_factory=list)
     first: dict | None = None
     followed_request: bool | None = None
     followed_memory: bool | None = None
+    followed_perception: bool | None = None
     notes: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict:
@@ -131,7 +142,7 @@ class Grounding:
 
     @classmethod
     def from_dict(cls, d: dict) -> "Grounding":
-        return cls(**d)
+        return cls(**{k: v for k, v in d.items() if k in cls.__dataclass_fields__})
 
 
 class Grounder:
@@ -176,7 +187,9 @@ class Grounder:
             elif any(p in got and len(p) > 1 for p in name):
                 s = 0.7
             else:
-                s = max(0.5 * len(desc & got) / max(1, len(desc)), 0.6 if stem(meta.get("kind", "")) in got else 0)
+                kind_words = {stem(w) for w in (meta.get("kind", ""),) + dict(self.config.kind_words).get(
+                    meta.get("kind"), ())}
+                s = max(0.5 * len(desc & got) / max(1, len(desc)), 0.6 if kind_words & got else 0)
             if s > 0:
                 out.append((round(s, 4), o))
         if semantic and text.strip() and not any(s >= 0.7 for s, _ in out) and present:
@@ -262,6 +275,8 @@ class Grounder:
             return None
         clause, verb, rest = found
         objs = self.match_objects(rest, " ".join(rest), scene)
+        # "a glass of lemonade", "a cup of tea": what is asked for is the content; a vessel named as well comes after
+        objs.sort(key=lambda x: (-x[0], self.space.objects[x[1]].get("kind") == "container"))
         names = [o for _, o in objs]
         vstem = stem(verb) if verb else None
         available = self.space.available(scene)
@@ -336,10 +351,15 @@ class Grounder:
 
     def memory_objects(self, hit, scene: list[str]) -> list[str]:
         """Scene objects a memory proposes: a liked or comforting object, one an episode (a seed, or an own turn the
-        person reacted well to) names; facts and events propose nothing."""
+        person reacted well to) names, the objects a fact without a relation was stored with; other facts and events
+        propose nothing."""
         meta = getattr(hit, "metadata", {}) or {}
-        if hit.kind == "semantic" and meta.get("relation") not in self.config.liked_relations:
-            return []
+        relation = meta.get("relation")
+        if hit.kind == "semantic" and relation not in self.config.liked_relations:
+            # a fact without a relation proposes only the objects it was stored with ("takes his pills with lunch",
+            # objects: [pill_box]); a relation's fact (a person, a dislike, an event) proposes nothing
+            explicit = [o for o in (meta.get("objects") or []) if o in scene and o in self.space.objects]
+            return explicit if relation in (None, "") else []
         if meta.get("source") == "turn" and not (meta.get("has_reaction")
                                                  and float(meta.get("reaction_valence") or 0) >= self.config.reacted_min):
             return []
@@ -378,6 +398,28 @@ class Grounder:
                 unique.append(p)
         return unique, vetoes
 
+    def read_states(self, states: list[str], needs: list[str], scene: list[str], vetoed: set) -> list[dict]:
+        """Proposals for the person's perceived states: scene objects whose name or description holds a word of what
+        helps (``needs``, from perception's situation file, most important first), given by the action that gives
+        them; vetoed objects and containers or fixtures excluded. Best first: the earliest need met, then most met."""
+        wanted = [stem(w) for n in needs for w in words(n) if w not in STOP]
+        if not wanted:
+            return []
+        available, out = self.space.available(scene), []
+        for o in dict.fromkeys(scene):
+            meta = self.space.objects.get(o)
+            if meta is None or o in vetoed or meta.get("kind") in ("container", "fixture", "region"):
+                continue
+            have = _stems(words(o.replace("_", " ") + " " + meta.get("description", "")))
+            met = [w for w in dict.fromkeys(wanted) if w in have]
+            n = self.giving_action(o, available) if met else None
+            if n is None:
+                continue
+            score = 1.0 - min(wanted.index(w) for w in met) / (len(wanted) + 1) + 0.1 * (len(met) - 1)
+            out.append({"action": n, "args": self.bind(n, [o], scene), "states": list(states), "needs": met,
+                        "score": round(score, 4)})
+        return sorted(out, key=lambda p: -p["score"])
+
     def alternative(self, request: dict, vetoed: set, liked: list[str], scene: list[str]) -> dict | None:
         """The vetoed request's action with another value of the same kind (a liked one first, then the most
         similar), or None."""
@@ -398,12 +440,20 @@ class Grounder:
 
 
 def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: float | None,
-           scores: dict) -> Grounding:
-    """Read the request and the memories of one turn (``scores``: the ranker's score of every available action)."""
+           scores: dict, states: list[str] = (), needs: list[str] = ()) -> Grounding:
+    """Read the request, the memories and the perceived states of one turn (``scores``: the ranker's score of every
+    available action; ``states`` and ``needs``: perception's situation reading). The first offer is the request's
+    (or its alternative), else the best memory proposal (one that also meets a perceived need first), else the best
+    proposal for the perceived state."""
     g = Grounding()
     g.request = grounder.read_request(utterance, scene)
     g.proposals, g.vetoes = grounder.read_memories(list(hits), scene, hour, scores)
     vetoed = {v["object"]: v for v in g.vetoes}
+    g.states = list(states)
+    if states:
+        g.perceived = grounder.read_states(list(states), list(needs), scene, set(vetoed))
+        meets = {(p["action"], tuple(sorted(p["args"].items()))) for p in g.perceived}
+        g.proposals.sort(key=lambda p: (p["action"], tuple(sorted(p["args"].items()))) not in meets)
     if g.request is not None and not g.request["specific"]:  # "a drink": the one the robot remembers they like
         for arg, value in g.request["args"].items():
             kind = grounder.space.objects.get(value, {}).get("kind") if isinstance(value, str) else None
@@ -429,6 +479,10 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
         p = g.proposals[0]
         g.first = {"action": p["action"], "args": dict(p["args"]), "source": "memory", "memory_id": p["memory_id"],
                    "why": f"you remember: {p['text']}"}
+    if g.first is None and g.perceived:
+        p = g.perceived[0]
+        g.first = {"action": p["action"], "args": dict(p["args"]), "source": "perception",
+                   "why": f"{' and '.join(p['states'])}: {', '.join(p['needs'])} helps"}
     return g
 
 
@@ -446,6 +500,7 @@ def combine(scored: list[list], grounding: Grounding, candidates: int, fallback:
     if grounding.first is not None:
         name = grounding.first["action"]
         margin = config.request_margin if grounding.first["source"] == "request" else config.memory_margin
+        # a perceived state's proposal is offered first with the memory's margin
         best = max((s[1] for s in scored), default=0.0)
         top = [[name, round(best + margin, 4)]] + [s for s in top if s[0] != name]
     if fallback not in [s[0] for s in top]:
@@ -487,4 +542,6 @@ def follow(choice, grounding: Grounding, space, scene: list[str]):
         grounding.followed_request = same(req)
     if grounding.proposals:
         grounding.followed_memory = same(grounding.proposals[0])
+    if grounding.perceived:
+        grounding.followed_perception = same(grounding.perceived[0])
     return choice

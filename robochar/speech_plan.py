@@ -8,6 +8,7 @@ structure. Its content is a sequence of dialogue acts chosen from the moment, ne
 * remind of a remembered object (the grounding's ``memory``);
 * comfort (negative valence; sarcasm read as its opposite), celebrate (positive valence), acknowledge (neither);
 * tease, for a personality whose way it is only; on a bad, sarcastic or leave-taking moment always followed by care;
+* notice a perceived bodily state (tired, hungry, ...), which also shaped the action;
 * ask, only when nothing is known (no perceived state, no request, no memory, the robot only speaks).
 
 The robot without emotion perceives no emotion or valence (``valence=None``): its acts are plain and name no feeling.
@@ -16,7 +17,9 @@ Phrases are the ``speech`` and ``actions`` sections of ``data/expression.yaml``;
 only (``ice_cream_bowl`` -> "ice cream bowl", ``student_id`` -> "student ID"). The planner never quotes the person.
 
 ``grounding`` (optional, filled elsewhere) is ``{"request": {"action", "args", "text"} | None, "followed_request":
-bool | None, "alternative_reason": str | None, "memory": {"id", "text", "object"} | None}``.
+bool | None, "alternative_reason": str | None, "memory": {"id", "text", "object"} | None, "states": [perceived
+bodily states]}``. A perceived state (tired, hungry, thirsty, cold, unwell, relieved) is noticed after the opening
+act ("You look worn out, Ben.") unless the opening already names it.
 """
 
 from __future__ import annotations
@@ -67,7 +70,8 @@ def speech_grounding(grounding) -> dict | None:
         return None
     g = grounding.to_dict() if hasattr(grounding, "to_dict") else dict(grounding)
     out = {"request": g.get("request"), "followed_request": g.get("followed_request"),
-           "alternative_reason": g.get("alternative_reason"), "memory": g.get("memory")}
+           "alternative_reason": g.get("alternative_reason"), "memory": g.get("memory"),
+           "states": list(g.get("states") or [])}
     request = g.get("request") or {}
     if out["alternative_reason"] is None and request.get("vetoed_by"):
         out["alternative_reason"] = request.get("reason")
@@ -256,6 +260,12 @@ def plan(sit: Situation, rng, phrases: dict) -> list[tuple[str, str]]:
         else:
             say("acknowledge", acts["acknowledge"])
 
+    states = [st for st in g.get("states") or [] if st != emotion]
+    if states and not plain:
+        notice = phrases["speech"]["acts"]["notice"]
+        if out and out[-1][0] == "acknowledge":
+            out.pop()  # the state says more than "I hear you"
+        say("notice", notice, states[0])
     memory = g.get("memory") or None
     remembered = words_of((memory or {}).get("object") or "")
     # A remembered object is named when the action goes with it, or, whatever the action, as the person leaves

@@ -59,18 +59,27 @@ def store_with(tmp_path, memories, name="mem"):
 
 
 # ---------------------------------------------------------------------------------------------------- requests
-def test_no_request_in_any_utterance_of_the_shipped_stories():
-    """Every utterance of data/scenarios/*.yaml (and every reaction of their reference blocks) is no request."""
-    seen = 0
+def test_requests_of_the_shipped_stories_are_read_as_their_gold_says():
+    """Every utterance of data/scenarios/*.yaml (and every reaction of their reference blocks) without a gold request
+    is no request; each with one (``gold.request``) is read with that action and object."""
+    seen = asked = 0
     for path in SCENARIO_FILES:
         sfile = load_scenario_file(path)
         grounder = Grounder(sfile.action_space())
         for sc in sfile.scenarios:
             scene = list(sc.scene_objects or sfile.scene_objects)
-            for text in [sc.utterance] + [r.reaction for r in (sc.reference or [])]:
+            for text in [r.reaction for r in (sc.reference or [])] + ([sc.utterance] if not sc.gold.request else []):
                 assert grounder.read_request(text, scene) is None, (path, sc.id, text)
                 seen += 1
-    assert seen >= 28
+            if sc.gold.request:
+                got = grounder.read_request(sc.utterance, scene)
+                assert got is not None, (path, sc.id)
+                # the gold's action (and object), or an action that answers the request as the gold's helpful ones
+                specs = [sc.gold.request] + (list(sc.human.helpful_actions) if ":" not in sc.gold.request else [])
+                assert any(got["action"] == n and (not o or o in got["args"].values())
+                           for n, _, o in (spec.partition(":") for spec in specs)), (path, sc.id, got)
+                asked += 1
+    assert seen >= 28 and asked >= 4
     for text in ("Why is Mike giving us such a hard time?", "You won't believe this, Mike curved me!",
                  "Can you believe this?", "Rivera wants a second demo for the sponsors!"):
         assert Grounder(load_action_space()).read_request(text, ["cup", "glass", "sparkling_juice"]) is None

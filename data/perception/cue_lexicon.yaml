@@ -21,7 +21,7 @@ emotions:
   surprised: [surpris*, astonish*, shock*, startl*, gasp*, stunned, amazed]
   neutral: [neutral, expressionless, composed, blank]
   disappointed: [disappoint*, sad, sadly, sadness, downcast, deflat*, dejected, let down, unhappy, gloomy, disengag*,
-                 withdrawn, tired, exhausted, defeated, crestfallen, miserable]
+                 withdrawn, defeated, crestfallen, miserable]
   frustrated: [frustrat*, exasperat*, angry, anger, angrily, fed up, upset, furious, mad, fuming]
   annoyed: [annoy*, irritat*, grump*, peeved, frown*, scowl*, huff*, glar*]
   stressed: [stress*, overwhelm*, concern*, worr*, tense, strain*, pressured, burdened, distress*, frazzled]

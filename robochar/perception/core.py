@@ -28,6 +28,7 @@ import numpy as np
 
 from robochar import DATA_DIR, yamlio
 from robochar.percept import MAX_UTTERANCE_CHARS, Percept
+from robochar.perception.situation import SituationReader, term_pattern
 from robochar.perception.words import MELD_EMOTIONS, SENTIMENTS
 
 PERCEPTION_DIR = DATA_DIR / "perception"
@@ -80,6 +81,11 @@ class PerceptionConfig:
         words_neutral_shrink: Without cues (the words are the only evidence), the words' valence is scaled by
             ``1 - words_neutral_shrink * P(neutral)`` of the words head: words the head reads as neutral carry little
             valence (0: off). Chosen on held-out MELD *train* dialogues; with cues the valence is unchanged.
+        situation: Read the turn's dialogue act and bodily states too (:mod:`.situation`).
+        plain_weight: When neither the words nor the cues hold an emotion term (and no sarcasm was read), share of
+            the reading moved to what the situation says: a plain act (greeting, farewell, thanks, request,
+            question) to ``neutral`` at valence 0, a bodily state to its typical valence and arousal (relief to
+            ``relieved``, any other state to ``neutral``). Set a priori.
     """
 
     lexicon_weight: float = 0.65
@@ -105,6 +111,8 @@ class PerceptionConfig:
     words_emotion_weight: float = 0.7
     words_emotion_spread: str = "top"
     words_neutral_shrink: float = 1.0
+    situation: bool = True
+    plain_weight: float = 0.6
 
 
 @dataclass
@@ -127,6 +135,10 @@ class PerceptionFeatures:
         flags: Any of :data:`FLAGS`.
         words: The words head's reading of the utterance, ``{"sentiment": {negative, neutral, positive -> p},
             "emotion": {MELD emotion -> p}}`` (empty without an utterance or with the head off).
+        act: The dialogue act of the words (:data:`robochar.perception.situation.ACTS`).
+        states: Bodily and felt states read from the words and cues (tired, hungry, thirsty, cold, unwell, relieved).
+        situation: The whole situation reading (:class:`~robochar.perception.situation.SituationReading` as a dict:
+            the evidence of each state and the words of what helps).
     """
 
     utterance: str
@@ -143,6 +155,9 @@ class PerceptionFeatures:
     cue_terms: list[str] = field(default_factory=list)
     flags: list[str] = field(default_factory=list)
     words: dict = field(default_factory=dict)
+    act: str = "statement"
+    states: list[str] = field(default_factory=list)
+    situation: dict = field(default_factory=dict)
 
     def top(self, k: int = 3) -> list[tuple[str, float]]:
         """The ``k`` most probable emotions as (category, probability)."""
@@ -161,6 +176,10 @@ class PerceptionFeatures:
             parts.append(f"word/cue mismatch {self.mismatch:.2f}")
         if self.sarcasm:
             parts.append("SARCASM likely: the words mean the opposite of what they say")
+        if self.act != "statement":
+            parts.append(f"the words are a {self.act}")
+        if self.states:
+            parts.append(f"looks {', '.join(self.states)}")
         top = ", ".join(f"{name} {p:.2f}" for name, p in self.top(3))
         parts.append(f"overall valence {self.valence:+.2f}, arousal {self.arousal:+.2f}; likely emotion: {top}")
         return "; ".join(parts) + "."
@@ -173,11 +192,7 @@ class PerceptionFeatures:
         return cls(**d)
 
 
-def _pattern(term: str) -> str:
-    """Regex for a lexicon term: whole words, a trailing * matches any word ending."""
-    star = term.endswith("*")
-    body = re.escape(term.rstrip("*")).replace(r"\ ", r"\s+")
-    return r"\b" + body + (r"[\w'-]*" if star else r"\b")
+_pattern = term_pattern
 
 
 @lru_cache(maxsize=4)
@@ -265,6 +280,9 @@ class Perception:
                     self._meld_spread[i, self.labels.index(name)] = 1.0 / len(names)
         self._load_lexicon(_load_yaml(str(data_dir / "cue_lexicon.yaml")))
         self._injection = _injection_patterns(str(data_dir / "injection_patterns.yaml"))
+        self._situation = SituationReader(embedder) if self.config.situation else None
+        if not 0.0 <= self.config.plain_weight <= 1.0:
+            raise ValueError(f"PerceptionConfig.plain_weight must be in [0, 1], got {self.config.plain_weight!r}")
 
     def _spread_meld(self, meld_probs: np.ndarray, within: np.ndarray) -> np.ndarray:
         """The head's MELD emotion probabilities as a distribution over robochar's categories.
@@ -436,8 +454,10 @@ class Perception:
             head_v = float(sent[0, 2] - sent[0, 0])
             head_emotion = emo[0] @ self._meld_spread  # (n_emotions,)
         word_arousal = min(cfg.max_word_arousal, cfg.exclamation_arousal * utterance.count("!"))
+        emotion_terms = 0.0  # emotion-category terms of the cue lexicon found in the cues or the words
         if cues:
             probs, lex = self._felt(cues)
+            emotion_terms = float(lex["mass"].sum()) + (float(self._lexicon(utterance)["mass"].sum()) if utterance else 0.0)
             words_v = float(np.clip(words_v + lex["signal"], -1.0, 1.0))
             cue_v = float(probs @ self.valences)
             if lex["resource_valence"] is not None:
@@ -456,6 +476,7 @@ class Perception:
         else:
             if utterance:
                 probs, lex = self._felt(utterance, None if u_vec is None else u_vec[0])
+                emotion_terms = float(lex["mass"].sum())
                 if head_emotion is not None:
                     head_emotion = self._spread_meld(emo[0], probs)
                     probs = (1.0 - cfg.words_emotion_weight) * probs + cfg.words_emotion_weight * head_emotion
@@ -471,7 +492,22 @@ class Perception:
             target = np.zeros(len(self.labels))
             target[self.labels.index(cfg.sarcasm_emotion)] = 1.0
             probs = (1.0 - cfg.sarcasm_emotion_weight) * probs + cfg.sarcasm_emotion_weight * target
-        # Keep the category consistent with the combined valence (a sarcastic "so well" is not "happy").
+        situation = None
+        if self._situation is not None:
+            vectors = {utterance: u_vec[0]} if u_vec is not None else {}
+            situation = self._situation.read(utterance, cues, vectors)
+            if not sarcasm and emotion_terms == 0.0 and (situation.plain_act or situation.states):
+                # Nothing in the words or cues names a feeling: the turn is what it is (a greeting, a request, a
+                # tired body), not the emotion the prototypes and the words head would guess.
+                w = cfg.plain_weight
+                target = np.zeros(len(self.labels))
+                state_v = 0.0 if situation.valence is None else situation.valence
+                target[self.labels.index("relieved" if "relieved" in situation.states and "relieved" in self.labels
+                                         else "neutral")] = 1.0
+                probs = (1.0 - w) * probs + w * target
+                valence = (1.0 - w) * valence + w * state_v
+                if situation.arousal is not None:
+                    arousal = float(np.clip((1.0 - w) * arousal + w * situation.arousal, -1.0, 1.0))        # Keep the category consistent with the combined valence (a sarcastic "so well" is not "happy").
         consistency = np.exp(-((self.valences - valence) ** 2) / (2.0 * cfg.valence_consistency_sigma**2))
         probs = probs * consistency
         probs = probs / probs.sum()
@@ -492,6 +528,9 @@ class Perception:
             cue_terms=terms,
             flags=flags,
             words=words,
+            act=situation.act if situation is not None else "statement",
+            states=list(situation.states) if situation is not None else [],
+            situation=situation.to_dict() if situation is not None else {},
         )
 
     def perceive(self, percept: Percept) -> PerceptionFeatures:
