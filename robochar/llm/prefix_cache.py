@@ -4,15 +4,17 @@ Inside one process the context pool (:mod:`robochar.llm.local_pool`) keeps each 
 cache between calls. A new process starts cold: the first call of each kind evaluates its whole system message
 again (the turn prompt's profile and instructions, ~450 tokens; the simulated person's, ~190; the reflection's).
 A sweep starts 15 processes with five distinct robot system messages and one person, so most of that work was done
-before. :class:`PrefixStateCache` saves the KV state of a system message (``llama_state_seq_get_data``, sequence 0)
-the first time it is evaluated, and a later process that meets the same tokens loads it instead of evaluating them.
+before. :class:`PrefixStateCache` saves the KV state of a system message the first time it is evaluated, and a later
+process that meets the same tokens loads it instead of evaluating them. The files are llama.cpp's own sequence-state
+files (``llama_state_seq_save_file`` / ``llama_state_seq_load_file``, sequence 0), which store the tokens with the
+state.
 
 A token's KV depends only on the tokens before it, and llama.cpp gives the same values however the prompt is split
 into batches and at any thread count (``tests/test_llm_local_cache.py``, ``tests/test_llm_local_decoding.py``), so a
 loaded state is the state evaluation would give: replies do not change. The file name hashes everything else that
 could change those values: the model file (size, modification time, path), llama-cpp-python's version and build
-(``llama_print_system_info``), the context size and flash attention. Each file also stores the tokens it holds,
-which are compared before it is used.
+(``llama_print_system_info``), the context size and flash attention. The tokens a loaded file holds are compared
+with the prompt's; a file that holds others (or that llama.cpp refuses) is not used.
 
 The system message ends at the chat template's end-of-turn token (``<|im_end|>``, the embedded model's end of
 sequence). With a template that ends turns otherwise, nothing is cached.
@@ -23,7 +25,6 @@ from __future__ import annotations
 import hashlib
 import logging
 import os
-import struct
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +38,8 @@ logger = logging.getLogger(__name__)
 
 #: Environment variable: the folder of saved states, or ``off`` to keep none.
 ENV_PREFIX_CACHE = "ROBOCHAR_LLM_PREFIX_CACHE"
-_MAGIC = b"RCKV1\n"
+#: Names the file format in :attr:`PrefixStateCache.identity` (files of another format get other names).
+_FORMAT = "llama_state_seq_file"
 #: A shorter system message is not worth a file (evaluating it costs less than reading one).
 MIN_TOKENS = 64
 #: State files kept per folder, the most recently used (each ~20 KB per token of system message: ~10 MB for 450).
@@ -81,7 +83,7 @@ class PrefixStateCache:
         build = llama_cpp.llama_print_system_info()
         identity = [str(model.resolve()), stat.st_size, stat.st_mtime_ns, llama_cpp.__version__,
                     build.decode() if isinstance(build, bytes) else str(build), llama.n_ctx(),
-                    bool(getattr(llama.context_params, "flash_attn", False))]
+                    bool(getattr(llama.context_params, "flash_attn", False)), _FORMAT]
         self.folder = Path(folder)
         self.identity = hashlib.sha256(repr(identity).encode()).hexdigest()[:16]
 
@@ -91,36 +93,36 @@ class PrefixStateCache:
         return self.folder / f"{digest.hexdigest()[:32]}.kv"
 
     def load(self, llama: Any, tokens: list[int]) -> bool:
-        """Put the saved state of ``tokens`` into ``llama``'s KV cache (replacing what it held); False if there is
-        none or it does not hold exactly these tokens (the context is then as it was), or if llama.cpp refuses it
-        (the context is then empty)."""
+        """Put the saved state of ``tokens`` into ``llama``'s KV cache (replacing what it held).
+
+        Args:
+            llama: The context to load into.
+            tokens: The tokens the state must hold, exactly.
+
+        Returns:
+            True if loaded. False if there is no file (the context is then as it was), or if llama.cpp refuses the
+            file or it holds other tokens (the context is then empty).
+        """
         import ctypes
 
         import llama_cpp
 
         path = self.path(tokens)
-        try:
-            blob = path.read_bytes()
-        except OSError:
+        if not path.is_file():
             return False
-        want = np.asarray(tokens, dtype=np.int32)
-        head = len(_MAGIC) + 4
-        if not blob.startswith(_MAGIC) or len(blob) < head:
-            return False
-        (n,) = struct.unpack("<I", blob[len(_MAGIC):head])
-        stored = np.frombuffer(blob, dtype=np.int32, count=n, offset=head) if len(blob) >= head + 4 * n else None
-        if stored is None or n != len(want) or not np.array_equal(stored, want):
-            return False
-        data = blob[head + 4 * n:]
+        n = len(tokens)
         if not llama._ctx.kv_cache_seq_rm(-1, 0, -1):
             llama.reset()
         llama.n_tokens = 0
-        buffer = (ctypes.c_uint8 * len(data)).from_buffer_copy(data)
-        if llama_cpp.llama_state_seq_set_data(llama.ctx, buffer, len(data), 0) == 0:
+        stored = (llama_cpp.llama_token * n)()
+        count = ctypes.c_size_t(0)
+        read = llama_cpp.llama_state_seq_load_file(llama.ctx, os.fsencode(path), 0, stored, n, ctypes.byref(count))
+        if read == 0 or count.value != n or list(stored) != [int(t) for t in tokens]:
             llama._ctx.kv_cache_seq_rm(-1, 0, -1)
-            logger.warning("prefix cache: %s could not be loaded; evaluating the prompt instead", path.name)
+            if read == 0:
+                logger.warning("prefix cache: %s could not be loaded; evaluating the prompt instead", path.name)
             return False
-        llama.input_ids[:n] = want
+        llama.input_ids[:n] = np.asarray(tokens, dtype=np.int32)
         llama.n_tokens = n
         try:
             os.utime(path)  # recently used: kept when the folder is pruned
@@ -129,26 +131,33 @@ class PrefixStateCache:
         return True
 
     def save(self, llama: Any, tokens: list[int]) -> Path | None:
-        """Save ``llama``'s KV state, which must hold exactly ``tokens`` (written to a temporary file, then renamed,
-        so another process never reads half a file). Returns the file, or None if the state could not be read."""
-        import ctypes
+        """Save ``llama``'s KV state, which must hold exactly ``tokens``.
 
+        The file is written under a temporary name, then renamed, so another process never reads half a file.
+
+        Args:
+            llama: The context to save.
+            tokens: The tokens it holds.
+
+        Returns:
+            The file, or None if llama.cpp could not write the state.
+
+        Raises:
+            ValueError: The context does not hold exactly ``tokens``.
+            OSError: The folder or the file cannot be created.
+        """
         import llama_cpp
 
         if llama.n_tokens != len(tokens) or [int(t) for t in llama.input_ids[:llama.n_tokens]] != list(tokens):
             raise ValueError("prefix cache: the context does not hold exactly the tokens to save")
-        size = llama_cpp.llama_state_seq_get_size(llama.ctx, 0)
-        buffer = (ctypes.c_uint8 * size)()
-        written = llama_cpp.llama_state_seq_get_data(llama.ctx, buffer, size, 0)
-        if written == 0:
-            return None
         path = self.path(tokens)
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-        with tmp.open("wb") as handle:
-            handle.write(_MAGIC + struct.pack("<I", len(tokens)))
-            handle.write(np.asarray(tokens, dtype=np.int32).tobytes())
-            handle.write(bytes(buffer)[:written])
+        tmp.open("wb").close()  # an unwritable folder raises here (llama.cpp would only return 0)
+        held = (llama_cpp.llama_token * len(tokens))(*tokens)
+        if llama_cpp.llama_state_seq_save_file(llama.ctx, os.fsencode(tmp), 0, held, len(tokens)) == 0:
+            tmp.unlink(missing_ok=True)
+            return None
         tmp.replace(path)
         self.prune()
         return path
