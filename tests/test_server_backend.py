@@ -207,3 +207,32 @@ def test_structured_output_setting_is_checked(monkeypatch):
     with pytest.raises(ValueError, match="timeout_s"):
         make_chat_model("ollama:x", timeout_s=0)
     assert json.loads(json.dumps(make_chat_model("ollama:x", timeout_s=7).client_kwargs)) == {"timeout": 7}
+
+
+def test_ollama_transport_retries_wait_0_5_then_1_s_and_a_timeout_is_not_retried(monkeypatch):
+    """The retries' bounds without a server: ``max_retries`` re-sends after 0.5 s, 1 s, ... then the transport error
+    itself (StructuredLLM turns it into LLMBackendError); a timeout is never re-sent."""
+    import httpx
+    from langchain_ollama import ChatOllama
+
+    sleeps: list[float] = []
+    monkeypatch.setattr(time, "sleep", sleeps.append)
+    sent: list[type] = []
+
+    def failing(error: Exception):
+        def _generate(self, messages, stop=None, run_manager=None, **kwargs):
+            sent.append(type(error))
+            raise error
+        return _generate
+
+    chat = make_chat_model("ollama:fake", base_url="http://127.0.0.1:9", timeout_s=5, max_retries=2)
+    monkeypatch.setattr(ChatOllama, "_generate", failing(httpx.ConnectError("refused")))
+    with pytest.raises(httpx.ConnectError, match="refused"):
+        chat.invoke(MESSAGES)
+    assert len(sent) == 3 and sleeps == [0.5, 1.0]
+    sent.clear()
+    sleeps.clear()
+    monkeypatch.setattr(ChatOllama, "_generate", failing(httpx.ReadTimeout("slow")))
+    with pytest.raises(httpx.ReadTimeout):
+        chat.invoke(MESSAGES)
+    assert len(sent) == 1 and sleeps == []

@@ -15,7 +15,8 @@ Servers differ in how they take a schema. ``structured_output`` (a setting: :dat
 
 Whichever method carried it, the reply comes back as text (tool arguments as JSON) and :class:`StructuredLLM`
 validates it the same way. Every call is bounded: ``timeout_s`` per request and ``max_retries`` transport retries,
-on both backends (Ollama's client takes the timeout; the retries are done here, as the OpenAI client does them).
+on both backends (Ollama's client takes the timeout; the retries are done here with tenacity, as the OpenAI
+client does them).
 """
 
 from __future__ import annotations
@@ -23,7 +24,6 @@ from __future__ import annotations
 import logging
 import re
 import threading
-import time
 from typing import Any
 
 from langchain_core.callbacks import CallbackManagerForLLMRun
@@ -31,6 +31,7 @@ from langchain_core.messages import AIMessage, BaseMessage
 from langchain_core.outputs import ChatResult
 from langchain_ollama import ChatOllama
 from langchain_openai import ChatOpenAI
+from tenacity import RetryCallState, Retrying, retry_if_exception, stop_after_attempt, wait_exponential
 
 from robochar.llm.structured_methods import AUTO_ORDER, STRUCTURED_METHODS, check_method
 
@@ -74,15 +75,13 @@ class ChatOllamaBounded(ChatOllama):
         run_manager: CallbackManagerForLLMRun | None = None,
         **kwargs: Any,
     ) -> ChatResult:
-        for attempt in range(self.max_retries + 1):
-            try:
-                return super()._generate(messages, stop=stop, run_manager=run_manager, **kwargs)
-            except Exception as err:  # noqa: BLE001 - only transport failures are retried, the rest re-raised
-                if attempt >= self.max_retries or not _retryable(err):
-                    raise
-                logger.warning("ollama request failed (%s); retry %d of %d", err, attempt + 1, self.max_retries)
-                time.sleep(0.5 * 2**attempt)
-        raise AssertionError("unreachable")
+        retrying = Retrying(stop=stop_after_attempt(self.max_retries + 1), wait=wait_exponential(multiplier=0.5),
+                            retry=retry_if_exception(_retryable), before_sleep=self._log_retry, reraise=True)
+        return retrying(super()._generate, messages, stop=stop, run_manager=run_manager, **kwargs)
+
+    def _log_retry(self, state: RetryCallState) -> None:
+        logger.warning("ollama request failed (%s); retry %d of %d", state.outcome.exception(), state.attempt_number,
+                       self.max_retries)
 
 
 def _retryable(err: BaseException) -> bool:
