@@ -1,39 +1,36 @@
-"""Builds notebooks/01_personality_generation.ipynb (outputs cleared).
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.6
+#   kernelspec:
+#     display_name: robochar (.venv)
+#     language: python
+#     name: robochar
+# ---
 
-Usage (from anywhere): ``python tools/notebooks/make_01_personality_generation.py [executed.ipynb]``; the notebook
-is written next to this checkout's other notebooks (found from this file's location, no machine path).
-"""
-from pathlib import Path
+# %% [markdown]
+# # 01 · Personality generation
+#
+# The robot's personality is the Big Five on the paper's five-level scale (Low, Medium-low, Medium, Medium-high, High
+# → 0, 0.25, 0.5, 0.75, 1) plus a few words of *extra specification*. The paper initialises it in three ways, all run
+# here through one `StructuredLLM` (validated, bounded-repair, logged calls):
+#
+# 1. **traits**: from given trait levels (+ optional words), here a Table I robot's;
+# 2. **description**: from a free-text description; the LLM infers the levels (closed choices), trait-marker adjectives
+#    in the text fix the traits they mark;
+# 3. **random**: levels drawn from a seeded RNG, then described.
+#
+# Every run writes a run folder (`config.json`, `llm_calls.jsonl`, `profiles/`, `table1_personalities.csv`,
+# `metrics.json`); the Table I figure is made from the run folder's CSV. Switch the LLM with `backend`
+# (e.g. `"openai:gpt-4o-mini"` with `base_url` for any OpenAI-compatible server, `"ollama:llama3.1"`), or replay a
+# recorded run exactly with `backend="replay:<run folder>/llm_calls.jsonl"`.
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
-
-NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "01_personality_generation.ipynb"
-cells = []
-md = lambda s: cells.append(new_markdown_cell(s.strip()))
-code = lambda s, **kw: cells.append(new_code_cell(s.strip(), **kw))
-#: The notebook this script writes: <checkout>/notebooks/01_personality_generation.ipynb.
-NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "01_personality_generation.ipynb"
-
-md("""
-# 01 · Personality generation
-
-The robot's personality is the Big Five on the paper's five-level scale (Low, Medium-low, Medium, Medium-high, High
-→ 0, 0.25, 0.5, 0.75, 1) plus a few words of *extra specification*. The paper initialises it in three ways, all run
-here through one `StructuredLLM` (validated, bounded-repair, logged calls):
-
-1. **traits**: from given trait levels (+ optional words), here a Table I robot's;
-2. **description**: from a free-text description; the LLM infers the levels (closed choices), trait-marker adjectives
-   in the text fix the traits they mark;
-3. **random**: levels drawn from a seeded RNG, then described.
-
-Every run writes a run folder (`config.json`, `llm_calls.jsonl`, `profiles/`, `table1_personalities.csv`,
-`metrics.json`); the Table I figure is made from the run folder's CSV. Switch the LLM with `backend`
-(e.g. `"openai:gpt-4o-mini"` with `base_url` for any OpenAI-compatible server, `"ollama:llama3.1"`), or replay a
-recorded run exactly with `backend="replay:<run folder>/llm_calls.jsonl"`.
-""")
-
-code('''
+# %% tags=["parameters"]
 # Parameters: papermill injects overrides after this cell.
 backend = None  # "local" (embedded SmolLM2-135M), "openai:<model>", "ollama:<model>", "replay:<llm_calls.jsonl>"; None: $ROBOCHAR_LLM or "local"
 base_url = None  # OpenAI-compatible or Ollama server address; None: $ROBOCHAR_LLM_BASE_URL
@@ -49,9 +46,8 @@ out_dir = "runs"  # run folders go to <out_dir>/<run_id>/ (relative: to the proj
 run_id = None  # None: personality-<UTC time>
 figures_dir = "figures"  # where table1_personalities.{png,csv} are written (relative: to the project root)
 quick = False  # short texts (CI and tests): fewer tokens to decode
-''', metadata={"tags": ["parameters"]})
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 import json
 import subprocess
@@ -102,17 +98,15 @@ resolved = {"notebook": "01_personality_generation", "run_id": run_id, "git_sha"
 (run_dir / "config.json").write_text(json.dumps(resolved, indent=2))
 llm = StructuredLLM(make_chat_model(settings), call_log=CallLog(run_dir / "llm_calls.jsonl"),
                     max_repairs=settings.max_repairs)
-print(f"run folder: {run_dir}\\nLLM: {llm.backend} / {llm.model}")
-''')
+print(f"run folder: {run_dir}\nLLM: {llm.backend} / {llm.model}")
 
-md("""
-## Table I
+# %% [markdown]
+# ## Table I
+#
+# The three robots of the paper, loaded from `data/personalities/` (the paper's header "Consciousness" is
+# conscientiousness). The figure is drawn from the CSV written to the run folder.
 
-The three robots of the paper, loaded from `data/personalities/` (the paper's header "Consciousness" is
-conscientiousness). The figure is drawn from the CSV written to the run folder.
-""")
-
-code('''
+# %%
 # NBVAL_CHECK_OUTPUT
 table1 = pd.DataFrame(
     [{"Robot": p.name, "Extra Specification": ", ".join(p.extra_specification),
@@ -121,9 +115,8 @@ table1 = pd.DataFrame(
 ).set_index("Robot")
 table1.to_csv(run_dir / "table1_personalities.csv")
 print(table1.to_string())
-''')
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 table = pd.read_csv(run_dir / "table1_personalities.csv", index_col="Robot")
 figures = project_path(figures_dir)
@@ -142,11 +135,13 @@ ax.set_title("Table I: personality traits of the robots", fontsize=10)
 fig.savefig(figures / "table1_personalities.png", dpi=150, bbox_inches="tight")
 print("saved", shown(figures / "table1_personalities.png"), "and", shown(figures / "table1_personalities.csv"))
 plt.show()
-''')
 
-md("## The three ways\n\n### 1 · From trait levels (+ extra specification)")
+# %% [markdown]
+# ## The three ways
+#
+# ### 1 · From trait levels (+ extra specification)
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 profiles, seconds = {}, {}
 
@@ -165,38 +160,38 @@ if "traits" in modes:
     reference = load_personality(traits_robot)
     timed("traits", lambda: generate_profile_from_traits(llm, reference.name, reference.traits,
                                                          reference.extra_specification, config=config))
-''')
 
-md("### 2 · From a free-text description (the LLM infers the levels)")
+# %% [markdown]
+# ### 2 · From a free-text description (the LLM infers the levels)
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 if "description" in modes:
     timed("description", lambda: generate_profile_from_description(llm, description_name, description_text,
                                                                    config=config))
-''')
 
-md("### 3 · Random (levels from a seeded RNG, then described)")
+# %% [markdown]
+# ### 3 · Random (levels from a seeded RNG, then described)
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 if "random" in modes:
     timed("random", lambda: generate_random_profile(llm, random_name, seed=seed, config=config))
-''')
 
-md("## Generated characters next to Table I (levels on [0, 1])")
+# %% [markdown]
+# ## Generated characters next to Table I (levels on [0, 1])
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 rows = {f"{p.name} (Table I)": p.traits.as_unit() for p in map(load_personality, available_personalities())}
 rows |= {f"{p.name} ({mode})": p.traits.as_unit() for mode, p in profiles.items()}
 levels = pd.DataFrame(rows).T[list(TRAITS)]
 levels
-''')
 
-md("## Metrics")
+# %% [markdown]
+# ## Metrics
 
-code('''
+# %%
 # NBVAL_IGNORE_OUTPUT
 calls = llm.calls
 metrics = {
@@ -219,27 +214,3 @@ metrics = {
 (run_dir / "metrics.json").write_text(json.dumps(metrics, indent=2))
 print(json.dumps(metrics, indent=2))
 print("wrote", ", ".join(sorted(shown(p) for p in run_dir.rglob("*") if p.is_file())))
-''')
-
-for index, cell in enumerate(cells):
-    cell.id = f"cell-{index:02d}"  # stable ids: regenerating gives a clean diff
-nb = new_notebook(cells=cells, metadata={
-    "kernelspec": {"name": "robochar", "display_name": "robochar (.venv)", "language": "python"},
-    "language_info": {"name": "python"},
-})
-nbformat.write(nb, NOTEBOOK)
-print("written")
-
-# Keep the stored output of the NBVAL_CHECK_OUTPUT cell (nbval compares it); every other output stays cleared.
-import sys
-if len(sys.argv) > 1:
-    executed = nbformat.read(sys.argv[1], as_version=4)
-    reference = {c.source: c.outputs for c in executed.cells if c.cell_type == "code"}
-    for cell in nb.cells:
-        if cell.cell_type == "code" and cell.source.startswith("# NBVAL_CHECK_OUTPUT"):
-            cell.outputs = [o for o in reference[cell.source] if o.get("output_type") == "stream"]
-            cell.execution_count = 1  # nbval treats a reference cell without a count as unrun
-            for o in cell.outputs:
-                o.pop("execution_count", None)
-    nbformat.write(nb, NOTEBOOK)
-    print("kept check-cell outputs")

@@ -1,0 +1,53 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.6
+#   kernelspec:
+#     display_name: robochar (.venv)
+#     language: python
+#     name: robochar
+# ---
+
+# %% [markdown]
+# # Table I · the robots' personalities
+#
+# Trait levels and extra specification of each robot, read from the runs' resolved profiles (`config.json`).
+
+# %% tags=["parameters"]
+# Parameters (papermill injects its own values after this cell)
+runs_dir = "runs"              # the run folders to read (figures are made from these only)
+out_dir = "figures"            # where PNG + PDF files and README.md go
+scenario_name = "exam_week"    # only runs of this scenario file
+
+# %%
+import os
+os.environ.setdefault("MUJOCO_GL", "egl")
+os.environ.setdefault("HF_HUB_OFFLINE", "1")
+os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
+
+# %matplotlib inline
+import matplotlib.pyplot as plt
+
+from robochar.experiments import figures as F
+from robochar.experiments.run import resolve_path
+from robochar.experiments.runfolder import find_runs
+
+runs = [r for r in find_runs(resolve_path(runs_dir)) if r["metrics"].get("scenario_file") == scenario_name]
+if not runs:
+    raise FileNotFoundError(f"no finished runs of {scenario_name!r} under {resolve_path(runs_dir)}; run the sweep first")
+out = resolve_path(out_dir)
+out.mkdir(parents=True, exist_ok=True)
+print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
+
+# %%
+df = F.table_one(runs)
+fig = F.table_figure(df, "Table I: Personality traits of the robots")
+files = F.save(fig, out, "table1_from_runs")
+F.record_figure(out, "table1_from_runs", runs, "notebooks/10_fig_table1.ipynb",
+                "Table I: Big Five levels and extra specification of each robot (from the runs' profiles).", files)
+df

@@ -1,0 +1,57 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.6
+#   kernelspec:
+#     display_name: robochar (.venv)
+#     language: python
+#     name: robochar
+# ---
+
+# %% [markdown]
+# # Figs. 3-6 · the scenario panels
+#
+# For each scenario, each robot's thought process, action, speech and Ella's reaction side by side, with the paper's own answer for that robot beneath (grey, the scenario file's `reference`). Text the pipeline composed from structure (not the LLM's words) is grey and marked `[composed from structure]`.
+
+# %% tags=["parameters"]
+# Parameters (papermill injects its own values after this cell)
+runs_dir = "runs"              # the run folders to read (figures are made from these only)
+out_dir = "figures"            # where PNG + PDF files and README.md go
+scenario_name = "exam_week"    # only runs of this scenario file
+
+# %%
+import os
+os.environ.setdefault("MUJOCO_GL", "egl")
+os.environ.setdefault("HF_HUB_OFFLINE", "1")
+os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
+
+# %matplotlib inline
+import matplotlib.pyplot as plt
+
+from robochar.experiments import figures as F
+from robochar.experiments.run import resolve_path
+from robochar.experiments.runfolder import find_runs
+
+runs = [r for r in find_runs(resolve_path(runs_dir)) if r["metrics"].get("scenario_file") == scenario_name]
+if not runs:
+    raise FileNotFoundError(f"no finished runs of {scenario_name!r} under {resolve_path(runs_dir)}; run the sweep first")
+out = resolve_path(out_dir)
+out.mkdir(parents=True, exist_ok=True)
+print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
+
+# %%
+scenario_ids = list(dict.fromkeys(t["scenario_id"] for r in runs for t in r["trace"]))
+for sid in scenario_ids:
+    fig = F.scenario_panel(runs, sid)
+    name = F.scenario_figure_name(runs, sid)
+    files = F.save(fig, out, name)
+    title = next(t["title"] for r in runs for t in r["trace"] if t["scenario_id"] == sid)
+    F.record_figure(out, name, runs, "notebooks/11_fig_scenarios.ipynb",
+                    f"{title}: each robot's thought, action, speech and Ella's reaction, the paper's answer "
+                    f"beneath; grey [composed from structure] = text the pipeline wrote, not the LLM.", files)
+    plt.show()
