@@ -80,6 +80,7 @@ class ChatOllamaBounded(ChatOllama):
         return retrying(super()._generate, messages, stop=stop, run_manager=run_manager, **kwargs)
 
     def _log_retry(self, state: RetryCallState) -> None:
+        """Log a failed request before tenacity waits and re-sends it."""
         logger.warning("ollama request failed (%s); retry %d of %d", state.outcome.exception(), state.attempt_number,
                        self.max_retries)
 
