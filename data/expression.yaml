@@ -141,6 +141,9 @@ speech:
       unwell: ["You don't look well, {speaker}."]
       relieved: ["That must be a relief, {speaker}."]
       default: ["I can see that, {speaker}."]
+    # A bad or sarcastic moment and no memory retrieved: the robot does not know what happened.
+    ask_what:
+      default: ["What happened, {speaker}?", "Do you want to tell me what happened, {speaker}?"]
     # Nothing is known of the moment and the robot only speaks.
     ask:
       default: ["What can I do for you, {speaker}?"]

@@ -119,6 +119,7 @@ class Grounding:
         perceived: Proposals from what perception read of the person's state [{action, args, state, needs, score}]
             (a tired person: a tea; a hungry one: food), best first.
         states: The person's states perception read this turn (tired, hungry, ...).
+        recalled: How many memories were retrieved this turn (0: the robot knows nothing of the context).
         vetoes: [{object, memory_id, reason}].
         first: The action offered first because of grounding ({action, args, source, why}) or None.
         followed_request, followed_memory, followed_perception: Whether the chosen action (with its args) is the
@@ -130,6 +131,7 @@ class Grounding:
     proposals: list[dict] = field(default_factory=list)
     perceived: list[dict] = field(default_factory=list)
     states: list[str] = field(default_factory=list)
+    recalled: int | None = None
     vetoes: list[dict] = field(default_factory=list)
     first: dict | None = None
     followed_request: bool | None = None
@@ -446,8 +448,10 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
     (or its alternative), else the best memory proposal (one that also meets a perceived need first), else the best
     proposal for the perceived state."""
     g = Grounding()
+    hits = list(hits)
+    g.recalled = len(hits)
     g.request = grounder.read_request(utterance, scene)
-    g.proposals, g.vetoes = grounder.read_memories(list(hits), scene, hour, scores)
+    g.proposals, g.vetoes = grounder.read_memories(hits, scene, hour, scores)
     vetoed = {v["object"]: v for v in g.vetoes}
     g.states = list(states)
     if states:

@@ -9,6 +9,8 @@ structure. Its content is a sequence of dialogue acts chosen from the moment, ne
 * comfort (negative valence; sarcasm read as its opposite), celebrate (positive valence), acknowledge (neither);
 * tease, for a personality whose way it is only; on a bad, sarcastic or leave-taking moment always followed by care;
 * notice a perceived bodily state (tired, hungry, ...), which also shaped the action;
+* ask what happened, on a bad or sarcastic moment when no memory was retrieved (the robot knows nothing of the
+  context: a robot without memory asks, as a person who was not there would);
 * ask, only when nothing is known (no perceived state, no request, no memory, the robot only speaks).
 
 The robot without emotion perceives no emotion or valence (``valence=None``): its acts are plain and name no feeling.
@@ -71,7 +73,7 @@ def speech_grounding(grounding) -> dict | None:
     g = grounding.to_dict() if hasattr(grounding, "to_dict") else dict(grounding)
     out = {"request": g.get("request"), "followed_request": g.get("followed_request"),
            "alternative_reason": g.get("alternative_reason"), "memory": g.get("memory"),
-           "states": list(g.get("states") or [])}
+           "states": list(g.get("states") or []), "recalled": g.get("recalled")}
     request = g.get("request") or {}
     if out["alternative_reason"] is None and request.get("vetoed_by"):
         out["alternative_reason"] = request.get("reason")
@@ -260,6 +262,8 @@ def plan(sit: Situation, rng, phrases: dict) -> list[tuple[str, str]]:
         else:
             say("acknowledge", acts["acknowledge"])
 
+    if where in ("bad", "sarcastic") and not plain and g.get("recalled") == 0:
+        say("ask", acts["ask_what"])
     states = [st for st in g.get("states") or [] if st != emotion]
     if states and not plain:
         notice = phrases["speech"]["acts"]["notice"]

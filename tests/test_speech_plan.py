@@ -287,3 +287,21 @@ def test_an_alternative_done_says_why_not_sure():
                           utterance="Could you make me a coffee, please?", human_emotion="content", valence=0.3,
                           grounding=g)
     assert "can't" in line.lower() and "coffee" in line and "rooibos" in line and not line.startswith("Sure"), line
+
+
+def test_without_any_memory_a_bad_moment_asks_what_happened_and_a_state_is_noticed():
+    phrases = load_phrases()
+    rng = np.random.default_rng(0)
+    sit = Situation(speaker="Ella", utterance="That went so well.", human_emotion="disappointed", valence=-0.5,
+                    sarcasm=True, grounding={"recalled": 0})
+    acts = [a for a, _ in plan(sit, rng, phrases)]
+    assert "ask" in acts
+    knows = Situation(speaker="Ella", utterance="That went so well.", human_emotion="disappointed", valence=-0.5,
+                      sarcasm=True, grounding={"recalled": 3})
+    assert "ask" not in [a for a, _ in plan(knows, rng, phrases)]
+    tired = Situation(speaker="Ben", utterance="I'm worn out.", human_emotion="neutral", valence=-0.1,
+                      action="brew_drink", args={"drink": "jasmine_tea"}, grounding={"states": ["tired"]})
+    lines = dict(plan(tired, rng, phrases))
+    assert "notice" in lines and "Ben" in lines["notice"]
+    no_emotion = Situation(speaker="Ben", utterance="I'm worn out.", valence=None, grounding={"states": ["tired"]})
+    assert "notice" not in dict(plan(no_emotion, rng, phrases))
