@@ -45,6 +45,8 @@ class TextGuardConfig:
         min_prose_fraction: Reject when fewer of the whitespace tokens are words (file names, numbers, code).
         instruction_markers: Phrases that only an echoed instruction contains.
         instruction_patterns: Regular expressions of instruction-shaped phrases (matched on the lower-cased text).
+        narration_patterns: Regular expressions of narration about the person, rejected in the speech only
+            (:func:`settle_texts`).
     """
 
     ngram: int = 4
@@ -57,6 +59,10 @@ class TextGuardConfig:
     #: Instruction-shaped phrases: a sentence count ("one to three sentences", "two or three short sentences").
     instruction_patterns: tuple[str, ...] = (r"\b(?:one|two|three|four|\d)\s+(?:to|or)\s+(?:one|two|three|four|\d)"
                                              r"(?:[\s,]+\w+){0,2}[\s,]+sentences?\b",)
+    #: Speech only: narration about the person in the third person ("She said: 'Morning.' She was very happy"), not
+    #: words said to them.
+    narration_patterns: tuple[str, ...] = (r"(?:^|[.!?]\s+)(?:she|he|they)\s+(?:said|says|was|is|were|asked|told|"
+                                           r"looked|seemed)\b",)
     #: Labels of the pipeline's readings copied as debris ("Their emotion: happy (valence +0.47)", "human_emotion").
     label_patterns: tuple[str, ...] = (r"\b(?:emotion|valence|arousal|dominance|pleasure|mood|goal congruence|"
                                        r"relevance|urgency)\s*:", r"\(\s*val", r"(?<![\w.])[+-]\d*\.\d+",
@@ -426,6 +432,10 @@ def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str,
     for key, text in written.items():
         text = tidy_text(text)
         bad = unusable_reason(text, prompt, utterance=utterance)
+        if not bad and key == "speech":
+            low = " ".join(text.lower().split())
+            narration = next((m for p in TextGuardConfig().narration_patterns if (m := re.search(p, low))), None)
+            bad = f"narrates about the person ({narration.group(0).strip(' .!?')!r})" if narration else None
         if bad:
             provenance[key], texts[key] = ("fallback" if failed else "composed"), composed[key]
             notes.append(f"{key} composed from structure: the LLM's {bad}")

@@ -31,6 +31,7 @@ STOP = frozenset("a an the of to for me us my your her his our some any with and
 
 
 REQUEST_OFFERS = ("only", "or_decline", "first")
+AGREED_OFFERS = ("only", "first")
 
 
 @dataclass(frozen=True)
@@ -63,6 +64,8 @@ class GroundingConfig:
             in them), ``or_decline`` (that and ``speak_only``, so the LLM may decline by not acting: measured on the
             embedded model, it took that way out in 3 of 4 requests of a check story), or ``first`` (offered first
             among the ranker's offers: for a capable LLM).
+        agreed_offer: When a memory's proposal is also what the perceived state needs (the tea she likes, and she
+            looks tired): ``only`` (offered alone, as a request is) or ``first`` (first among the ranker's offers).
     """
 
     request_verbs: tuple[str, ...] = ("make", "bring", "give", "pour", "open", "get", "hand", "fetch", "dance",
@@ -92,8 +95,12 @@ class GroundingConfig:
     rank_weight: float = 1.0
     own_turn_weight: float = 0.5
     request_offer: str = "only"
+    agreed_offer: str = "only"
 
     def __post_init__(self) -> None:
+        if self.agreed_offer not in AGREED_OFFERS:
+            raise ValueError(f"GroundingConfig.agreed_offer must be one of {list(AGREED_OFFERS)}, "
+                             f"got {self.agreed_offer!r}")
         if self.request_offer not in REQUEST_OFFERS:
             raise ValueError(f"GroundingConfig.request_offer must be one of {list(REQUEST_OFFERS)}, "
                              f"got {self.request_offer!r}")
@@ -331,7 +338,8 @@ class Grounder:
                     said = [x.strip() for x in re.split(r"[.!?;]+", hit.text)
                             if self.object_text(o).split(",")[0].lower() in x.lower() or o.replace("_", " ") in x.lower()]
                     out[o] = said[0] if said else f"{meta.get('subject') or 'the person'} dislikes {o}"
-        for sentence in re.split(r"[.!?;]+", hit.text):
+        own_turn = meta.get("source") == "turn"  # the robot's own words ("I can't pour you milk") are no rule
+        for sentence in ([] if own_turn else re.split(r"[.!?;]+", hit.text)):
             toks = words(sentence)
             if not self._rule_active(sentence, hour):
                 continue
@@ -339,7 +347,7 @@ class Grounder:
                 if t not in cfg.negations:
                     continue
                 window = toks[i + 1: i + 1 + cfg.negation_window] if t != "anymore" else toks[max(0, i - cfg.negation_window): i]
-                named = [o for sc, o in self.match_objects(window, "", present, semantic=False) if sc >= 0.7]
+                named = [o for sc, o in self.match_objects(window, "", present, semantic=False) if sc >= 1.0]
                 for o in named:
                     out.setdefault(o, sentence.strip())
                 terms = [w for w in window[:2] if w not in STOP and w not in cfg.negations and len(w) > 3]
@@ -349,7 +357,7 @@ class Grounder:
                         desc = _stems(words(self.object_text(o)))
                         if c >= cfg.semantic_rule_min or any(stem(w) in desc for w in terms):
                             out.setdefault(o, sentence.strip())
-        return [{"object": o, "memory_id": hit.id, "reason": r} for o, r in out.items()]
+        return [{"object": o, "memory_id": hit.id, "reason": r, "text": hit.text} for o, r in out.items()]
 
     def memory_objects(self, hit, scene: list[str]) -> list[str]:
         """Scene objects a memory proposes: a liked or comforting object, one an episode (a seed, or an own turn the
@@ -422,9 +430,13 @@ class Grounder:
                         "score": round(score, 4)})
         return sorted(out, key=lambda p: -p["score"])
 
+    def memory_named(self, text: str, scene: list[str]) -> list[str]:
+        """Scene objects a memory's text names by name ("... so she drinks oat milk": oat_milk), in order."""
+        return [o for sc, o in self.match_objects(words(text), "", scene, semantic=False) if sc >= 1.0]
+
     def alternative(self, request: dict, vetoed: set, liked: list[str], scene: list[str]) -> dict | None:
-        """The vetoed request's action with another value of the same kind (a liked one first, then the most
-        similar), or None."""
+        """The vetoed request's action with another value of the same kind (``liked`` first, in its order: the
+        objects the vetoing memory names, then the liked ones; then the most similar), or None."""
         n, args = request["action"], dict(request["args"])
         for arg, value in args.items():
             if value not in vetoed:
@@ -437,7 +449,8 @@ class Grounder:
                 return None
             vecs = self.embed([self.object_text(value)] + [self.object_text(v) for v in options])
             sim = dict(zip(options, vecs[1:] @ vecs[0]))
-            args[arg] = max(options, key=lambda v: (v in liked, float(sim[v])))
+            rank = {v: len(liked) - liked.index(v) for v in reversed(liked)}
+            args[arg] = max(options, key=lambda v: (rank.get(v, 0), float(sim[v])))
         return {"action": n, "args": args}
 
 
@@ -471,7 +484,8 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
         against = [vetoed[v] for v in g.request["args"].values() if v in vetoed]
         if against:
             liked = [o for p in g.proposals for o in p["args"].values()]
-            alt = grounder.alternative(g.request, set(vetoed), liked, scene)
+            named = grounder.memory_named(against[0].get("text", ""), scene)
+            alt = grounder.alternative(g.request, set(vetoed), named + liked, scene)
             g.request.update(vetoed_by=against[0]["memory_id"], reason=against[0]["reason"], alternative=alt)
             if alt is not None:
                 g.first = {**alt, "source": "request", "why": f"asked for {g.request['text']!r}, but you remember: "
@@ -483,6 +497,9 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
         p = g.proposals[0]
         g.first = {"action": p["action"], "args": dict(p["args"]), "source": "memory", "memory_id": p["memory_id"],
                    "why": f"you remember: {p['text']}"}
+        if (p["action"], tuple(sorted(p["args"].items()))) in {(q["action"], tuple(sorted(q["args"].items())))
+                                                               for q in g.perceived}:
+            g.first.update(agreed=True, why=f"you remember: {p['text']}; and {' and '.join(g.states)} now")
     if g.first is None and g.perceived:
         p = g.perceived[0]
         g.first = {"action": p["action"], "args": dict(p["args"]), "source": "perception",
@@ -496,6 +513,10 @@ def combine(scored: list[list], grounding: Grounding, candidates: int, fallback:
     scored = [list(s) for s in scored]
     top = scored[:candidates]
     first = grounding.first
+    if first is not None and first.get("agreed") and config.agreed_offer == "only":
+        # memory and perception propose the same thing (the tea she likes, and she looks tired): offered alone
+        best = max((s[1] for s in scored), default=0.0)
+        return [[first["action"], round(best + config.memory_margin, 4)]]
     if first is not None and first["source"] == "request" and config.request_offer in ("only", "or_decline"):
         best = max((s[1] for s in scored), default=0.0)
         decline = config.request_offer == "or_decline" and first["action"] != fallback
@@ -531,6 +552,19 @@ def follow(choice, grounding: Grounding, space, scene: list[str]):
     """After the LLM's choice: the proposed arguments when it named the first offer with other ones, and whether
     it followed the request and the memory. Returns the (possibly updated) choice."""
     first = grounding.first
+    vetoed = {v["object"]: v for v in grounding.vetoes}
+    served = [v for v in (choice.args or {}).values() if isinstance(v, str) and v in vetoed]
+    if served and first is not None and not any(v in vetoed for v in first["args"].values()):
+        # what the person's own rule or health speaks against is never given, whoever chose it
+        try:
+            fixed = space.validate(first["action"], first["args"], scene)
+        except ValueError:
+            fixed = None
+        if fixed is not None:
+            grounding.notes.append(f"{call_text(choice.name, choice.args)} gives {served[0]}, which a memory speaks "
+                                   f"against ({vetoed[served[0]]['memory_id']}): "
+                                   f"{call_text(first['action'], first['args'])} instead")
+            choice = fixed
     if first is not None and choice.name == first["action"] and choice.args != first["args"]:
         try:
             fixed = space.validate(first["action"], first["args"], scene)

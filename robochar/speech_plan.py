@@ -62,6 +62,13 @@ def clean_clause(text: str | None) -> str:
     return text[:1].lower() + text[1:] if first.lower() in _LOWER_FIRST else text
 
 
+def first_clause(text: str | None) -> str:
+    """The reason's first clause ("Priya is lactose intolerant: cow's milk ..." -> "Priya is lactose intolerant"),
+    so the line that follows it (what the robot does instead) still fits the speech."""
+    text = re.sub(r"\b(said|says|told (?:him|her|me|them|us))\s*:\s*", r"\1 ", str(text or ""))  # "X said: rule"
+    return re.split(r"\s*(?::|;|,\s+so\b|\s+so\s+(?=she|he|they|i|we)\b|—|\s-\s)\s*", text, maxsplit=1)[0]
+
+
 def speech_grounding(grounding) -> dict | None:
     """The grounding in the planner's form ({request, followed_request, alternative_reason, memory}).
 
@@ -204,7 +211,7 @@ def plan(sit: Situation, rng, phrases: dict) -> list[tuple[str, str]]:
         followed = g.get("followed_request")
         if followed is None:
             followed = req_action == sit.action
-        reason = clean_clause(g.get("alternative_reason"))
+        reason = clean_clause(first_clause(g.get("alternative_reason")))
         vetoed = g.get("alternative_reason") is not None
         if followed and not vetoed:
             say("answer", acts["answer"])

@@ -34,26 +34,37 @@ AFFECT_BAND = 0.2
 VARIANTS = ("ran", "structure_only")
 
 
-def contradiction(speech: str, valence: float | None, name: str, said: str = "") -> list[str]:
+def _names_a_state(keyword: str, states: list[str]) -> bool:
+    """The keyword is a word of one of the perceived states ("worn out" of ``tired``): saying it agrees with what
+    was perceived, whatever the valence."""
+    from robochar.perception.situation import load_situation
+
+    table = load_situation()["states"]
+    return any(p.search(keyword) for st in states if st in table for p in table[st]["terms"])
+
+
+def contradiction(speech: str, valence: float | None, name: str, said: str = "",
+                  states: list[str] = ()) -> list[str]:
     """Feelings in ``speech`` of the opposite sign to the perceived ``valence`` ([] when none, or no perception).
 
     Bad perceived: good-news reactions, positive states said of the person. Good perceived: bad-news reactions,
     negative states said of the person. Neutral perceived: bad-news reactions ("what a letdown" to a greeting).
-    Words the person said (``said``) are masked first, as the judge does.
+    Words the person said (``said``) are masked first, as the judge does; a state word of a perceived state
+    (``states``: "you look worn out" to someone perceived as tired) is no contradiction.
     """
     if valence is None or not speech.strip():
         return []
     lex = jt.load_lexicon()
     text = jt.mask_phrases(jt.mask_echo(speech, said), lex.not_a_feeling)
     if valence <= -AFFECT_BAND:
-        reactions, states = lex.good_news_reaction, lex.positive_state
+        reactions, state_words = lex.good_news_reaction, lex.positive_state
     elif valence >= AFFECT_BAND:
-        reactions, states = lex.bad_news_reaction, lex.negative_state
+        reactions, state_words = lex.bad_news_reaction, lex.negative_state
     else:
-        reactions, states = lex.bad_news_reaction, ()
+        reactions, state_words = lex.bad_news_reaction, ()
     hits = [h.keyword for h in jt.find_hits(text, list(reactions), name, lex) if h.counts]
-    hits += [h.keyword for h in jt.find_hits(text, list(states), name, lex) if h.counts and h.ascribed]
-    return list(dict.fromkeys(hits))
+    hits += [h.keyword for h in jt.find_hits(text, list(state_words), name, lex) if h.counts and h.ascribed]
+    return [k for k in dict.fromkeys(hits) if not _names_a_state(k, list(states))]
 
 
 def _spec_matches(spec: str, action: str | None, args: dict | None) -> bool:
@@ -93,7 +104,8 @@ def run_turns(run_dir: str | Path, sfile: ScenarioFile | None = None) -> list[di
             turn[f"{variant}.request_honoured"] = (None if sc.gold.request is None else o["action_fit"] >= 1.0)
             turn[f"{variant}.facts_used"] = o["facts_used"] if sc.gold.needed_facts else None
             valence = perception.get("valence") if perception else None
-            turn[f"{variant}.contradicts"] = contradiction(speech or "", valence, sfile.human.name, said)
+            turn[f"{variant}.contradicts"] = contradiction(speech or "", valence, sfile.human.name, said,
+                                                           perception.get("states") or [])
             turn[f"{variant}.speech"] = speech
         out.append(turn)
     return out
