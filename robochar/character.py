@@ -188,7 +188,10 @@ class Character:
             return rank_actions(self.action_space, scene, desires, self.rng, cfg.ranking), None
         every = rank_actions(self.action_space, scene, desires, self.rng,
                              replace(cfg.ranking, candidates=len(self.action_space.actions)))
-        states = list(features.states) if features is not None else []
+        # states shown by a term of the words or cues (not only by the prototype back-off, "~...") shape the offer
+        evidence = (features.situation or {}).get("evidence") or {} if features is not None else {}
+        states = [st for st in (features.states if features is not None else [])
+                  if any(not e.startswith("~") for e in evidence.get(st, []))]
         needs = list((features.situation or {}).get("needs") or []) if features is not None else []
         g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
                    states=states, needs=needs)
