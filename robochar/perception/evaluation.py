@@ -5,7 +5,13 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from robochar.perception.core import PERCEPTION_DIR, Perception, PerceptionConfig, _load_yaml
+from robochar import yamlio
+from robochar.perception.core import PERCEPTION_DIR, Perception, PerceptionConfig
+
+
+def _load_yaml(path: str | Path) -> dict:
+    """One YAML data file of ``data/perception``."""
+    return yamlio.safe_load(Path(path).read_text(encoding="utf-8"))
 
 
 def valence_class(value: float, band: float = PerceptionConfig.neutral_band) -> str:
