@@ -16,11 +16,12 @@ from typing import Any
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from robochar.experiments.run import ABLATIONS
-from robochar.experiments.runfolder import CALLS_FILE, read_jsonl, write_json
+from robochar.experiments.judge import provenance_of
+# metrics_frame, group_runs and run_label are used by the figure notebooks as F.<name> (they live in the lower layers)
+from robochar.experiments.metrics import metrics_frame, scenario_file_of
+from robochar.experiments.runfolder import CALLS_FILE, group_runs, read_jsonl, run_label, write_json
 
 TRAIT_COLUMNS = ("openness", "conscientiousness", "extraversion", "agreeableness", "neuroticism")
-ABLATION_LABELS = {"none": "", "no_memory": "no memory", "no_emotion": "no emotion", "no_personality": "no personality"}
 PANEL_ROWS = (("Thought", "thought"), ("Action", "action"), ("Speech", "speech"), ("Reaction", "reaction"),
               ("Paper's answer", "paper"))
 COMPOSED_MARK = "[composed from structure] "  # prefix of a text the pipeline composed (not the LLM's words)
@@ -30,37 +31,6 @@ NOT_OWN_MARKS = {"composed": COMPOSED_MARK, "fallback": COMPOSED_MARK, "copied":
 SENTENCE_END = (".", "!", "?", "\u2026", '"', "'", "\u201d", ")")
 MANIFEST = "manifest.json"
 MANIFEST_LOCK = ".manifest.lock"
-
-
-def run_label(run: dict[str, Any], with_backend: bool = False) -> str:
-    """``Caleb``, ``Caleb (no memory)``, ... (+ backend/model when several are compared)."""
-    cfg = run["config"]
-    name = cfg.get("profile", {}).get("name") or cfg["robot"].capitalize()
-    abl = [ABLATION_LABELS.get(a, a) for a in cfg.get("ablations", [])]
-    label = name + (f" ({', '.join(abl)})" if abl else "")
-    if with_backend:
-        label += f" [{cfg['backend']}{':' + cfg['model'] if cfg.get('model') else ''}]"
-    return label
-
-
-def group_runs(runs: list[dict[str, Any]]) -> "OrderedDict[str, list[dict[str, Any]]]":
-    """Runs grouped by label (seeds of one robot together), in the paper's order: plain robots, then ablations."""
-    with_backend = len({(r["config"]["backend"], r["config"].get("model")) for r in runs}) > 1
-    rank = {a: i for i, a in enumerate(ABLATIONS)}
-    order = sorted(runs, key=lambda r: (len(r["config"].get("ablations", [])), r["config"]["robot"],
-                                        [rank.get(a, len(rank)) for a in r["config"].get("ablations", [])],
-                                        r["config"]["seed"]))
-    groups: OrderedDict[str, list[dict[str, Any]]] = OrderedDict()
-    for r in order:
-        groups.setdefault(run_label(r, with_backend), []).append(r)
-    return groups
-
-
-def metrics_frame(runs: list[dict[str, Any]], embedder: Any = None) -> pd.DataFrame:
-    """One row per (run, scenario) (:func:`robochar.experiments.metrics.metrics_frame`)."""
-    from robochar.experiments.metrics import metrics_frame as frame
-
-    return frame(runs, embedder)
 
 
 def table_one(runs: list[dict[str, Any]]) -> pd.DataFrame:
@@ -128,8 +98,6 @@ def reference_for(run: dict[str, Any], scenario: Any) -> Any:
 
 
 def _panel_texts(row: dict[str, Any], ref: Any = None) -> dict[str, str]:
-    from robochar.experiments.judge import provenance_of
-
     step, human = row["step"], row["human"]
     prov = provenance_of(step)
     action = step.get("action") or {}
@@ -156,9 +124,6 @@ def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34
     answer for that robot (the scenario file's ``reference``) beneath. Text the pipeline composed from structure is
     marked ``[composed from structure]`` and drawn grey. With several seeds per robot, the first seed's turn is shown.
     """
-    from robochar.experiments.judge import provenance_of
-    from robochar.experiments.metrics import scenario_file_of
-
     groups = group_runs(runs)
     cols = []
     for label, members in groups.items():

@@ -13,11 +13,11 @@ file is given (:func:`run_metrics` does this for the figures); nothing of the ol
 from __future__ import annotations
 
 from collections import Counter
-from pathlib import Path
 from typing import Any
 
 from robochar.experiments.judge import (LLM_WRITTEN, PROVENANCES, TEXT_FIELDS, Embedder, Internal, JudgeConfig,
                                         Judgement, Outcome, RobotTurn, judge_turn)
+from robochar.experiments.runfolder import group_runs, scenario_file_of
 from robochar.experiments.scenarios import ScenarioFile
 from robochar.experiments.stats import OUTCOME_METRICS, VARIANTS, StatsConfig, bootstrap_ci
 
@@ -200,17 +200,6 @@ def default_embedder() -> Embedder:
     return get_embedder().embed
 
 
-def scenario_file_of(run: dict[str, Any]) -> ScenarioFile:
-    """The scenario file of a loaded run: this checkout's ``data/scenarios/<name>.yaml`` when the run used a file
-    of that name (so recordings are judged by the current gold), else the recorded path."""
-    from robochar import DATA_DIR
-    from robochar.experiments.scenarios import load_scenario_file
-
-    path = Path(run["config"]["scenario_file"])
-    local = DATA_DIR / "scenarios" / path.name
-    return load_scenario_file(local if local.is_file() else path)
-
-
 def run_metrics(run: dict[str, Any], embedder: Embedder | None = None) -> dict[str, Any]:
     """A loaded run's metrics in the current format: its ``metrics.json`` if current, else recomputed from its trace
     (with ``embedder`` for the margin when the run was judged with embeddings)."""
@@ -249,8 +238,6 @@ def metrics_frame(runs: list[dict[str, Any]], embedder: Embedder | None = None) 
     """One row per (run, scenario): ``label``, identity columns, ``<variant>.<metric>`` outcome columns,
     ``internal.<metric>``, the person's state and the action."""
     import pandas as pd
-
-    from robochar.experiments.figures import group_runs
 
     rows = []
     for label, members in group_runs(runs).items():

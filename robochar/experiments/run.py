@@ -23,11 +23,11 @@ import yaml
 from robochar import DATA_DIR, PROJECT_ROOT
 from robochar.clock import SimTime
 from robochar.experiments import runfolder as rf
+from robochar.experiments.runfolder import ABLATIONS
 from robochar.experiments.human import HumanModelConfig, Observation, SimulatedHuman
 from robochar.experiments.metrics import JudgeConfig, RobotTurn, compute_run_metrics, judge_turn
 from robochar.experiments.scenarios import ScenarioFile, load_scenario_file
 
-ABLATIONS = ("no_memory", "no_emotion", "no_personality")
 DEFAULT_SCENARIO_FILE = "data/scenarios/exam_week.yaml"
 RECORDED_DIR = DATA_DIR / "recorded"
 END_OF_DAY_HOUR = 23.0  # reflection time of a simulated day

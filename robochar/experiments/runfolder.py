@@ -27,12 +27,19 @@ import os
 import platform
 import shutil
 import subprocess
+from collections import OrderedDict
 from importlib import metadata
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from robochar import PROJECT_ROOT
+from robochar import DATA_DIR, PROJECT_ROOT
 
+if TYPE_CHECKING:
+    from robochar.experiments.scenarios import ScenarioFile
+
+#: The ablations a run may combine, in canonical order (:func:`robochar.experiments.run.parse_ablation`).
+ABLATIONS = ("no_memory", "no_emotion", "no_personality")
+ABLATION_LABELS = {"none": "", "no_memory": "no memory", "no_emotion": "no emotion", "no_personality": "no personality"}
 DONE_MARKER = "DONE"
 CONFIG_FILE = "config.json"
 TRACE_FILE = "trace.jsonl"
@@ -284,6 +291,40 @@ def find_runs(runs_dir: str | Path) -> list[dict[str, Any]]:
     if not runs_dir.is_dir():
         return []
     return [load_run(d) for d in sorted(runs_dir.iterdir()) if d.is_dir() and is_finished(d)]
+
+
+def run_label(run: dict[str, Any], with_backend: bool = False) -> str:
+    """``Caleb``, ``Caleb (no memory)``, ... (+ backend/model when several are compared)."""
+    cfg = run["config"]
+    name = cfg.get("profile", {}).get("name") or cfg["robot"].capitalize()
+    abl = [ABLATION_LABELS.get(a, a) for a in cfg.get("ablations", [])]
+    label = name + (f" ({', '.join(abl)})" if abl else "")
+    if with_backend:
+        label += f" [{cfg['backend']}{':' + cfg['model'] if cfg.get('model') else ''}]"
+    return label
+
+
+def group_runs(runs: list[dict[str, Any]]) -> OrderedDict[str, list[dict[str, Any]]]:
+    """Runs grouped by label (seeds of one robot together), in the paper's order: plain robots, then ablations."""
+    with_backend = len({(r["config"]["backend"], r["config"].get("model")) for r in runs}) > 1
+    rank = {a: i for i, a in enumerate(ABLATIONS)}
+    order = sorted(runs, key=lambda r: (len(r["config"].get("ablations", [])), r["config"]["robot"],
+                                        [rank.get(a, len(rank)) for a in r["config"].get("ablations", [])],
+                                        r["config"]["seed"]))
+    groups: OrderedDict[str, list[dict[str, Any]]] = OrderedDict()
+    for r in order:
+        groups.setdefault(run_label(r, with_backend), []).append(r)
+    return groups
+
+
+def scenario_file_of(run: dict[str, Any]) -> ScenarioFile:
+    """The scenario file of a loaded run: this checkout's ``data/scenarios/<name>.yaml`` when the run used a file
+    of that name (so recordings are judged by the current gold), else the recorded path."""
+    from robochar.experiments.scenarios import load_scenario_file
+
+    path = Path(run["config"]["scenario_file"])
+    local = DATA_DIR / "scenarios" / path.name
+    return load_scenario_file(local if local.is_file() else path)
 
 
 def summary_rows(runs_dir: str | Path) -> list[dict[str, Any]]:

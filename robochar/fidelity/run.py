@@ -23,69 +23,13 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 
 from robochar.experiments.runfolder import DONE_MARKER, clear_run_dir, git_info, package_versions, write_json
-
-#: Backends: "local" (embedded model; the inventory reads next-token probabilities), "first-option" (the pipeline's
-#: structure alone: every structured request gets its schema's first valid value), or any robochar LLM spec
-#: ("openai:gpt-4o-mini", "ollama:llama3.1", ...) for the user's own model.
-STRUCTURE_BACKEND = "first-option"
-
-
-@dataclass(frozen=True)
-class FidelityConfig:
-    """Settings of a fidelity run.
-
-    Attributes:
-        backend: See :data:`STRUCTURE_BACKEND`; the inventory needs an LLM, so with "first-option" it is skipped.
-        n_profiles: Profiles in the grid (Table I three + balanced random ones).
-        seed: Seed of the random profiles, the character RNG and the bootstraps.
-        items_per_trait: Inventory items per trait (24 = all 120; fewer = the balanced quick subset).
-        inventory: Run the inventory.
-        behaviour: Run the behaviour measurement.
-        n_situations: How many of the everyday situations (0 = all).
-        n_boot: Bootstrap resamples for the intervals.
-    """
-
-    backend: str = "local"
-    n_profiles: int = 30
-    seed: int = 0
-    items_per_trait: int = 24
-    inventory: bool = True
-    behaviour: bool = True
-    n_situations: int = 0
-    n_boot: int = 2000
-
-    def __post_init__(self) -> None:
-        if not 1 <= self.items_per_trait <= 24:
-            raise ValueError(f"FidelityConfig.items_per_trait must be in 1..24, got {self.items_per_trait}")
-        if self.n_profiles < 8:
-            raise ValueError(f"FidelityConfig.n_profiles must be >= 8 (Table I + every level), got {self.n_profiles}")
-
-
-def turn_seconds(run_dir: str | Path, profiles) -> dict:
-    """Total and per-turn LLM seconds of the behaviour turns, from the parts' call logs (resumes included)."""
-    from robochar.fidelity.run_behaviour import part_dir, read_jsonl
-
-    seconds, turns = 0.0, 0
-    for p in profiles:
-        folder = part_dir(run_dir, p.name)
-        seconds += sum(float(call.get("latency_s") or 0.0) for call in read_jsonl(folder / "llm_calls.jsonl"))
-        turns += len(read_jsonl(folder / "rows.jsonl"))
-    return {"llm_seconds": round(seconds, 2), "turns": turns,
-            "llm_seconds_per_turn": round(seconds / turns, 3) if turns else None}
-
-
-def make_llm(backend: str, call_log=None):
-    """A :class:`robochar.llm.StructuredLLM` for ``backend``."""
-    from robochar.fidelity.behaviour import FirstOptionChatModel
-    from robochar.llm import StructuredLLM, make_chat_model
-
-    chat = FirstOptionChatModel() if backend == STRUCTURE_BACKEND else make_chat_model(backend)
-    return StructuredLLM(chat, call_log=call_log)
-
+# FidelityConfig, make_llm and turn_seconds are imported from here by the notebook, benchmarks and tests
+from robochar.fidelity.config import STRUCTURE_BACKEND, FidelityConfig, make_llm
+from robochar.fidelity.run_behaviour import run_profiles, turn_seconds
 
 def check_resumable(config: FidelityConfig, run_dir: str | Path) -> None:
     """Raise ``ValueError`` unless ``run_dir`` holds a fidelity run of exactly ``config`` (naming what differs)."""
@@ -121,7 +65,6 @@ def run_fidelity(config: FidelityConfig, run_dir: str | Path, *, workers: int = 
     from robochar.fidelity.behaviour import load_situations, recovery
     from robochar.fidelity.inventory import load_inventory, quick_subset
     from robochar.fidelity.profiles import profile_grid
-    from robochar.fidelity.run_behaviour import run_profiles
     from robochar.fidelity.run_inventory import administer, summarise
     from robochar.llm import CallLog
 

@@ -31,6 +31,7 @@ from pathlib import Path
 
 from robochar.experiments.runfolder import DONE_MARKER, git_info
 from robochar.experiments.sweep import threads_per_run
+from robochar.fidelity.config import FidelityConfig, make_llm
 
 PARTS_DIR = "behaviour"
 
@@ -49,7 +50,7 @@ def run_profile(config_dict: dict, profile_index: int, run_dir: str, n_threads: 
     """Run one profile through the configured situations into its part folder (cleared first).
 
     Args:
-        config_dict: ``asdict`` of the run's :class:`robochar.fidelity.run.FidelityConfig`.
+        config_dict: ``asdict`` of the run's :class:`robochar.fidelity.config.FidelityConfig`.
         profile_index: Index of the profile in ``profile_grid(n_profiles, seed)``.
         run_dir: The run folder.
         n_threads: llama.cpp threads of a local backend in this process (``None``: the LLM layer's default).
@@ -61,7 +62,6 @@ def run_profile(config_dict: dict, profile_index: int, run_dir: str, n_threads: 
         os.environ["ROBOCHAR_LLM_THREADS"] = str(n_threads)
     from robochar.fidelity.behaviour import load_situations, run_behaviour
     from robochar.fidelity.profiles import profile_grid
-    from robochar.fidelity.run import FidelityConfig, make_llm
     from robochar.llm import CallLog
     from robochar.perception import get_perception
 
@@ -88,7 +88,7 @@ def run_profiles(config, run_dir: str | Path, profiles, workers: int = 1, n_thre
     """Run every unfinished profile (``workers`` at a time) and gather all rows in grid order.
 
     Args:
-        config: The run's :class:`robochar.fidelity.run.FidelityConfig`.
+        config: The run's :class:`robochar.fidelity.config.FidelityConfig`.
         run_dir: The run folder.
         profiles: ``profile_grid(config.n_profiles, config.seed)``.
         workers: Profiles run at once, each in its own process when > 1.
@@ -127,6 +127,19 @@ def run_profiles(config, run_dir: str | Path, profiles, workers: int = 1, n_thre
     with open(run_dir / "behaviour_rows.jsonl", "w", encoding="utf-8") as fh:
         fh.writelines(json.dumps(r) + "\n" for r in rows)
     return rows
+
+
+def turn_seconds(run_dir: str | Path, profiles) -> dict:
+    """Total and per-turn LLM seconds of the behaviour turns, from the parts' call logs (resumes included)."""
+    from robochar.fidelity.run_behaviour import part_dir, read_jsonl
+
+    seconds, turns = 0.0, 0
+    for p in profiles:
+        folder = part_dir(run_dir, p.name)
+        seconds += sum(float(call.get("latency_s") or 0.0) for call in read_jsonl(folder / "llm_calls.jsonl"))
+        turns += len(read_jsonl(folder / "rows.jsonl"))
+    return {"llm_seconds": round(seconds, 2), "turns": turns,
+            "llm_seconds_per_turn": round(seconds / turns, 3) if turns else None}
 
 
 def read_jsonl(path: str | Path) -> list[dict]:
