@@ -47,9 +47,15 @@ class SimTime:
         return SimTime.from_hours(self.hours + hours)
 
     def __str__(self) -> str:
-        h = int(self.hour)
+        """``Day 2 18:30``, to the nearest minute; a time that rounds up to the next hour or day is shown there
+        (hour 9.9999 is ``09:60`` no longer but ``10:00``, hour 23.9999 of Day 2 is ``Day 3 00:00``)."""
+        day, h = self.day, int(self.hour)
         m = int(round((self.hour - h) * 60))
-        return f"Day {self.day} {h:02d}:{m:02d}"
+        if m == 60:
+            h, m = h + 1, 0
+        if h == HOURS_PER_DAY:
+            day, h = day + 1, 0
+        return f"Day {day} {h:02d}:{m:02d}"
 
     def to_dict(self) -> dict:
         return {"day": self.day, "hour": float(self.hour)}
