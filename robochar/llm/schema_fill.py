@@ -65,30 +65,78 @@ def fillable(schema: dict[str, Any] | None) -> bool:
 
 
 _GRAMMAR_CACHE: dict[str, Any] = {}
-_STRICT_CHAR = (r'''char ::= [^"\\\x7F\x00-\x1F] | "\\" (["\\/bfnrt] | '''
-                r'''"u" [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F])''')
+#: llama-cpp-python's rule for one character of a JSON string (``PRIMITIVE_RULES["char"]`` of its
+#: ``llama_grammar``): any character but ``"`` and ``\``, so raw control characters too, which JSON forbids.
+UPSTREAM_CHAR = (r'''char ::= [^"\\] | "\\" (["\\/bfnrt] | '''
+                 r'''"u" [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F])''')
+#: What :func:`value_gbnf` puts in its place: the same rule without control characters and DEL.
+STRICT_CHAR = (r'''char ::= [^"\\\x7F\x00-\x1F] | "\\" (["\\/bfnrt] | '''
+               r'''"u" [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F])''')
+_PERMISSIVE_CLASS = r'[^"\\]'  # the upstream character class; left anywhere in a grammar, strings are not strict
 
 
-def _value_grammar(sub: dict[str, Any], defs: dict[str, Any]) -> Any:
-    """A grammar for one JSON value of ``sub`` with an optional leading space (so the model may emit ``Ġ"``)."""
-    from llama_cpp import LlamaGrammar
+class GrammarPatchError(RuntimeError):
+    """llama-cpp-python's JSON grammar no longer has the rule :func:`value_gbnf` makes strict."""
+
+
+def value_gbnf(sub: dict[str, Any], defs: dict[str, Any]) -> str:
+    """GBNF text of one JSON value of ``sub`` with an optional leading space (so the model may emit ``Ġ"``).
+
+    Made by llama-cpp-python's ``json_schema_to_gbnf``, whose ``root`` becomes ``fill-value``, with its string
+    character rule (:data:`UPSTREAM_CHAR`) replaced by :data:`STRICT_CHAR`.
+
+    Args:
+        sub: The value's JSON schema.
+        defs: The whole schema's ``$defs`` (for ``$ref``), or empty.
+
+    Returns:
+        The grammar's text.
+
+    Raises:
+        ValueError: The grammar has no single root rule.
+        GrammarPatchError: The grammar's ``char`` rule is not :data:`UPSTREAM_CHAR` (llama-cpp-python changed it),
+            or the permissive character class is still in the grammar after the patch; the patch must be redone
+            for the installed version rather than silently not applied.
+    """
     from llama_cpp.llama_grammar import json_schema_to_gbnf
 
     schema = dict(sub)
     if defs:
         schema["$defs"] = defs
-    key = json.dumps(schema, sort_keys=True)
+    lines = json_schema_to_gbnf(json.dumps(schema)).splitlines()
+    roots = [i for i, line in enumerate(lines) if line.startswith("root ::=")]
+    if len(roots) != 1:
+        raise ValueError("the schema's grammar has no single root rule")
+    lines[roots[0]] = "fill-value ::=" + lines[roots[0]][len("root ::="):]
+    # JSON forbids raw control characters in strings; llama-cpp-python's bounded-string rule lets them through
+    for i, line in enumerate(lines):
+        if line.split("::=")[0].strip() == "char":
+            if line != UPSTREAM_CHAR:
+                raise GrammarPatchError(f"llama-cpp-python {_llama_cpp_version()} writes the JSON string character "
+                                        f"rule as {line!r}, not {UPSTREAM_CHAR!r}: update robochar.llm.schema_fill's "
+                                        f"patch (STRICT_CHAR) for this version")
+            lines[i] = STRICT_CHAR
+    if any(_PERMISSIVE_CLASS in line for line in lines):
+        raise GrammarPatchError(f"llama-cpp-python {_llama_cpp_version()} puts the permissive string character class "
+                                f"{_PERMISSIVE_CLASS} outside a 'char' rule: update robochar.llm.schema_fill's patch "
+                                f"(STRICT_CHAR) for this version")
+    lines.append('root ::= " "? fill-value')
+    return "\n".join(lines)
+
+
+def _llama_cpp_version() -> str:
+    import llama_cpp
+
+    return getattr(llama_cpp, "__version__", "(unknown version)")
+
+
+def _value_grammar(sub: dict[str, Any], defs: dict[str, Any]) -> Any:
+    """The ``LlamaGrammar`` of :func:`value_gbnf` (cached by schema)."""
+    from llama_cpp import LlamaGrammar
+
+    key = json.dumps(dict(sub, **({"$defs": defs} if defs else {})), sort_keys=True)
     if key not in _GRAMMAR_CACHE:
-        gbnf = json_schema_to_gbnf(json.dumps(schema))
-        lines = gbnf.splitlines()
-        roots = [i for i, line in enumerate(lines) if line.startswith("root ::=")]
-        if len(roots) != 1:
-            raise ValueError("the schema's grammar has no single root rule")
-        lines[roots[0]] = "fill-value ::=" + lines[roots[0]][len("root ::="):]
-        # JSON forbids raw control characters in strings; llama-cpp-python's bounded-string rule lets them through
-        lines = [_STRICT_CHAR if line.startswith("char ::= [^\"\\\\]") else line for line in lines]
-        lines.append('root ::= " "? fill-value')
-        _GRAMMAR_CACHE[key] = LlamaGrammar.from_string("\n".join(lines), verbose=False)
+        _GRAMMAR_CACHE[key] = LlamaGrammar.from_string(value_gbnf(sub, defs), verbose=False)
     return _GRAMMAR_CACHE[key]
 
 
