@@ -90,3 +90,25 @@ def test_speech_provenance_counts_every_turn_by_its_source(serial):
     traces = [json.loads(line)["trace"] for p in profiles
               for line in (part_dir(run_dir, p.name) / "trace.jsonl").read_text().splitlines()]
     assert counts.get("composed", 0) == sum(t["provenance"]["speech"] == "composed" for t in traces)
+
+
+@pytest.mark.parametrize(("bad", "field", "bound"), [
+    ({"items_per_trait": 0}, "items_per_trait", "greater than or equal to 1"),
+    ({"items_per_trait": 25}, "items_per_trait", "less than or equal to 24"),
+    ({"n_profiles": 7}, "n_profiles", "greater than or equal to 8"),
+])
+def test_config_out_of_range_names_the_field_and_its_bound(bad, field, bound):
+    with pytest.raises(ValueError, match=f"(?s)FidelityConfig.*{field}.*{bound}"):
+        FidelityConfig(**bad)
+
+
+def test_config_as_written_to_the_recorded_run_folders_is_unchanged():
+    from dataclasses import asdict
+
+    from robochar import DATA_DIR
+
+    assert asdict(FidelityConfig()) == {"backend": "local", "n_profiles": 30, "seed": 0, "items_per_trait": 24,
+                                        "inventory": True, "behaviour": True, "n_situations": 0, "n_boot": 2000}
+    for path in sorted((DATA_DIR / "fidelity" / "recorded").glob("*/config.json")):
+        stored = json.loads(path.read_text(encoding="utf-8"))["config"]
+        assert json.dumps(asdict(FidelityConfig(**stored))) == json.dumps(stored), path

@@ -6,7 +6,10 @@ per process), which both need them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import Annotated
+
+from pydantic import Field
+from pydantic.dataclasses import dataclass
 
 
 #: Backends: "local" (embedded model; the inventory reads next-token probabilities), "first-option" (the pipeline's
@@ -17,7 +20,8 @@ STRUCTURE_BACKEND = "first-option"
 
 @dataclass(frozen=True)
 class FidelityConfig:
-    """Settings of a fidelity run.
+    """Settings of a fidelity run (a pydantic dataclass: out-of-range values raise a ``ValueError`` naming the field
+    and its bound).
 
     Attributes:
         backend: See :data:`STRUCTURE_BACKEND`; the inventory needs an LLM, so with "first-option" it is skipped.
@@ -31,19 +35,13 @@ class FidelityConfig:
     """
 
     backend: str = "local"
-    n_profiles: int = 30
+    n_profiles: Annotated[int, Field(ge=8, description="Table I + every level")] = 30
     seed: int = 0
-    items_per_trait: int = 24
+    items_per_trait: Annotated[int, Field(ge=1, le=24)] = 24
     inventory: bool = True
     behaviour: bool = True
     n_situations: int = 0
     n_boot: int = 2000
-
-    def __post_init__(self) -> None:
-        if not 1 <= self.items_per_trait <= 24:
-            raise ValueError(f"FidelityConfig.items_per_trait must be in 1..24, got {self.items_per_trait}")
-        if self.n_profiles < 8:
-            raise ValueError(f"FidelityConfig.n_profiles must be >= 8 (Table I + every level), got {self.n_profiles}")
 
 
 def make_llm(backend: str, call_log=None):
