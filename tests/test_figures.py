@@ -48,9 +48,11 @@ def test_figure_data_comes_from_the_run_folders(runs_dir):
 
 
 @pytest.mark.notebook
-def test_figure_notebooks_write_every_figure(runs_dir, tmp_path):
+def test_figure_notebooks_write_every_figure(runs_dir, tmp_path, capfd):
     out = tmp_path / "figures"
     executed = run_figure_notebooks(SweepConfig(runs_dir=str(runs_dir), out_dir=str(out)), workers=2)  # 2 at once
+    # the kernels' stderr is this process's: no "Kernel is running over TCP without encryption" per notebook
+    assert "without encryption" not in capfd.readouterr().err
     assert [Path(p).name for p in executed] == [Path(nb).name for nb in FIGURE_NOTEBOOKS]
     expected = ["table1_from_runs", "fig5_scenario_III", "fig6_scenario_IV", "fig_affect", "fig_ablation",
                 "fig_internal", "fig_actions", "fig_claims"]

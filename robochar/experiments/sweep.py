@@ -165,14 +165,21 @@ def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], ker
         execution_timeout_s: papermill's ``execution_timeout`` (seconds per cell; ``None``: no limit).
     """
     import papermill
+    from traitlets.config import Config
 
+    # Every kernel ipykernel starts over plain TCP logs "Kernel is running over TCP without encryption" (ipykernel
+    # >= 7.3, kernelapp.init_sockets), once per notebook of the sweep. "auto": jupyter_client provisions CurveZMQ
+    # keys when the kernelspec declares support (``ipykernel install`` writes it), which is what the warning asks
+    # for; a kernel that does not declare it starts unencrypted as before.
+    kernel_config = Config({"KernelManager": {"transport_encryption": "auto"}})
     Path(output).parent.mkdir(parents=True, exist_ok=True)
     timeout = None if execution_timeout_s is None else max(1, int(round(execution_timeout_s)))
     # cwd: the checkout root; in an installed wheel PROJECT_ROOT is the package folder, whose modules (trace.py, ...)
     # would shadow others on the kernel's path, so the caller's folder is used (every parameter path is absolute)
     cwd = PROJECT_ROOT if (PROJECT_ROOT / "pyproject.toml").is_file() else Path.cwd()
     papermill.execute_notebook(str(resolve_path(notebook)), output, parameters=parameters, kernel_name=kernel,
-                               cwd=str(cwd), progress_bar=False, log_output=False, execution_timeout=timeout)
+                               cwd=str(cwd), progress_bar=False, log_output=False, execution_timeout=timeout,
+                               config=kernel_config)
     return output
 
 
