@@ -224,3 +224,22 @@ def test_a_robot_without_memory_gets_no_memory_proposals(exam, perception):
     # only what was retrieved this turn counts: no hits, no proposals
     g = Grounder(exam.action_space())
     assert g.read_memories([], exam.scene_objects, 8.0, {}) == ([], [])
+
+
+def test_what_a_memory_speaks_against_is_never_given_and_its_named_substitute_is_offered(birthday, perception,
+                                                                                       tmp_path):
+    store = store_with(tmp_path, [
+        {"id": "noah-lemonade", "kind": "semantic", "subject": "Noah", "relation": "dislikes", "object": "lemonade",
+         "objects": ["lemonade"], "people": ["Noah"], "importance": 7,
+         "text": "Lemonade gives Noah a stomach ache, so he drinks cocoa instead."}])
+    # asked for lemonade: the alternative is what the vetoing memory itself names
+    llm = scripted(appraisal_reply(), reply("pour", drink="lemonade", container="glass"), max_repairs=0)
+    ch = Character(load_personality("Caleb"), llm, memory=store, action_space=birthday.action_space(),
+                   perception=perception, seed=0)
+    t = ch.step(birthday_percept(birthday, "Could I have a glass of lemonade?"))
+    g = t.grounding
+    assert g["request"]["vetoed_by"] == "noah-lemonade"
+    assert g["first"]["args"]["drink"] == "cocoa"
+    # the LLM named the vetoed drink anyway: the first offer replaces it, and a note says which memory spoke
+    assert "lemonade" not in t.action.args.values()
+    assert any("noah-lemonade" in n for n in g["notes"]), g["notes"]
