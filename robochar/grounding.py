@@ -455,11 +455,13 @@ class Grounder:
 
 
 def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: float | None,
-           scores: dict, states: list[str] = (), needs: list[str] = ()) -> Grounding:
+           scores: dict, states: list[str] = (), needs: list[str] = (), act: str | None = None) -> Grounding:
     """Read the request, the memories and the perceived states of one turn (``scores``: the ranker's score of every
     available action; ``states`` and ``needs``: perception's situation reading). The first offer is the request's
     (or its alternative), else the best memory proposal (one that also meets a perceived need first), else the best
-    proposal for the perceived state."""
+    proposal for the perceived state. A memory proposal is ``agreed`` (offered alone, ``GroundingConfig.agreed_offer``)
+    when it is also what the perceived state needs, or an item to take along when the words take leave (``act``:
+    perception's dialogue act, ``farewell``)."""
     g = Grounding()
     hits = list(hits)
     g.recalled = len(hits)
@@ -500,6 +502,10 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
         if (p["action"], tuple(sorted(p["args"].items()))) in {(q["action"], tuple(sorted(q["args"].items())))
                                                                for q in g.perceived}:
             g.first.update(agreed=True, why=f"you remember: {p['text']}; and {' and '.join(g.states)} now")
+        elif act == "farewell" and any(grounder.space.objects.get(v, {}).get("kind") in ("item", "tool")
+                                       for v in p["args"].values()):
+            # taking leave is the moment to hand over what the person needs to take along
+            g.first.update(agreed=True, why=f"you remember: {p['text']}; and leaving now")
     if g.first is None and g.perceived:
         p = g.perceived[0]
         g.first = {"action": p["action"], "args": dict(p["args"]), "source": "perception",

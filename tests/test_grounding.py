@@ -12,7 +12,7 @@ import yaml
 from robochar.actions import load_action_space, rank_actions, intent_desires
 from robochar.character import Character, CharacterConfig
 from robochar.experiments.scenarios import load_scenario_file
-from robochar.grounding import Grounder, GroundingConfig
+from robochar.grounding import Grounder, GroundingConfig, ground
 from robochar.perception import Perception
 from robochar.personality import load_personality
 from robochar.trace import StepTrace
@@ -243,3 +243,19 @@ def test_what_a_memory_speaks_against_is_never_given_and_its_named_substitute_is
     # the LLM named the vetoed drink anyway: the first offer replaces it, and a note says which memory spoke
     assert "lemonade" not in t.action.args.values()
     assert any("noah-lemonade" in n for n in g["notes"]), g["notes"]
+
+
+def test_taking_leave_offers_the_remembered_item_alone(exam):
+    from robochar.grounding import combine
+
+    grounder = Grounder(exam.action_space())
+    scene = list(exam.scene_objects)
+    hit = SimpleNamespace(id="id-forgot", kind="episodic", score=1.0, relevance=1.0,
+                          text="Last semester Ella forgot her student ID and could not get into the exam.",
+                          metadata={"objects": ["student_id"], "source": "seed"})
+    g = ground(grounder, "Right, off to the exam.", [hit], scene, 8.0, {}, act="farewell")
+    assert g.first["args"] == {"object": "student_id"} and g.first.get("agreed")
+    offered = combine([["slide_plate", 1.0], ["speak_only", 0.1]], g, 5, "speak_only", GroundingConfig())
+    assert [o[0] for o in offered] == [g.first["action"]]
+    g = ground(grounder, "That went so well.", [hit], scene, 8.0, {}, act="statement")
+    assert not g.first.get("agreed")
