@@ -1,17 +1,23 @@
 """Typed memory records: the metadata schema, its validation, and how episodes are written as text.
 
 chromadb metadata values are scalars (str, int, float, bool), so lists (people, objects, evidence ids) are stored as
-comma-joined strings and split back by :func:`decode_metadata`. :func:`validate_metadata` runs before every write: a bad
-value raises ``ValueError`` naming the field and the allowed values or range, and nothing is written.
+comma-joined strings and split back by :func:`decode_metadata`. :func:`validate_metadata` checks a record against the
+pydantic model :class:`MemoryMetadata` before every write: a bad value raises ``ValueError`` naming the field and the
+allowed values or range, and nothing is written.
+
+chromadb 1.5 also stores list values natively, but only non-empty ones of one type; most records have an empty
+``objects``, ``evidence`` or ``sources``, stores written so far hold the joined strings, and nothing filters on these
+fields, so the comma join stays.
 """
 
 from __future__ import annotations
 
 import hashlib
-import math
 import re
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import Annotated, Any, Literal
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 KINDS = ("episodic", "semantic")
 SOURCES = ("turn", "seed", "reflection", "manual")
@@ -20,116 +26,129 @@ RELATIONS = ("likes", "dislikes", "comforted_by", "teacher", "friend", "family",
              "concern", "event", "routine", "fact")
 LIST_FIELDS = ("people", "objects", "evidence", "sources")
 LIST_SEPARATOR = ","
+NAME_MAX = 64  # characters of one list item (a person, an object, a memory id)
 
 
 class MemoryWriteError(RuntimeError):
     """The store did not take a write (the ids or values read back differ from those written)."""
 
 
-def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(float(v))
+def _number(low: float, high: float | None = None) -> Any:
+    """A finite number (int or float, not bool) in [low, high] (or >= low)."""
+    allowed = f"a number in [{low}, {high}]" if high is not None else f"a number >= {low}"
+    return Annotated[float, Field(ge=low, le=high, allow_inf_nan=False, description=allowed)]
 
 
-def _number(meta: dict, name: str, low: float, high: float | None = None) -> None:
-    v = meta[name]
-    if not _is_number(v) or v < low or (high is not None and v > high):
-        rng = f"[{low}, {high}]" if high is not None else f">= {low}"
-        raise ValueError(f"memory metadata field '{name}' must be a number in {rng}, got {v!r}")
+def _text(max_len: int) -> Any:
+    return Annotated[str, Field(max_length=max_len, description=f"a string of at most {max_len} characters")]
 
 
-def _text(meta: dict, name: str, max_len: int, allowed: tuple[str, ...] | None = None, empty_ok: bool = True) -> None:
-    v = meta[name]
-    if not isinstance(v, str):
-        raise ValueError(f"memory metadata field '{name}' must be a string, got {type(v).__name__} {v!r}")
-    if allowed is not None and v not in allowed:
-        raise ValueError(f"memory metadata field '{name}' must be one of {list(allowed)}, got {v!r}")
-    if not empty_ok and not v.strip():
-        raise ValueError(f"memory metadata field '{name}' must be a non-empty string")
-    if len(v) > max_len:
-        raise ValueError(f"memory metadata field '{name}' must be at most {max_len} characters, got {len(v)}")
+def _one_of(values: tuple) -> Any:
+    return Annotated[Literal[values], Field(description=f"one of {list(values)}")]
 
 
-def _names(meta: dict, name: str) -> None:
-    v = meta[name]
-    if isinstance(v, str):
-        raise ValueError(f"memory metadata field '{name}' must be a list of strings, got a single str {v!r}")
-    if not isinstance(v, (list, tuple)):
-        raise ValueError(f"memory metadata field '{name}' must be a list of strings, got {type(v).__name__}")
-    for item in v:
-        if not isinstance(item, str) or not item.strip() or LIST_SEPARATOR in item or len(item) > 64:
-            raise ValueError(
-                f"memory metadata field '{name}' items must be non-empty strings of <= 64 characters without "
-                f"'{LIST_SEPARATOR}', got {item!r}"
-            )
+def _item(v: str) -> str:
+    if not v.strip() or LIST_SEPARATOR in v or len(v) > NAME_MAX:
+        raise ValueError("bad item")
+    return v
 
 
-#: field -> (default, validator). Every stored record carries every field (chromadb has no None values).
-_SCHEMA: dict[str, tuple[Any, Any]] = {
-    "kind": ("episodic", lambda m, n: _text(m, n, 16, KINDS)),
-    "source": ("turn", lambda m, n: _text(m, n, 16, SOURCES)),
-    "day": (1, None),  # checked with hour below
-    "hour": (0.0, lambda m, n: _number(m, n, 0.0, 23.999999)),
-    "time_hours": (0.0, lambda m, n: _number(m, n, 0.0)),
-    "importance": (5.0, lambda m, n: _number(m, n, 1.0, 10.0)),
-    "valence": (0.0, lambda m, n: _number(m, n, -1.0, 1.0)),
-    "emotion": ("", lambda m, n: _text(m, n, 40)),
-    "speaker": ("", lambda m, n: _text(m, n, 64)),
-    "subject": ("", lambda m, n: _text(m, n, 64)),
-    "relation": ("", lambda m, n: _text(m, n, 16, ("",) + RELATIONS)),
-    "object": ("", lambda m, n: _text(m, n, 80)),
-    "polarity": (0, None),
-    "people": ([], _names),
-    "objects": ([], _names),
-    "evidence": ([], _names),
-    "sources": ([], _names),  # episode ids a reflected fact was read from (the day's; evidence adds merges)
-    "strength": (1.0, lambda m, n: _number(m, n, 1e-6)),
-    "last_access_hours": (0.0, lambda m, n: _number(m, n, 0.0)),
-    "valid_from": (0.0, lambda m, n: _number(m, n, 0.0)),
-    "superseded_by": ("", lambda m, n: _text(m, n, 128)),
-    "superseded_at": (0.0, lambda m, n: _number(m, n, 0.0)),
-    "archived": (False, None),
-    "human_emotion": ("", lambda m, n: _text(m, n, 40)),
-    "human_valence": (0.0, lambda m, n: _number(m, n, -1.0, 1.0)),
-    "robot_emotion": ("", lambda m, n: _text(m, n, 40)),
-    "action": ("", lambda m, n: _text(m, n, 200)),
-    "has_reaction": (False, None),
-    "reaction_valence": (0.0, lambda m, n: _number(m, n, -1.0, 1.0)),
-    "fields_json": ("", lambda m, n: _text(m, n, 20000)),
-}
-FIELDS = tuple(_SCHEMA)
+_NAMES_ALLOWED = f"a list of strings (each non-empty, at most {NAME_MAX} characters, without '{LIST_SEPARATOR}')"
+_Names = Annotated[list[Annotated[str, AfterValidator(_item)]], Field(description=_NAMES_ALLOWED)]
+
+
+class MemoryMetadata(BaseModel):
+    """The metadata of one stored memory; every stored record carries every field (chromadb has no None values).
+
+    Strict: a number field takes an int or a float (not a bool, not a string), a string field a str, a list field a
+    list or tuple of strings; unknown fields are rejected. The ``description`` of each field is what an error names
+    as allowed.
+    """
+
+    model_config = ConfigDict(strict=True, extra="forbid")
+
+    kind: _one_of(KINDS) = "episodic"
+    source: _one_of(SOURCES) = "turn"
+    day: Annotated[int, Field(ge=1, description="an integer >= 1")] = 1
+    hour: _number(0.0, 23.999999) = 0.0
+    time_hours: _number(0.0) = 0.0
+    importance: _number(1.0, 10.0) = 5.0
+    valence: _number(-1.0, 1.0) = 0.0
+    emotion: _text(40) = ""
+    speaker: _text(64) = ""
+    subject: _text(64) = ""
+    relation: _one_of(("",) + RELATIONS) = ""
+    object: _text(80) = ""
+    polarity: Annotated[int, Field(ge=-1, le=1, description="one of [-1, 0, 1]")] = 0
+    people: _Names = []
+    objects: _Names = []
+    evidence: _Names = []
+    sources: _Names = []  # episode ids a reflected fact was read from (the day's; evidence adds merges)
+    strength: _number(1e-6) = 1.0
+    last_access_hours: _number(0.0) = 0.0
+    valid_from: _number(0.0) = 0.0
+    superseded_by: _text(128) = ""
+    superseded_at: _number(0.0) = 0.0
+    archived: Annotated[bool, Field(description="a bool")] = False
+    human_emotion: _text(40) = ""
+    human_valence: _number(-1.0, 1.0) = 0.0
+    robot_emotion: _text(40) = ""
+    action: _text(200) = ""
+    has_reaction: Annotated[bool, Field(description="a bool")] = False
+    reaction_valence: _number(-1.0, 1.0) = 0.0
+    fields_json: _text(20000) = ""
+
+    @field_validator(*LIST_FIELDS, mode="before")
+    @classmethod
+    def _list_or_tuple(cls, v: Any) -> Any:
+        if not isinstance(v, (list, tuple)):  # a str would otherwise fail item by item
+            raise ValueError("not a list")
+        return list(v)
+
+
+FIELDS = tuple(MemoryMetadata.model_fields)
+
+
+def _shown(value: Any, error_type: str) -> str:
+    if error_type == "string_too_long":
+        return f"{len(value)} characters"
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def validate_metadata(meta: dict[str, Any]) -> dict[str, Any]:
-    """Fill defaults, check every field, and encode it for chromadb.
+    """Fill defaults, check every field (:class:`MemoryMetadata`), and encode it for chromadb.
 
     Args:
         meta: Field -> value, lists as Python lists. Unknown fields are rejected.
 
     Returns:
-        A new dict ready for chromadb (lists comma-joined).
+        A new dict ready for chromadb (lists comma-joined, ``day`` and ``polarity`` int, other numbers float).
 
     Raises:
         ValueError: Naming the first bad field and its allowed values or range.
     """
-    unknown = set(meta) - set(_SCHEMA)
+    unknown = set(meta) - set(FIELDS)
     if unknown:
         raise ValueError(f"unknown memory metadata field(s) {sorted(unknown)}; allowed fields: {list(FIELDS)}")
-    full = {name: meta.get(name, default) for name, (default, _) in _SCHEMA.items()}
-    for name, (_, check) in _SCHEMA.items():
-        if check is not None:
-            check(full, name)
-    if not isinstance(full["day"], int) or isinstance(full["day"], bool) or full["day"] < 1:
-        raise ValueError(f"memory metadata field 'day' must be an integer >= 1, got {full['day']!r}")
-    if full["polarity"] not in (-1, 0, 1) or isinstance(full["polarity"], bool):
-        raise ValueError(f"memory metadata field 'polarity' must be one of [-1, 0, 1], got {full['polarity']!r}")
-    for name in ("archived", "has_reaction"):
-        if not isinstance(full[name], bool):
-            raise ValueError(f"memory metadata field '{name}' must be a bool, got {full[name]!r}")
+    try:
+        model = MemoryMetadata.model_validate(meta)
+    except ValidationError as err:
+        first = err.errors()[0]
+        name = str(first["loc"][0])
+        allowed = MemoryMetadata.model_fields[name].description
+        value = first["input"]
+        if len(first["loc"]) > 1:
+            value = f"item {value!r}"
+        else:
+            value = _shown(value, first["type"])
+        raise ValueError(f"memory metadata field '{name}' must be {allowed}, got {value}") from None
     out: dict[str, Any] = {}
-    for name, value in full.items():
+    for name in FIELDS:
+        value = getattr(model, name)
         if name in LIST_FIELDS:
             out[name] = LIST_SEPARATOR.join(v.strip() for v in value)
-        elif isinstance(value, bool) or isinstance(value, str):
+        elif isinstance(value, (bool, str)):
             out[name] = value
         elif name in ("day", "polarity"):
             out[name] = int(value)
@@ -149,7 +168,7 @@ def decode_metadata(stored: dict[str, Any] | None) -> dict[str, Any]:
 
 def encode_for_update(meta: dict[str, Any]) -> dict[str, Any]:
     """Decoded metadata (lists as lists) -> validated chromadb metadata."""
-    return validate_metadata({k: v for k, v in meta.items() if k in _SCHEMA})
+    return validate_metadata({k: v for k, v in meta.items() if k in FIELDS})
 
 
 def short_hash(*parts: Any, n: int = 8) -> str:
