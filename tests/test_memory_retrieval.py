@@ -3,7 +3,11 @@ speaker and date in the query, the BM25 index kept consistent with the collectio
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -197,3 +201,36 @@ def test_day_diversity_spreads_retrieval_over_days_and_is_off_by_default(store):
     assert other in [h.id for h in spread] and {h.metadata["day"] for h in spread} == {1, 2}
     with pytest.raises(ValueError, match="day_diversity must be a number in"):
         MemoryConfig(day_diversity=-1.0)
+
+
+# ------------------------------------------------------------------------------------------- determinism
+_FUSION_SCRIPT = """
+import numpy as np
+from robochar.memory import retrieval
+from robochar.memory.lexical import LexicalIndex
+words = ("violin lesson demo rehearsal cable museum painting kids tea exam fluids final sister coffee morning run "
+         "project deadline garden rain train ticket concert piano").split()
+index = LexicalIndex()
+for n in range(60):
+    index.add(f"m{n:02d}", "episodic", " ".join(words[(n * k + k * k) % len(words)] for k in range(1, 4 + n % 9)))
+hits = index.search("violin demo cable museum tea exam fluids sister coffee project garden piano rain", 40,
+                    ["episodic"])
+lex = np.array([h[2] for h in hits])
+cos = np.linspace(0.1, 0.9, len(hits))
+for method in ("rrf", "weighted", "bm25"):
+    rel = retrieval.fuse(cos, lex, method)
+    print(method, " ".join(f"{h[0]}:{float(x).hex()}" for h, x in zip(hits, rel)))
+"""
+
+
+def test_fused_scores_do_not_depend_on_the_string_hash_seed():
+    """BM25 sums one term's share after another: the order of the query's terms must not follow the hash seed
+    (it did with ``for term in set(...)``, so the last bits of the scores changed from process to process)."""
+    root = Path(__file__).resolve().parents[1]
+    out = []
+    for seed in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": seed, "PYTHONPATH": str(root)}
+        done = subprocess.run([sys.executable, "-c", _FUSION_SCRIPT], env=env, cwd=root, capture_output=True,
+                              text=True, timeout=300, check=True)
+        out.append(done.stdout)
+    assert out[0].count(":0x") >= 60 and out[0] == out[1]

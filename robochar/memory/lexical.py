@@ -122,7 +122,7 @@ class LexicalIndex:
         avg_len = self._total_len / n
         allowed = set(collections)
         scores: dict[str, float] = {}
-        for term in set(tokens(query)):
+        for term in sorted(set(tokens(query))):  # a fixed order: the float sums must not depend on the hash seed
             posting = self._postings.get(term)
             if not posting:
                 continue
