@@ -91,7 +91,7 @@ def test_lexical_index_stays_consistent_with_the_collections(store, tmp_path):
     store.forget(ids[4])
     store.add_reaction(late, "Ugh, the cable again.", None)
     incremental = store.lexical_index()
-    rebuilt = build(store)
+    rebuilt = build({k: store.collection(k) for k in ("episodic", "semantic", "archived")})
     assert {r: incremental.collection_of(r) for r in incremental._docs} == {r: rebuilt.collection_of(r)
                                                                            for r in rebuilt._docs}
     assert incremental._postings == rebuilt._postings

@@ -9,15 +9,12 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
-
+from typing import Any
 
 from robochar import yamlio
 from robochar.clock import SimTime
-from robochar.memory.records import KINDS, RELATIONS, decode_metadata, short_hash, validate_metadata
-
-if TYPE_CHECKING:
-    from robochar.memory.store import MemoryStore
+from robochar.memory.collection import KIND_COLLECTIONS, MemoryCollection
+from robochar.memory.records import KINDS, RELATIONS, MemoryWriteError, decode_metadata, short_hash, validate_metadata
 
 SEED_KEYS = {"id", "kind", "text", "day", "hour", "importance", "valence", "emotion", "people", "objects", "strength",
              "subject", "relation", "object", "polarity", "speaker"}
@@ -46,11 +43,11 @@ def _episode_line(rec: dict) -> str:
     return line + "."
 
 
-def describe(store: "MemoryStore", about: str = "Ella", now: SimTime | None = None) -> str:
+def describe(col: MemoryCollection, about: str = "Ella", now: SimTime | None = None) -> str:
     """Answer "what do you remember about <about>?" from the store.
 
     Args:
-        store: The memory store.
+        col: The robot's collections.
         about: A person's name.
         now: Unused for ranking today (kept so an LLM summary can use the clock later); ``None`` is fine.
 
@@ -61,13 +58,13 @@ def describe(store: "MemoryStore", about: str = "Ella", now: SimTime | None = No
     if not isinstance(about, str) or not about.strip():
         raise ValueError(f"describe: 'about' must be a non-empty name, got {about!r}")
     about = about.strip()
-    cfg = store.config
-    store.flush()
-    facts = [r for r in store.records("semantic") if _mentions(r, about) and not r["metadata"].get("superseded_by")]
+    cfg = col.config
+    col.flush()
+    facts = [r for r in col.records("semantic") if _mentions(r, about) and not r["metadata"].get("superseded_by")]
     facts.sort(key=lambda r: (-float(r["metadata"]["importance"]) * float(r["metadata"]["strength"]), r["id"]))
     variants = sorted({about, about.capitalize(), about.lower()})
     where_doc = {"$or": [{"$contains": v} for v in variants]} if len(variants) > 1 else {"$contains": about}
-    got = store.collection("episodic").get(where_document=where_doc, include=["documents", "metadatas"])
+    got = col.collection("episodic").get(where_document=where_doc, include=["documents", "metadatas"])
     eps = [{"id": i, "text": d, "metadata": decode_metadata(m)} for i, d, m in
            zip(got["ids"], got["documents"], got["metadatas"])]
     eps = [r for r in eps if _mentions(r, about)]
@@ -84,11 +81,11 @@ def describe(store: "MemoryStore", about: str = "Ella", now: SimTime | None = No
     return "\n".join(lines)
 
 
-def forget(store: "MemoryStore", id_or_query: str, now: SimTime | None = None) -> list[dict]:
+def forget(col: MemoryCollection, id_or_query: str, now: SimTime | None = None) -> list[dict]:
     """Remove what the user asks to forget.
 
     Args:
-        store: The memory store.
+        col: The robot's collections.
         id_or_query: A record id (any collection), or a description ("the student ID incident"): then the top match
             by cosine, if at least ``config.forget_min_cosine``, is removed.
         now: Simulated time for the query's scoring (default Day 1 00:00; recency does not matter for the top match
@@ -100,48 +97,46 @@ def forget(store: "MemoryStore", id_or_query: str, now: SimTime | None = None) -
     """
     if not isinstance(id_or_query, str) or not id_or_query.strip():
         raise ValueError(f"forget: give a memory id or a description, got {id_or_query!r}")
-    from robochar.memory.store import MemoryWriteError
-
-    store.flush()
-    target = store.get([id_or_query.strip()])
+    col.flush()
+    target = col.get([id_or_query.strip()])
     if not target:
-        qvec = store._embedder.embed([id_or_query])
+        qvec = col.embed([id_or_query])
         best = None
-        for kind in ("episodic", "semantic", "archived"):
-            col = store.collection(kind)
-            if col.count() == 0:
+        for kind in KIND_COLLECTIONS:
+            chroma = col.collection(kind)
+            if chroma.count() == 0:
                 continue
-            res = col.query(query_embeddings=qvec, n_results=1, include=["distances"])
+            res = chroma.query(query_embeddings=qvec, n_results=1, include=["distances"])
             if res["ids"][0]:
                 cos = 1.0 - float(res["distances"][0][0])
                 if best is None or cos > best[1]:
                     best = (res["ids"][0][0], cos)
-        if best is None or best[1] < store.config.forget_min_cosine:
+        if best is None or best[1] < col.config.forget_min_cosine:
             return []
-        target = store.get([best[0]])
+        target = col.get([best[0]])
     removed = list(target)
     for rec in target:
-        store._delete(rec["collection"], [rec["id"]])
+        col.delete(rec["collection"], [rec["id"]])
     # facts that cited a forgotten episode lose that evidence; a reflected fact with no evidence left goes too
     gone = {r["id"] for r in target}
     for kind in ("semantic", "archived"):
-        for fact in store.records(kind):
+        for fact in col.records(kind):
             ev = fact["metadata"].get("evidence", [])
             if fact["id"] in gone or not gone & set(ev):
                 continue
             left = [e for e in ev if e not in gone]
             if not left and fact["metadata"].get("source") == "reflection":
-                store._delete(kind, [fact["id"]])
+                col.delete(kind, [fact["id"]])
                 removed.append(fact)
                 gone.add(fact["id"])
             else:
-                store._update_metadata(kind, [fact["id"]], [dict(fact["metadata"], evidence=left)])
-    if store.get(sorted(gone)):
+                col.update_metadata(kind, [fact["id"]], [dict(fact["metadata"], evidence=left)])
+    if col.get(sorted(gone)):
         raise MemoryWriteError(f"forget: the store still holds {sorted(gone)}")
     return removed
 
 
-def load_seed(store: "MemoryStore", path: str | Path) -> list[str]:
+def load_seed(col: MemoryCollection, path: str | Path) -> list[str]:
     """Load seed memories from a YAML file (see ``data/memories/exam_week_seed.yaml`` for the format).
 
     Each entry needs ``text``; ``kind`` defaults to ``semantic`` and ``id`` to ``seed-<hash of kind and text>``.
@@ -186,8 +181,8 @@ def load_seed(store: "MemoryStore", path: str | Path) -> list[str]:
                 "speaker": e.get("speaker", ""), "subject": e.get("subject", ""),
                 "relation": e.get("relation", "fact" if e["kind"] == "semantic" else ""),
                 "object": e.get("object", ""), "polarity": e.get("polarity", 0),
-                "strength": e.get("strength", store.config.semantic_initial_strength_days if e["kind"] == "semantic"
-                                  else store.config.initial_strength(importance)
+                "strength": e.get("strength", col.config.semantic_initial_strength_days if e["kind"] == "semantic"
+                                  else col.config.initial_strength(importance)
                                   if isinstance(importance, (int, float)) else 1.0),
                 "last_access_hours": t.hours, "valid_from": t.hours}
         try:
@@ -198,9 +193,9 @@ def load_seed(store: "MemoryStore", path: str | Path) -> list[str]:
     ids = [p[0] for p in prepared]
     if len(set(ids)) != len(ids):
         raise ValueError(f"{path}: duplicate ids {sorted({i for i in ids if ids.count(i) > 1})}")
-    existing = {r["id"] for r in store.get(ids)}
+    existing = {r["id"] for r in col.get(ids)}
     for kind in KINDS:
         todo = [p for p in prepared if p[1] == kind and p[0] not in existing]
         if todo:
-            store._write(kind, [p[0] for p in todo], [p[2] for p in todo], [p[3] for p in todo])
+            col.write(kind, [p[0] for p in todo], [p[2] for p in todo], [p[3] for p in todo])
     return ids

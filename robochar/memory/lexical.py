@@ -2,9 +2,10 @@
 
 The index is derived data: chromadb stays the only thing persisted. :class:`LexicalIndex` is built from the stored
 documents and metadata the first time a store needs it (:func:`build`), and every later write, delete and archive
-move of that store updates it in the same call that changes chromadb (``MemoryStore._write``, ``_delete``,
-``archive``), so the index always holds exactly the records of the live and archived collections. A store reopened
-in a new process rebuilds it from what chromadb holds, so it cannot drift from the collections.
+move updates it in the same call that changes chromadb (``write``, ``delete`` and ``index`` of
+:class:`robochar.memory.collection.MemoryCollection`), so the index always holds exactly the records of the live and
+archived collections. A store reopened in a new process rebuilds it from what chromadb holds, so it cannot drift from
+the collections.
 
 BM25 (Robertson et al.; Okapi weighting, ``k1 = 1.2``, ``b = 0.75``, the textbook defaults, not tuned here) over
 lower-cased word tokens with a short English stop list and a light suffix strip (plural ``s``, ``ing``, ``ed``), so
@@ -18,13 +19,10 @@ import json
 import math
 import re
 from collections import Counter
-from collections.abc import Iterable, Sequence
-from typing import TYPE_CHECKING
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 from robochar.memory.records import Episode
-
-if TYPE_CHECKING:
-    from robochar.memory.store import MemoryStore
 
 _WORD = re.compile(r"[a-z0-9]+")
 STOP_WORDS = frozenset(
@@ -150,10 +148,14 @@ def index_records(index: LexicalIndex, collection: str, ids: Sequence[str], docu
         index.add(rid, collection, search_text(doc or "", meta or {}), names_of(meta or {}))
 
 
-def build(store: "MemoryStore") -> LexicalIndex:
-    """Build the index of a store from what its chromadb collections hold (live and archived)."""
+def build(collections: Mapping[str, Any]) -> LexicalIndex:
+    """Build an index from what chromadb collections hold.
+
+    Args:
+        collections: Collection name (episodic, semantic, archived) -> chromadb collection.
+    """
     index = LexicalIndex()
-    for kind, col in store._cols.items():
+    for kind, col in collections.items():
         got = col.get(include=["documents", "metadatas"])
         index_records(index, kind, got["ids"], got["documents"], got["metadatas"])
     return index

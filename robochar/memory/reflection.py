@@ -27,7 +27,7 @@ import json
 import logging
 import re
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Annotated, Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from langchain_core.messages import HumanMessage, SystemMessage
@@ -35,15 +35,15 @@ from pydantic import BaseModel, Field
 
 from robochar.clock import SimTime
 from robochar.llm.errors import LLMOutputError
+from robochar.memory.archive import sweep
+from robochar.memory.collection import MemoryCollection
+from robochar.memory.facts import add_fact
 from robochar.memory.lexical import tokens
 from robochar.memory.records import decode_metadata, words_of
 from robochar.memory.statements import statements
 from robochar.prompts import render
 
 logger = logging.getLogger(__name__)
-
-if TYPE_CHECKING:
-    from robochar.memory.store import MemoryStore
 
 MAX_CALLS = 2
 _TOPIC = re.compile(r"\b([A-Za-z][A-Za-z-]{2,20})\s+(final|exam|midterm|test|quiz|course|class|interview|deadline)s?\b",
@@ -203,14 +203,14 @@ def names_in(said: str, exclude: set[str]) -> list[str]:
     return out
 
 
-def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list[Candidate], dict[str, dict]]:
+def extract_candidates(episodes: list[dict], col: MemoryCollection) -> tuple[list[Candidate], dict[str, dict]]:
     """Deterministic candidate facts from episodes (decoded records), each citing the episodes it comes from.
 
     Returns:
         (candidates deduplicated by subject/relation/object with evidence merged, ranked by importance; {person:
         {"topic", "evidence", "lines", "relation", ...}} for every person named who is not the speaker).
     """
-    cfg = store.config
+    cfg = col.config
     speakers = {r["metadata"].get("speaker", "") for r in episodes} - {""}  # a speaker is no one "mentioned"
     found: dict[tuple[str, str, str], Candidate] = {}
     people_ctx: dict[str, dict] = {}
@@ -270,7 +270,7 @@ def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list
             add(Candidate(f"{who} has a {topic}{feeling_txt}.", relation="concern" if feeling_txt else "event",
                           obj=topic.replace(" ", "_"), polarity=0, **common))
         # every person named (her words, and the episode's people), with the relation the words show
-        exclude = {*speakers, store.robot, "i", "me", *(w for o in objs for w in words(o).split())}
+        exclude = {*speakers, col.robot, "i", "me", *(w for o in objs for w in words(o).split())}
         named = [p for p in f.get("people") or [] if p.lower() not in {e.lower() for e in exclude}]
         named += [p for p in names_in(said, exclude) if p not in named]
         school = bool(_SCHOOL.search(said))
@@ -378,43 +378,43 @@ def check_reword(c: Candidate, text: str) -> str:
     return ""
 
 
-def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]:
-    """Reflect on the episodes of ``day``; returns the new or merged semantic memory ids (at most 2 LLM calls).
+def reflect(col: MemoryCollection, day: int, llm: Any, now: SimTime) -> ReflectionReport:
+    """Reflect on the episodes of ``day`` (at most 2 LLM calls); returns the report, whose ``stored`` lists the new or
+    merged semantic memory ids (``MemoryStore.reflect`` keeps it as ``last_reflection`` and returns those ids).
 
     Every candidate is kept unless the review call gives a drop reason that passes :func:`check_drop`; what was
-    dropped, ignored and reworded is in ``store.last_reflection`` (a :class:`ReflectionReport`). Ends with
-    :meth:`MemoryStore.sweep` (memories whose retention has fallen below the threshold are archived).
+    dropped, ignored and reworded is in the :class:`ReflectionReport`. Ends with :func:`robochar.memory.archive.sweep`
+    (memories whose retention has fallen below the threshold are archived).
 
     Args:
-        store: The memory store.
+        col: The robot's collections.
         day: Simulated day whose episodes are reflected on.
         llm: A :class:`robochar.llm.StructuredLLM` (anything with ``call(stage, schema, messages)``).
         now: Current simulated time (``valid_from`` of new memories).
 
     A reply still invalid after the bounded repairs objects to nothing: every candidate is kept, the error is in
-    ``store.last_reflection.llm_errors`` and the raw replies in the call log.
+    report's ``llm_errors`` and the raw replies in the call log.
 
     Raises:
         ValueError: ``day`` is not an integer >= 1.
     """
     if not isinstance(day, int) or isinstance(day, bool) or day < 1:
         raise ValueError(f"reflect: 'day' must be an integer >= 1, got {day!r}")
-    store.flush()
-    got = store.collection("episodic").get(where={"day": day}, include=["documents", "metadatas"])
+    col.flush()
+    got = col.collection("episodic").get(where={"day": day}, include=["documents", "metadatas"])
     episodes = [{"id": i, "text": d, "metadata": decode_metadata(m)}
                 for i, d, m in zip(got["ids"], got["documents"], got["metadatas"])]
     episodes.sort(key=lambda r: r["metadata"]["time_hours"])
     report = ReflectionReport(day)
-    store.last_reflection = report
     if not episodes:
-        return []
+        return report
     by_id = {r["id"]: r for r in episodes}
     speakers = {r["metadata"].get("speaker") for r in episodes if r["metadata"].get("speaker")}
-    candidates, _ = extract_candidates(episodes, store)
+    candidates, _ = extract_candidates(episodes, col)
     report.candidates = [{"n": n, "text": c.text, "relation": c.relation, "sources": c.evidence}
                          for n, c in enumerate(candidates, 1)]
-    live = {r["id"]: r for r in store.records("semantic") if not r["metadata"].get("superseded_by")}
-    shown = _related_memories(store, candidates, live)
+    live = {r["id"]: r for r in col.records("semantic") if not r["metadata"].get("superseded_by")}
+    shown = _related_memories(col, candidates, live)
     ep_lines = "\n".join(f"- [{r['id']}] {r['text'][:300]}" for r in episodes)
     mem_lines = "\n".join(f"- [{i}] {live[i]['text'][:140]}" for i in shown) or "(none)"
     cand_lines = "\n".join(f"{n}. {c.text} (from {', '.join(c.evidence)})" for n, c in enumerate(candidates, 1))
@@ -456,33 +456,32 @@ def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]
         facts.append(Candidate(rev.insight.strip(), subject=speaker, relation="fact", evidence=evidence,
                                importance=imp, people=[speaker]))
         report.insight = rev.insight.strip()
-    ids = _integrate(store, facts, llm, now)
-    report.stored = ids
-    store.sweep(now)  # end of day: archive what has faded (moved, not deleted)
-    return ids
+    report.stored = _integrate(col, facts, llm, now)
+    sweep(col, now)  # end of day: archive what has faded (moved, not deleted)
+    return report
 
 
-def _related_memories(store: "MemoryStore", candidates: list[Candidate], live: dict[str, dict], k: int = 5) -> list[str]:
+def _related_memories(col: MemoryCollection, candidates: list[Candidate], live: dict[str, dict], k: int = 5) -> list[str]:
     """Ids of the live semantic memories nearest to the candidates (what a ``duplicate_of`` may point to)."""
     if not candidates or not live:
         return []
-    vecs = store._embedder.embed([c.text for c in candidates])
-    got = store.collection("semantic").get(ids=list(live), include=["embeddings"])
+    vecs = col.embed([c.text for c in candidates])
+    got = col.collection("semantic").get(ids=list(live), include=["embeddings"])
     mat = np.asarray(got["embeddings"], dtype=np.float32)
     best = (mat @ np.asarray(vecs, dtype=np.float32).T).max(axis=1)
     order = np.argsort(-best, kind="stable")[:k]
     return [got["ids"][i] for i in order]
 
 
-def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimTime) -> list[str]:
+def _integrate(col: MemoryCollection, facts: list[Candidate], llm: Any, now: SimTime) -> list[str]:
     """Merge, supersede or add each fact (at most one LLM call for the undecided pairs)."""
-    cfg = store.config
+    cfg = col.config
     if not facts:
         return []
-    vecs = store._embedder.embed([f.text for f in facts])
-    live = store.records("semantic")
+    vecs = col.embed([f.text for f in facts])
+    live = col.records("semantic")
     live = [r for r in live if not r["metadata"].get("superseded_by")]
-    live_vecs = (store.collection("semantic").get(ids=[r["id"] for r in live], include=["embeddings"])
+    live_vecs = (col.collection("semantic").get(ids=[r["id"] for r in live], include=["embeddings"])
                  if live else {"ids": [], "embeddings": []})
     emb_of = dict(zip(live_vecs["ids"], live_vecs["embeddings"]))
     decisions: list[tuple[str, dict | None]] = []  # ("add"|"merge"|"supersede"|"ask", stored record)
@@ -530,19 +529,19 @@ def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimT
         if action == "ask":
             action = "add"
         if action == "merge":
-            out.append(merge_into(store, rec, fact, now))
+            out.append(merge_into(col, rec, fact, now))
             continue
-        new_id = store.add_fact(fact.text, now, subject=fact.subject, relation=fact.relation, obj=fact.obj,
-                                polarity=fact.polarity, evidence=fact.evidence, importance=fact.importance,
-                                people=fact.people, objects=fact.objects, sources=fact.evidence)
+        new_id = add_fact(col, fact.text, now, subject=fact.subject, relation=fact.relation, obj=fact.obj,
+                          polarity=fact.polarity, evidence=fact.evidence, importance=fact.importance,
+                          people=fact.people, objects=fact.objects, sources=fact.evidence)
         if action == "supersede":
             old = dict(rec["metadata"], superseded_by=new_id, superseded_at=now.hours)
-            store._update_metadata("semantic", [rec["id"]], [old])
+            col.update_metadata("semantic", [rec["id"]], [old])
         out.append(new_id)
     return list(dict.fromkeys(out))
 
 
-def merge_into(store: "MemoryStore", rec: dict, fact: Candidate, now: SimTime) -> str:
+def merge_into(col: MemoryCollection, rec: dict, fact: Candidate, now: SimTime) -> str:
     """Merge a fact into a stored semantic memory: evidence union; strength up only when evidence is new."""
     m = dict(rec["metadata"])
     new_evidence = set(fact.evidence) - set(m["evidence"])
@@ -552,7 +551,7 @@ def merge_into(store: "MemoryStore", rec: dict, fact: Candidate, now: SimTime) -
     m["objects"] = sorted(set(m["objects"]) | set(fact.objects))
     m["importance"] = max(float(m["importance"]), float(fact.importance))
     if new_evidence:
-        m["strength"] = float(m["strength"]) + store.config.strength_increment_days
+        m["strength"] = float(m["strength"]) + col.config.strength_increment_days
     m["last_access_hours"] = max(float(m["last_access_hours"]), now.hours)
-    store._update_metadata("semantic", [rec["id"]], [m])
+    col.update_metadata("semantic", [rec["id"]], [m])
     return rec["id"]
