@@ -18,7 +18,8 @@ from robochar.clock import SimTime
 
 from robochar.llm import LLMOutputError, StructuredLLM, make_chat_model
 from robochar.memory import MemoryStore
-from robochar.memory.reflection import MAX_CALLS, ReflectionReview, names_in
+from robochar.memory.candidates import names_in
+from robochar.memory.reflection import MAX_CALLS, ReflectionReview
 
 SEED = DATA_DIR / "memories" / "exam_week_seed.yaml"
 MIKE = "Mike teaches Ella's fluids course."
