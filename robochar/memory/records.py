@@ -17,7 +17,7 @@ import re
 from dataclasses import asdict, dataclass, field
 from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 KINDS = ("episodic", "semantic")
 SOURCES = ("turn", "seed", "reflection", "manual")
@@ -47,14 +47,9 @@ def _one_of(values: tuple) -> Any:
     return Annotated[Literal[values], Field(description=f"one of {list(values)}")]
 
 
-def _item(v: str) -> str:
-    if not v.strip() or LIST_SEPARATOR in v or len(v) > NAME_MAX:
-        raise ValueError("bad item")
-    return v
-
-
 _NAMES_ALLOWED = f"a list of strings (each non-empty, at most {NAME_MAX} characters, without '{LIST_SEPARATOR}')"
-_Names = Annotated[list[Annotated[str, AfterValidator(_item)]], Field(description=_NAMES_ALLOWED)]
+_Names = Annotated[list[Annotated[str, Field(max_length=NAME_MAX, pattern=r"^[^,]*[^,\s][^,]*$")]],
+                   Field(description=_NAMES_ALLOWED)]
 
 
 class MemoryMetadata(BaseModel):
@@ -109,13 +104,6 @@ class MemoryMetadata(BaseModel):
 FIELDS = tuple(MemoryMetadata.model_fields)
 
 
-def _shown(value: Any, error_type: str) -> str:
-    if error_type == "string_too_long":
-        return f"{len(value)} characters"
-    text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
-
-
 def validate_metadata(meta: dict[str, Any]) -> dict[str, Any]:
     """Fill defaults, check every field (:class:`MemoryMetadata`), and encode it for chromadb.
 
@@ -123,7 +111,8 @@ def validate_metadata(meta: dict[str, Any]) -> dict[str, Any]:
         meta: Field -> value, lists as Python lists. Unknown fields are rejected.
 
     Returns:
-        A new dict ready for chromadb (lists comma-joined, ``day`` and ``polarity`` int, other numbers float).
+        A new dict ready for chromadb (lists comma-joined, ``day`` and ``polarity`` int, other numbers float: the
+        model's types).
 
     Raises:
         ValueError: Naming the first bad field and its allowed values or range.
@@ -134,27 +123,18 @@ def validate_metadata(meta: dict[str, Any]) -> dict[str, Any]:
     try:
         model = MemoryMetadata.model_validate(meta)
     except ValidationError as err:
-        first = err.errors()[0]
-        name = str(first["loc"][0])
-        allowed = MemoryMetadata.model_fields[name].description
-        value = first["input"]
+        first = err.errors()[0]  # fields are checked in schema order
+        name, value = str(first["loc"][0]), first["input"]
         if len(first["loc"]) > 1:
-            value = f"item {value!r}"
+            got = f"item {value!r}"
+        elif first["type"] == "string_too_long":
+            got = f"{len(value)} characters"
         else:
-            value = _shown(value, first["type"])
-        raise ValueError(f"memory metadata field '{name}' must be {allowed}, got {value}") from None
-    out: dict[str, Any] = {}
-    for name in FIELDS:
-        value = getattr(model, name)
-        if name in LIST_FIELDS:
-            out[name] = LIST_SEPARATOR.join(v.strip() for v in value)
-        elif isinstance(value, (bool, str)):
-            out[name] = value
-        elif name in ("day", "polarity"):
-            out[name] = int(value)
-        else:
-            out[name] = float(value)
-    return out
+            got = repr(value) if len(repr(value)) <= 80 else repr(value)[:77] + "..."
+        allowed = MemoryMetadata.model_fields[name].description
+        raise ValueError(f"memory metadata field '{name}' must be {allowed}, got {got}") from None
+    return {name: LIST_SEPARATOR.join(v.strip() for v in value) if name in LIST_FIELDS else value
+            for name, value in model}
 
 
 def decode_metadata(stored: dict[str, Any] | None) -> dict[str, Any]:
