@@ -222,15 +222,42 @@ for method in ("rrf", "weighted", "bm25"):
     print(method, " ".join(f"{h[0]}:{float(x).hex()}" for h, x in zip(hits, rel)))
 """
 
+_RETRIEVE_SCRIPT = """
+import tempfile
+from robochar.clock import SimTime
+from robochar.memory import MemoryStore
+words = ("violin lesson demo rehearsal cable museum painting kids tea exam fluids final sister coffee morning run "
+         "project deadline garden rain train ticket concert piano").split()
+with tempfile.TemporaryDirectory() as d:
+    store = MemoryStore(d, robot="kit")
+    store.add_episodes([{"time": SimTime(1 + n // 8, 8.0 + n % 8), "speaker": ("Ella", "Sam", "Mike")[n % 3],
+                         "utterance": " ".join(words[(n * k + k * k) % len(words)] for k in range(1, 4 + n % 9)),
+                         "importance": 1 + n % 10} for n in range(40)])
+    hits = store.retrieve("What did Sam say about the violin demo, the cable and the museum tea?", SimTime(6, 9.0),
+                          k=10)
+    print(" ".join(f"{h.id}:{h.score.hex()}:{h.relevance.hex()}:{h.lexical.hex()}" for h in hits))
+"""
 
-def test_fused_scores_do_not_depend_on_the_string_hash_seed():
-    """BM25 sums one term's share after another: the order of the query's terms must not follow the hash seed
-    (it did with ``for term in set(...)``, so the last bits of the scores changed from process to process)."""
+
+def _under_two_hash_seeds(script: str) -> list[str]:
     root = Path(__file__).resolve().parents[1]
     out = []
     for seed in ("1", "2"):
         env = {**os.environ, "PYTHONHASHSEED": seed, "PYTHONPATH": str(root)}
-        done = subprocess.run([sys.executable, "-c", _FUSION_SCRIPT], env=env, cwd=root, capture_output=True,
-                              text=True, timeout=300, check=True)
+        done = subprocess.run([sys.executable, "-c", script], env=env, cwd=root, capture_output=True, text=True,
+                              timeout=300, check=True)
         out.append(done.stdout)
+    return out
+
+
+def test_fused_scores_do_not_depend_on_the_string_hash_seed():
+    """BM25 sums one term's share after another: the order of the query's terms must not follow the hash seed
+    (it did with ``for term in set(...)``, so the last bits of the scores changed from process to process)."""
+    out = _under_two_hash_seeds(_FUSION_SCRIPT)
     assert out[0].count(":0x") >= 60 and out[0] == out[1]
+
+
+def test_retrieval_scores_do_not_depend_on_the_string_hash_seed():
+    """The same through the store: ids, scores, relevance and BM25 of a retrieval are bit-identical."""
+    out = _under_two_hash_seeds(_RETRIEVE_SCRIPT)
+    assert out[0].count(":0x") == 30 and out[0] == out[1]

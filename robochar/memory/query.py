@@ -54,10 +54,11 @@ class QueryHints:
 
 
 def mentioned_names(query: str, known: Iterable[str]) -> list[str]:
-    """Known names that occur in the query as whole words (case-insensitive; "Sam's" counts), longest first."""
+    """Known names that occur in the query as whole words (case-insensitive; "Sam's" counts), longest first (then
+    alphabetical)."""
     low = query.lower()
     out = []
-    for name in sorted({n for n in known if len(n.strip()) >= 2}, key=len, reverse=True):
+    for name in sorted({n for n in known if len(n.strip()) >= 2}, key=lambda n: (-len(n), n)):  # not in set order
         if re.search(rf"(?<![\w]){re.escape(name.lower())}(?![\w])", low):
             out.append(name)
     return out
