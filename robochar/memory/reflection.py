@@ -2,8 +2,8 @@
 
 Structure proposes, the LLM may only object (for a small model, SmolLM2-135M): candidate facts are extracted
 deterministically from the episodes' words and typed fields (stated preferences and routines, every person named,
-what comforted or annoyed her from her perceived reaction, topics such as "fluids final"), each citing the episode
-ids it comes from (``sources``). Every candidate is KEPT unless the LLM gives a checkable reason to drop it, in at most
+what comforted or annoyed her from her perceived reaction, topics such as "fluids final";
+:mod:`robochar.memory.candidates`), each citing the episode ids it comes from (``sources``). Every candidate is KEPT unless the LLM gives a checkable reason to drop it, in at most
 two calls:
 
 1. ``memory_reflect_review``: drops, each with a reason from a closed set that code checks (``duplicate_of`` a live
@@ -27,7 +27,7 @@ import json
 import logging
 import re
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Annotated, Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from langchain_core.messages import HumanMessage, SystemMessage
@@ -35,48 +35,17 @@ from pydantic import BaseModel, Field
 
 from robochar.clock import SimTime
 from robochar.llm.errors import LLMOutputError
+from robochar.memory.archive import sweep
+from robochar.memory.candidates import BRACKETS, PERSON_RELATIONS, Candidate, extract_candidates, words
+from robochar.memory.collection import MemoryCollection
+from robochar.memory.facts import add_fact
 from robochar.memory.lexical import tokens
-from robochar.memory.records import decode_metadata, words_of
-from robochar.memory.statements import statements
+from robochar.memory.records import decode_metadata
 from robochar.prompts import render
 
 logger = logging.getLogger(__name__)
 
-if TYPE_CHECKING:
-    from robochar.memory.store import MemoryStore
-
 MAX_CALLS = 2
-_TOPIC = re.compile(r"\b([A-Za-z][A-Za-z-]{2,20})\s+(final|exam|midterm|test|quiz|course|class|interview|deadline)s?\b",
-                    re.IGNORECASE)
-_TOPIC_STOP = {"the", "my", "a", "an", "this", "that", "our", "your", "his", "her", "their", "next", "last", "big"}
-_HELPED = re.compile(r"\b(helps?|helped|better|calm(s|er|ed)?|cheers? me|perfect|exactly what I needed)\b", re.IGNORECASE)
-_BRACKETS = re.compile(r"\[[^\]]*\]")
-#: her own words of liking: with the object I used named in them, she likes it ("dark chocolate, it's my favourite")
-_LIKING = re.compile(r"\b(I\s+(really\s+)?(love|like|adore)|my\s+favou?rite|favou?rite\s+of\s+mine)\b", re.IGNORECASE)
-PERSON_RELATIONS = ("teacher", "friend", "family", "classmate", "colleague", "other")
-#: words of school work: a person named in the same episode is read as a teacher (sets, grades or curves the exam)
-_SCHOOL = re.compile(r"\b(final|finals|exam|exams|midterm|course|class|lecture|professor|homework|assignment|grade[sd]?|"
-                     r"grading|curved?|syllabus|semester|quiz)\b", re.IGNORECASE)
-_CAP_WORD = re.compile(r"(?<![\w'])([A-Z][a-z]{1,20})(?:'s)?(?![\w'])")
-#: a capitalised word right after these is a place, not a person ("moving to Berlin", "in Paris"; not "talked to Mike")
-_PLACE_BEFORE = re.compile(r"\b(in|at|near|(mov\w*|go|going|gone|went|fly\w*|flew|travel\w*|trip|live[sd]?|living|"
-                           r"back)\s+(to|from|in))\s+$", re.IGNORECASE)
-#: capitalised words that are not names wherever they stand (pronouns, function words, interjections, days, months)
-NOT_NAMES = frozenset(
-    "i i'm i'll i've i'd im ok okay oh hey hi hello yes yeah no nope please thanks thank sorry wow well so and but or "
-    "if then the a an this that these those there here it its what why how when where who which whose you your we our "
-    "they their he she his her him them my me mine is are was were be do does did can could would should will shall "
-    "may might must not just also maybe good great fine nice sure right wait look let lets god gosh ugh hmm mom mum "
-    "dad mother father sister brother grandma grandpa auntie uncle doctor dr mr mrs ms prof professor coach sir madam "
-    "monday tuesday wednesday thursday friday saturday sunday today tomorrow yesterday tonight morning evening night "
-    "january february march april may june july august september october november december christmas easter "
-    "english french german spanish italian chinese japanese".split()
-)
-#: words after a sentence-initial capitalised word that make it a person ("Priya is coming", "Tom said ...")
-_PERSON_VERBS = frozenset(
-    "is was has had said says told asks asked called texted wants wanted thinks thought came comes gave gives will "
-    "keeps kept took takes made makes loves hates curved graded invited sent bought met brought wrote".split()
-)
 _NEGATIONS = re.compile(r"\b(not|no|never|none|nothing|n't|dont|don't|didn't|doesn't|won't|can't|cannot|isn't|wasn't|"
                         r"aren't|hate[sd]?|dislike[sd]?|stop|anymore)\b|n't\b", re.IGNORECASE)
 _POSITIVE = re.compile(r"\b(love[sd]?|like[sd]?|enjoy(s|ed)?|adore[sd]?|favou?rite|prefer(s|red)?|best|great|"
@@ -141,170 +110,6 @@ class ReflectionReport:
     llm_errors: list[str] = field(default_factory=list)  # calls whose reply stayed invalid after the repairs
 
 
-@dataclass
-class Candidate:
-    """A candidate semantic memory with its structured fields and evidence."""
-
-    text: str
-    subject: str
-    relation: str
-    obj: str = ""
-    polarity: int = 0
-    evidence: list[str] = field(default_factory=list)
-    importance: float = 5.0
-    people: list[str] = field(default_factory=list)
-    objects: list[str] = field(default_factory=list)
-
-    @property
-    def key(self) -> tuple[str, str, str]:
-        return (self.subject.lower(), self.relation, self.obj.lower())
-
-
-words = words_of
-
-
-def _topic(text: str) -> str:
-    for m in _TOPIC.finditer(text):
-        if m.group(1).lower() not in _TOPIC_STOP:
-            return f"{m.group(1).lower()} {m.group(2).lower()}"
-    return ""
-
-
-def comfort(obj: str, who: str, feeling: str, common: dict) -> Candidate:
-    """ "Jasmine tea comforts Ella when Ella feels stressed." (the feeling as the robot perceived it, if negative)."""
-    negative = feeling and feeling.lower() not in ("neutral", "happy", "joy", "excited", "relaxed", "calm")
-    when = f" when {who} feels {feeling}" if negative else ""
-    return Candidate(f"{words(obj).capitalize()} comforts {who}{when}.", relation="comforted_by", obj=obj, polarity=1,
-                     **common)
-
-
-def names_in(said: str, exclude: set[str]) -> list[str]:
-    """People named in what someone said: capitalised words that are not common words, days or months (:data:`NOT_NAMES`)
-    nor in ``exclude`` (the speaker, the robot, the objects of the action). A capitalised word that starts a sentence
-    counts only when a verb a person does follows it ("Priya is coming", "Tom said"), so "Thanks" or "Coffee" do not.
-    """
-    out: list[str] = []
-    low_ex = {e.lower() for e in exclude}
-    for sentence in re.findall(r"[^.!?…]+[.!?…]?", said):
-        stripped = sentence.lstrip(" \"'(-")
-        start = len(sentence) - len(stripped)
-        for m in _CAP_WORD.finditer(sentence):
-            w = m.group(1)
-            low = w.lower()
-            if low in NOT_NAMES or low.rstrip("s") in NOT_NAMES or low in low_ex or w in out:
-                continue  # (rstrip: plural days, "Fridays")
-            if _PLACE_BEFORE.search(sentence[:m.start()]):
-                continue
-            if m.start() == start:  # sentence-initial: a name only if a person's verb follows
-                nxt = re.match(r"\s+([a-z']+)", sentence[m.start() + len(w):])
-                if not nxt or nxt.group(1) not in _PERSON_VERBS:
-                    continue
-            out.append(w)
-    return out
-
-
-def extract_candidates(episodes: list[dict], store: "MemoryStore") -> tuple[list[Candidate], dict[str, dict]]:
-    """Deterministic candidate facts from episodes (decoded records), each citing the episodes it comes from.
-
-    Returns:
-        (candidates deduplicated by subject/relation/object with evidence merged, ranked by importance; {person:
-        {"topic", "evidence", "lines", "relation", ...}} for every person named who is not the speaker).
-    """
-    cfg = store.config
-    speakers = {r["metadata"].get("speaker", "") for r in episodes} - {""}  # a speaker is no one "mentioned"
-    found: dict[tuple[str, str, str], Candidate] = {}
-    people_ctx: dict[str, dict] = {}
-    resolved: set[str] = set()  # people whose relation the words already state (no LLM call for them)
-
-    def add(c: Candidate) -> None:
-        if c.key in found:
-            old = found[c.key]
-            old.evidence = sorted(set(old.evidence) | set(c.evidence))
-            old.importance = max(old.importance, c.importance)
-        else:
-            found[c.key] = c
-
-    for rec in episodes:
-        m, eid = rec["metadata"], rec["id"]
-        if not m.get("fields_json"):
-            continue
-        f = json.loads(m["fields_json"])
-        who, imp = f["speaker"], float(m["importance"])
-        emotion = f.get("human_emotion") or "upset"
-        objs, act = list(f.get("objects") or []), words(f.get("action") or "")
-        reaction_words = _BRACKETS.sub(" ", f.get("reaction") or "").replace('"', " ").strip()
-        said = f"{f.get('utterance', '')} {reaction_words}"
-        topic = _topic(said)
-        common = dict(subject=who, evidence=[eid], importance=imp, people=[who], objects=objs)
-        feeling = f.get("human_emotion") or ""  # the robot's perception of her emotion at that turn
-        # what she said, in words: preferences, routines, people, concerns, events (robochar.memory.statements)
-        for st in statements(f.get("utterance", ""), who) + statements(reaction_words, who):
-            add(Candidate(st.text, subject=st.subject, relation=st.relation, obj=st.obj, polarity=st.polarity,
-                          evidence=[eid], importance=imp, people=list(st.people or (who,)), objects=objs))
-            if st.relation in PERSON_RELATIONS[:5] or st.relation == "person":
-                resolved.add(st.subject)
-        # what she said after what I did: an object I brought that she says helped
-        if objs and reaction_words and _HELPED.search(reaction_words):
-            add(comfort(objs[0], who, feeling, common))
-        rv = f.get("reaction_valence") if f.get("reaction") else None  # perceived from her reaction; None: unknown
-        hv = f.get("human_valence", 0.0)
-        if rv is not None and hv < 0 and rv - hv >= cfg.reflection_comfort_gain:
-            if objs:
-                add(comfort(objs[0], who, feeling, common))
-            elif act:
-                add(Candidate(f"When {who} feels {emotion}, it helps when I {act}.", relation="comforted_by",
-                              obj=f.get("action", ""), polarity=1, **common))
-        if _LIKING.search(said):
-            for o in objs:
-                if set(tokens(words(o))) <= set(tokens(said)):
-                    add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
-        if rv is not None and rv >= cfg.reflection_like_valence:
-            for o in objs:
-                add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
-        went_down = rv is not None and hv - rv >= cfg.reflection_comfort_gain  # her reaction worse than before
-        if rv is not None and (rv <= cfg.reflection_dislike_valence or went_down) and objs:
-            add(Candidate(f"{who} did not like the {words(objs[0])} I offered.", relation="dislikes", obj=objs[0],
-                          polarity=-1, **common))
-        if topic:
-            feeling_txt = f" and feels {emotion} about it" if hv < 0 else ""
-            add(Candidate(f"{who} has a {topic}{feeling_txt}.", relation="concern" if feeling_txt else "event",
-                          obj=topic.replace(" ", "_"), polarity=0, **common))
-        # every person named (her words, and the episode's people), with the relation the words show
-        exclude = {*speakers, store.robot, "i", "me", *(w for o in objs for w in words(o).split())}
-        named = [p for p in f.get("people") or [] if p.lower() not in {e.lower() for e in exclude}]
-        named += [p for p in names_in(said, exclude) if p not in named]
-        school = bool(_SCHOOL.search(said))
-        for p in named:
-            if p in resolved:
-                continue
-            ctx = people_ctx.setdefault(p, {"topic": "", "evidence": [], "lines": [], "speaker": who,
-                                            "importance": imp, "relation": "other"})
-            ctx["topic"] = ctx["topic"] or topic
-            ctx["evidence"].append(eid)
-            ctx["lines"].append(f.get("utterance", ""))
-            ctx["importance"] = max(ctx["importance"], imp)
-            if school:
-                ctx["relation"] = "teacher"
-    people_ctx = {p: c for p, c in people_ctx.items() if p not in resolved}
-    for p, ctx in list(people_ctx.items())[: cfg.reflection_max_people]:
-        add(person_fact(p, ctx["relation"], ctx))
-    ranked = sorted(found.values(), key=lambda c: (-c.importance, -len(c.evidence), c.text))
-    return ranked[: cfg.reflection_max_candidates], people_ctx
-
-
-def person_fact(name: str, relation: str, ctx: dict) -> Candidate:
-    """The semantic memory for a person's relation, e.g. "Mike teaches Ella's fluids course"."""
-    who, topic = ctx["speaker"], ctx["topic"]
-    subject_area = topic.split(" ")[0] if topic else ""
-    if relation == "teacher":
-        text = f"{name} teaches {who}'s {subject_area} course." if subject_area else f"{name} is {who}'s teacher."
-    elif relation in PERSON_RELATIONS[1:5]:
-        text = f"{name} is {who}'s {relation}."
-    else:
-        text = f"{name} is someone {who} mentioned" + (f" in connection with the {topic}." if topic else ".")
-        relation = "person"
-    return Candidate(text, subject=name, relation=relation, obj=who, polarity=0, evidence=sorted(set(ctx["evidence"])),
-                     importance=ctx["importance"], people=[name, who], objects=[])
 
 
 def _messages(template: str, **fields: Any) -> list:
@@ -323,7 +128,7 @@ def _negated(text: str) -> bool:
 def _said(rec: dict) -> str:
     """What the person said in an episode (utterance and reaction words, without the robot's speech or cues)."""
     f = json.loads(rec["metadata"].get("fields_json") or "{}")
-    return f"{f.get('utterance', '')} {_BRACKETS.sub(' ', f.get('reaction') or '')}".replace('"', " ")
+    return f"{f.get('utterance', '')} {BRACKETS.sub(' ', f.get('reaction') or '')}".replace('"', " ")
 
 
 def check_drop(c: Candidate, drop: CandidateDrop, episodes: dict[str, dict], live: dict[str, dict],
@@ -378,43 +183,43 @@ def check_reword(c: Candidate, text: str) -> str:
     return ""
 
 
-def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]:
-    """Reflect on the episodes of ``day``; returns the new or merged semantic memory ids (at most 2 LLM calls).
+def reflect(col: MemoryCollection, day: int, llm: Any, now: SimTime) -> ReflectionReport:
+    """Reflect on the episodes of ``day`` (at most 2 LLM calls); returns the report, whose ``stored`` lists the new or
+    merged semantic memory ids (``MemoryStore.reflect`` keeps it as ``last_reflection`` and returns those ids).
 
     Every candidate is kept unless the review call gives a drop reason that passes :func:`check_drop`; what was
-    dropped, ignored and reworded is in ``store.last_reflection`` (a :class:`ReflectionReport`). Ends with
-    :meth:`MemoryStore.sweep` (memories whose retention has fallen below the threshold are archived).
+    dropped, ignored and reworded is in the :class:`ReflectionReport`. Ends with :func:`robochar.memory.archive.sweep`
+    (memories whose retention has fallen below the threshold are archived).
 
     Args:
-        store: The memory store.
+        col: The robot's collections.
         day: Simulated day whose episodes are reflected on.
         llm: A :class:`robochar.llm.StructuredLLM` (anything with ``call(stage, schema, messages)``).
         now: Current simulated time (``valid_from`` of new memories).
 
     A reply still invalid after the bounded repairs objects to nothing: every candidate is kept, the error is in
-    ``store.last_reflection.llm_errors`` and the raw replies in the call log.
+    report's ``llm_errors`` and the raw replies in the call log.
 
     Raises:
         ValueError: ``day`` is not an integer >= 1.
     """
     if not isinstance(day, int) or isinstance(day, bool) or day < 1:
         raise ValueError(f"reflect: 'day' must be an integer >= 1, got {day!r}")
-    store.flush()
-    got = store.collection("episodic").get(where={"day": day}, include=["documents", "metadatas"])
+    col.flush()
+    got = col.collection("episodic").get(where={"day": day}, include=["documents", "metadatas"])
     episodes = [{"id": i, "text": d, "metadata": decode_metadata(m)}
                 for i, d, m in zip(got["ids"], got["documents"], got["metadatas"])]
     episodes.sort(key=lambda r: r["metadata"]["time_hours"])
     report = ReflectionReport(day)
-    store.last_reflection = report
     if not episodes:
-        return []
+        return report
     by_id = {r["id"]: r for r in episodes}
     speakers = {r["metadata"].get("speaker") for r in episodes if r["metadata"].get("speaker")}
-    candidates, _ = extract_candidates(episodes, store)
+    candidates, _ = extract_candidates(episodes, col)
     report.candidates = [{"n": n, "text": c.text, "relation": c.relation, "sources": c.evidence}
                          for n, c in enumerate(candidates, 1)]
-    live = {r["id"]: r for r in store.records("semantic") if not r["metadata"].get("superseded_by")}
-    shown = _related_memories(store, candidates, live)
+    live = {r["id"]: r for r in col.records("semantic") if not r["metadata"].get("superseded_by")}
+    shown = _related_memories(col, candidates, live)
     ep_lines = "\n".join(f"- [{r['id']}] {r['text'][:300]}" for r in episodes)
     mem_lines = "\n".join(f"- [{i}] {live[i]['text'][:140]}" for i in shown) or "(none)"
     cand_lines = "\n".join(f"{n}. {c.text} (from {', '.join(c.evidence)})" for n, c in enumerate(candidates, 1))
@@ -456,33 +261,32 @@ def reflect(store: "MemoryStore", day: int, llm: Any, now: SimTime) -> list[str]
         facts.append(Candidate(rev.insight.strip(), subject=speaker, relation="fact", evidence=evidence,
                                importance=imp, people=[speaker]))
         report.insight = rev.insight.strip()
-    ids = _integrate(store, facts, llm, now)
-    report.stored = ids
-    store.sweep(now)  # end of day: archive what has faded (moved, not deleted)
-    return ids
+    report.stored = _integrate(col, facts, llm, now)
+    sweep(col, now)  # end of day: archive what has faded (moved, not deleted)
+    return report
 
 
-def _related_memories(store: "MemoryStore", candidates: list[Candidate], live: dict[str, dict], k: int = 5) -> list[str]:
+def _related_memories(col: MemoryCollection, candidates: list[Candidate], live: dict[str, dict], k: int = 5) -> list[str]:
     """Ids of the live semantic memories nearest to the candidates (what a ``duplicate_of`` may point to)."""
     if not candidates or not live:
         return []
-    vecs = store._embedder.embed([c.text for c in candidates])
-    got = store.collection("semantic").get(ids=list(live), include=["embeddings"])
+    vecs = col.embed([c.text for c in candidates])
+    got = col.collection("semantic").get(ids=list(live), include=["embeddings"])
     mat = np.asarray(got["embeddings"], dtype=np.float32)
     best = (mat @ np.asarray(vecs, dtype=np.float32).T).max(axis=1)
     order = np.argsort(-best, kind="stable")[:k]
     return [got["ids"][i] for i in order]
 
 
-def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimTime) -> list[str]:
+def _integrate(col: MemoryCollection, facts: list[Candidate], llm: Any, now: SimTime) -> list[str]:
     """Merge, supersede or add each fact (at most one LLM call for the undecided pairs)."""
-    cfg = store.config
+    cfg = col.config
     if not facts:
         return []
-    vecs = store._embedder.embed([f.text for f in facts])
-    live = store.records("semantic")
+    vecs = col.embed([f.text for f in facts])
+    live = col.records("semantic")
     live = [r for r in live if not r["metadata"].get("superseded_by")]
-    live_vecs = (store.collection("semantic").get(ids=[r["id"] for r in live], include=["embeddings"])
+    live_vecs = (col.collection("semantic").get(ids=[r["id"] for r in live], include=["embeddings"])
                  if live else {"ids": [], "embeddings": []})
     emb_of = dict(zip(live_vecs["ids"], live_vecs["embeddings"]))
     decisions: list[tuple[str, dict | None]] = []  # ("add"|"merge"|"supersede"|"ask", stored record)
@@ -530,19 +334,19 @@ def _integrate(store: "MemoryStore", facts: list[Candidate], llm: Any, now: SimT
         if action == "ask":
             action = "add"
         if action == "merge":
-            out.append(merge_into(store, rec, fact, now))
+            out.append(merge_into(col, rec, fact, now))
             continue
-        new_id = store.add_fact(fact.text, now, subject=fact.subject, relation=fact.relation, obj=fact.obj,
-                                polarity=fact.polarity, evidence=fact.evidence, importance=fact.importance,
-                                people=fact.people, objects=fact.objects, sources=fact.evidence)
+        new_id = add_fact(col, fact.text, now, subject=fact.subject, relation=fact.relation, obj=fact.obj,
+                          polarity=fact.polarity, evidence=fact.evidence, importance=fact.importance,
+                          people=fact.people, objects=fact.objects, sources=fact.evidence)
         if action == "supersede":
             old = dict(rec["metadata"], superseded_by=new_id, superseded_at=now.hours)
-            store._update_metadata("semantic", [rec["id"]], [old])
+            col.update_metadata("semantic", [rec["id"]], [old])
         out.append(new_id)
     return list(dict.fromkeys(out))
 
 
-def merge_into(store: "MemoryStore", rec: dict, fact: Candidate, now: SimTime) -> str:
+def merge_into(col: MemoryCollection, rec: dict, fact: Candidate, now: SimTime) -> str:
     """Merge a fact into a stored semantic memory: evidence union; strength up only when evidence is new."""
     m = dict(rec["metadata"])
     new_evidence = set(fact.evidence) - set(m["evidence"])
@@ -552,7 +356,7 @@ def merge_into(store: "MemoryStore", rec: dict, fact: Candidate, now: SimTime) -
     m["objects"] = sorted(set(m["objects"]) | set(fact.objects))
     m["importance"] = max(float(m["importance"]), float(fact.importance))
     if new_evidence:
-        m["strength"] = float(m["strength"]) + store.config.strength_increment_days
+        m["strength"] = float(m["strength"]) + col.config.strength_increment_days
     m["last_access_hours"] = max(float(m["last_access_hours"]), now.hours)
-    store._update_metadata("semantic", [rec["id"]], [m])
+    col.update_metadata("semantic", [rec["id"]], [m])
     return rec["id"]
