@@ -33,8 +33,6 @@ def test_no_import_cycles_outside_memory(report):
     assert [str(c) for c in report.cycles if not _in_memory(c)] == []
 
 
-@pytest.mark.xfail(strict=True, reason="robochar.memory's import cycles (archive <-> store ...): being removed in "
-                                       "another branch; remove this mark when they are gone")
 def test_no_import_cycles_in_memory(report):
     assert [str(c) for c in report.cycles if _in_memory(c)] == []
 
