@@ -34,7 +34,9 @@ def top_emotion(utterance: str, cues: str) -> str:
     return Perception().perceive(Percept("Ella", utterance, cues)).emotion
 
 
-SPEAK = {"name": "speak_only"}  # offered in every turn; slide_plate is offered to a person who seems down
+SPEAK = {"name": "speak_only"}  # offered in every turn without an agreed offer; slide_plate to a person who seems down
+# "I passed!" reads as relief, which a tea meets, and a seed memory proposes her favourite tea: offered alone
+CELEBRATE = {"name": "brew_drink", "drink": "jasmine_tea"}
 
 
 def replies_for(*turns) -> list[str]:
@@ -54,7 +56,7 @@ def session(tmp_path, **kw) -> LabSession:
 
 def test_two_turns_show_perception_memories_mood_and_provenance(tmp_path):
     replies = replies_for((SARCASM, "Rough one? I saved you some ice cream for emergencies."),
-                          (HAPPY, "That is wonderful news, I am so proud of you!", SPEAK))
+                          (HAPPY, "That is wonderful news, I am so proud of you!", CELEBRATE))
     replies.append(json.dumps({"drop": [], "insight": "", "insight_evidence": []}))
     s = session(tmp_path, scripted_replies=replies)
     assert s.profile.traits.as_labels() == CUSTOM_TRAITS and s.profile.name == "Iris"
@@ -151,7 +153,7 @@ def test_widgets_drive_the_session_with_the_arm(tmp_path):
 
 def test_notebook_paths_are_the_project_roots_whatever_the_cwd(tmp_path, monkeypatch):
     from robochar import PROJECT_ROOT
-    from robochar.paths import project_path, shown
+    from robochar.util.paths import project_path, shown
 
     monkeypatch.chdir(tmp_path)
     assert project_path("runs/lab") == PROJECT_ROOT / "runs" / "lab"

@@ -1,0 +1,1 @@
+"""Small shared helpers below the pipeline: the simulated clock, YAML reading, project paths."""
