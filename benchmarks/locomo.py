@@ -44,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.embeddings import get_embedder
 from robochar.memory import MemoryConfig, MemoryStore, RetrievalWeights
 from robochar.memory.lexical import LexicalIndex

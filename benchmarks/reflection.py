@@ -39,7 +39,7 @@ import numpy as np
 import yaml
 
 from robochar import DATA_DIR
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryStore
 from robochar.memory.lexical import stem
 from robochar.memory.reflection import ContradictionJudgements, ReflectionReview

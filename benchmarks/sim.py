@@ -10,7 +10,7 @@ import argparse
 import json
 import time
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim import GL_BACKEND, KitchenArm
 from robochar.sim.render import VIEWS, FrameRenderer
 

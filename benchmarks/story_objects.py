@@ -15,7 +15,7 @@ import math
 import time
 
 from robochar.experiments.scenarios import load_scenario_file
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 
 
 def cases(arm) -> list[tuple[str, dict]]:

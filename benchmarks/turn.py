@@ -41,9 +41,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from llm_local import raw_rates  # noqa: E402  (benchmarks/ is not a package)
 
 from robochar import DATA_DIR  # noqa: E402
-from robochar.action_prompt import ACTION_PROMPTS  # noqa: E402
+from robochar.prompts.action import ACTION_PROMPTS  # noqa: E402
 from robochar.character import Character, CharacterConfig  # noqa: E402
-from robochar.clock import SimTime  # noqa: E402
+from robochar.util.clock import SimTime  # noqa: E402
 from robochar.llm import StructuredLLM, make_chat_model  # noqa: E402
 from robochar.memory import MemoryStore  # noqa: E402
 from robochar.percept import Percept  # noqa: E402

@@ -1,6 +1,6 @@
 # Phrases the character composes its speech and thought from when the LLM's text fails validation (it echoes the
 # prompt's instructions, is JSON debris, or is too short to be an answer), and every turn for the structure-only
-# reference robot. One set for every robot. Used by robochar.expression and its sentence planner robochar.speech_plan.
+# reference robot. One set for every robot. Used by robochar.expression and its sentence planner robochar.expression.plan.
 # Fields in {braces}: {speaker}, {drink}, {object}, {container}, {style}, {times} (the action's arguments, in words).
 version: 1
 
@@ -24,7 +24,7 @@ openers:
   amusement: ["Well, {speaker}, that's one way to put it."]
   neutral: ["I hear you, {speaker}."]
 
-# What the robot says about what it does, by action: a list, or a mapping from the moment (robochar.speech_plan:
+# What the robot says about what it does, by action: a list, or a mapping from the moment (robochar.expression.plan:
 # default, leaving, greeting, good, bad) to a list; "default" is used where a moment has no lines of its own.
 actions:
   speak_only:
@@ -66,7 +66,7 @@ actions:
     default: ["Let's dance!"]
     good: ["This calls for a celebration!"]
 
-# The sentence planner (robochar.speech_plan): the composed speech's content is a dialogue act chosen from the moment
+# The sentence planner (robochar.expression.plan): the composed speech's content is a dialogue act chosen from the moment
 # (the person's words, their perceived emotion, valence and sarcasm), the chosen action, what was asked and what is
 # remembered (the grounding), and the personality's way of speaking. Every line is a whole sentence; fields are
 # filled with clean words only ({speaker}, the action's arguments, {request}, {reason}, {object}, {when}).

@@ -59,7 +59,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from robochar import PROJECT_ROOT
-from robochar.paths import project_path, shown
+from robochar.util.paths import project_path, shown
 
 from robochar.llm import CallLog, LLMSettings, StructuredLLM, make_chat_model
 from robochar.personality import (

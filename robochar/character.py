@@ -11,7 +11,7 @@ Every text field of the trace carries its provenance (``StepTrace.provenance``: 
 ``fallback`` or ``none``), and so does the action (``provenance["action"]``: ``llm``, ``first_offer``, ``repaired`` or
 ``fallback``); every turn also records what the pipeline composes from structure alone (``StepTrace.structure_only``:
 the "structure only" reference robot, same action, every LLM text discarded). A text is ``copied`` when it passed the
-guard but copies the pipeline's readings from its prompt (:mod:`robochar.readings`). The emotionless robot's prompts
+guard but copies the pipeline's readings from its prompt (:mod:`robochar.prompts.readings`). The emotionless robot's prompts
 hold only what it perceives and its own LLM appraisal: a meaning the pipeline composed for it is kept in the trace
 but never shown to it (nor stored in its memory).
 
@@ -27,7 +27,7 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-from robochar.action_prompt import ActionPromptParts, action_messages, check_action_prompt, salvage_action_reply
+from robochar.prompts.action import ActionPromptParts, action_messages, check_action_prompt, salvage_action_reply
 from robochar.actions import (
     FALLBACK_ACTION,
     ActionChoice,
@@ -48,17 +48,17 @@ from robochar.appraisal import (
     make_appraisal_schema,
 )
 from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
-from robochar.grounding import Grounder, Grounding, GroundingConfig, annotate_offer, combine, follow, ground
+from robochar.actions.grounding import Grounder, Grounding, GroundingConfig, annotate_offer, combine, follow, ground
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
 from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, copy_note,
                                  cut_at_word, settle_texts, unusable_reason)
-from robochar import prompt_parts
+from robochar.prompts import parts as prompt_parts
 from robochar.prompts import render
-from robochar.readings import BLANK, blank_parts, blank_turn_prompt, readings_text
+from robochar.prompts.readings import BLANK, blank_parts, blank_turn_prompt, readings_text
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
-from robochar.turn_prompt import TurnPrompt, offered_actions, oldest_first
+from robochar.prompts.turn import TurnPrompt, offered_actions, oldest_first
 
 
 def part_of_day(hour: float) -> str:
@@ -81,13 +81,13 @@ class CharacterConfig:
         max_memory_chars: Characters of memory text per memory in prompts.
         max_thought_chars, max_speech_chars: Bounds of the action reply's strings.
         max_llm_calls: The per-turn budget in the normal path (repairs are counted and noted if they exceed it).
-        action_prompt: Layout of the turn's two calls (:data:`robochar.action_prompt.ACTION_PROMPTS`): ``"shared"``
+        action_prompt: Layout of the turn's two calls (:data:`robochar.prompts.action.ACTION_PROMPTS`): ``"shared"``
             (one system prompt and one context for both calls, each call's own request last: a prefix-caching
-            backend evaluates the system prompt once and the context once per turn; :mod:`robochar.turn_prompt`),
+            backend evaluates the system prompt once and the context once per turn; :mod:`robochar.prompts.turn`),
             ``"separate"`` (each call its own system prompt, the event and memories repeated; the layout before
             ``"shared"``) or ``"continuation"`` (the separate appraisal, then its conversation continued).
         grounding: Ground the offered actions in the person's request and this turn's memories
-            (:mod:`robochar.grounding`): a request ("Could you make me a cocoa?") or a memory's proposal
+            (:mod:`robochar.actions.grounding`): a request ("Could you make me a cocoa?") or a memory's proposal
             (hand_over(object=student_id)) is offered first with its arguments, a disliked object is vetoed, and the
             trace records it (``StepTrace.grounding``). False: the ranker's intents alone, as before grounding.
         grounding_config: Markers, thresholds and weights of grounding.
@@ -180,7 +180,7 @@ class Character:
         """The offered actions, best first, and what grounding read (None with grounding off).
 
         With grounding the ranker scores every available action (the same jitter draws), then the request's or a
-        retrieved memory's proposal goes first (:func:`robochar.grounding.combine`).
+        retrieved memory's proposal goes first (:func:`robochar.actions.grounding.combine`).
         """
         cfg = self.config
         desires = intent_desires(appraisal, emotion, self.traits, cfg.ranking)
@@ -375,7 +375,7 @@ class Character:
         """LLM call 2 and its validation: (choice, thought, speech, provenance, structure-only texts).
 
         ``exchange`` is the appraisal call's (messages, raw reply), which the continuation layout continues, and
-        ``blanked_exchange`` the same with the appraisal prompt's blanked parts (:mod:`robochar.readings`);
+        ``blanked_exchange`` the same with the appraisal prompt's blanked parts (:mod:`robochar.prompts.readings`);
         ``turn_prompt`` the shared layout's system prompt and context; ``summaries`` the appraisal as shown and as a
         reading (:meth:`_appraisal_summaries`; default: the whole summary); ``grounding`` what grounding read (its
         first offer is shown with its arguments and why, and its arguments are used when the LLM names that action

@@ -6,7 +6,7 @@ from collections.abc import Collection
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 
 MAX_UTTERANCE_CHARS = 1000  # longer utterances are truncated by the pipeline, with a flag in the trace
 

@@ -23,7 +23,8 @@ import yaml
 from langchain_core.messages import HumanMessage, SystemMessage
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, create_model, field_validator
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.prompts import read, render
 
 __all__ = [

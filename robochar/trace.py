@@ -11,7 +11,7 @@ from dataclasses import asdict, dataclass, field
 from robochar.actions import ActionChoice
 from robochar.appraisal import Appraisal
 from robochar.emotion import PAD, EmotionState
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.percept import Percept
 from robochar.perception import PerceptionFeatures
 
@@ -89,7 +89,7 @@ class StepTrace:
         llm_calls: Per-request stats of this turn's LLM calls (see :data:`CALL_FIELDS`).
         timing: {"total_s", "llm_s", "pipeline_s"} wall-clock seconds.
         notes: Fallbacks, repairs and other decisions, in order.
-        grounding: What :mod:`robochar.grounding` read this turn (:meth:`robochar.grounding.Grounding.to_dict`:
+        grounding: What :mod:`robochar.actions.grounding` read this turn (:meth:`robochar.actions.grounding.Grounding.to_dict`:
             the request, the memories' proposals and vetoes with their memory ids, the first offer, and whether the
             choice followed the request / the memory); None with grounding off (and in recordings made before it,
             which lack the key; to_dict leaves the key out then).

@@ -6,7 +6,7 @@ from pydantic import ValidationError
 from robochar.actions import ActionSpace, ActionValidationError, MotionConfig, load_action_space, motion_params
 from robochar.emotion import PAD, EmotionState
 from robochar.llm import schema_token_budget
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 
 FULL = ["teapot", "kettle", "cup", "glass", "jasmine_tea", "sparkling_juice", "vase", "flower", "plate", "steak", "pot",
         "spatula", "ice_cream_bowl", "snack_box", "energy_bar", "student_id", "cabinet", "door"]

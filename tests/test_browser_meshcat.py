@@ -12,7 +12,7 @@ import time
 import imageio.v2 as imageio
 import pytest
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim import KitchenArm
 from robochar.sim.viewer import MeshcatViewer
 

@@ -6,7 +6,7 @@ import json
 import pytest
 
 from robochar.character import Character, CharacterConfig
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.percept import Percept
 from robochar.perception import Perception
@@ -445,7 +445,7 @@ def test_shared_layout_both_calls_share_the_prompt_up_to_their_request(bella, pe
     assert -1 not in positions and positions == sorted(positions)
     prompt_order = sorted(second.retrieved, key=lambda r: memory_block.find(f"[{r.id}]"))
     assert [r.id for r in prompt_order] != [r.id for r in second.retrieved]  # the trace keeps the score order
-    with pytest.raises(ValueError, match="shared layout is built by robochar.turn_prompt"):
-        from robochar.action_prompt import ActionPromptParts, action_messages
+    with pytest.raises(ValueError, match="shared layout is built by robochar.prompts.turn"):
+        from robochar.prompts.action import ActionPromptParts, action_messages
 
         action_messages("shared", ActionPromptParts(*[""] * 10))

@@ -5,7 +5,7 @@ import json
 import pytest
 
 from robochar.character import Character, CharacterConfig
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.memory import MemoryStore
 from robochar.percept import Percept

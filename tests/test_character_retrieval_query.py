@@ -7,7 +7,7 @@ import pytest
 
 from robochar import DATA_DIR
 from robochar.character import Character, part_of_day
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.memory import MemoryStore
 from robochar.percept import Percept

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 
 
 @pytest.mark.parametrize(("day", "hour", "text"), [

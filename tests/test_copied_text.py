@@ -8,7 +8,7 @@ import string
 import pytest
 
 from robochar.character import Character, CharacterConfig
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.expression import compose_meaning
 from robochar.perception import Perception
 from robochar.personality import load_personality
@@ -170,6 +170,6 @@ def test_the_robot_with_emotion_is_shown_the_whole_summary_as_before(bella, perc
 
 
 def _mood(mood):
-    from robochar.prompt_parts import mood_text
+    from robochar.prompts.parts import mood_text
 
     return mood_text(mood)

@@ -1,4 +1,4 @@
-"""Grounding (robochar.grounding): a request in the person's words and this turn's memories put an action with its
+"""Grounding (robochar.actions.grounding): a request in the person's words and this turn's memories put an action with its
 arguments first among the offers; a memory that speaks against what is asked vetoes it. Scripted LLM, real chromadb
 in tmp dirs, the real embedder."""
 
@@ -12,7 +12,7 @@ import yaml
 from robochar.actions import load_action_space, rank_actions, intent_desires
 from robochar.character import Character, CharacterConfig
 from robochar.experiments.scenarios import load_scenario_file
-from robochar.grounding import Grounder, GroundingConfig, ground
+from robochar.actions.grounding import Grounder, GroundingConfig, ground
 from robochar.perception import Perception
 from robochar.personality import load_personality
 from robochar.trace import StepTrace
@@ -246,7 +246,7 @@ def test_what_a_memory_speaks_against_is_never_given_and_its_named_substitute_is
 
 
 def test_taking_leave_offers_the_remembered_item_alone(exam):
-    from robochar.grounding import combine
+    from robochar.actions.grounding import combine
 
     grounder = Grounder(exam.action_space())
     scene = list(exam.scene_objects)

@@ -29,7 +29,7 @@ TURN = r'''
 import json, sys
 import robochar
 from robochar.character import Character, CharacterConfig
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.percept import Percept
 from robochar.personality import load_personality

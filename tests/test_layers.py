@@ -91,3 +91,15 @@ def test_command_line_exit_status(tmp_path):
     assert (ok.returncode, bad.returncode) == (0, 1), ok.stderr + bad.stderr
     assert "no import cycles" in ok.stdout
     assert bad.stdout.splitlines() == ["cycle: pkg.a -> pkg.b -> pkg.a"]
+
+
+def test_the_architecture_doc_shows_the_floors_the_imports_give():
+    from robochar.tools import architecture
+
+    assert architecture.committed() == architecture.markdown(architecture.DOC.parents[1] / "robochar"), (
+        "docs/ARCHITECTURE.md is out of date: python -m robochar.tools.architecture --write")
+    floors = architecture.floors(architecture.unit_graph(architecture.DOC.parents[1] / "robochar"))
+    assert floors["character"] > max(floors[s] for s in ("perception", "appraisal", "emotion", "memory", "actions",
+                                                            "expression", "personality"))
+    with pytest.raises(ValueError, match="import cycle between units"):
+        architecture.floors({"a": {"b"}, "b": {"a"}})

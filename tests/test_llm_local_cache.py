@@ -60,7 +60,7 @@ def test_character_turn_same_seed_cold_and_warm_cache_identical():
     """A Character turn (memory off) with the same seed gives the same replies from a cold pool and from a pool
     warmed by a different turn and by the same turn: the KV-cache reuse never changes what the robot says."""
     from robochar.character import Character, CharacterConfig
-    from robochar.clock import SimTime
+    from robochar.util.clock import SimTime
     from robochar.llm import StructuredLLM, make_chat_model
     from robochar.percept import Percept
     from robochar.personality import load_personality

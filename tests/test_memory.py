@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryConfig, MemoryStore, RetrievalWeights, validate_metadata
 from robochar.memory import retrieval
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryStore
 
 TURNS = [

@@ -9,7 +9,7 @@ import json
 import yaml
 
 from robochar import DATA_DIR
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.memory import MemoryConfig, MemoryStore
 

@@ -7,13 +7,13 @@ import subprocess
 import sys
 import textwrap
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryStore
 
 WRITER = textwrap.dedent(
     """
     import sys
-    from robochar.clock import SimTime
+    from robochar.util.clock import SimTime
     from robochar.memory import MemoryStore
     store = MemoryStore(sys.argv[1], robot="caleb")
     print("ready", flush=True)
@@ -27,7 +27,7 @@ WRITER = textwrap.dedent(
 READER = textwrap.dedent(
     """
     import json, sys
-    from robochar.clock import SimTime
+    from robochar.util.clock import SimTime
     from robochar.memory import MemoryStore
     store = MemoryStore(sys.argv[1], robot="caleb")
     ids = [r["id"] for r in store.records("episodic")] + [r["id"] for r in store.records("semantic")]

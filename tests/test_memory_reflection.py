@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from robochar import DATA_DIR
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.embeddings import get_embedder
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.memory import MemoryStore

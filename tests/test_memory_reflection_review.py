@@ -14,7 +14,7 @@ import pytest
 from langchain_core.messages import HumanMessage
 
 from robochar import DATA_DIR
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 
 from robochar.llm import LLMOutputError, StructuredLLM, make_chat_model
 from robochar.memory import MemoryStore

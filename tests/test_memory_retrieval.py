@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryConfig, MemoryStore, RetrievalWeights
 from robochar.memory import retrieval
 from robochar.memory.lexical import LexicalIndex, build, tokens
@@ -224,7 +224,7 @@ for method in ("rrf", "weighted", "bm25"):
 
 _RETRIEVE_SCRIPT = """
 import tempfile
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryStore
 words = ("violin lesson demo rehearsal cable museum painting kids tea exam fluids final sister coffee morning run "
          "project deadline garden rain train ticket concert piano").split()

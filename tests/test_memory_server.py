@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import MemoryStore
 
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.percept import Percept
 from robochar.perception import Perception, PerceptionConfig, evaluate, injection_suspected, load_appendix_cues
 

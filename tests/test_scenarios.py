@@ -148,7 +148,7 @@ BIRTHDAY_RAW = yaml.safe_load(BIRTHDAY.read_text(encoding="utf-8"))
 
 
 def test_a_story_declares_its_own_objects_and_argument_values():
-    from robochar.objects import StoryObject
+    from robochar.actions.objects import StoryObject
 
     sf = load_scenario_file(BIRTHDAY)
     assert sf.human.name == "Noah" and sf.ids == ["morning", "party"]

@@ -20,7 +20,7 @@ from pydantic import BaseModel, Field
 from servers import SERVER_MODEL, fake_server, llama_server, requests_seen, start_llama_server, stop
 
 from robochar.character import Character, CharacterConfig
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.experiments import RunConfig, SweepConfig, load_run, run_experiment, run_sweep
 from robochar.experiments.runfolder import CALLS_FILE, DONE_MARKER, is_finished, read_jsonl
 from robochar.experiments.sweep import plan

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim import FAILURE_CODES, KitchenArm
 from robochar.sim.ik import DiffIK
 

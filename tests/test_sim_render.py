@@ -6,7 +6,7 @@ import imageio.v2 as imageio
 import numpy as np
 import pytest
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim import GL_BACKEND, KitchenArm
 from robochar.sim.render import VIEWS, FrameRenderer, save_mp4, save_png
 

@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim import SKILLS, KitchenArm
 from robochar.sim.action_space import load_arm_action_space
 from robochar.sim.scene import GRASPS, JOINTS, PLACES

@@ -10,8 +10,8 @@ import pytest
 
 from robochar import DATA_DIR
 from robochar.experiments.scenarios import load_scenario_file
-from robochar.motion import MotionParams
-from robochar.objects import StoryObject
+from robochar.actions.motion import MotionParams
+from robochar.actions.objects import StoryObject
 from robochar.sim import KitchenArm
 from robochar.sim.render import CameraView, FrameRenderer
 from robochar.sim.scene import PLACES

@@ -7,11 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.expression import (compose_meaning, compose_speech, compose_thought, load_phrases, settle_texts,
                                  unusable_reason)
 from robochar.personality import load_personality
-from robochar.speech_plan import Situation, moment, plan, speaking_style
+from robochar.expression.plan import Situation, moment, plan, speaking_style
 
 SCENARIO_FILES = sorted((DATA_DIR / "scenarios").glob("*.yaml"))
 ROBOTS = ["adam", "bella", "caleb", None]  # None: the robot without emotion (Caleb's profile, no perception)

@@ -1,11 +1,12 @@
-"""robochar.yamlio reads YAML through libyaml: the same documents as PyYAML's pure-Python safe loader."""
+"""robochar.util.yamlio reads YAML through libyaml: the same documents as PyYAML's pure-Python safe loader."""
 
 from __future__ import annotations
 
 import pytest
 import yaml
 
-from robochar import PROJECT_ROOT, yamlio
+from robochar import PROJECT_ROOT
+from robochar.util import yamlio
 
 YAML_FILES = sorted(p for folder in ("data", "robochar") for pattern in ("*.yaml", "*.yml")
                     for p in (PROJECT_ROOT / folder).rglob(pattern))

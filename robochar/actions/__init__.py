@@ -20,9 +20,10 @@ from typing import Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
-from robochar import DATA_DIR, yamlio
-from robochar.motion import MotionParams
-from robochar.objects import extend_argument_types, extend_objects, why_not_allowed
+from robochar import DATA_DIR
+from robochar.util import yamlio
+from robochar.actions.motion import MotionParams
+from robochar.actions.objects import extend_argument_types, extend_objects, why_not_allowed
 
 ACTION_SPACE_PATH = DATA_DIR / "action_space.yaml"
 FALLBACK_ACTION = "speak_only"
@@ -94,7 +95,7 @@ class ActionSpace:
 
     Args:
         data: The parsed YAML (see the schema at the top of the file).
-        story_objects: A story's objects (name -> :class:`robochar.objects.StoryObject`, or a description override
+        story_objects: A story's objects (name -> :class:`robochar.actions.objects.StoryObject`, or a description override
             of a built-in object), added to the built-in kitchen for this space only.
         argument_values: A story's extra argument values (argument type -> object names), e.g. its drinks.
 

@@ -22,7 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.experiments.scenarios import Scenario, ScenarioFile
 
 NULL_LINES_FILE = DATA_DIR / "judging" / "null_lines.yaml"

@@ -16,7 +16,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Callable
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.experiments.agreement_stats import KAPPA_BAR, AgreementConfig, agreement, cohen_kappa, wilson
 from robochar.experiments.judge import MEANINGS, RobotTurn
 from robochar.experiments.scenarios import load_scenario_file, normalise_text

@@ -22,7 +22,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.experiments.scenarios import keyword_pattern, normalise_text
 
 LEXICON_FILE = DATA_DIR / "judging" / "lexicon.yaml"

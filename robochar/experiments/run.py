@@ -21,7 +21,7 @@ from typing import Any
 import yaml
 
 from robochar import DATA_DIR, PROJECT_ROOT
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.experiments import runfolder as rf
 from robochar.experiments.runfolder import ABLATIONS
 from robochar.experiments.human import HumanModelConfig, Observation, SimulatedHuman

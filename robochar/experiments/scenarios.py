@@ -15,9 +15,10 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
-from robochar import DATA_DIR, yamlio
-from robochar.clock import SimTime
-from robochar.objects import BUILTIN_OVERRIDES, StoryObject, extend_argument_types, extend_objects
+from robochar import DATA_DIR
+from robochar.util import yamlio
+from robochar.util.clock import SimTime
+from robochar.actions.objects import BUILTIN_OVERRIDES, StoryObject, extend_argument_types, extend_objects
 from robochar.percept import Percept
 
 DEFAULT_ACTION_SPACE = DATA_DIR / "action_space.yaml"

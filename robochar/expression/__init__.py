@@ -5,7 +5,7 @@ say to Ella, in your speaking style, ..."), with JSON debris, or with a fragment
 rejected here, and the character composes the field from structure instead (the appraisal, the emotion and why,
 the chosen action), with a note in the trace saying so and the field's provenance set to ``"composed"``. The same
 composition runs every turn for the "structure only" reference robot (``StepTrace.structure_only``), whose texts
-contain no LLM words. The composed speech comes from the sentence planner (:mod:`robochar.speech_plan`): dialogue
+contain no LLM words. The composed speech comes from the sentence planner (:mod:`robochar.expression.plan`): dialogue
 acts chosen from the moment (answer, offer an alternative, greet, see off, remind, comfort, celebrate, tease, ask),
 never a line that contradicts it. Phrases come from ``data/expression.yaml``; one phrase set serves every robot, with
 or without emotion (the emotionless robot's acts are plain and name no feeling, never a procedural status message).
@@ -26,8 +26,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from robochar import DATA_DIR, yamlio
-from robochar.speech_plan import Situation, compose, speaking_style
+from robochar import DATA_DIR
+from robochar.util import yamlio
+from robochar.expression.plan import Situation, compose, speaking_style
 
 EXPRESSION_FILE = DATA_DIR / "expression.yaml"
 _WORD = re.compile(r"[a-z0-9']+")
@@ -291,7 +292,7 @@ def compose_speech(speaker: str, emotion_name: str | None, action: str, args: di
                    phrases: dict | None = None, *, utterance: str = "", human_emotion: str | None = None,
                    valence: float | None = None, sarcasm: bool = False, grounding: dict | None = None,
                    profile=None, style: str | None = None) -> str:
-    """Speech composed by the sentence planner (:mod:`robochar.speech_plan`): dialogue acts chosen from the moment.
+    """Speech composed by the sentence planner (:mod:`robochar.expression.plan`): dialogue acts chosen from the moment.
 
     Args:
         speaker: Who the robot talks to.
@@ -306,8 +307,8 @@ def compose_speech(speaker: str, emotion_name: str | None, action: str, args: di
         human_emotion: Their perceived emotion (None without emotion).
         valence: Their perceived valence (None without emotion: plain acts that name no feeling).
         sarcasm: Perception flagged sarcasm.
-        grounding: What was asked and what is remembered (:mod:`robochar.speech_plan`), or None.
-        profile: The robot's profile (its way of speaking: :func:`robochar.speech_plan.speaking_style`).
+        grounding: What was asked and what is remembered (:mod:`robochar.expression.plan`), or None.
+        profile: The robot's profile (its way of speaking: :func:`robochar.expression.plan.speaking_style`).
         style: The way of speaking directly (``tease``, ``warm``, ``practical``, ``plain``); overrides ``profile``.
     """
     p = phrases or load_phrases()

@@ -72,7 +72,7 @@ def first_clause(text: str | None) -> str:
 def speech_grounding(grounding) -> dict | None:
     """The grounding in the planner's form ({request, followed_request, alternative_reason, memory}).
 
-    Accepts that form, or a :class:`robochar.grounding.Grounding` (or its ``to_dict()``): a vetoed request's
+    Accepts that form, or a :class:`robochar.actions.grounding.Grounding` (or its ``to_dict()``): a vetoed request's
     ``reason`` becomes the alternative's reason, and the best memory proposal that names an object the memory.
     """
     if grounding is None:

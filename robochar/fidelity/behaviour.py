@@ -26,7 +26,8 @@ from langchain_core.messages import AIMessage
 from langchain_core.outputs import ChatGeneration, ChatResult
 from langchain_core.runnables import RunnableLambda
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.fidelity.profiles import targets
 from robochar.fidelity.stats import bootstrap_ci, spearman
 from robochar.personality import TRAITS
@@ -40,7 +41,7 @@ _FIXED_TEXT = "I am here with you and I will help."
 
 def load_situations(path: str | Path = SITUATIONS_PATH) -> list:
     """The situations as :class:`robochar.percept.Percept` objects (``data/fidelity/situations.yaml``)."""
-    from robochar.clock import SimTime
+    from robochar.util.clock import SimTime
     from robochar.percept import Percept
 
     data = yamlio.safe_load(Path(path).read_text(encoding="utf-8"))

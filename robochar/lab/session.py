@@ -25,12 +25,12 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.emotion import PAD
 from robochar.experiments import runfolder as rf
 from robochar.experiments.run import ABLATIONS, ablation_name, parse_ablation, resolve_path
 from robochar.lab.view import TurnView, turn_view
-from robochar.paths import project_path
+from robochar.util.paths import project_path
 from robochar.percept import Percept
 from robochar.personality import TRAITS, BigFive, CharacterProfile, Level, available_personalities, load_personality
 

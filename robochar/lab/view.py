@@ -143,7 +143,7 @@ def _num(x: float | None) -> str:
 
 def turn_view(index: int, step: dict, arm: dict | None = None) -> TurnView:
     """A :class:`TurnView` from a trace step (``StepTrace.to_dict()``)."""
-    from robochar.clock import SimTime
+    from robochar.util.clock import SimTime
     from robochar.emotion import PAD, EmotionState
 
     per = step.get("perception")

@@ -1,7 +1,7 @@
 """The robot's memory: episodic records of each turn, semantic memories from daily reflection, scored retrieval.
 
 Example:
-    >>> from robochar.clock import SimTime
+    >>> from robochar.util.clock import SimTime
     >>> from robochar.memory import MemoryStore, MemoryConfig
     >>> store = MemoryStore("runs/x/memory", robot="caleb", config=MemoryConfig())        # doctest: +SKIP
     >>> eid = store.add_episode(time=SimTime(1, 18.5), speaker="Ella", utterance="...", importance=7)  # doctest: +SKIP

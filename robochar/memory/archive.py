@@ -10,7 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import retrieval
 from robochar.memory.collection import MemoryCollection
 from robochar.memory.records import decode_metadata, validate_metadata

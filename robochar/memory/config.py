@@ -1,7 +1,7 @@
 """Configuration of the memory store: retrieval weights, decay, forgetting, reflection thresholds.
 
 Every number the memory uses lives here with its unit and the reason for its default (docs/memory.md has the longer
-story). Time is simulated time from :class:`robochar.clock.SimTime`: hours for recency, days for retention.
+story). Time is simulated time from :class:`robochar.util.clock.SimTime`: hours for recency, days for retention.
 """
 
 from __future__ import annotations

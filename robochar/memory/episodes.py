@@ -12,7 +12,7 @@ import json
 from collections.abc import Sequence
 from typing import Any
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory.collection import MemoryCollection
 from robochar.memory.records import Episode, decode_metadata, short_hash, validate_metadata
 
@@ -37,7 +37,7 @@ def prepare_episode(col: MemoryCollection, time: SimTime, speaker: str, utteranc
                     ) -> tuple[Episode, dict, str]:
     """Validate one turn: (episode, metadata, id before de-duplication); raises ValueError naming the field."""
     if not isinstance(time, SimTime):
-        raise ValueError(f"add_episode: 'time' must be a robochar.clock.SimTime, got {type(time).__name__}")
+        raise ValueError(f"add_episode: 'time' must be a robochar.util.clock.SimTime, got {type(time).__name__}")
     for name, value in (("speaker", speaker), ("utterance", utterance)):
         if not isinstance(value, str) or not value.strip():
             raise ValueError(f"add_episode: '{name}' must be a non-empty string, got {value!r}")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory.collection import MemoryCollection
 from robochar.memory.records import short_hash, validate_metadata
 

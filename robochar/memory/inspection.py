@@ -11,8 +11,8 @@ import json
 from pathlib import Path
 from typing import Any
 
-from robochar import yamlio
-from robochar.clock import SimTime
+from robochar.util import yamlio
+from robochar.util.clock import SimTime
 from robochar.memory.collection import KIND_COLLECTIONS, MemoryCollection
 from robochar.memory.records import KINDS, RELATIONS, MemoryWriteError, decode_metadata, short_hash, validate_metadata
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import retrieval
 from robochar.memory.archive import archive
 from robochar.memory.collection import MemoryCollection
@@ -25,7 +25,7 @@ def retrieve(col: MemoryCollection, query: str, now: SimTime, k: int = 5, *, inc
              include_superseded: bool = False, refresh: bool = True) -> list[Retrieved]:
     """Implementation of :meth:`robochar.memory.MemoryStore.retrieve` (see there)."""
     if not isinstance(now, SimTime):
-        raise ValueError(f"retrieve: 'now' must be a robochar.clock.SimTime, got {type(now).__name__}")
+        raise ValueError(f"retrieve: 'now' must be a robochar.util.clock.SimTime, got {type(now).__name__}")
     if not isinstance(k, int) or k < 1:
         raise ValueError(f"retrieve: 'k' must be an integer >= 1, got {k!r}")
     if not isinstance(query, str) or not query.strip():

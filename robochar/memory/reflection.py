@@ -33,7 +33,7 @@ import numpy as np
 from langchain_core.messages import HumanMessage, SystemMessage
 from pydantic import BaseModel, Field
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.llm.errors import LLMOutputError
 from robochar.memory.archive import sweep
 from robochar.memory.candidates import BRACKETS, PERSON_RELATIONS, Candidate, extract_candidates, words

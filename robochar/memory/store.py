@@ -30,7 +30,7 @@ from urllib.parse import urlparse
 
 import numpy as np
 
-from robochar.clock import SimTime
+from robochar.util.clock import SimTime
 from robochar.memory import archive, episodes, facts, inspection, recall, reflection
 from robochar.memory.collection import KIND_COLLECTIONS, MemoryCollection
 from robochar.memory.config import MemoryConfig

@@ -26,7 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 from robochar.percept import MAX_UTTERANCE_CHARS, Percept
 from robochar.perception.situation import SituationReader, term_pattern
 from robochar.perception.words import MELD_EMOTIONS, SENTIMENTS

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from robochar import yamlio
+from robochar.util import yamlio
 from robochar.perception.core import PERCEPTION_DIR, Perception, PerceptionConfig
 
 

@@ -23,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from robochar import DATA_DIR, yamlio
+from robochar import DATA_DIR
+from robochar.util import yamlio
 
 SITUATION_FILE = DATA_DIR / "perception" / "situation.yaml"
 #: Dialogue acts, in the order the file's patterns are checked; "statement" when none matches.

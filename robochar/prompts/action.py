@@ -3,7 +3,7 @@
 Three layouts, chosen by ``CharacterConfig.action_prompt``:
 
 * ``"shared"`` (default): one system prompt and one context for both calls of the turn, each call's own request
-  last; built by :mod:`robochar.turn_prompt`, not here.
+  last; built by :mod:`robochar.prompts.turn`, not here.
 * ``"separate"`` (the layout of the sweeps recorded before ``"shared"``): the action's own system prompt
   (``action_system``) and one human message (``action``) that repeats the event and the memories.
 * ``"continuation"``: the appraisal's messages, the appraisal reply as the assistant's turn, then one human message
@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 from langchain_core.messages import AIMessage, BaseMessage, HumanMessage, SystemMessage
 
-from robochar.prompt_parts import appraisal_line
+from robochar.prompts.parts import appraisal_line
 from robochar.prompts import render
 
 __all__ = ["ACTION_PROMPTS", "ActionPromptParts", "action_messages", "check_action_prompt", "salvage_action_reply"]
@@ -83,7 +83,7 @@ def action_messages(layout: str, parts: ActionPromptParts, appraisal_messages: S
         The messages, system message first.
     """
     if check_action_prompt(layout) == "shared":
-        raise ValueError("action_messages: the shared layout is built by robochar.turn_prompt.TurnPrompt")
+        raise ValueError("action_messages: the shared layout is built by robochar.prompts.turn.TurnPrompt")
     if layout == "continuation" and appraisal_reply and appraisal_messages:
         human = render("action_continue", speaker=parts.speaker, feel=parts.feel, note=parts.note,
                        appraisal_line=appraisal_line(parts.appraisal), affect=parts.affect, actions=parts.actions)

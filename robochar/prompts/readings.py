@@ -19,8 +19,8 @@ from dataclasses import replace
 
 from langchain_core.messages import AIMessage, BaseMessage
 
-from robochar.action_prompt import ActionPromptParts
-from robochar.turn_prompt import TurnPrompt
+from robochar.prompts.action import ActionPromptParts
+from robochar.prompts.turn import TurnPrompt
 
 __all__ = ["BLANK", "blank_parts", "blank_turn_prompt", "readings_text"]
 
@@ -42,7 +42,7 @@ def blank_turn_prompt(prompt: TurnPrompt) -> TurnPrompt:
     perceives); the instructions, perception, mood and notes stay.
 
     Args:
-        prompt: The turn's :class:`robochar.turn_prompt.TurnPrompt`.
+        prompt: The turn's :class:`robochar.prompts.turn.TurnPrompt`.
     """
     return replace(prompt, profile_text=BLANK, memories=BLANK, percept=BLANK)
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 from langchain_core.messages import BaseMessage, HumanMessage, SystemMessage
 
-from robochar.prompt_parts import appraisal_line
+from robochar.prompts.parts import appraisal_line
 from robochar.prompts import render
 
 __all__ = ["TurnPrompt", "offered_actions", "oldest_first"]

@@ -5,7 +5,7 @@ MuJoCo reads it once at import.
 
 Example:
     >>> from robochar.sim import KitchenArm
-    >>> from robochar.motion import MotionParams
+    >>> from robochar.actions.motion import MotionParams
     >>> arm = KitchenArm(seed=0)
     >>> res = arm.execute("brew_drink", {"drink": "jasmine_tea"}, MotionParams(speed=1.2))
     >>> res.success, res.joint_trajectory.shape

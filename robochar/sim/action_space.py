@@ -2,7 +2,7 @@
 
 The character pipeline has its own reader (robochar.actions); this one only needs what validating an arm command
 takes, so the arm does not depend on the pipeline. Both read the same file and extend it with a story's objects and
-argument values through :mod:`robochar.objects`.
+argument values through :mod:`robochar.actions.objects`.
 """
 
 from __future__ import annotations
@@ -10,8 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from robochar import DATA_DIR, yamlio
-from robochar.objects import extend_argument_types, extend_objects, why_not_allowed
+from robochar import DATA_DIR
+from robochar.util import yamlio
+from robochar.actions.objects import extend_argument_types, extend_objects, why_not_allowed
 
 ACTION_SPACE_PATH = DATA_DIR / "action_space.yaml"
 

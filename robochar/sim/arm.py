@@ -10,7 +10,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim.action_space import ArmActionSpace, load_arm_action_space
 from robochar.sim.controller import ArmController, ControlConfig, SkillFailure, Waypoint
 from robochar.sim.ik import IKConfig
@@ -165,7 +165,7 @@ class KitchenArm:
         resolved = self.action_space.resolve(action, args)
         motion = motion or MotionParams()
         if not isinstance(motion, MotionParams):
-            raise ValueError(f"motion must be a robochar.motion.MotionParams, got {type(motion).__name__}")
+            raise ValueError(f"motion must be a robochar.actions.motion.MotionParams, got {type(motion).__name__}")
         t_start = float(self.data.time)
         ctl = ArmController(self.scene, self.data, motion, self.control_config, self.ik_config, self.home_q)
         success, failure, reason, metrics = True, None, "ok", {}

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from robochar.motion import MotionParams
+from robochar.actions.motion import MotionParams
 from robochar.sim.ik import DiffIK, IKConfig, IKSolution
 from robochar.sim.scene import Scene
 from robochar.sim.trajectory import PosePath, line_path, min_jerk

@@ -17,7 +17,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from robochar.objects import StoryObject
+from robochar.actions.objects import StoryObject
 from robochar.sim import story as story_scene
 
 ASSET_PATH = Path(__file__).resolve().parent / "assets" / "kitchen.xml"

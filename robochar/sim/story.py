@@ -1,7 +1,7 @@
 """A story's objects in the MuJoCo kitchen: bodies added with ``mujoco.MjSpec``, grasps from their geometry, and
 free, reachable places on the counter chosen from the seed.
 
-A story object (:class:`robochar.objects.StoryObject`) becomes a free body named like the object, with its frame at
+A story object (:class:`robochar.actions.objects.StoryObject`) becomes a free body named like the object, with its frame at
 the bottom centre: one collision geom of its shape (box, cylinder, sphere), or copies of a built-in body's geoms and
 sites. Drinks and graspable containers get a ``<name>_spout`` site at the top centre to pour from. The body's y axis
 is the box's narrow side, turned across the arm's reach so the fingers close on it with a natural wrist.
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from robochar.objects import StoryObject
+from robochar.actions.objects import StoryObject
 
 #: Counter top height (m).
 COUNTER_Z = 0.9
