@@ -62,7 +62,7 @@ actions:
     description: "Brew a hot drink and pour it into a cup placed near the person."
     arguments: {drink: {type: drink, default: jasmine_tea}}
     requires: [cup]
-    paper: ["Adam I: places a warm cup of jasmine tea next to the person", "Adam III: starts brewing jasmine tea", "Fig. 7a Making Tea"]
+    paper: ["Adam I: places a warm cup of jasmine tea next to the person", "Adam III: starts brewing jasmine tea", "Fig. 5a Making Tea"]
     intents: [comfort, nourish]
   pour:
     description: "Pour a drink into a cup or glass and slide it toward the person."
@@ -104,7 +104,7 @@ actions:
     description: "Take the flower out of the vase and hold it out to the person."
     arguments: {}
     requires: [vase, flower]
-    paper: ["Bella I: takes a flower from the vase and hands it to the person", "Fig. 7b Holding a Flower"]
+    paper: ["Bella I: takes a flower from the vase and hands it to the person", "Fig. 5b Holding a Flower"]
     intents: [comfort, celebrate]
   hold_up:
     description: "Pick up an object and hold it up for the person to see."
@@ -152,5 +152,5 @@ actions:
     description: "Dance with the arm: sway and twirl, a victory twirl, or a happy wiggle."
     arguments: {style: {type: dance_style, default: sway_and_twirl}}
     requires: []
-    paper: ["Caleb IV: spins the arm in a victory twirl and points dramatically", "Fig. 7c Sway and Twirl"]
+    paper: ["Caleb IV: spins the arm in a victory twirl and points dramatically", "Fig. 5c Sway and Twirl"]
     intents: [celebrate]

@@ -47,7 +47,7 @@ print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
 # %%
 df = F.table_one(runs)
 fig = F.table_figure(df, "Table I: Personality traits of the robots")
-files = F.save(fig, out, "table1_from_runs")
-F.record_figure(out, "table1_from_runs", runs, "notebooks/10_fig_table1.ipynb",
+files = F.save(fig, out, "table1_personalities")
+F.record_figure(out, "table1_personalities", runs, "notebooks/10_fig_table1.ipynb",
                 "Table I: Big Five levels and extra specification of each robot (from the runs' profiles).", files)
 df

@@ -14,9 +14,9 @@
 # ---
 
 # %% [markdown]
-# # Figs. 3-6 · the scenario panels
+# # Figs. 3, 4, 6 and 7 · the scenario panels
 #
-# For each scenario, each robot's thought process, action, speech and Ella's reaction side by side, with the paper's own answer for that robot beneath (grey, the scenario file's `reference`). Text the pipeline composed from structure (not the LLM's words) is grey and marked `[composed from structure]`.
+# The paper's Figs. 3, 4, 6 and 7 (Scenarios I-IV; its Fig. 5 is the robot actions, `notebooks/04_arm_actions.ipynb`). For each scenario, each robot's thought process, action, speech and Ella's reaction side by side, with the paper's own answer for that robot beneath (grey, the scenario file's `reference`). Text the pipeline composed from structure (not the LLM's words) is grey and marked `[composed from structure]`.
 
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)

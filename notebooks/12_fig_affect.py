@@ -14,7 +14,7 @@
 # ---
 
 # %% [markdown]
-# # Ella's valence and engagement across the scenarios, per robot
+# # The project's own figure · Ella's valence and engagement across the scenarios, per robot
 #
 # Mean over seeds with a 95 % bootstrap band; dashed: her reaction to the structure-only reference robot (where traced).
 
@@ -52,8 +52,8 @@ embedder = default_embedder()  # the judge's embedder (recordings of an older ju
 frame = F.metrics_frame(runs, embedder)  # one row per run x scenario
 
 fig = FM.affect_figure(frame)
-files = F.save(fig, out, "fig_affect")
-F.record_figure(out, "fig_affect", runs, "notebooks/12_fig_affect.ipynb",
+files = F.save(fig, out, "own_affect")
+F.record_figure(out, "own_affect", runs, "notebooks/12_fig_affect.ipynb",
                 "Ella's valence and engagement after each scenario, per robot (mean over seeds, 95 % "
                 "bootstrap band, n seeds per point in the title).", files)
 frame.pivot_table(index="label", columns="scenario", values=["valence", "engagement"], sort=False)

@@ -14,7 +14,7 @@
 # ---
 
 # %% [markdown]
-# # Outcomes (observable) and internal diagnostics
+# # The project's own figures · outcomes (observable) and internal diagnostics
 #
 # Outcome metrics read only what Ella observes: the speech, the action with its arguments. Each is shown as the robot ran, for its LLM-written share (composed text earns nothing) and for the structure-only reference robot. The internal diagnostics (the robot's perceived emotion, its appraisal's meaning, its retrieved memories) are a separate figure and never feed an outcome.
 
@@ -53,14 +53,14 @@ frame = F.metrics_frame(runs, embedder)  # one row per run x scenario
 
 from robochar.experiments.judge_agreement import committed_agreement
 fig = FM.outcome_figure(frame, agreement=committed_agreement())  # unmeasured outcomes say so
-files = F.save(fig, out, "fig_ablation")
-F.record_figure(out, "fig_ablation", runs, "notebooks/13_fig_ablation.ipynb",
+files = F.save(fig, out, "own_ablation")
+F.record_figure(out, "own_ablation", runs, "notebooks/13_fig_ablation.ipynb",
                 "Outcome metrics (observable: speech, action and its arguments) per robot, as it ran, "
                 "LLM-written share and structure-only reference; mean, 95 % bootstrap CI, n per bar.", files)
 plt.show()
 fig = FM.internal_figure(frame)
-files = F.save(fig, out, "fig_internal")
-F.record_figure(out, "fig_internal", runs, "notebooks/13_fig_ablation.ipynb",
+files = F.save(fig, out, "own_internal_diagnostics")
+F.record_figure(out, "own_internal_diagnostics", runs, "notebooks/13_fig_ablation.ipynb",
                 "INTERNAL diagnostics (not observed by Ella, never part of an outcome): perceived emotion, "
                 "the appraisal's meaning, retrieved facts; n/a where the robot lacks the stage.", files)
 plt.show()

@@ -14,7 +14,7 @@
 # ---
 
 # %% [markdown]
-# # Actions chosen per personality
+# # The project's own figure · actions chosen per personality
 
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)
@@ -44,7 +44,7 @@ print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
 
 # %%
 fig = F.actions_figure(runs)
-files = F.save(fig, out, "fig_actions")
-F.record_figure(out, "fig_actions", runs, "notebooks/14_fig_actions.ipynb",
+files = F.save(fig, out, "own_actions")
+F.record_figure(out, "own_actions", runs, "notebooks/14_fig_actions.ipynb",
                 "How often each robot chose each action (n turns per robot in the labels).", files)
 plt.show()

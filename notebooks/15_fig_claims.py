@@ -14,9 +14,9 @@
 # ---
 
 # %% [markdown]
-# # The paper's claims, measured
+# # The project's own figure · the paper's claims, measured
 #
-# One row per claim of the paper with the rule fixed in `robochar/experiments/claims.py` before the runs: holds / fails / inconclusive (overlapping 95 % intervals), per backend and for the robot as it ran, its LLM-written share and the structure-only reference. Writes `claims.md`, `fig_claims` and `metrics_summary.md` (every metric with its interval).
+# One row per claim of the paper with the rule fixed in `robochar/experiments/claims.py` before the runs: holds / fails / inconclusive (overlapping 95 % intervals), per backend and for the robot as it ran, its LLM-written share and the structure-only reference. Writes `claims.md`, `own_claims` (the project's own figure) and `metrics_summary.md` (every metric with its interval).
 
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)
@@ -63,8 +63,8 @@ rows = evaluate_claims(runs, embedder, agreement=agreement)
 (out / "claims.md").write_text(claims_markdown(rows, f"{len(runs)} runs: " + ", ".join(
     r["config"]["run_id"] for r in runs), agreement), encoding="utf-8")
 fig = FM.claims_figure(rows)
-files = F.save(fig, out, "fig_claims")
-F.record_figure(out, "fig_claims", runs, "notebooks/15_fig_claims.ipynb",
+files = F.save(fig, out, "own_claims")
+F.record_figure(out, "own_claims", runs, "notebooks/15_fig_claims.ipynb",
                 "The paper's claims: A and B with 95 % bootstrap CIs and the verdict by the fixed rule "
                 "(table: claims.md; every metric: metrics_summary.md).", files)
 plt.show()

@@ -33,9 +33,9 @@ def test_arm_notebook_quick_run_records_metrics(tmp_path):
     assert metrics["skill_metrics"]["02_tap_counter"]["taps"] == 2
     config = json.loads((run / "config.json").read_text())
     assert config["motion"]["speed"] == 1.5 and config["seed"] == 0
-    for key in ("fig7_robot_actions", "fig7a_making_tea", "fig7b_holding_a_flower", "fig7c_sway_and_twirl"):
-        assert Path(metrics["fig7"][key]).stat().st_size > 10_000
-    assert Path(metrics["fig7"]["fig7_robot_actions_pdf"]).exists()
+    for key in ("fig5_robot_actions", "fig5a_making_tea", "fig5b_holding_a_flower", "fig5c_sway_and_twirl"):
+        assert Path(metrics["fig5"][key]).stat().st_size > 10_000
+    assert Path(metrics["fig5"]["fig5_robot_actions_pdf"]).exists()
     html = Path(metrics["html"]["00_wave"])
     assert html.stat().st_size > 100_000 and "<html" in html.read_text()[:2000].lower()
 
@@ -54,6 +54,6 @@ def test_arm_notebook_runs_a_storys_own_objects(tmp_path):
     assert [c[0] for c in config["cases"]] == ["hand_over", "hand_over"]
     assert {c[1]["object"] for c in config["cases"]} <= {"birthday_cake", "gift_box", "cocoa", "lemonade", "mug",
                                                           "orange"}
-    assert metrics["n_actions"] == 2 and metrics["success_rate"] == 1.0 and metrics["fig7"] == {}
+    assert metrics["n_actions"] == 2 and metrics["success_rate"] == 1.0 and metrics["fig5"] == {}
     assert "birthday_cake" in (run / "scene.xml").read_text()
     assert len(list((run / "frames").glob("*.png"))) == 2

@@ -1,4 +1,4 @@
-"""Offscreen rendering: frames are not blank, MP4s hold the frames, Fig. 7 files are written."""
+"""Offscreen rendering: frames are not blank, MP4s hold the frames, the paper's Fig. 5 files are written."""
 
 from __future__ import annotations
 

@@ -31,6 +31,36 @@ NOT_OWN_MARKS = {"composed": COMPOSED_MARK, "fallback": COMPOSED_MARK, "copied":
 SENTENCE_END = (".", "!", "?", "\u2026", '"', "'", "\u201d", ")")
 MANIFEST = "manifest.json"
 MANIFEST_LOCK = ".manifest.lock"
+#: The paper's figure number of each exam-week scenario (its Fig. 5 is the robot actions, between II and III).
+SCENARIO_FIGURES = {"I": 3, "II": 4, "III": 6, "IV": 7}
+#: Each file stem in ``figures/`` -> the paper's figure or table it stands beside (by the paper's numbering and
+#: ``\label``); a stem not listed (``own_*``, ``lab_*``) is the project's own, named so it cannot be mistaken for one.
+#: The paper's Fig. 2 (fig:internal) is not made: its image is not in the paper's source, only its caption.
+PAPER_FIGURES = {
+    "fig1_overview": "Fig. 1 (fig:overview): overview of the framework",
+    "table1_personalities": "Table I (tab:robot_traits): personality traits of the robots",
+    "fig3_scenario_I": "Fig. 3 (fig:day1): Scenario I",
+    "fig4_scenario_II": "Fig. 4 (fig:day2morning): Scenario II",
+    "fig5_robot_actions": "Fig. 5 (fig:robot_actions): robot actions, (a)-(c)",
+    "fig5a_making_tea": "Fig. 5 (a) Making Tea",
+    "fig5b_holding_a_flower": "Fig. 5 (b) Holding a Flower",
+    "fig5c_sway_and_twirl": "Fig. 5 (c) Sway and Twirl",
+    "fig6_scenario_III": "Fig. 6 (fig:day2afternoon): Scenario III",
+    "fig7_scenario_IV": "Fig. 7 (fig:day10): Scenario IV",
+}
+PROJECT_OWN = "the project's own (no figure of the paper)"
+#: Figures not made by the figure notebooks from ``runs/``: stem prefix -> where they come from.
+OTHER_SOURCES = {
+    "fig5": "rendered from the MuJoCo scene by `notebooks/04_arm_actions.ipynb` (`make fig7`; its run folder is "
+            "`runs/arm_actions/`)",
+    "lab_": "a screenshot of `notebooks/05_talk_to_a_robot.ipynb` in JupyterLab (headless Chromium, "
+            "`tests/test_browser_lab.py`, scripted LLM; no run folder)",
+}
+
+
+def paper_figure(name: str) -> str:
+    """The paper's figure (or table) a file stem of ``figures/`` stands for, or :data:`PROJECT_OWN`."""
+    return PAPER_FIGURES.get(name, PROJECT_OWN)
 
 
 def table_one(runs: list[dict[str, Any]]) -> pd.DataFrame:
@@ -120,9 +150,10 @@ def _panel_texts(row: dict[str, Any], ref: Any = None) -> dict[str, str]:
 
 
 def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34) -> plt.Figure:
-    """One scenario (Figs. 3-6): each robot's thought, action, speech, the person's reaction, and the paper's own
-    answer for that robot (the scenario file's ``reference``) beneath. Text the pipeline composed from structure is
-    marked ``[composed from structure]`` and drawn grey. With several seeds per robot, the first seed's turn is shown.
+    """One scenario (the paper's Figs. 3, 4, 6 and 7): each robot's thought, action, speech, the person's reaction,
+    and the paper's own answer for that robot (the scenario file's ``reference``) beneath. Text the pipeline composed
+    from structure is marked ``[composed from structure]`` and drawn grey. With several seeds per robot, the first
+    seed's turn is shown.
     """
     groups = group_runs(runs)
     cols = []
@@ -197,16 +228,12 @@ def actions_figure(runs: list[dict[str, Any]]) -> plt.Figure:
 
 
 def scenario_figure_name(runs: list[dict[str, Any]], scenario_id: str) -> str:
-    """``fig3_scenario_I`` ... ``fig6_scenario_IV`` for the paper's file (Figs. 3-6 by the file's scenario order);
-    ``scenario_<file>_<id>`` for any other scenario file."""
+    """``fig3_scenario_I``, ``fig4_scenario_II``, ``fig6_scenario_III``, ``fig7_scenario_IV`` for the paper's file
+    (the paper's numbering, :data:`SCENARIO_FIGURES`: its Fig. 5 is the robot actions); ``scenario_<file>_<id>`` for
+    any other scenario file or a scenario the paper has no figure of."""
     name = runs[0]["metrics"].get("scenario_file") or Path(runs[0]["config"]["scenario_file"]).stem
-    if name == "exam_week":
-        from robochar import DATA_DIR
-        from robochar.experiments.scenarios import load_scenario_file
-
-        path = Path(runs[0]["config"]["scenario_file"])
-        ids = load_scenario_file(path if path.is_file() else DATA_DIR / "scenarios" / f"{name}.yaml").ids
-        return f"fig{3 + ids.index(scenario_id)}_scenario_{scenario_id}"
+    if name == "exam_week" and scenario_id in SCENARIO_FIGURES:
+        return f"fig{SCENARIO_FIGURES[scenario_id]}_scenario_{scenario_id}"
     return f"scenario_{name}_{scenario_id}"
 
 
@@ -221,7 +248,8 @@ def record_figure(out_dir: str | Path, name: str, runs: list[dict[str, Any]], no
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / MANIFEST
-    entry = {"caption": caption, "notebook": notebook, "files": [Path(f).name for f in files],
+    entry = {"caption": caption, "paper": paper_figure(name), "notebook": notebook,
+             "files": [Path(f).name for f in files],
              "runs": [{"run_id": r["config"]["run_id"], **_model_of(r), "seed": r["config"]["seed"],
                        "git_sha": r["config"].get("git", {}).get("sha", "unknown"),
                        "dirty": r["config"].get("git", {}).get("dirty")} for r in runs]}
@@ -246,10 +274,14 @@ def _model_of(run: dict[str, Any]) -> dict[str, str]:
 
 
 def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
-    """``figures/README.md``: every figure, its caption, the notebook and the runs (backend, model, git SHA)."""
+    """``figures/README.md``: every figure, the paper's figure it stands for (or the project's own), its caption,
+    the notebook and the runs (backend, model, git SHA); then the figures not made from ``runs/``."""
     lines = ["# Figures", "",
-             "Written by the figure notebooks (`notebooks/1x_fig_*.ipynb`) from run folders only; do not edit by "
-             "hand. Each entry names the runs that made it, with their backend, model and git commit.", "",
+             "Written by the figure notebooks (`notebooks/09_fig_overview.ipynb`, `notebooks/1x_fig_*.ipynb`) from "
+             "run folders only (Fig. 1 from the code's declared pipeline stages); do not edit by hand. Each entry "
+             "names the paper's figure it stands beside (files named `figN_*` / `tableN_*` follow the paper's "
+             "numbering; `own_*` are the project's own) and the runs that made it, with their backend, model and "
+             "git commit.", "",
              "Outcome metrics read only what the person observes (the robot's speech, its action and arguments, the "
              "arm's success); the robot's own readings are a separate figure labelled INTERNAL. Every number is a "
              "mean with a 95 % bootstrap interval over seeds x scenarios, with n. In the scenario figures, grey "
@@ -261,16 +293,25 @@ def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
         lines += ["Models that made these figures: " + "; ".join(models) + ".", ""]
     for name in sorted(manifest):
         e = manifest[name]
-        lines += [f"## {name}", "", e["caption"], "", f"![{name}]({e['files'][0]})", "",
-                  f"Files: {', '.join(e['files'])}. Notebook: `{e['notebook']}`.", "", "Runs:", ""]
+        lines += [f"## {name}", "", f"Paper: {e.get('paper') or paper_figure(name)}.", "", e["caption"], "",
+                  f"![{name}]({e['files'][0]})", "",
+                  f"Files: {', '.join(e['files'])}. Notebook: `{e['notebook']}`.", ""]
+        if e["runs"]:
+            lines += ["Runs:", ""]
+        else:
+            lines += ["Runs: none (drawn from the code, not from a run folder)."]
         lines += [f"- `{r['run_id']}` ({r['backend']}, {r['model']}, seed {r['seed']}, git {r['git_sha'][:12]}"
                   f"{', dirty' if r['dirty'] else ''})" for r in e["runs"]]
         lines.append("")
     others = sorted(p.name for p in out_dir.glob("*.png")
                     if not any(p.name in e["files"] for e in manifest.values()))
     if others:
-        lines += ["## Other figures", "", "Not made from `runs/` (e.g. Fig. 7, rendered by "
-                  "`notebooks/04_arm_actions.ipynb` from the MuJoCo scene): " + ", ".join(others) + ".", ""]
+        lines += ["## Other figures", "", "Not made from `runs/` by the figure notebooks:", ""]
+        for f in others:
+            source = next((v for k, v in OTHER_SOURCES.items() if f.startswith(k)), "not recorded in the manifest")
+            pdf = " (and `.pdf`)" if (out_dir / f"{Path(f).stem}.pdf").is_file() else ""
+            lines.append(f"- `{f}`{pdf}: {paper_figure(Path(f).stem)}; {source}.")
+        lines.append("")
     path = out_dir / "README.md"
     path.write_text("\n".join(lines), encoding="utf-8")
     return path

@@ -1,4 +1,4 @@
-"""Offscreen rendering of skill results with ``mujoco.Renderer``: PNG frames, MP4 clips and the Fig. 7 panels.
+"""Offscreen rendering of skill results with ``mujoco.Renderer``: PNG frames, MP4 clips and the paper's Fig. 5 panels.
 
 Import through :mod:`robochar.sim`, which sets ``MUJOCO_GL`` (EGL or OSMesa) before MuJoCo loads. Frames are
 re-created from a SkillResult's recorded ``qpos`` (kinematics only), so rendering never changes the simulation.
@@ -138,16 +138,16 @@ def max_tilt_index(arm: KitchenArm, result: SkillResult, body: str) -> int:
     return int(np.argmax(tilts))
 
 
-#: Fig. 7 panels: file stem, title, action, arguments, camera view.
-FIG7_PANELS = (
-    ("fig7a_making_tea", "(a) Making Tea", "brew_drink", {"drink": "jasmine_tea"}, "tea"),
-    ("fig7b_holding_a_flower", "(b) Holding a Flower", "offer_flower", {}, "flower"),
-    ("fig7c_sway_and_twirl", "(c) Sway and Twirl", "dance", {"style": "sway_and_twirl"}, "dance"),
+#: The paper's Fig. 5 (fig:robot_actions) panels: file stem, title, action, arguments, camera view.
+FIG5_PANELS = (
+    ("fig5a_making_tea", "(a) Making Tea", "brew_drink", {"drink": "jasmine_tea"}, "tea"),
+    ("fig5b_holding_a_flower", "(b) Holding a Flower", "offer_flower", {}, "flower"),
+    ("fig5c_sway_and_twirl", "(c) Sway and Twirl", "dance", {"style": "sway_and_twirl"}, "dance"),
 )
 
 
 def panel_image(renderer: FrameRenderer, arm: KitchenArm, result: SkillResult, view: CameraView) -> np.ndarray:
-    """The telling image of a Fig. 7 result: the pour at its steepest, the flower held out, a ghosted dance."""
+    """The telling image of a Fig. 5 result: the pour at its steepest, the flower held out, a ghosted dance."""
     if result.action in ("brew_drink", "pour"):
         vessel = "teapot" if result.args.get("drink") == "jasmine_tea" else "sparkling_juice"
         return renderer.frame(result.qpos[max_tilt_index(arm, result, vessel)], view)
@@ -160,12 +160,12 @@ def panel_image(renderer: FrameRenderer, arm: KitchenArm, result: SkillResult, v
     return np.clip(0.55 * ghost + 0.45 * frames[-1], 0, 255).astype(np.uint8)
 
 
-def save_fig7(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | Path,
+def save_fig5(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | Path,
               width: int = 640, height: int = 480) -> dict[str, Path]:
-    """Render Fig. 7 from results keyed by panel stem (see FIG7_PANELS): PNG panels, combined PNG and PDF.
+    """Render the paper's Fig. 5 from results keyed by panel stem (see FIG5_PANELS): PNG panels, combined PNG and PDF.
 
     Returns:
-        Stem -> path of every file written (panels, "fig7_robot_actions" PNG and "fig7_robot_actions_pdf").
+        Stem -> path of every file written (panels, "fig5_robot_actions" PNG and "fig5_robot_actions_pdf").
     """
     import matplotlib.pyplot as plt  # the caller's backend: inline in a notebook, Agg headless (no global switch)
 
@@ -173,7 +173,7 @@ def save_fig7(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | P
     written: dict[str, Path] = {}
     images = []
     with FrameRenderer(arm, width, height) as renderer:
-        for stem, title, _, _, view in FIG7_PANELS:
+        for stem, title, _, _, view in FIG5_PANELS:
             image = panel_image(renderer, arm, results[stem], VIEWS[view])
             images.append((title, image))
             written[stem] = save_png(image, out_dir / f"{stem}.png")
@@ -183,9 +183,9 @@ def save_fig7(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | P
         ax.set_title(title, fontsize=11)
         ax.axis("off")
     fig.tight_layout()
-    written["fig7_robot_actions"] = out_dir / "fig7_robot_actions.png"
-    written["fig7_robot_actions_pdf"] = out_dir / "fig7_robot_actions.pdf"
-    fig.savefig(written["fig7_robot_actions"], dpi=150)
-    fig.savefig(written["fig7_robot_actions_pdf"], metadata={"CreationDate": None})  # same frames, same bytes
+    written["fig5_robot_actions"] = out_dir / "fig5_robot_actions.png"
+    written["fig5_robot_actions_pdf"] = out_dir / "fig5_robot_actions.pdf"
+    fig.savefig(written["fig5_robot_actions"], dpi=150)
+    fig.savefig(written["fig5_robot_actions_pdf"], metadata={"CreationDate": None})  # same frames, same bytes
     plt.close(fig)
     return written
