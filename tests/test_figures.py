@@ -54,7 +54,7 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path, capfd):
     # the kernels' stderr is this process's: no "Kernel is running over TCP without encryption" per notebook
     assert "without encryption" not in capfd.readouterr().err
     assert [Path(p).name for p in executed] == [Path(nb).name for nb in FIGURE_NOTEBOOKS]
-    expected = ["table1_personalities", "fig6_scenario_III", "fig7_scenario_IV", "own_affect",
+    expected = ["fig1_overview", "table1_personalities", "fig6_scenario_III", "fig7_scenario_IV", "own_affect",
                 "own_ablation", "own_internal_diagnostics", "own_actions", "own_claims"]
     for name in expected:
         for ext in ("png", "pdf"):
@@ -64,6 +64,8 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path, capfd):
     assert list(manifest) == sorted(expected)  # every notebook's entry, whichever finished first
     run_ids = sorted(r["config"]["run_id"] for r in find_runs(runs_dir))
     assert sorted(r["run_id"] for r in manifest["fig6_scenario_III"]["runs"]) == run_ids
+    assert manifest["fig1_overview"]["runs"] == [] and manifest["fig1_overview"]["paper"].startswith("Fig. 1")
+    assert manifest["own_claims"]["paper"] == F.PROJECT_OWN and manifest["fig7_scenario_IV"]["paper"].startswith("Fig. 7")
     readme = (out / "README.md").read_text()
     assert all(f"## {name}" in readme for name in expected) and all(f"`{rid}`" in readme for rid in run_ids)
     assert "schema-fake" in readme  # says plainly which model made them

@@ -1,5 +1,6 @@
 """Figures of the paper made only from run folders (``runs/``), and the ``figures/README.md`` that says which run
-made each. Used by ``notebooks/1x_fig_*.ipynb``; every function takes the loaded runs (:func:`runfolder.find_runs`).
+made each and which figure of the paper it stands for. Used by ``notebooks/1x_fig_*.ipynb``; every function takes
+the loaded runs (:func:`runfolder.find_runs`). Fig. 1 is drawn from the code: :mod:`robochar.experiments.fig_overview`.
 The metric figures (outcomes with intervals, internal diagnostics, claims, affect) are in
 :mod:`robochar.experiments.figures_metrics`. No module switches matplotlib's backend: notebooks show figures inline.
 """
@@ -281,7 +282,8 @@ def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
              "run folders only (Fig. 1 from the code's declared pipeline stages); do not edit by hand. Each entry "
              "names the paper's figure it stands beside (files named `figN_*` / `tableN_*` follow the paper's "
              "numbering; `own_*` are the project's own) and the runs that made it, with their backend, model and "
-             "git commit.", "",
+             "git commit. The paper's Fig. 2 (fig:internal, \"How each component influences the robot's "
+             "response\") is not made: the paper's source holds only its caption, not what it shows.", "",
              "Outcome metrics read only what the person observes (the robot's speech, its action and arguments, the "
              "arm's success); the robot's own readings are a separate figure labelled INTERNAL. Every number is a "
              "mean with a 95 % bootstrap interval over seeds x scenarios, with n. In the scenario figures, grey "

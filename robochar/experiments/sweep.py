@@ -35,9 +35,11 @@ from robochar.experiments.run import DEFAULT_SCENARIO_FILE, RunConfig, ablation_
 PAPER_ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "none"), ("caleb", "no_memory"),
                 ("caleb", "no_emotion"))
 INTERACTION_NOTEBOOK = "notebooks/02_interaction.ipynb"
-FIGURE_NOTEBOOKS = ("notebooks/10_fig_table1.ipynb", "notebooks/11_fig_scenarios.ipynb",
-                    "notebooks/12_fig_affect.ipynb", "notebooks/13_fig_ablation.ipynb",
-                    "notebooks/14_fig_actions.ipynb", "notebooks/15_fig_claims.ipynb")
+#: The figure notebooks; 09 draws Fig. 1 from the code (robochar.pipeline), the others read the runs.
+FIGURE_NOTEBOOKS = ("notebooks/09_fig_overview.ipynb", "notebooks/10_fig_table1.ipynb",
+                    "notebooks/11_fig_scenarios.ipynb", "notebooks/12_fig_affect.ipynb",
+                    "notebooks/13_fig_ablation.ipynb", "notebooks/14_fig_actions.ipynb",
+                    "notebooks/15_fig_claims.ipynb")
 #: Seeds of a sweep unless given (``make paper``): every metric is a mean with a 95 % interval over seeds x scenarios.
 DEFAULT_SEEDS = (0, 1, 2)
 SUMMARY_FILE = "summary.md"
