@@ -44,7 +44,7 @@ description_text = "A curious and outgoing companion willing to explore and enga
 random_name = "Rex"  # random mode: name of the new character
 out_dir = "runs"  # run folders go to <out_dir>/<run_id>/ (relative: to the project root, whatever the cwd)
 run_id = None  # None: personality-<UTC time>
-figures_dir = "figures"  # where table1_personalities.{png,csv} are written (relative: to the project root)
+figures_dir = "figures"  # where table1_from_profiles.{png,csv} are written (relative: to the project root)
 quick = False  # short texts (CI and tests): fewer tokens to decode
 
 # %%
@@ -104,7 +104,8 @@ print(f"run folder: {run_dir}\nLLM: {llm.backend} / {llm.model}")
 # ## Table I
 #
 # The three robots of the paper, loaded from `data/personalities/` (the paper's header "Consciousness" is
-# conscientiousness). The figure is drawn from the CSV written to the run folder.
+# conscientiousness). The figure (`table1_from_profiles`; the sweep's runs give `table1_personalities`,
+# `notebooks/10_fig_table1.ipynb`) is drawn from the CSV written to the run folder.
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -121,7 +122,7 @@ print(table1.to_string())
 table = pd.read_csv(run_dir / "table1_personalities.csv", index_col="Robot")
 figures = project_path(figures_dir)
 figures.mkdir(parents=True, exist_ok=True)
-table.to_csv(figures / "table1_personalities.csv")
+table.to_csv(figures / "table1_from_profiles.csv")
 
 fig, ax = plt.subplots(figsize=(11, 1.5))
 ax.axis("off")
@@ -132,8 +133,8 @@ grid.set_fontsize(9)
 grid.auto_set_column_width(col=list(range(len(table.columns) + 1)))
 grid.scale(1, 1.5)
 ax.set_title("Table I: personality traits of the robots", fontsize=10)
-fig.savefig(figures / "table1_personalities.png", dpi=150, bbox_inches="tight")
-print("saved", shown(figures / "table1_personalities.png"), "and", shown(figures / "table1_personalities.csv"))
+fig.savefig(figures / "table1_from_profiles.png", dpi=150, bbox_inches="tight")
+print("saved", shown(figures / "table1_from_profiles.png"), "and", shown(figures / "table1_from_profiles.csv"))
 plt.show()
 
 # %% [markdown]

@@ -59,12 +59,12 @@ def test_notebook_runs_on_the_embedded_model_and_replays_under_nbval(tmp_path):
     assert sorted(p.name for p in (run / "profiles").glob("*.yaml")) == [
         "description_dora.yaml", "random_rex.yaml", "traits_adam.yaml"]
 
-    table = pd.read_csv(tmp_path / "figures" / "table1_personalities.csv", index_col="Robot")
+    table = pd.read_csv(tmp_path / "figures" / "table1_from_profiles.csv", index_col="Robot")
     for name in ("Adam", "Bella", "Caleb"):
         profile = load_personality(name)
         assert table.loc[name, "Extra Specification"] == ", ".join(profile.extra_specification)
         assert [table.loc[name, t.capitalize()] for t in TRAITS] == list(profile.traits.as_labels().values())
-    png = (tmp_path / "figures" / "table1_personalities.png").read_bytes()
+    png = (tmp_path / "figures" / "table1_from_profiles.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
 
     # nbval (output check of the Table I cell) on the notebook prepared to replay the recorded run exactly

@@ -40,6 +40,7 @@ SCENARIO_FIGURES = {"I": 3, "II": 4, "III": 6, "IV": 7}
 PAPER_FIGURES = {
     "fig1_overview": "Fig. 1 (fig:overview): overview of the framework",
     "table1_personalities": "Table I (tab:robot_traits): personality traits of the robots",
+    "table1_from_profiles": "Table I (tab:robot_traits), from the personality files",
     "fig3_scenario_I": "Fig. 3 (fig:day1): Scenario I",
     "fig4_scenario_II": "Fig. 4 (fig:day2morning): Scenario II",
     "fig5_robot_actions": "Fig. 5 (fig:robot_actions): robot actions, (a)-(c)",
@@ -54,6 +55,8 @@ PROJECT_OWN = "the project's own (no figure of the paper)"
 OTHER_SOURCES = {
     "fig5": "rendered from the MuJoCo scene by `notebooks/04_arm_actions.ipynb` (`make fig7`; its run folder is "
             "`runs/arm_actions/`)",
+    "table1_from_profiles": "drawn by `notebooks/01_personality_generation.ipynb` from `data/personalities/` "
+                            "(its run folder is `runs/personality-<UTC time>/`)",
     "lab_": "a screenshot of `notebooks/05_talk_to_a_robot.ipynb` in JupyterLab (headless Chromium, "
             "`tests/test_browser_lab.py`, scripted LLM; no run folder)",
 }
