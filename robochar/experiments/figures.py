@@ -36,9 +36,12 @@ MANIFEST_LOCK = ".manifest.lock"
 SCENARIO_FIGURES = {"I": 3, "II": 4, "III": 6, "IV": 7}
 #: Each file stem in ``figures/`` -> the paper's figure or table it stands beside (by the paper's numbering and
 #: ``\label``); a stem not listed (``own_*``, ``lab_*``) is the project's own, named so it cannot be mistaken for one.
-#: The paper's Fig. 2 (fig:internal) is not made: its image is not in the paper's source, only its caption.
+#: The paper's Fig. 2 (fig:internal): its image is not in the paper's source, only its caption; fig2_components shows
+#: it as the ablation runs can (:mod:`robochar.experiments.fig_components`).
 PAPER_FIGURES = {
     "fig1_overview": "Fig. 1 (fig:overview): overview of the framework",
+    "fig2_components": "Fig. 2 (fig:internal): how each component influences the robot's response (the paper's "
+                       "image is not in its source; made from the ablation runs as its caption reads)",
     "table1_personalities": "Table I (tab:robot_traits): personality traits of the robots",
     "table1_from_profiles": "Table I (tab:robot_traits), from the personality files",
     "fig3_scenario_I": "Fig. 3 (fig:day1): Scenario I",
@@ -285,8 +288,9 @@ def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
              "run folders only (Fig. 1 from the code's declared pipeline stages); do not edit by hand. Each entry "
              "names the paper's figure it stands beside (files named `figN_*` / `tableN_*` follow the paper's "
              "numbering; `own_*` are the project's own) and the runs that made it, with their backend, model and "
-             "git commit. The paper's Fig. 2 (fig:internal, \"How each component influences the robot's "
-             "response\") is not made: the paper's source holds only its caption, not what it shows.", "",
+             "git commit. The paper's source holds only the caption of its Fig. 2 (fig:internal, \"How each component "
+             "influences the robot's response\"), not its image: `fig2_components` shows it as the ablation runs can "
+             "(the full robot beside the same robot without memory, without emotion).", "",
              "Outcome metrics read only what the person observes (the robot's speech, its action and arguments, the "
              "arm's success); the robot's own readings are a separate figure labelled INTERNAL. Every number is a "
              "mean with a 95 % bootstrap interval over seeds x scenarios, with n. In the scenario figures, grey "
