@@ -68,9 +68,9 @@ def _texts(row: dict[str, Any], run: dict[str, Any]) -> dict[str, str]:
     appraisal = (f"{seen}\nappraises her as {ap.get('human_emotion') or '(no emotion of hers)'}, goal congruence "
                  f"{ap.get('goal_congruence', 0):+.2f}\nmeaning: {whole_words(str(ap.get('intended_meaning'))[:120])}")
     emo, mood = step.get("emotion"), step.get("mood_after")
-    emotion = ("off: no emotion, no mood" if emo is None else
-               f"feels {emo['name']} ({emo['intensity']:.2f})" +
-               (f"\nmood P {mood['pleasure']:+.2f} A {mood['arousal']:+.2f} D {mood['dominance']:+.2f}" if mood else ""))
+    mood_line = (f"\nmood P {mood['pleasure']:+.2f} A {mood['arousal']:+.2f} D {mood['dominance']:+.2f}"
+                 if mood else "")
+    emotion = "off: no emotion, no mood" if emo is None else f"feels {emo['name']} ({emo['intensity']:.2f}){mood_line}"
     action = step.get("action") or {}
     args = ", ".join(f"{k}={v}" for k, v in (action.get("args") or {}).items())
     mark = NOT_OWN_MARKS.get(provenance_of(step)["speech"], "")
@@ -107,9 +107,9 @@ def components_figure(runs: list[dict[str, Any]], scenario_id: str, width: int =
                 ax.set_title(label, fontsize=10, fontweight="bold")
             if i == 0:
                 ax.set_ylabel(title, fontsize=10)
-    first = cols[0][1]
+    first, said = cols[0][1], cols[0][1]["percept"]
     fig.suptitle(f"How each component influences the robot's response \u2014 {first['title']}\n"
-                 f"{first['percept']['speaker']}: [{first['percept']['cues']}] \u201c{first['percept']['utterance']}\u201d"
+                 f"{said['speaker']}: [{said['cues']}] \u201c{said['utterance']}\u201d"
                  f"\nShaded rows: what each component gave this turn (off where the ablation removes it); below: "
                  f"the response and Ella's reaction. Seed {cols[0][2]['config']['seed']} of each run.", fontsize=10)
     fig.tight_layout()

@@ -85,8 +85,9 @@ def overview_figure(stages: tuple[Stage, ...] = PIPELINE_STAGES) -> plt.Figure:
 
     for group, (bottom, top) in bands.items():
         edge, fill = COLOURS[group]
-        ax.add_patch(FancyBboxPatch((x0 + 0.05, bottom), x1 - x0 - 0.1, top - bottom, boxstyle="round,pad=0,rounding_size=0.06",
-                                    facecolor=fill, edgecolor=edge, linewidth=0.8, alpha=0.55, zorder=0))
+        ax.add_patch(FancyBboxPatch((x0 + 0.05, bottom), x1 - x0 - 0.1, top - bottom,
+                                    boxstyle="round,pad=0,rounding_size=0.06", facecolor=fill, edgecolor=edge,
+                                    linewidth=0.8, alpha=0.55, zorder=0))
         ax.text(x0 + 0.12, (bottom + top) / 2, "\n".join(textwrap.wrap(GROUPS[group], 12)), rotation=90,
                 ha="center", va="center", fontsize=10, fontweight="bold", color=edge)
 
@@ -140,7 +141,8 @@ def overview_figure(stages: tuple[Stage, ...] = PIPELINE_STAGES) -> plt.Figure:
             color="0.25")
     ax.text(x0 + 0.1, y0 + 0.1, "Bold box: calls the LLM; dashed box: once a day; \u2192 the flows a stage writes "
             "(StepTrace fields, run-row keys, memory kinds); dashed arrow: reaches its reader on a later turn or day. "
-            "Modules are robochar's. Drawn from robochar.pipeline.PIPELINE_STAGES.", fontsize=7.5, va="center", color="0.25")
+            "Modules are robochar's. Drawn from robochar.pipeline.PIPELINE_STAGES.", fontsize=7.5, va="center",
+            color="0.25")
     ax.text((x0 + x1) / 2, y1 - 0.18, "Fig. 1 \u00b7 Overview of the framework, from the code's declared stages",
             ha="center", va="center", fontsize=12, fontweight="bold")
     return fig
