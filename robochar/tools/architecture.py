@@ -42,6 +42,7 @@ ROLES = {
     "trace": "the record of a turn (every stage's output, provenance)",
     "embeddings": "the offline MiniLM embedder",
     "cli": "the `robochar` command",
+    "pipeline": "the declared stages of a turn (drawn as Fig. 1)",
 }
 
 
