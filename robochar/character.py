@@ -194,7 +194,8 @@ class Character:
                   if any(not e.startswith("~") for e in evidence.get(st, []))]
         needs = list((features.situation or {}).get("needs") or []) if features is not None else []
         g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
-                   states=states, needs=needs, act=features.act if features is not None else None)
+                   states=states, needs=needs, act=features.act if features is not None else None,
+                   speaker=percept.speaker)
         return combine(every, g, cfg.ranking.candidates, FALLBACK_ACTION, cfg.grounding_config), g
 
     def _call_stats(self, start_index: int) -> list[dict]:

@@ -183,3 +183,16 @@ def test_settled_texts_tag_a_copy_and_keep_it_as_written():
     assert notes == ["speech copies the pipeline's composed text (fraction 0.50)"]
     # without readings there is no copy check (the old behaviour)
     assert settle_texts({"speech": copy}, composed, PROMPT, {"speech": 180}, [])[1] == {"speech": "llm"}
+
+
+def test_speech_narrating_about_the_person_is_composed_instead():
+    from robochar.expression import settle_texts
+
+    notes = []
+    texts, prov = settle_texts({"speech": "She smiled at the person, and they said: 'I'm so glad you're here.'"},
+                               {"speech": "Hi, Ella!"}, "prompt", {"speech": 200}, notes)
+    assert prov["speech"] == "composed" and texts["speech"] == "Hi, Ella!"
+    assert "narrates about the person" in notes[0]
+    texts, prov = settle_texts({"speech": "I saved you some ice cream, Ella."}, {"speech": "Hi, Ella!"}, "prompt",
+                               {"speech": 200}, [])
+    assert prov["speech"] == "llm"

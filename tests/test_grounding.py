@@ -259,3 +259,14 @@ def test_taking_leave_offers_the_remembered_item_alone(exam):
     assert [o[0] for o in offered] == [g.first["action"]]
     g = ground(grounder, "That went so well.", [hit], scene, 8.0, {}, act="statement")
     assert not g.first.get("agreed")
+
+
+def test_what_someone_else_likes_is_no_offer_to_the_speaker(exam):
+    grounder = Grounder(exam.action_space())
+    scene = list(exam.scene_objects)
+    hit = SimpleNamespace(id="mike-likes-juice", kind="semantic", score=1.0, relevance=1.0,
+                          text="Mike loves sparkling juice.",
+                          metadata={"relation": "likes", "subject": "Mike", "object": "sparkling_juice",
+                                    "objects": ["sparkling_juice"]})
+    assert grounder.memory_objects(hit, scene, "Ella") == []
+    assert grounder.memory_objects(hit, scene, "Mike") == ["sparkling_juice"]

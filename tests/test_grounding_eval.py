@@ -47,3 +47,22 @@ def test_the_benchmark_prints_a_table(capsys):
     out = capsys.readouterr().out
     assert "## exam_week" in out and "| all robots |" in out
     assert result["exam_week/all robots"]["turns"] == 4 * len(list((DATA_DIR / "recorded").glob("exam_week-*")))
+
+
+GROUNDING_RUNS = DATA_DIR / "grounding_runs"
+
+
+@pytest.mark.skipif(not (GROUNDING_RUNS / "summary.json").exists(), reason="no committed grounding runs")
+def test_the_committed_grounding_numbers_come_from_the_committed_runs(tmp_path):
+    """data/grounding_runs/summary.json (the numbers the docs and the closing note quote) is what the benchmark
+    computes from the committed check-story runs."""
+    import json
+
+    sys.path.insert(0, str(PROJECT_ROOT / "benchmarks"))
+    import grounding
+
+    out = tmp_path / "summary.json"
+    grounding.main(["--runs", str(GROUNDING_RUNS), "--out", str(out)])
+    assert json.loads(out.read_text()) == json.loads((GROUNDING_RUNS / "summary.json").read_text())
+    stories = {key.split("/")[0] for key in json.loads(out.read_text())}
+    assert {"night_shift", "allotment"} <= stories

@@ -359,12 +359,15 @@ class Grounder:
                             out.setdefault(o, sentence.strip())
         return [{"object": o, "memory_id": hit.id, "reason": r, "text": hit.text} for o, r in out.items()]
 
-    def memory_objects(self, hit, scene: list[str]) -> list[str]:
-        """Scene objects a memory proposes: a liked or comforting object, one an episode (a seed, or an own turn the
-        person reacted well to) names, the objects a fact without a relation was stored with; other facts and events
-        propose nothing."""
+    def memory_objects(self, hit, scene: list[str], speaker: str | None = None) -> list[str]:
+        """Scene objects a memory proposes: a liked or comforting object (of the ``speaker``, when the memory names
+        whose), one an episode (a seed, or an own turn the person reacted well to) names, the objects a fact without a
+        relation was stored with; other facts and events propose nothing."""
         meta = getattr(hit, "metadata", {}) or {}
         relation = meta.get("relation")
+        subject = str(meta.get("subject") or "").strip()
+        if speaker and subject and relation in self.config.liked_relations and subject.lower() != speaker.lower():
+            return []  # what Kofi loves is no offer to Ben
         if hit.kind == "semantic" and relation not in self.config.liked_relations:
             # a fact without a relation proposes only the objects it was stored with ("takes his pills with lunch",
             # objects: [pill_box]); a relation's fact (a person, a dislike, an event) proposes nothing
@@ -379,7 +382,8 @@ class Grounder:
                       if s >= 1.0 and self.space.objects[o].get("kind") != "container"]
         return [o for o in dict.fromkeys(named) if o in scene and o in self.space.objects]
 
-    def read_memories(self, hits, scene: list[str], hour: float | None, scores: dict) -> tuple[list, list]:
+    def read_memories(self, hits, scene: list[str], hour: float | None, scores: dict,
+                      speaker: str | None = None) -> tuple[list, list]:
         """(proposals best first, vetoes) from this turn's retrieved memories."""
         self._scene = scene
         vetoes = [v for h in hits for v in self.memory_vetoes(h, scene, hour)]
@@ -389,7 +393,7 @@ class Grounder:
         for h in hits:
             if h.id in vetoing:
                 continue
-            for o in self.memory_objects(h, scene):
+            for o in self.memory_objects(h, scene, speaker):
                 n = None if o in vetoed else self.giving_action(o, available)
                 if n is None:
                     continue
@@ -455,7 +459,8 @@ class Grounder:
 
 
 def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: float | None,
-           scores: dict, states: list[str] = (), needs: list[str] = (), act: str | None = None) -> Grounding:
+           scores: dict, states: list[str] = (), needs: list[str] = (), act: str | None = None,
+           speaker: str | None = None) -> Grounding:
     """Read the request, the memories and the perceived states of one turn (``scores``: the ranker's score of every
     available action; ``states`` and ``needs``: perception's situation reading). The first offer is the request's
     (or its alternative), else the best memory proposal (one that also meets a perceived need first), else the best
@@ -466,7 +471,7 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
     hits = list(hits)
     g.recalled = len(hits)
     g.request = grounder.read_request(utterance, scene)
-    g.proposals, g.vetoes = grounder.read_memories(hits, scene, hour, scores)
+    g.proposals, g.vetoes = grounder.read_memories(hits, scene, hour, scores, speaker)
     vetoed = {v["object"]: v for v in g.vetoes}
     g.states = list(states)
     if states:

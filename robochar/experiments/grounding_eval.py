@@ -7,7 +7,8 @@ Per turn of a run (its ``trace.jsonl`` and ``metrics.json``), against the scenar
   eat", may be read as any of the turn's helpful actions);
 * **request honoured**: on such a turn, the action answers it as the gold says (``human.helpful_actions``: the
   request itself, or the alternative her own rule or health asks for): the judge's ``action_fit`` is 1;
-* **facts used**: on a turn that needs facts, the judge's share of them used in the speech or the action;
+* **facts used**: on a turn that needs facts, the judge's share of them used in the speech or the action
+  (``facts_used``), and whether at least one was (``fact_used``: the share of such turns);
 * **action fit**: on every turn, the judge's ``action_fit`` (1 a helpful action with its object, 0.5 the right action
   with another object);
 * **speech contradicts perception**: the speech states or reacts with a feeling of the opposite sign to what the
@@ -103,6 +104,7 @@ def run_turns(run_dir: str | Path, sfile: ScenarioFile | None = None) -> list[di
             turn[f"{variant}.action_fit"] = o["action_fit"]
             turn[f"{variant}.request_honoured"] = (None if sc.gold.request is None else o["action_fit"] >= 1.0)
             turn[f"{variant}.facts_used"] = o["facts_used"] if sc.gold.needed_facts else None
+            turn[f"{variant}.fact_used"] = (any((o.get("facts") or {}).values()) if sc.gold.needed_facts else None)
             valence = perception.get("valence") if perception else None
             turn[f"{variant}.contradicts"] = contradiction(speech or "", valence, sfile.human.name, said,
                                                            perception.get("states") or [])
@@ -129,6 +131,7 @@ def summarise(turns: list[dict[str, Any]]) -> dict[str, Any]:
         out[variant] = {
             "request_honoured": _rate([t[f"{variant}.request_honoured"] for t in turns]),
             "facts_used": _rate([t[f"{variant}.facts_used"] for t in turns]),
+            "fact_used": _rate([t[f"{variant}.fact_used"] for t in turns]),
             "action_fit": _rate([t[f"{variant}.action_fit"] for t in turns]),
             "action_fit_full": _rate([t[f"{variant}.action_fit"] >= 1.0 for t in turns]),
             "contradicts_perception": _rate([bool(t[f"{variant}.contradicts"]) for t in turns]),

@@ -63,7 +63,7 @@ class TextGuardConfig:
     #: Speech only: narration about the person in the third person ("She said: 'Morning.' She was very happy"), not
     #: words said to them.
     narration_patterns: tuple[str, ...] = (r"(?:^|[.!?]\s+)(?:she|he|they)\s+(?:said|says|was|is|were|asked|told|"
-                                           r"looked|seemed)\b",)
+                                           r"looked|seemed|\w+ed)\b", r"\b(?:she|he|they)\s+said\b")
     #: Labels of the pipeline's readings copied as debris ("Their emotion: happy (valence +0.47)", "human_emotion").
     label_patterns: tuple[str, ...] = (r"\b(?:emotion|valence|arousal|dominance|pleasure|mood|goal congruence|"
                                        r"relevance|urgency)\s*:", r"\(\s*val", r"(?<![\w.])[+-]\d*\.\d+",

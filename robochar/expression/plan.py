@@ -66,7 +66,8 @@ def first_clause(text: str | None) -> str:
     """The reason's first clause ("Priya is lactose intolerant: cow's milk ..." -> "Priya is lactose intolerant"),
     so the line that follows it (what the robot does instead) still fits the speech."""
     text = re.sub(r"\b(said|says|told (?:him|her|me|them|us))\s*:\s*", r"\1 ", str(text or ""))  # "X said: rule"
-    return re.split(r"\s*(?::|;|,\s+so\b|\s+so\s+(?=she|he|they|i|we)\b|—|\s-\s)\s*", text, maxsplit=1)[0]
+    return re.split(r"\s*(?::|;|,\s+so\b|\s+so\s+(?=she|he|they|i|we)\b|\s+and\s+|—|\s-\s)\s*", text,
+                    maxsplit=1)[0]
 
 
 def speech_grounding(grounding) -> dict | None:
@@ -154,6 +155,8 @@ def moment(sit: Situation, phrases: dict) -> str:
         return "unknown"
     if sit.sarcasm and sit.valence <= 0.15:
         return "sarcastic"
+    if (sit.human_emotion or "").lower() == "neutral":
+        return "neutral"  # a hungry or tired body lowers the valence, but no feeling was read: no frown to tease
     return "bad" if sit.valence < -0.15 else "good" if sit.valence > 0.15 else "neutral"
 
 
