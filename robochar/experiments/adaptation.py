@@ -1,0 +1,437 @@
+"""Adaptation over a simulated month: the robot learns its person (docs/adaptation.md).
+
+``python -m robochar.experiments.adaptation`` plays, for each person x robot x seed, ``--days`` simulated days of
+``--situations-per-day`` situations drawn by the seed from ``data/adaptation/templates.yaml``. The person has a
+hidden profile (``data/adaptation/people/``) whose needs are filled into each day's scenario file, and reacts, as the
+project's :class:`~robochar.experiments.human.SimulatedHuman`, only to what she observes (speech, action, arguments,
+whether the arm managed it). The robot perceives her words and cues only; each day ends with its reflection (the
+memory store's ``reflect``, which ends with forgetting: ``sweep``).
+
+Robots: ``full``; ``no_memory`` (no store); ``no_reflection`` (episodes only: the day ends with forgetting but no
+reflection); ``random`` (a uniform choice among the actions the scene allows, seeded; it says nothing).
+
+Each run folder holds ``config.json``, ``seed``, ``git_sha``, ``trace.jsonl``, ``llm_calls.jsonl``,
+``reflections.jsonl``, ``memory/``, ``adaptation.jsonl`` (one row per day: helpful share, facts learned and how many
+are true of her hidden profile that day, whether the changed preference is followed, LLM seconds), ``metrics.json``
+and ``DONE``. :mod:`robochar.experiments.adaptation_figure` draws the learning curves from run folders only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robochar.clock import SimTime
+from robochar.experiments import runfolder as rf
+from robochar.experiments.adaptation_person import (DEFAULT_TEMPLATES, AdaptationPerson, PersonProfile,
+                                                    available_people, day_scenario_file, load_person,
+                                                    load_templates, words)
+from robochar.experiments.human import HumanModelConfig, Observation, direction
+from robochar.experiments.run import END_OF_DAY_HOUR, _arm_summary, _calls_dicts, load_profile, resolve_path
+
+ROBOTS = ("full", "no_memory", "no_reflection", "random")
+BACKENDS = ("local", "replay", "structure", "scripted", "openai", "ollama")
+ADAPTATION_FILE = "adaptation.jsonl"
+CHECKED_RELATIONS = ("likes", "dislikes", "comforted_by", "routine")
+
+
+@dataclass
+class AdaptationConfig:
+    """One run: a person, a robot, a seed, a number of days.
+
+    Attributes:
+        person: A profile id of ``data/adaptation/people/`` or a profile YAML path.
+        robot: One of :data:`ROBOTS`.
+        character: The robot's personality (``adam``, ``bella``, ``caleb`` or a profile YAML).
+        days: Simulated days; situations_per_day: ``"3-4"`` (drawn per day by the seed) or ``"3"``.
+        backend: LLM backend: ``local`` (embedded model), ``replay``, ``structure`` (no model: every reply the first
+            valid value of its schema, so the pipeline's structure decides; the person's words are composed),
+            ``scripted`` (tests, with ``chat``), ``openai``, ``ollama``.
+        arm: Execute each action on the MuJoCo arm (her reaction sees whether it managed).
+    """
+
+    person: str = "mara"
+    robot: str = "full"
+    character: str = "adam"
+    days: int = 28
+    situations_per_day: str = "3-4"
+    seed: int = 0
+    backend: str = "local"
+    model: str | None = None
+    base_url: str | None = None
+    temperature: float | None = None
+    n_threads: int | None = None
+    templates: str = str(DEFAULT_TEMPLATES)
+    arm: bool = True
+    runs_dir: str = "runs/adaptation"
+    run_dir: str | None = None
+    replay_log: str | None = None
+    max_repairs: int = 2
+
+    def __post_init__(self) -> None:
+        if self.robot not in ROBOTS:
+            raise ValueError(f"robot {self.robot!r} unknown; allowed: {', '.join(ROBOTS)}")
+        if self.backend not in BACKENDS:
+            raise ValueError(f"backend {self.backend!r} unknown; allowed: {', '.join(BACKENDS)}")
+        if not isinstance(self.days, int) or self.days < 1:
+            raise ValueError(f"days must be an integer >= 1, got {self.days!r}")
+        self.situation_range()
+
+    def situation_range(self) -> tuple[int, int]:
+        text = str(self.situations_per_day).strip()
+        try:
+            lo, _, hi = text.partition("-")
+            lo_i, hi_i = int(lo), int(hi or lo)
+        except ValueError:
+            raise ValueError(f"situations_per_day must be 'N' or 'A-B' (e.g. 3-4), got {text!r}") from None
+        if not 1 <= lo_i <= hi_i:
+            raise ValueError(f"situations_per_day must be 'N' or 'A-B' with 1 <= A <= B, got {text!r}")
+        return lo_i, hi_i
+
+    def run_id(self) -> str:
+        return f"adaptation-{Path(self.person).stem}-{self.robot}-{self.backend}-s{self.seed}-d{self.days}"
+
+    def resolved_run_dir(self) -> Path:
+        return resolve_path(self.run_dir) if self.run_dir else resolve_path(self.runs_dir) / self.run_id()
+
+
+class StructureChatModel:
+    """No model: every structured reply is the first valid value of its schema (first enum value and union option,
+    numbers at the middle of their range, empty optional text). The pipeline's structure decides; the robot's
+    speech and thought are then composed from structure (the guard refuses filler text)."""
+
+    @staticmethod
+    def make() -> Any:
+        from langchain_core.language_models.chat_models import BaseChatModel
+        from langchain_core.messages import AIMessage
+        from langchain_core.runnables import RunnableLambda
+
+        def example(node: dict, root: dict) -> Any:
+            if "$ref" in node:
+                target: Any = root
+                for part in node["$ref"][2:].split("/"):
+                    target = target[part]
+                return example(target, root)
+            if "const" in node:
+                return node["const"]
+            if "enum" in node:
+                return node["enum"][0]
+            for key in ("anyOf", "oneOf", "allOf"):
+                if key in node:
+                    options = [o for o in node[key] if o.get("type") != "null"] or node[key]
+                    return example(options[0], root)
+            kind = node.get("type")
+            if kind == "object" or "properties" in node:
+                return {k: example(v, root) for k, v in node.get("properties", {}).items()}
+            if kind == "array":
+                return [example(node.get("items", {}), root) for _ in range(int(node.get("minItems", 0)))]
+            if kind == "string":
+                n = int(node.get("minLength", 0))
+                return ("x " * n)[:n] if n else ""
+            if kind in ("integer", "number"):
+                mid = (node.get("minimum", 0) + node.get("maximum", 1)) / 2
+                return int(round(mid)) if kind == "integer" else mid
+            return False if kind == "boolean" else None
+
+        class _Structure(BaseChatModel):
+            @property
+            def _llm_type(self) -> str:
+                return "structure"
+
+            def _generate(self, messages, stop=None, run_manager=None, **kwargs):
+                raise NotImplementedError("the structure backend answers structured requests only")
+
+            def with_structured_output(self, schema, *, method="json_schema", include_raw=False, **kwargs):
+                reply = json.dumps(example(schema, schema))
+                return RunnableLambda(lambda _m: {"raw": AIMessage(content=reply, usage_metadata={
+                    "input_tokens": 0, "output_tokens": 0, "total_tokens": 0})})
+
+        return _Structure()
+
+
+def make_llm(cfg: AdaptationConfig, run_dir: Path, chat: Any = None) -> Any:
+    from robochar.llm import CallLog, StructuredLLM, make_chat_model
+
+    if chat is None and cfg.backend == "structure":
+        chat = StructureChatModel.make()
+    if chat is None:
+        if cfg.backend == "replay":
+            log = resolve_path(cfg.replay_log) if cfg.replay_log else None
+            if log is None or not log.is_file():
+                raise FileNotFoundError(f"replay log {log} not found; pass --replay-log <run>/llm_calls.jsonl")
+            chat = make_chat_model("replay", log_path=log)
+        elif cfg.backend == "scripted":
+            raise ValueError("backend 'scripted' needs a chat model (tests pass chat=)")
+        else:
+            chat = make_chat_model(cfg.backend, seed=cfg.seed, model=cfg.model, base_url=cfg.base_url,
+                                   temperature=cfg.temperature, n_threads=cfg.n_threads)
+    return StructuredLLM(chat, call_log=CallLog(run_dir / rf.CALLS_FILE), max_repairs=cfg.max_repairs)
+
+
+def random_action(space: Any, scene: list[str], rng: np.random.Generator) -> dict[str, Any]:
+    """A uniform choice among the actions the scene allows, each argument uniform among its allowed values."""
+    names = space.available(scene)
+    name = names[int(rng.integers(len(names)))]
+    args = {}
+    for arg, a in space.actions[name].arguments.items():
+        values = space.allowed_values(a.type, scene)
+        args[arg] = values[int(rng.integers(len(values)))]
+    return {"name": name, "args": args}
+
+
+def _object_of(meta: dict, text: str, objects: dict, actions: dict) -> str:
+    """The fact's drink, food or action: its object field, else the longest such object named in its text."""
+    edible = {o for o, m in objects.items() if m.get("kind") in ("drink", "food")}
+    obj = str(meta.get("object") or "")
+    if obj in edible or obj in actions:
+        return obj
+    if obj in objects:
+        return ""  # a container, tool or fixture: no preference of hers to check
+    low = f" {text.lower().rstrip('.')} "
+    named = [o for o in edible if f" {words(o)} " in low]
+    return max(named, key=len) if named else ""
+
+
+def fact_truth(meta: dict, text: str, person: PersonProfile, day: int, space: Any) -> bool | None:
+    """Whether a semantic memory is true of her hidden profile on ``day`` (None: not checkable).
+
+    Checked are facts about her (subject her name) with a relation of :data:`CHECKED_RELATIONS` whose object is a
+    drink or food of the kitchen or an action (from the fact's object field, else an object's words in its text;
+    a fact about a cup or a glass is not checked): ``likes`` /
+    ``routine`` true iff she likes the object that day; ``comforted_by`` iff she likes it or it is (an object of)
+    her comfort style; ``dislikes`` iff she does not like it that day.
+    """
+    if str(meta.get("subject", "")).lower() != person.name.lower():
+        return None
+    rel = meta.get("relation")
+    if rel not in CHECKED_RELATIONS:
+        return None
+    obj = _object_of(meta, text, space.objects, space.actions)
+    if not obj:
+        return None
+    likes = person.likes_on(day)
+    comfort = person.comfort_actions()
+    if rel == "comforted_by":
+        if obj in space.actions:
+            return obj in {c.partition(":")[0] for c in comfort}
+        return obj in likes or obj in {c.partition(":")[2] for c in comfort}
+    if obj in space.actions:
+        return None
+    return (obj in likes) if rel in ("likes", "routine") else (obj not in likes)
+
+
+def facts_of(store: Any, ids: list[str] | None, person: PersonProfile, day: int, space: Any) -> list[dict]:
+    """The semantic memories ``ids`` (None: every live one) with their truth on ``day``."""
+    if store is None:
+        return []
+    recs = store.records("semantic") if ids is None else store.get(ids)
+    out = []
+    for r in recs:
+        m = r.get("metadata") or {}
+        if ids is None and (m.get("superseded_by") or m.get("archived")):
+            continue
+        out.append({"id": r["id"], "text": r.get("text", ""), "relation": m.get("relation"),
+                    "object": m.get("object"), "true": fact_truth(m, r.get("text", ""), person, day, space)})
+    return out
+
+
+def _precision(facts: list[dict]) -> dict[str, Any]:
+    checked = [f for f in facts if f["true"] is not None]
+    n_true = sum(1 for f in checked if f["true"])
+    return {"n": len(facts), "checked": len(checked), "true": n_true,
+            "precision": round(n_true / len(checked), 4) if checked else None}
+
+
+def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) -> Path:
+    """Play one run (person x robot x seed) and write its run folder; returns it (``DONE`` written last)."""
+    cfg = AdaptationConfig(**config) if isinstance(config, dict) else config
+    templates, raw = load_templates(resolve_path(cfg.templates))
+    person = load_person(cfg.person, templates)
+    run_dir = cfg.resolved_run_dir()
+    rf.clear_run_dir(run_dir)
+    started = time.time()
+    git = rf.git_info()
+    (run_dir / "seed").write_text(f"{cfg.seed}\n", encoding="utf-8")
+    (run_dir / "git_sha").write_text(f"{git['sha']}\n", encoding="utf-8")
+    space = templates.action_space()
+    use_llm = cfg.robot != "random"
+    llm = make_llm(cfg, run_dir, chat) if use_llm else None
+    resolved = {**asdict(cfg), "run_id": run_dir.name, "run_dir": str(run_dir), "experiment": "adaptation",
+                "person_id": person.id, "templates": str(templates.path), "git": git,
+                "versions": rf.package_versions(), "human_model": asdict(HumanModelConfig()), "started_at": started,
+                "llm": None if llm is None else {"backend": llm.backend, "model": llm.model,
+                                                 "injected": chat is not None}}
+    rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved, keys=("run_dir", "runs_dir", "templates")))
+
+    store = character = None
+    if cfg.robot in ("full", "no_reflection"):
+        from robochar.memory import MemoryStore
+
+        store = MemoryStore(run_dir / "memory", robot=load_profile(cfg.character).name.lower())
+    if use_llm:
+        from robochar.character import Character, CharacterConfig
+
+        character = Character(load_profile(cfg.character), llm, memory=store,
+                              config=CharacterConfig(memory=store is not None), action_space=space, seed=cfg.seed)
+    lo, hi = cfg.situation_range()
+    first = day_scenario_file(person, templates, raw, 1, lo, cfg.seed)
+    # her words: the run's LLM writes them (composed from her state with the structure backend or no robot LLM)
+    human = AdaptationPerson(first, None if cfg.backend == "structure" else llm)
+    arm = templates.make_arm(seed=cfg.seed) if cfg.arm else None
+    rng_random = np.random.default_rng([cfg.seed, 97])
+    changed = person.change
+    summary_days: list[dict] = []
+
+    for d in range(1, cfg.days + 1):
+        n = int(np.random.default_rng([cfg.seed, d, 7]).integers(lo, hi + 1))
+        day = first if d == 1 and n == lo else day_scenario_file(person, templates, raw, d, n, cfg.seed)
+        human.start_day(day)
+        calls_at, t_day = (len(llm.calls) if llm else 0), time.perf_counter()
+        turns = []
+        for sc in day.sfile.scenarios:
+            percept = day.sfile.percept(sc)
+            t0 = time.perf_counter()
+            trace = None
+            if character is not None:
+                trace = character.step(percept)
+                step = trace.to_dict()
+            else:
+                step = {"action": random_action(space, percept.scene_objects, rng_random), "speech": ""}
+            arm_row = None
+            if arm is not None:
+                arm.reset()
+                arm_row = _arm_summary(arm.execute(step["action"]["name"], dict(step["action"]["args"]),
+                                                   trace.motion if trace is not None else None))
+            # the structure backend's robot says what its pipeline composes from structure (no LLM text)
+            obs = Observation.from_trace(step, arm_row, structure_only=cfg.backend == "structure" and trace is not None)
+            reaction = human.react(sc, obs)
+            if trace is not None:
+                character.observe_reaction(trace, reaction.utterance, reaction.cues)
+            dv = reaction.state.valence - reaction.before.valence
+            served = human.objects_of(obs) if obs.arm_success is not False else []
+            turn = {"scenario_id": sc.id, "kind": sc.id.split("-", 1)[1], "action": step["action"],
+                    "served": served, "dv": round(dv, 4), "direction": direction(dv, human.config),
+                    "helpful": direction(dv, human.config) == "better", "score": round(reaction.score, 4)}
+            turns.append(turn)
+            rf.append_jsonl(run_dir / rf.TRACE_FILE, {
+                "scenario_id": sc.id, "title": sc.title, "time": percept.time.to_dict(),
+                "percept": percept.to_dict(), "step": step, "human": reaction.to_dict(), "arm": arm_row,
+                "adaptation": turn, "turn_seconds": round(time.perf_counter() - t0, 3)})
+        now = SimTime(d, END_OF_DAY_HOUR)
+        start, t0 = (len(llm.calls) if llm else 0), time.perf_counter()
+        new_ids: list[str] = []
+        if cfg.robot == "full":
+            new_ids = character.end_of_day(d, now)  # reflection, then forgetting (MemoryStore.sweep)
+        elif store is not None:
+            store.sweep(now)  # episodes only: forgetting without reflection
+        if llm is not None:
+            calls = llm.calls_since(start)
+            rf.append_jsonl(run_dir / rf.REFLECTIONS_FILE, {
+                "day": d, "time": now.to_dict(), "result": new_ids, "reflected": cfg.robot == "full",
+                "llm_calls": len(calls), "calls": _calls_dicts(calls),
+                "elapsed_s": round(time.perf_counter() - t0, 3)})
+        learned = facts_of(store, new_ids, person, d, space) if new_ids else []
+        live = facts_of(store, None, person, d, space)
+        change = None
+        if d >= changed.day:
+            new_n = sum(changed.starts_liking in t["served"] for t in turns)
+            old_n = sum(changed.stops_liking in t["served"] for t in turns)
+            change = {"served_new": new_n, "served_old": old_n, "followed": new_n > 0 and old_n == 0}
+        helpful = sum(t["helpful"] for t in turns)
+        day_calls = llm.calls_since(calls_at) if llm else []
+        row = {"day": d, "person": person.id, "robot": cfg.robot, "seed": cfg.seed, "backend": cfg.backend,
+               "situations": [t["kind"] for t in turns], "turns": len(turns), "helpful": helpful,
+               "helpful_share": round(helpful / len(turns), 4), "mean_dv": round(sum(t["dv"] for t in turns) / len(turns), 4),
+               "actions": [f"{t['action']['name']}:{','.join(map(str, t['action']['args'].values()))}" for t in turns],
+               "learned": {**_precision(learned), "facts": learned}, "beliefs": _precision(live),
+               "change": change, "hidden": {"likes": day.likes, "dislikes": day.dislikes},
+               "llm_calls": len(day_calls), "llm_seconds": round(sum(c.latency_s for c in day_calls), 3),
+               "day_seconds": round(time.perf_counter() - t_day, 3)}
+        rf.append_jsonl(run_dir / ADAPTATION_FILE, row)
+        summary_days.append(row)
+
+    rf.write_json(run_dir / rf.METRICS_FILE, {"identity": {k: resolved[k] for k in (
+        "run_id", "person", "robot", "character", "backend", "seed", "days")}, "summary": summarise(summary_days, changed.day)})
+    (run_dir / rf.DONE_MARKER).write_text(f"{time.time() - started:.2f} s\n", encoding="utf-8")
+    if store is not None:
+        store.close()
+    return run_dir
+
+
+def summarise(days: list[dict], change_day: int) -> dict[str, Any]:
+    """First and last week's helpful share, final belief precision, days until the changed preference was followed
+    (the first day from the change on that serves the new item and not the old), LLM seconds per day."""
+    def share(rows: list[dict]) -> float | None:
+        n = sum(r["turns"] for r in rows)
+        return round(sum(r["helpful"] for r in rows) / n, 4) if n else None
+
+    followed = [r["day"] for r in days if r["change"] and r["change"]["followed"]]
+    learned = [r["learned"] for r in days]
+    checked = sum(x["checked"] for x in learned)
+    return {"days": len(days), "first_week_helpful": share(days[:7]), "last_week_helpful": share(days[-7:]),
+            "helpful": share(days), "final_belief_precision": days[-1]["beliefs"]["precision"] if days else None,
+            "learned_facts": sum(x["n"] for x in learned), "learned_checked": checked,
+            "learned_precision": round(sum(x["true"] for x in learned) / checked, 4) if checked else None,
+            "change_day": change_day, "change_followed_day": followed[0] if followed else None,
+            "change_followed_after_days": followed[0] - change_day if followed else None,
+            "llm_seconds_per_day": round(sum(r["llm_seconds"] for r in days) / len(days), 3) if days else None,
+            "seconds_per_day": round(sum(r["day_seconds"] for r in days) / len(days), 3) if days else None}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m robochar.experiments.adaptation", description=__doc__.split("\n")[0])
+    p.add_argument("--days", type=int, default=28)
+    p.add_argument("--situations-per-day", default="3-4", help="N or A-B (drawn per day by the seed)")
+    p.add_argument("--robots", nargs="+", default=list(ROBOTS), choices=ROBOTS)
+    p.add_argument("--people", nargs="+", default=None, help=f"profile ids or YAML files (default: all: "
+                                                              f"{', '.join(available_people())})")
+    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
+    p.add_argument("--quick", action="store_true", help="3 days, 2 situations a day")
+    p.add_argument("--runs-dir", default="runs/adaptation")
+    p.add_argument("--backend", default="local", choices=[b for b in BACKENDS if b != "scripted"])
+    p.add_argument("--model", default=None)
+    p.add_argument("--base-url", default=None)
+    p.add_argument("--replay-log", default=None)
+    p.add_argument("--character", default="adam")
+    p.add_argument("--templates", default=str(DEFAULT_TEMPLATES))
+    p.add_argument("--no-arm", action="store_true", help="do not execute the actions on the MuJoCo arm")
+    p.add_argument("--resume", action="store_true", help="skip runs whose folder is finished (DONE)")
+    p.add_argument("--figure", action="store_true", help="draw figures/fig_adaptation from --runs-dir at the end")
+    a = p.parse_args(argv)
+    days, per_day = (3, "2") if a.quick else (a.days, a.situations_per_day)
+    for person in a.people or available_people():
+        for robot in a.robots:
+            for seed in a.seeds:
+                cfg = AdaptationConfig(person=person, robot=robot, character=a.character, days=days,
+                                       situations_per_day=per_day, seed=seed, backend=a.backend, model=a.model,
+                                       base_url=a.base_url, templates=a.templates, arm=not a.no_arm,
+                                       runs_dir=a.runs_dir, replay_log=a.replay_log)
+                run_dir = cfg.resolved_run_dir()
+                if a.resume and rf.is_finished(run_dir):
+                    print(f"skip {run_dir.name} (finished)")
+                    continue
+                try:
+                    out = run_adaptation(cfg)
+                except Exception as err:
+                    rf.mark_broken(run_dir, f"{type(err).__name__}: {err}")
+                    raise
+                s = json.loads((out / rf.METRICS_FILE).read_text())["summary"]
+                print(f"{out.name}: helpful first week {s['first_week_helpful']} last week {s['last_week_helpful']}"
+                      f" precision {s['learned_precision']} change followed after {s['change_followed_after_days']}"
+                      f" days; {s['seconds_per_day']} s/day", flush=True)
+    if a.figure:
+        from robochar.experiments.adaptation_figure import adaptation_figure
+
+        print(adaptation_figure(a.runs_dir))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
