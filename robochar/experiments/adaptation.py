@@ -266,8 +266,8 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     resolved = {**asdict(cfg), "run_id": run_dir.name, "run_dir": str(run_dir), "experiment": "adaptation",
                 "person_id": person.id, "templates": str(templates.path), "git": git,
                 "versions": rf.package_versions(), "human_model": asdict(HumanModelConfig()), "started_at": started,
-                "llm": None if llm is None else {"backend": llm.backend, "model": llm.model,
-                                                 "injected": chat is not None}}
+                "llm": {"backend": "none", "model": None, "injected": False} if llm is None else
+                {"backend": llm.backend, "model": llm.model, "injected": chat is not None}}
     rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved, keys=("run_dir", "runs_dir", "templates")))
 
     store = character = None
