@@ -59,7 +59,8 @@ def test_quick_run_writes_the_run_folder(tmp_path):
     from robochar.experiments.adaptation_figure import adaptation_figure, goals, adaptation_runs
 
     files = adaptation_figure(tmp_path, tmp_path / "figs")
-    assert [f.name for f in files] == ["fig_adaptation.png", "fig_adaptation.pdf"] and all(f.stat().st_size for f in files)
+    assert [f.name for f in files] == ["fig_adaptation.png", "fig_adaptation.pdf"]
+    assert all(f.stat().st_size for f in files)
     g = goals(adaptation_runs(tmp_path))["mara"]
     assert g["seeds_full"] == 1 and g["change_goal_met"] is None  # 3 days: the change cannot be checked
 
@@ -74,8 +75,8 @@ def test_the_same_seed_gives_the_same_adaptation_file(tmp_path):
 
 def test_opposite_people_teach_different_things(tmp_path):
     runs = {p: rf.read_jsonl(quick(tmp_path, p, person=p, days=4) / ADAPTATION_FILE) for p in ("mara", "jonas")}
-    facts = {p: sorted({f["text"].replace("Mara", "X").replace("Jonas", "X") for d in rows for f in d["learned"]["facts"]})
-             for p, rows in runs.items()}
+    facts = {p: sorted({f["text"].replace("Mara", "X").replace("Jonas", "X")
+                        for d in rows for f in d["learned"]["facts"]}) for p, rows in runs.items()}
     actions = {p: [a for d in rows for a in d["actions"]] for p, rows in runs.items()}
     reactions = {p: [d["mean_dv"] for d in rows] for p, rows in runs.items()}
     assert facts["mara"] != facts["jonas"] or actions["mara"] != actions["jonas"], (facts, actions)

@@ -126,7 +126,8 @@ def goals(runs: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
-def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures", name: str = "fig_adaptation") -> list[Path]:
+def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures",
+                      name: str = "fig_adaptation") -> list[Path]:
     """Draw the learning curves (helpful share and belief precision per day, one row per person, one line per
     robot with its 95 % interval over seeds, the day of the change marked) from the run folders under
     ``runs_dir``; writes ``<out_dir>/<name>.png`` and ``.pdf`` and returns them.

@@ -157,7 +157,8 @@ def load_person(person: str | Path, templates: ScenarioFile) -> PersonProfile:
     except yaml.YAMLError as exc:
         raise ProfileError(f"{path}: not valid YAML: {exc}") from exc
     if not isinstance(raw, dict):
-        raise ProfileError(f"{path}: top level must be a mapping; allowed fields: {', '.join(PersonProfile.model_fields)}")
+        raise ProfileError(f"{path}: top level must be a mapping; allowed fields: "
+                           f"{', '.join(PersonProfile.model_fields)}")
     try:
         prof = PersonProfile.model_validate(raw)
     except ValidationError as exc:
@@ -212,7 +213,8 @@ def load_templates(path: str | Path = DEFAULT_TEMPLATES) -> tuple[ScenarioFile, 
     for sc in raw.get("scenarios") or []:
         kind = str(sc.get("id", "")).partition("-")[0]
         if not kind or "-" not in str(sc.get("id", "")):
-            raise ScenarioFileError(f"{path}: scenario {sc.get('id')!r}: field 'id': must be <kind>-<n>, e.g. morning-1")
+            raise ScenarioFileError(f"{path}: scenario {sc.get('id')!r}: field 'id': must be <kind>-<n>, "
+                                    f"e.g. morning-1")
     neutral = {"likes": [], "dislikes": [], "comfort_actions": ["speak_only"], "comfort_words": [], "drink": "drink"}
     filled = [_fill(s, neutral, i + 1) for i, s in enumerate(raw["scenarios"])]  # one day each: any hours
     sfile = _validated({**raw, "scenarios": filled}, path)
