@@ -238,7 +238,8 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
                 arm_row = _arm_summary(arm.execute(step["action"]["name"], dict(step["action"]["args"]),
                                                    trace.motion if trace is not None else None))
             # the structure backend's robot says what its pipeline composes from structure (no LLM text)
-            obs = Observation.from_trace(step, arm_row, structure_only=cfg.backend == "structure" and trace is not None)
+            composed = cfg.backend == "structure" and trace is not None
+            obs = Observation.from_trace(step, arm_row, structure_only=composed)
             reaction = human.react(sc, obs)
             if trace is not None:
                 character.observe_reaction(trace, reaction.utterance, reaction.cues)
