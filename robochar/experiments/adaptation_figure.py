@@ -17,6 +17,7 @@ from robochar.experiments import runfolder as rf
 
 ROBOT_ORDER = ("full", "no_memory", "no_reflection", "random")
 COLOURS = {"full": "#1b7837", "no_memory": "#c51b7d", "no_reflection": "#2166ac", "random": "#7f7f7f"}
+STYLES = {"full": "-", "no_memory": "-", "no_reflection": "--", "random": ":"}
 WEEK = 7
 
 
@@ -36,14 +37,17 @@ def adaptation_runs(runs_dir: str | Path) -> list[dict[str, Any]]:
 
 
 def adaptation_frame(runs: list[dict[str, Any]]):
-    """One row per run x day: person, robot, backend, seed, day, helpful_share, belief_precision, change_followed."""
+    """One row per run x day: person, robot, backend, seed, day, helpful_share (that day), helpful_week (the
+    trailing 7 days' turns pooled), belief_precision, change_followed, llm_seconds."""
     import pandas as pd
 
     rows = []
     for r in runs:
-        for d in r["days"]:
+        for i, d in enumerate(r["days"]):
+            week = r["days"][max(0, i - WEEK + 1):i + 1]  # the trailing week, turns pooled
             rows.append({"person": d["person"], "robot": d["robot"], "backend": d["backend"], "seed": d["seed"],
                          "day": d["day"], "helpful_share": d["helpful_share"],
+                         "helpful_week": sum(x["helpful"] for x in week) / sum(x["turns"] for x in week),
                          "belief_precision": d["beliefs"]["precision"],
                          "change_followed": None if d["change"] is None else float(d["change"]["followed"]),
                          "llm_seconds": d["llm_seconds"]})
@@ -128,9 +132,9 @@ def goals(runs: list[dict[str, Any]]) -> dict[str, Any]:
 
 def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures",
                       name: str = "fig_adaptation") -> list[Path]:
-    """Draw the learning curves (helpful share and belief precision per day, one row per person, one line per
-    robot with its 95 % interval over seeds, the day of the change marked) from the run folders under
-    ``runs_dir``; writes ``<out_dir>/<name>.png`` and ``.pdf`` and returns them.
+    """Draw the learning curves (helpful share over the trailing week and belief precision per day, one row per
+    person, one line per robot with its 95 % interval over seeds, the day of the change marked) from the run
+    folders under ``runs_dir``; writes ``<out_dir>/<name>.png`` and ``.pdf`` and returns them.
 
     Raises:
         FileNotFoundError: no finished adaptation run under ``runs_dir``.
@@ -149,7 +153,7 @@ def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures",
                                 f"python -m robochar.experiments.adaptation first")
     frame = adaptation_frame(runs)
     people = sorted(frame["person"].unique())
-    metrics = (("helpful_share", "helpful share of turns"), ("belief_precision", "precision of live beliefs"))
+    metrics = (("helpful_week", "helpful share, trailing 7 days"), ("belief_precision", "precision of live beliefs"))
     fig, axes = plt.subplots(len(people), 2, figsize=(10, 3.2 * len(people)), squeeze=False, sharex=True)
     change_day = {r["config"]["person_id"]: r["summary"]["change_day"] for r in runs}
     for i, person in enumerate(people):
@@ -162,7 +166,8 @@ def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures",
                 if g.empty:
                     continue
                 n = int(g["n"].max())
-                ax.plot(g["day"], g["mean"], marker=".", color=COLOURS[robot], label=f"{robot} (n={n})")
+                ax.plot(g["day"], g["mean"], marker=".", color=COLOURS[robot], label=f"{robot} (n={n})",
+                        linestyle=STYLES[robot], zorder=3 if robot == "full" else 2)
                 band = g[g["low"].notna()]
                 if not band.empty:
                     ax.fill_between(band["day"], band["low"].clip(0, 1), band["high"].clip(0, 1),
