@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> dict:
         groups[(story, label)] += turns
         groups[(story, "all robots")] += turns
     result = {}
-    cols = ("request_honoured", "facts_used", "action_fit", "contradicts_perception")
+    cols = ("request_honoured", "fact_used", "facts_used", "action_fit", "action_fit_full", "contradicts_perception")
     for story in sorted({s for s, _ in groups}):
         print(f"\n## {story}\n")
         print("| robot | turns | request read | " + " | ".join(f"{c} (ran / structure only)" for c in cols) + " |")

@@ -191,12 +191,12 @@ def _seed_memories(sfile: ScenarioFile, run_dir: Path) -> Path | None:
     return out
 
 
-def _arm_summary(result: Any) -> dict[str, Any]:
+def arm_summary(result: Any) -> dict[str, Any]:
     """The arm's :meth:`SkillResult.summary` (outcome, simulated duration, metrics), JSON-safe."""
     return json.loads(json.dumps(result.summary(), default=float))
 
 
-def _calls_dicts(records: list[Any]) -> list[dict[str, Any]]:
+def calls_dicts(records: list[Any]) -> list[dict[str, Any]]:
     keys = ("stage", "backend", "model", "request_hash", "attempt", "ok", "prompt_tokens", "completion_tokens",
             "latency_s")
     return [{k: (r.ok if k == "ok" else getattr(r, k, None)) for k in keys} for r in records]
@@ -289,7 +289,7 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         new_ids = character.end_of_day(day, SimTime(day, END_OF_DAY_HOUR))
         calls = llm.calls_since(start)
         row = {"day": day, "time": SimTime(day, END_OF_DAY_HOUR).to_dict(), "result": new_ids,
-               "llm_calls": len(calls), "calls": _calls_dicts(calls),
+               "llm_calls": len(calls), "calls": calls_dicts(calls),
                "elapsed_s": round(time.perf_counter() - t0, 3)}
         reflections.append(row)
         rf.append_jsonl(run_dir / rf.REFLECTIONS_FILE, row)
@@ -306,7 +306,7 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         arm_row = None
         if arm is not None:
             arm.reset()
-            arm_row = _arm_summary(arm.execute(trace.action.name, dict(trace.action.args), trace.motion))
+            arm_row = arm_summary(arm.execute(trace.action.name, dict(trace.action.args), trace.motion))
         reaction = human.react(sc, Observation.from_trace(step, arm_row))
         reaction_so = human_structure_only.react(sc, Observation.from_trace(step, arm_row, structure_only=True))
         character.observe_reaction(trace, reaction.utterance, reaction.cues)
