@@ -48,7 +48,8 @@ from robochar.appraisal import (
     make_appraisal_schema,
 )
 from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
-from robochar.actions.grounding import Grounder, Grounding, GroundingConfig, annotate_offer, combine, follow, ground
+from robochar.actions.grounding import Grounder, Grounding, GroundingConfig, ground
+from robochar.actions.offers import annotate_offer, combine, follow
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected

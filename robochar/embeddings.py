@@ -17,11 +17,13 @@ The chromadb adapter :class:`MiniLMEmbeddingFunction` is registered with chromad
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
+from pydantic import Field
+
+from robochar.util.configs import config_dataclass
 
 #: Dimension of all-MiniLM-L6-v2 sentence vectors.
 EMBEDDING_DIM = 384
@@ -29,7 +31,7 @@ EMBEDDING_DIM = 384
 EMBEDDING_FUNCTION_NAME = "robochar_minilm_int8"
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class EmbedderConfig:
     """Settings of the ONNX embedder.
 
@@ -42,18 +44,10 @@ class EmbedderConfig:
             measured at load average 7 on 2 cores).
     """
 
-    intra_op_threads: int = 2
-    max_length: int = 256
-    batch_size: int = 32
+    intra_op_threads: Annotated[int, Field(ge=1, strict=True)] = 2
+    max_length: Annotated[int, Field(ge=8, le=512, strict=True)] = 256  # <= 512: BERT's positions
+    batch_size: Annotated[int, Field(ge=1, strict=True)] = 32
     allow_spinning: bool = False
-
-    def __post_init__(self) -> None:
-        for field, low in (("intra_op_threads", 1), ("max_length", 8), ("batch_size", 1)):
-            value = getattr(self, field)
-            if not isinstance(value, int) or isinstance(value, bool) or value < low:
-                raise ValueError(f"EmbedderConfig.{field} must be an integer >= {low}, got {value!r}")
-        if self.max_length > 512:
-            raise ValueError(f"EmbedderConfig.max_length must be <= 512 (BERT positions), got {self.max_length}")
 
 
 def onnx_model_path() -> Path:

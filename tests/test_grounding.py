@@ -246,7 +246,7 @@ def test_what_a_memory_speaks_against_is_never_given_and_its_named_substitute_is
 
 
 def test_taking_leave_offers_the_remembered_item_alone(exam):
-    from robochar.actions.grounding import combine
+    from robochar.actions.offers import combine
 
     grounder = Grounder(exam.action_space())
     scene = list(exam.scene_objects)

@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
+from typing import Annotated
+
+from pydantic import Field
+
+from robochar.util.configs import config_dataclass
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class MotionParams:
     """Style of one arm motion, all unitless.
 
@@ -15,15 +20,9 @@ class MotionParams:
         hesitation: Pause before moving and between phases, in seconds of simulated time, in [0, 2].
     """
 
-    speed: float = 1.0
-    amplitude: float = 1.0
-    hesitation: float = 0.0
-
-    def __post_init__(self) -> None:
-        for name, lo, hi in (("speed", 0.25, 2.0), ("amplitude", 0.25, 2.0), ("hesitation", 0.0, 2.0)):
-            v = getattr(self, name)
-            if not (lo <= float(v) <= hi):
-                raise ValueError(f"MotionParams.{name} must be in [{lo}, {hi}], got {v!r}")
+    speed: Annotated[float, Field(ge=0.25, le=2.0)] = 1.0
+    amplitude: Annotated[float, Field(ge=0.25, le=2.0)] = 1.0
+    hesitation: Annotated[float, Field(ge=0.0, le=2.0)] = 0.0
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -139,10 +139,7 @@ def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures",
     Raises:
         FileNotFoundError: no finished adaptation run under ``runs_dir``.
     """
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # the caller's backend (inline in a notebook, Agg without a display)
     from matplotlib.ticker import MaxNLocator
 
     from robochar.experiments.run import resolve_path

@@ -19,9 +19,8 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from langchain_core.language_models.chat_models import BaseChatModel
 from langchain_core.messages import BaseMessage, HumanMessage, SystemMessage
@@ -31,6 +30,7 @@ from robochar.experiments.judge import MEANINGS, AnswerVerdict, RobotTurn
 from robochar.experiments.scenarios import Scenario, ScenarioFile
 from robochar.llm import CallLog, StructuredLLM, make_chat_model
 from robochar.llm.factory import LLMSettings
+from robochar.util.configs import config_dataclass
 from robochar.prompts import render
 
 __all__ = ["JUDGE_BACKENDS", "JUDGE_STAGE", "LLMJudge", "LLMJudgeConfig", "judge_messages", "reply_schema"]
@@ -43,7 +43,7 @@ JUDGE_STAGE = "judge_answer"
 MAX_FACTS = 16
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class LLMJudgeConfig:
     """Settings of the LLM judge.
 
@@ -55,15 +55,9 @@ class LLMJudgeConfig:
     """
 
     temperature: float = 0.0
-    max_repairs: int = 2
-    reason_chars: int = 240
+    max_repairs: Annotated[int, Field(ge=0)] = 2
+    reason_chars: Annotated[int, Field(ge=20, le=1000)] = 240  # characters
     timeout_s: float = 120.0
-
-    def __post_init__(self) -> None:
-        if self.max_repairs < 0:
-            raise ValueError(f"max_repairs must be >= 0, got {self.max_repairs}")
-        if not 20 <= self.reason_chars <= 1000:
-            raise ValueError(f"reason_chars must be in [20, 1000] characters, got {self.reason_chars}")
 
 
 class _ReplyBase(BaseModel):

@@ -7,6 +7,11 @@ story). Time is simulated time from :class:`robochar.util.clock.SimTime`: hours 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from typing import Annotated
+
+from pydantic import Field
+
+from robochar.util.configs import config_dataclass
 
 
 def _check_range(owner: str, name: str, value: float, low: float, high: float, *, low_open: bool = False) -> None:
@@ -18,9 +23,11 @@ def _check_range(owner: str, name: str, value: float, low: float, high: float, *
 
 FORGETTING = ("demote", "hide")
 FUSIONS = ("rrf", "weighted", "cosine", "bm25")
+#: A retrieval weight: a number in [0, 100].
+Weight = Annotated[float, Field(ge=0.0, le=100.0)]
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class RetrievalWeights:
     """Weights of the retrieval components.
 
@@ -43,16 +50,14 @@ class RetrievalWeights:
     only breaks near-ties. ``benchmarks/memory.py`` reports recall@5 for all of these (docs/memory.md).
     """
 
-    recency: float = 0.5
-    importance: float = 1.0
-    relevance: float = 3.0
-    retention: float = 0.5
-    speaker: float = 0.5
-    date: float = 1.0
+    recency: Weight = 0.5
+    importance: Weight = 1.0
+    relevance: Weight = 3.0
+    retention: Weight = 0.5
+    speaker: Weight = 0.5
+    date: Weight = 1.0
 
     def __post_init__(self) -> None:
-        for name in ("recency", "importance", "relevance", "retention", "speaker", "date"):
-            _check_range("RetrievalWeights", name, getattr(self, name), 0.0, 100.0)
         if self.recency + self.importance + self.relevance <= 0:
             raise ValueError("RetrievalWeights: at least one of recency, importance, relevance must be > 0")
 

@@ -20,11 +20,14 @@ import re
 from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
 
 from robochar import DATA_DIR
 from robochar.util import yamlio
+from robochar.util.configs import config_dataclass
 
 SITUATION_FILE = DATA_DIR / "perception" / "situation.yaml"
 #: Dialogue acts, in the order the file's patterns are checked; "statement" when none matches.
@@ -41,7 +44,7 @@ def term_pattern(term: str) -> str:
     return r"\b" + body + (r"[\w'-]*" if star else r"\b")
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class SituationConfig:
     """Thresholds of the situation reading (set a priori, not tuned on any labelled case).
 
@@ -51,12 +54,8 @@ class SituationConfig:
         path: The situation file.
     """
 
-    prototype_min: float = 0.6
+    prototype_min: Annotated[float, Field(gt=0.0, le=1.0)] = 0.6
     path: str = str(SITUATION_FILE)
-
-    def __post_init__(self) -> None:
-        if not 0.0 < self.prototype_min <= 1.0:
-            raise ValueError(f"SituationConfig.prototype_min must be in (0, 1], got {self.prototype_min!r}")
 
 
 @dataclass

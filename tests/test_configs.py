@@ -1,0 +1,40 @@
+"""Config dataclasses checked by pydantic (robochar.util.configs): a bad value names the class, the field and what
+is allowed; a good config is an ordinary frozen dataclass (asdict, equality, hashing unchanged)."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from robochar.actions.grounding import GroundingConfig
+from robochar.actions.motion import MotionParams
+from robochar.embeddings import EmbedderConfig
+from robochar.experiments.llm_judge import LLMJudgeConfig
+from robochar.memory.config import MemoryConfig, RetrievalWeights
+from robochar.perception.situation import SituationConfig
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda: MotionParams(speed=3.0), r"MotionParams\.speed must be <= 2 \(got 3\.0\)"),
+    (lambda: MotionParams(hesitation=-1), r"MotionParams\.hesitation must be >= 0"),
+    (lambda: EmbedderConfig(max_length=1000), r"EmbedderConfig\.max_length must be <= 512"),
+    (lambda: EmbedderConfig(batch_size=1.5), r"EmbedderConfig\.batch_size must be a valid integer"),
+    (lambda: LLMJudgeConfig(reason_chars=5), r"LLMJudgeConfig\.reason_chars must be >= 20"),
+    (lambda: SituationConfig(prototype_min=0.0), r"SituationConfig\.prototype_min must be > 0"),
+    (lambda: RetrievalWeights(relevance=150), r"RetrievalWeights\.relevance must be <= 100"),
+    (lambda: GroundingConfig(request_offer="always"), r"GroundingConfig\.request_offer must be one of \['only'"),
+    (lambda: RetrievalWeights(recency=0, importance=0, relevance=0), r"^RetrievalWeights: at least one of"),
+])
+def test_a_bad_value_names_the_class_the_field_and_what_is_allowed(make, message):
+    with pytest.raises(ValueError, match=message):
+        make()
+
+
+def test_a_checked_config_is_an_ordinary_frozen_dataclass():
+    m = MotionParams(speed=np.float64(1.3))
+    assert dataclasses.asdict(m) == {"speed": 1.3, "amplitude": 1.0, "hesitation": 0.0}
+    assert m == MotionParams(speed=1.3) and hash(m) == hash(MotionParams(speed=1.3))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        m.speed = 2.0
+    assert dataclasses.replace(GroundingConfig(), agreed_offer="first").agreed_offer == "first"
+    assert MemoryConfig.from_dict(MemoryConfig().to_dict()) == MemoryConfig()
