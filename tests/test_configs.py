@@ -24,6 +24,9 @@ from robochar.perception.situation import SituationConfig
     (lambda: RetrievalWeights(relevance=150), r"RetrievalWeights\.relevance must be <= 100"),
     (lambda: GroundingConfig(request_offer="always"), r"GroundingConfig\.request_offer must be one of \['only'"),
     (lambda: RetrievalWeights(recency=0, importance=0, relevance=0), r"^RetrievalWeights: at least one of"),
+    (lambda: MemoryConfig(candidates_per_kind=0), r"MemoryConfig\.candidates_per_kind must be >= 1"),
+    (lambda: MemoryConfig(fusion="best"), r"MemoryConfig\.fusion must be one of \[.rrf."),
+    (lambda: MemoryConfig(contradiction_cosine=0.99), r"^MemoryConfig.contradiction_cosine must be <= merge_cosine"),
 ])
 def test_a_bad_value_names_the_class_the_field_and_what_is_allowed(make, message):
     with pytest.raises(ValueError, match=message):

@@ -199,7 +199,7 @@ def test_day_diversity_spreads_retrieval_over_days_and_is_off_by_default(store):
     store.config = replace(store.config, day_diversity=3.0)
     spread = store.retrieve(q, now, k=3, refresh=False)
     assert other in [h.id for h in spread] and {h.metadata["day"] for h in spread} == {1, 2}
-    with pytest.raises(ValueError, match="day_diversity must be a number in"):
+    with pytest.raises(ValueError, match=r"MemoryConfig.day_diversity must be >= 0"):
         MemoryConfig(day_diversity=-1.0)
 
 

@@ -6,23 +6,20 @@ story). Time is simulated time from :class:`robochar.util.clock.SimTime`: hours 
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
-from typing import Annotated
+from dataclasses import asdict, field
+from typing import Annotated, Literal
 
 from pydantic import Field
 
 from robochar.util.configs import config_dataclass
 
 
-def _check_range(owner: str, name: str, value: float, low: float, high: float, *, low_open: bool = False) -> None:
-    ok_low = value > low if low_open else value >= low
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not ok_low or value > high:
-        bracket = "(" if low_open else "["
-        raise ValueError(f"{owner}.{name} must be a number in {bracket}{low}, {high}], got {value!r}")
-
-
 FORGETTING = ("demote", "hide")
 FUSIONS = ("rrf", "weighted", "cosine", "bm25")
+#: A count of candidates, neighbours or lines: an integer >= 1.
+Count = Annotated[int, Field(ge=1, strict=True)]
+#: A share or a cosine: a number in [0, 1].
+Unit = Annotated[float, Field(ge=0.0, le=1.0)]
 #: A retrieval weight: a number in [0, 100].
 Weight = Annotated[float, Field(ge=0.0, le=100.0)]
 
@@ -62,7 +59,7 @@ class RetrievalWeights:
             raise ValueError("RetrievalWeights: at least one of recency, importance, relevance must be > 0")
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class MemoryConfig:
     """Every knob of :class:`robochar.memory.MemoryStore`.
 
@@ -126,47 +123,39 @@ class MemoryConfig:
     """
 
     weights: RetrievalWeights = field(default_factory=RetrievalWeights)
-    recency_decay_per_hour: float = 0.995
-    candidates_per_kind: int = 50
-    hnsw_ef_construction: int = 200
-    hnsw_ef_search: int = 400
-    hnsw_max_neighbors: int = 16
-    initial_strength_days: float = 1.0
-    strength_per_importance_days: float = 0.5
-    semantic_initial_strength_days: float = 10.0
-    strength_increment_days: float = 1.0
-    retention_threshold: float = 0.05
-    merge_cosine: float = 0.92
-    contradiction_cosine: float = 0.65
-    forget_min_cosine: float = 0.45
-    tie_tolerance: float = 1e-9
+    recency_decay_per_hour: Annotated[float, Field(gt=0.0, le=1.0)] = 0.995
+    candidates_per_kind: Count = 50
+    hnsw_ef_construction: Count = 200
+    hnsw_ef_search: Count = 400
+    hnsw_max_neighbors: Count = 16
+    initial_strength_days: Annotated[float, Field(gt=0.0, le=1e6)] = 1.0
+    strength_per_importance_days: Annotated[float, Field(ge=0.0, le=1e6)] = 0.5
+    semantic_initial_strength_days: Annotated[float, Field(gt=0.0, le=1e6)] = 10.0
+    strength_increment_days: Annotated[float, Field(ge=0.0, le=1e6)] = 1.0
+    retention_threshold: Unit = 0.05
+    merge_cosine: Unit = 0.92
+    contradiction_cosine: Unit = 0.65
+    forget_min_cosine: Unit = 0.45
+    tie_tolerance: Unit = 1e-9
     defer_refresh: bool = True
-    reflection_like_valence: float = 0.4
-    reflection_dislike_valence: float = -0.4
-    reflection_comfort_gain: float = 0.3
-    reflection_max_candidates: int = 12
-    reflection_max_people: int = 4
-    describe_max_semantic: int = 12
-    describe_max_episodes: int = 5
-    forgetting: str = "demote"
-    fusion: str = "weighted"
-    rrf_k: int = 60
-    lexical_weight: float = 0.5
-    lexical_candidates: int = 50
+    reflection_like_valence: Annotated[float, Field(ge=-1.0, le=1.0)] = 0.4
+    reflection_dislike_valence: Annotated[float, Field(ge=-1.0, le=1.0)] = -0.4
+    reflection_comfort_gain: Annotated[float, Field(ge=0.0, le=2.0)] = 0.3
+    reflection_max_candidates: Count = 12
+    reflection_max_people: Count = 4
+    describe_max_semantic: Count = 12
+    describe_max_episodes: Count = 5
+    forgetting: Literal["demote", "hide"] = "demote"  # FORGETTING
+    fusion: Literal["rrf", "weighted", "cosine", "bm25"] = "weighted"  # FUSIONS
+    rrf_k: Count = 60
+    lexical_weight: Unit = 0.5
+    lexical_candidates: Count = 50
     day1_date: str = ""
-    embed_speaker: bool = True
-    day_context: float = 0.0
-    day_diversity: float = 0.0
+    embed_speaker: Annotated[bool, Field(strict=True)] = True
+    day_context: Annotated[float, Field(ge=0.0, le=10.0)] = 0.0
+    day_diversity: Annotated[float, Field(ge=0.0, le=10.0)] = 0.0
 
     def __post_init__(self) -> None:
-        for name, allowed in (("forgetting", FORGETTING), ("fusion", FUSIONS)):
-            if getattr(self, name) not in allowed:
-                raise ValueError(f"MemoryConfig.{name} must be one of {list(allowed)}, got {getattr(self, name)!r}")
-        _check_range("MemoryConfig", "lexical_weight", self.lexical_weight, 0.0, 1.0)
-        _check_range("MemoryConfig", "day_context", self.day_context, 0.0, 10.0)
-        _check_range("MemoryConfig", "day_diversity", self.day_diversity, 0.0, 10.0)
-        if not isinstance(self.embed_speaker, bool):
-            raise ValueError(f"MemoryConfig.embed_speaker must be a bool, got {self.embed_speaker!r}")
         if self.day1_date:
             import datetime
 
@@ -175,27 +164,8 @@ class MemoryConfig:
             except (TypeError, ValueError):
                 raise ValueError(f"MemoryConfig.day1_date must be an ISO date like '2023-05-08' or '', "
                                  f"got {self.day1_date!r}") from None
-        if not isinstance(self.weights, RetrievalWeights):
-            raise ValueError(f"MemoryConfig.weights must be a RetrievalWeights, got {type(self.weights).__name__}")
-        _check_range("MemoryConfig", "recency_decay_per_hour", self.recency_decay_per_hour, 0.0, 1.0, low_open=True)
-        for name in ("initial_strength_days", "semantic_initial_strength_days"):
-            _check_range("MemoryConfig", name, getattr(self, name), 0.0, 1e6, low_open=True)
-        for name in ("strength_per_importance_days", "strength_increment_days"):
-            _check_range("MemoryConfig", name, getattr(self, name), 0.0, 1e6)
-        for name in ("retention_threshold", "merge_cosine", "contradiction_cosine", "forget_min_cosine"):
-            _check_range("MemoryConfig", name, getattr(self, name), 0.0, 1.0)
         if self.contradiction_cosine > self.merge_cosine:
             raise ValueError("MemoryConfig.contradiction_cosine must be <= merge_cosine")
-        _check_range("MemoryConfig", "tie_tolerance", self.tie_tolerance, 0.0, 1.0)
-        _check_range("MemoryConfig", "reflection_like_valence", self.reflection_like_valence, -1.0, 1.0)
-        _check_range("MemoryConfig", "reflection_dislike_valence", self.reflection_dislike_valence, -1.0, 1.0)
-        _check_range("MemoryConfig", "reflection_comfort_gain", self.reflection_comfort_gain, 0.0, 2.0)
-        for name in ("candidates_per_kind", "hnsw_ef_construction", "hnsw_ef_search", "hnsw_max_neighbors",
-                     "reflection_max_candidates", "rrf_k", "lexical_candidates", "reflection_max_people",
-                     "describe_max_semantic", "describe_max_episodes"):
-            value = getattr(self, name)
-            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
-                raise ValueError(f"MemoryConfig.{name} must be an integer >= 1, got {value!r}")
 
     def initial_strength(self, importance: float) -> float:
         """Initial MemoryBank strength (days) of an episode of this importance (1-10)."""
