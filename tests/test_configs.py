@@ -41,3 +41,24 @@ def test_a_checked_config_is_an_ordinary_frozen_dataclass():
         m.speed = 2.0
     assert dataclasses.replace(GroundingConfig(), agreed_offer="first").agreed_offer == "first"
     assert MemoryConfig.from_dict(MemoryConfig().to_dict()) == MemoryConfig()
+
+
+def test_declared_choices_are_the_registries():
+    import typing
+
+    from robochar.llm.factory import BACKENDS, LLMSettings
+    from robochar.llm.structured_methods import STRUCTURED_METHODS
+    from robochar.actions.grounding import AGREED_OFFERS, REQUEST_OFFERS
+    from robochar.memory.config import FORGETTING, FUSIONS
+
+    def choices(cls, name):
+        hints = typing.get_type_hints(cls, include_extras=True)
+        return typing.get_args(hints[name])
+
+    assert choices(LLMSettings, "backend") == BACKENDS
+    assert choices(LLMSettings, "structured_output") == STRUCTURED_METHODS
+    assert choices(GroundingConfig, "request_offer") == REQUEST_OFFERS
+    assert choices(GroundingConfig, "agreed_offer") == AGREED_OFFERS
+    assert choices(MemoryConfig, "forgetting") == FORGETTING and choices(MemoryConfig, "fusion") == FUSIONS
+    with pytest.raises(ValueError, match=r"LLMSettings\.n_threads must be >= 1"):
+        LLMSettings(n_threads=0)

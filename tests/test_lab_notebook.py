@@ -11,7 +11,7 @@ import nbformat
 import pytest
 
 from robochar import PROJECT_ROOT
-from test_lab import HAPPY, SARCASM, SPEAK, replies_for
+from test_lab import CELEBRATE, HAPPY, SARCASM, replies_for
 
 NOTEBOOK = PROJECT_ROOT / "notebooks" / "05_talk_to_a_robot.ipynb"
 
@@ -32,7 +32,7 @@ def test_notebook_plays_its_utterances_under_papermill_and_nbval(tmp_path):
     import papermill as pm
 
     replies = replies_for((SARCASM, "Rough one? I saved you some ice cream for emergencies."),
-                          (HAPPY, "That is wonderful news, I am so proud of you!", SPEAK))
+                          (HAPPY, "That is wonderful news, I am so proud of you!", CELEBRATE))
     params = {"robot": "bella", "backend": "scripted", "scripted_replies": replies, "run_id": "nb05",
               "runs_dir": str(tmp_path / "runs"), "reflect_after": False,
               "forget_id": "seed-student-id-last-semester",

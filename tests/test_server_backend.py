@@ -200,7 +200,8 @@ def test_ollama_retries_a_failed_request_within_max_retries(tmp_path):
 
 
 def test_structured_output_setting_is_checked(monkeypatch):
-    with pytest.raises(ValueError, match="json_schema, json_mode, function_calling"):
+    with pytest.raises(ValueError, match=r"structured_output must be one of \['auto', 'json_schema', 'json_mode', "
+                                         r"'function_calling'\] \(got 'grammar'\)"):
         make_chat_model("openai:x", base_url="http://127.0.0.1:9/v1", structured_output="grammar")
     monkeypatch.setenv("ROBOCHAR_LLM_STRUCTURED_OUTPUT", "function_calling")
     assert make_chat_model("openai:x", base_url="http://127.0.0.1:9/v1").structured_output == "function_calling"

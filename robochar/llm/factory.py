@@ -18,12 +18,15 @@ structured-output method is the setting ``structured_output`` (env ``ROBOCHAR_LL
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field, fields, replace
-from typing import Any
+from dataclasses import field, fields, replace
+from typing import Annotated, Any, Literal
 
 from langchain_core.language_models.chat_models import BaseChatModel
 
+from pydantic import Field
+
 from robochar.llm.local_pool import default_threads
+from robochar.util.configs import config_dataclass
 
 __all__ = ["BACKENDS", "DEFAULT_MODELS", "ENV_BASE_URL", "ENV_SPEC", "ENV_STRUCTURED_OUTPUT", "LLMSettings",
            "make_chat_model"]
@@ -38,7 +41,7 @@ DEFAULT_MODELS = {"openai": "gpt-4o-mini", "ollama": "llama3.1"}
 PLACEHOLDER_API_KEY = "not-needed"
 
 
-@dataclass(frozen=True)
+@config_dataclass
 class LLMSettings:
     """Everything that selects and configures a chat model.
 
@@ -58,33 +61,17 @@ class LLMSettings:
             ``function_calling`` (:mod:`robochar.llm.servers`).
     """
 
-    backend: str = "local"
+    backend: Literal["local", "openai", "ollama", "scripted", "replay"] = "local"  # BACKENDS
     model: str | None = None
     base_url: str | None = None
     temperature: float = 0.2
     seed: int = 0
     n_ctx: int = 4096
-    n_threads: int = field(default_factory=default_threads)
-    timeout_s: float = 120.0
-    max_retries: int = 2
+    n_threads: Annotated[int, Field(ge=1, strict=True)] = field(default_factory=default_threads)  # CPU threads
+    timeout_s: Annotated[float, Field(gt=0.0)] = 120.0  # every server call is bounded
+    max_retries: Annotated[int, Field(ge=0)] = 2
     max_repairs: int = 2
-    structured_output: str = "auto"
-
-    def __post_init__(self) -> None:
-        if self.backend not in BACKENDS:
-            raise ValueError(f"backend {self.backend!r} unknown; allowed: {', '.join(BACKENDS)}")
-        from robochar.llm.structured_methods import STRUCTURED_METHODS
-
-        if self.structured_output not in STRUCTURED_METHODS:
-            raise ValueError(f"structured_output {self.structured_output!r} unknown; allowed: "
-                             f"{', '.join(STRUCTURED_METHODS)}")
-        if not self.timeout_s or self.timeout_s <= 0:
-            raise ValueError(f"timeout_s must be > 0 seconds (every server call is bounded), got {self.timeout_s!r}")
-        if not isinstance(self.n_threads, int) or self.n_threads < 1:
-            raise ValueError(f"n_threads must be an integer >= 1 (CPU threads of the local model), "
-                             f"got {self.n_threads!r}")
-        if self.max_retries < 0:
-            raise ValueError(f"max_retries must be >= 0, got {self.max_retries}")
+    structured_output: Literal["auto", "json_schema", "json_mode", "function_calling"] = "auto"  # STRUCTURED_METHODS
 
     @classmethod
     def from_spec(cls, spec: str | None = None, **overrides: Any) -> LLMSettings:

@@ -39,8 +39,8 @@ def _message(cls_name: str, error: ValidationError) -> str:
             continue
         if kind in _BOUNDS:
             allowed = _BOUNDS[kind].format(**{k: _num(v) for k, v in ctx.items()})
-        elif kind == "literal_error":
-            allowed = f"one of [{ctx.get('expected', '')}]"
+        elif kind == "literal_error":  # pydantic says "'a', 'b' or 'c'"
+            allowed = f"one of [{str(ctx.get('expected', '')).replace(' or ', ', ')}]"
         else:
             allowed = e.get("msg", "valid").replace("Input should be ", "")
         lines.append(f"{cls_name}.{field} must be {allowed} (got {e.get('input')!r})")
