@@ -116,7 +116,7 @@ def test_parallel_local_runs_share_the_cores_and_bad_settings_name_the_field(tmp
     assert {r.n_threads for r in plan(pinned)[0]} == {2}
     with pytest.raises(ValueError, match="workers must be an integer >= 0"):
         SweepConfig(workers=-1)
-    with pytest.raises(ValueError, match="n_threads must be an integer >= 1"):
+    with pytest.raises(ValueError, match=r"LLMSettings\.n_threads must be >= 1 \(got 0\)"):
         LLMSettings(n_threads=0)
     from robochar.experiments.__main__ import build_parser
 
