@@ -32,15 +32,8 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 import matplotlib.pyplot as plt
 
 from robochar.experiments import figures as F
-from robochar.experiments.run import resolve_path
-from robochar.experiments.runfolder import find_runs
 
-runs = [r for r in find_runs(resolve_path(runs_dir)) if r["metrics"].get("scenario_file") == scenario_name]
-if not runs:
-    raise FileNotFoundError(f"no finished runs of {scenario_name!r} under {resolve_path(runs_dir)}; run the sweep first")
-out = resolve_path(out_dir)
-out.mkdir(parents=True, exist_ok=True)
-print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
+runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 
 # %%
 fig = F.actions_figure(runs)

@@ -183,11 +183,8 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     templates, raw = load_templates(resolve_path(cfg.templates))
     person = load_person(cfg.person, templates)
     run_dir = cfg.resolved_run_dir()
-    rf.clear_run_dir(run_dir)
+    git = rf.start_run_dir(run_dir, cfg.seed)
     started = time.time()
-    git = rf.git_info()
-    (run_dir / "seed").write_text(f"{cfg.seed}\n", encoding="utf-8")
-    (run_dir / "git_sha").write_text(f"{git['sha']}\n", encoding="utf-8")
     space = templates.action_space()
     use_llm = cfg.robot != "random"
     llm = make_llm(cfg, run_dir, chat) if use_llm else None

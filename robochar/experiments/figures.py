@@ -65,6 +65,26 @@ OTHER_SOURCES = {
 }
 
 
+
+def figure_runs(runs_dir: str | Path, scenario_name: str, out_dir: str | Path) -> tuple[list[dict[str, Any]], Path]:
+    """What every figure notebook starts with: the finished runs of ``scenario_name`` under ``runs_dir`` and the
+    folder ``out_dir`` (created); prints how many runs and which.
+
+    Raises:
+        FileNotFoundError: No finished run of that scenario file there.
+    """
+    from robochar.experiments.run import resolve_path
+    from robochar.experiments.runfolder import find_runs
+
+    runs = [r for r in find_runs(resolve_path(runs_dir)) if r["metrics"].get("scenario_file") == scenario_name]
+    if not runs:
+        raise FileNotFoundError(f"no finished runs of {scenario_name!r} under {resolve_path(runs_dir)}; "
+                                f"run the sweep first")
+    out = resolve_path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
+    return runs, out
+
 def paper_figure(name: str) -> str:
     """The paper's figure (or table) a file stem of ``figures/`` stands for, or :data:`PROJECT_OWN`."""
     return PAPER_FIGURES.get(name, PROJECT_OWN)

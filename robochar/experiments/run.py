@@ -238,11 +238,8 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
     profile = load_profile(cfg.robot)
 
     run_dir = cfg.resolved_run_dir()
-    rf.clear_run_dir(run_dir)
+    git = rf.start_run_dir(run_dir, cfg.seed)
     started = time.time()
-    git = rf.git_info()
-    (run_dir / "seed").write_text(f"{cfg.seed}\n", encoding="utf-8")
-    (run_dir / "git_sha").write_text(f"{git['sha']}\n", encoding="utf-8")
     resolved = {**asdict(cfg), "run_id": run_dir.name, "run_dir": str(run_dir),
                 "scenario_file": str(sfile.path), "scenarios": [s.id for s in scenarios],
                 "scenario_file_sha256": hashlib.sha256(Path(sfile.path).read_bytes()).hexdigest(),

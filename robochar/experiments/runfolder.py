@@ -107,6 +107,16 @@ def clear_run_dir(run_dir: Path) -> None:
     run_dir.mkdir(parents=True)
 
 
+def start_run_dir(run_dir: Path, seed: int) -> dict:
+    """Begin a run folder: emptied (:func:`clear_run_dir`), its ``seed`` and ``git_sha`` written; returns
+    :func:`git_info`."""
+    clear_run_dir(run_dir)
+    git = git_info()
+    (run_dir / "seed").write_text(f"{seed}\n", encoding="utf-8")
+    (run_dir / "git_sha").write_text(f"{git['sha']}\n", encoding="utf-8")
+    return git
+
+
 def mark_broken(run_dir: Path, error: str) -> Path:
     """Record why a run failed (``error.txt``) and make sure it reads as unfinished (no ``DONE``).
 
