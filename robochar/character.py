@@ -92,6 +92,9 @@ class CharacterConfig:
             (hand_over(object=student_id)) is offered first with its arguments, a disliked object is vetoed, and the
             trace records it (``StepTrace.grounding``). False: the ranker's intents alone, as before grounding.
         grounding_config: Markers, thresholds and weights of grounding.
+        known_preferences: Grounding also reads what memory knows of the speaker's likes and dislikes whether or not
+            the turn retrieved it (``MemoryStore.known_about``): a dislike vetoes on every turn, a liked drink is
+            the one a vague request gets. False: only the retrieved memories (before this switch).
     """
 
     memory: bool = True
@@ -110,6 +113,7 @@ class CharacterConfig:
     ranking: RankConfig = field(default_factory=RankConfig)
     grounding: bool = True
     grounding_config: GroundingConfig = field(default_factory=GroundingConfig)
+    known_preferences: bool = True
 
     def __post_init__(self) -> None:
         check_action_prompt(self.action_prompt)
@@ -194,9 +198,11 @@ class Character:
         states = [st for st in (features.states if features is not None else [])
                   if any(not e.startswith("~") for e in evidence.get(st, []))]
         needs = list((features.situation or {}).get("needs") or []) if features is not None else []
+        known = (self.memory.known_about(percept.speaker)
+                 if self.memory is not None and cfg.known_preferences and percept.speaker else [])
         g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
                    states=states, needs=needs, act=features.act if features is not None else None,
-                   speaker=percept.speaker)
+                   speaker=percept.speaker, known=known)
         return combine(every, g, cfg.ranking.candidates, FALLBACK_ACTION, cfg.grounding_config), g
 
     def _call_stats(self, start_index: int) -> list[dict]:

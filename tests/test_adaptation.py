@@ -114,7 +114,9 @@ def test_her_hidden_profile_never_reaches_the_robots_memory(tmp_path, monkeypatc
         for secret in person.also_likes + [person.persona.lower()[:30]]:
             assert secret.lower() not in texts
         checks.append(scenario.id)
-        return original(self, scenario, obs)
+        reaction = original(self, scenario, obs)
+        seen.update(o for o in liked if words(o) in reaction.utterance.lower())  # she named it: the robot heard it
+        return reaction
 
     monkeypatch.setattr(AdaptationPerson, "react", react)
     run = quick(tmp_path, "leak", days=4, situations_per_day="3")
@@ -187,3 +189,30 @@ def test_the_change_shows_in_her_reactions_only(templates):
 
     a = random_action(space, before.sfile.scene_objects, np.random.default_rng(0))
     assert a["name"] in space.available(before.sfile.scene_objects)
+
+
+def test_her_remark_says_what_she_got_against_her_profile(templates):
+    """Handed a dislike she always says so; a neutral drink gets what she would rather have (the liked one of its
+    kind), a liked one her liking; the remark is part of her words and tagged as composed from her profile."""
+    from robochar.experiments.human import Observation
+
+    person = load_person("mara", templates[0])
+    day = day_scenario_file(person, templates[0], templates[1], 1, 3, seed=0)
+    human = AdaptationPerson(day, None, seed=0, remarks_share=1.0)
+    sc = day.sfile.scenarios[0]
+    bad = human.react(sc, Observation(speech="Here.", action="pour", args={"drink": "lemonade", "container": "glass"}))
+    assert "lemonade" in bad.remark and "like" in bad.remark and bad.remark in bad.utterance
+    assert bad.to_dict()["remark_provenance"] == "profile"
+    neutral = human.remark(sc, Observation(speech="Here.", action="brew_drink", args={"drink": "jasmine_tea"}))
+    assert "coffee" in neutral and "jasmine" not in neutral.replace("jasmine tea", "", 0)
+    liked = human.remark(sc, Observation(speech="Here.", action="brew_drink", args={"drink": "coffee"}))
+    assert "coffee" in liked.lower()
+    quiet = AdaptationPerson(day, None, seed=0, remarks_share=0.0)
+    assert quiet.remark(sc, Observation(speech="Here.", action="brew_drink", args={"drink": "coffee"})) == ""
+    assert "lemonade" in quiet.remark(sc, Observation(speech="", action="pour", args={"drink": "lemonade",
+                                                                                      "container": "glass"}))
+    # on the change day coffee becomes a dislike she went off
+    late = day_scenario_file(person, templates[0], templates[1], person.change.day, 3, seed=0)
+    human.start_day(late)
+    gone = human.remark(late.sfile.scenarios[0], Observation(speech="", action="brew_drink", args={"drink": "coffee"}))
+    assert gone in [p.format(x="coffee", X="Coffee", y="", Y="") for p in human.phrases["gone_off"]]

@@ -101,6 +101,10 @@ class GroundingConfig:
     agreed_offer: Literal["only", "first"] = "only"  # AGREED_OFFERS
 
 
+#: kinds of object a memory does not propose handing over: what things come in or are done with, not what is given
+NOT_OFFERED = ("container", "fixture", "region", "tool")
+
+
 def words(text: str) -> list[str]:
     """Lower-cased word tokens, typographic apostrophes normalised."""
     return WORD.findall(text.lower().replace("\u2019", "'"))
@@ -328,7 +332,9 @@ class Grounder:
         present = [o for o in scene if o in self.space.objects]
         out = {}
         if meta.get("relation") == "dislikes" or (meta.get("kind") == "semantic" and meta.get("polarity") == -1):
-            for o in [meta.get("object")] + list(meta.get("objects") or []):
+            # the fact's own object when it is one of the scene ("can't stand jasmine tea": not the cup it came in)
+            own = meta.get("object") in present
+            for o in [meta.get("object")] + ([] if own else list(meta.get("objects") or [])):
                 if o in present:  # the memory's own sentence says why, when it names the object
                     said = [x.strip() for x in re.split(r"[.!?;]+", hit.text)
                             if self.object_text(o).split(",")[0].lower() in x.lower() or o.replace("_", " ") in x.lower()]
@@ -372,10 +378,13 @@ class Grounder:
                                                  and float(meta.get("reaction_valence") or 0) >= self.config.reacted_min):
             return []
         named = [meta.get("object")] + list(meta.get("objects") or [])
+        if hit.kind == "semantic" and meta.get("object") in scene:
+            named = [meta.get("object")]  # "prefers coffee", stored when she was handed jasmine tea: coffee only
         if not any(o in scene for o in named):  # no objects recorded: those its text names (not a cup it mentions)
             named += [o for s, o in self.match_objects(words(hit.text), "", scene, semantic=False)
                       if s >= 1.0 and self.space.objects[o].get("kind") != "container"]
-        return [o for o in dict.fromkeys(named) if o in scene and o in self.space.objects]
+        return [o for o in dict.fromkeys(named) if o in scene and o in self.space.objects
+                and self.space.objects[o].get("kind") not in NOT_OFFERED]
 
     def read_memories(self, hits, scene: list[str], hour: float | None, scores: dict,
                       speaker: str | None = None) -> tuple[list, list]:
@@ -455,16 +464,19 @@ class Grounder:
 
 def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: float | None,
            scores: dict, states: list[str] = (), needs: list[str] = (), act: str | None = None,
-           speaker: str | None = None) -> Grounding:
+           speaker: str | None = None, known=()) -> Grounding:
     """Read the request, the memories and the perceived states of one turn (``scores``: the ranker's score of every
     available action; ``states`` and ``needs``: perception's situation reading). The first offer is the request's
     (or its alternative), else the best memory proposal (one that also meets a perceived need first), else the best
     proposal for the perceived state. A memory proposal is ``agreed`` (offered alone, ``GroundingConfig.agreed_offer``)
     when it is also what the perceived state needs, or an item to take along when the words take leave (``act``:
-    perception's dialogue act, ``farewell``)."""
+    perception's dialogue act, ``farewell``). ``known``: what memory knows of the speaker's likes and dislikes
+    whether or not this turn retrieved it (``MemoryStore.known_about``); it proposes and vetoes after the retrieved
+    memories and does not count as recalled."""
     g = Grounding()
     hits = list(hits)
     g.recalled = len(hits)
+    hits += [k for k in known if k.id not in {h.id for h in hits}]
     g.request = grounder.read_request(utterance, scene)
     g.proposals, g.vetoes = grounder.read_memories(hits, scene, hour, scores, speaker)
     vetoed = {v["object"]: v for v in g.vetoes}
@@ -495,6 +507,23 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
         else:
             g.first = {"action": g.request["action"], "args": dict(g.request["args"]), "source": "request",
                        "why": f"asked: {g.request['text']!r}"}
+    if g.first is None and g.proposals and g.perceived and act != "farewell":
+        # what the person needs now comes before what they once liked: with no memory proposal that meets the
+        # perceived need, the need's proposal goes first, given with the liked object of its kind if one is remembered
+        met = {(q["action"], tuple(sorted(q["args"].items()))) for q in g.perceived}
+        if not any((p["action"], tuple(sorted(p["args"].items()))) in met for p in g.proposals):
+            need = g.perceived[0]
+            kinds = {grounder.space.objects.get(v, {}).get("kind") for v in need["args"].values()} - {None}
+            same = [p for p in g.proposals if p["action"] == need["action"] and any(
+                grounder.space.objects.get(v, {}).get("kind") in kinds for v in p["args"].values())]
+            if same:
+                p = same[0]
+                g.first = {"action": p["action"], "args": dict(p["args"]), "source": "memory",
+                           "memory_id": p["memory_id"], "agreed": True,
+                           "why": f"you remember: {p['text']}; and {' and '.join(g.states)} now"}
+            else:
+                g.first = {"action": need["action"], "args": dict(need["args"]), "source": "perception",
+                           "why": f"{' and '.join(need['states'])}: {', '.join(need['needs'])} helps"}
     if g.first is None and g.proposals:
         p = g.proposals[0]
         g.first = {"action": p["action"], "args": dict(p["args"]), "source": "memory", "memory_id": p["memory_id"],

@@ -208,7 +208,8 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     lo, hi = cfg.situation_range()
     first = day_scenario_file(person, templates, raw, 1, lo, cfg.seed)
     # her words: the run's LLM writes them (composed from her state with the structure backend or no robot LLM)
-    human = AdaptationPerson(first, None if cfg.backend == "structure" else llm)
+    human = AdaptationPerson(first, None if cfg.backend == "structure" else llm, seed=cfg.seed,
+                             remarks_share=person.remarks)
     arm = templates.make_arm(seed=cfg.seed) if cfg.arm else None
     rng_random = np.random.default_rng([cfg.seed, 97])
     changed = person.change

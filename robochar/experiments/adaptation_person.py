@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from dataclasses import replace as dc_replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -26,12 +27,14 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from robochar import DATA_DIR
 from robochar.util import yamlio
-from robochar.experiments.human import Observation, SimulatedHuman
+from robochar.experiments.human import Observation, Reaction, SimulatedHuman
 from robochar.experiments.scenarios import Scenario, ScenarioFile, ScenarioFileError, load_scenario_file
 
 ADAPTATION_DIR = DATA_DIR / "adaptation"
 DEFAULT_TEMPLATES = ADAPTATION_DIR / "templates.yaml"
 PEOPLE_DIR = ADAPTATION_DIR / "people"
+REMARKS_FILE = ADAPTATION_DIR / "remarks.yaml"
+REMARK_KINDS = ("disliked", "gone_off", "liked", "rather", "want")
 WEEKDAYS = ("mon", "tue", "wed", "thu", "fri", "sat", "sun")  # day 1 is a Monday
 COMFORT_STYLES = ("tea", "quiet_company", "joke")
 #: What each comfort style does and says when the profile names no actions or words of its own.
@@ -77,6 +80,9 @@ class PersonProfile(_Strict):
     routine: dict[str, list[str]] = Field(default_factory=dict)
     change: Change
     engagement: float = Field(default=0.7, ge=0.0, le=1.0)
+    #: how often she says what she thinks of a liked or neutral drink or food she got, or that she wanted one
+    #: (``data/adaptation/remarks.yaml``); a disliked one she always remarks on
+    remarks: float = Field(default=0.7, ge=0.0, le=1.0)
 
     @field_validator("routine")
     @classmethod
@@ -319,17 +325,47 @@ def day_scenario_file(person: PersonProfile, templates: ScenarioFile, raw: dict,
     return Day(day, sfile, likes, dislikes, [s.id.split("-", 1)[1] for s in sfile.scenarios])
 
 
+def load_remarks(path: str | Path = REMARKS_FILE) -> dict[str, list[str]]:
+    """Her remark phrases by kind (:data:`REMARK_KINDS`), each a non-empty list.
+
+    Raises:
+        ProfileError: a kind is missing or empty, or an unknown kind is given (the message lists the kinds).
+    """
+    raw = yamlio.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+    bad = [k for k in raw if k not in REMARK_KINDS]
+    missing = [k for k in REMARK_KINDS if not raw.get(k)]
+    if bad or missing:
+        raise ProfileError(f"{path}: remark kinds {bad or missing} {'unknown' if bad else 'missing or empty'}; "
+                           f"allowed: {', '.join(REMARK_KINDS)}")
+    return {k: [str(x) for x in raw[k]] for k in REMARK_KINDS}
+
+
 class AdaptationPerson(SimulatedHuman):
     """:class:`SimulatedHuman` with her day's profile swapped in each day (:meth:`start_day`), engagement carried
-    over between days, and one observation more: an object she dislikes that is handed, served or shown to her
-    counts as annoying (``annoyance`` component, 0.5 per object)."""
+    over between days, and two things of her own:
 
-    def __init__(self, first: Day, llm: Any = None, **kw: Any) -> None:
+    * an object she dislikes that is handed, served or shown to her counts as annoying (``annoyance``, 0.5 each);
+    * after her words she says what she thinks of the drink or food she got (:meth:`remark`): that she dislikes it
+      (always), that she likes it, that she would rather have the one she likes, or that she wanted one (each with
+      the profile's ``remarks`` share, drawn by ``seed``). The remark is composed by the simulator from her profile
+      (``Reaction.remark``, provenance ``profile``); the robot hears it as part of her words.
+    """
+
+    def __init__(self, first: Day, llm: Any = None, seed: int = 0, remarks_share: float = 0.7,
+                 remarks: dict[str, list[str]] | None = None, **kw: Any) -> None:
         super().__init__(first.sfile, llm, action_space=first.sfile.action_space(), **kw)
-        self.dislikes: list[str] = list(first.dislikes)
+        self.rng = np.random.default_rng([seed, 31])
+        self.remarks_share = remarks_share
+        self.phrases = remarks or load_remarks()
+        self.likes: list[str] = []
+        self.dislikes: list[str] = []
+        self.liked_before: set[str] = set()  # what she liked on an earlier day (a dislike of it now: she went off it)
+        self.start_day(first)
 
     def start_day(self, day: Day) -> None:
-        self.sfile, self.profile, self.dislikes = day.sfile, day.sfile.human, list(day.dislikes)
+        self.liked_before |= set(self.likes)
+        self.sfile, self.profile = day.sfile, day.sfile.human
+        self.likes, self.dislikes = list(day.likes), list(day.dislikes)
 
     def components(self, scenario: Scenario, obs: Observation, before) -> dict[str, dict[str, Any]]:
         comp = super().components(scenario, obs, before)
@@ -340,3 +376,45 @@ class AdaptationPerson(SimulatedHuman):
                 comp["annoyance"] = {"value": min(1.0, a["value"] + 0.5 * len(bad)),
                                      "observed": list(a["observed"]) + [f"disliked {words(o)}" for o in bad]}
         return comp
+
+    def kind_of(self, obj: str) -> str | None:
+        return self.space.objects.get(obj, {}).get("kind")
+
+    def _favourite(self, kind: str | None) -> str | None:
+        return next((o for o in self.likes if self.kind_of(o) == kind), None)
+
+    def _say(self, kind: str, x: str = "", y: str = "") -> str:
+        phrase = self.phrases[kind][int(self.rng.integers(len(self.phrases[kind])))]
+        x, y = words(x), words(y)
+        return phrase.format(x=x, y=y, X=x[:1].upper() + x[1:], Y=y[:1].upper() + y[1:])
+
+    def remark(self, scenario: Scenario, obs: Observation) -> str:
+        """What she says about the drink or food she got (or wanted), from her profile that day; "" for none."""
+        got = [o for o in self.objects_of(obs) if self.kind_of(o) in EDIBLE] if obs.arm_success is not False else []
+        talk = bool(self.rng.random() < self.remarks_share)  # drawn every turn: the same draws for every robot
+        disliked = [o for o in got if o in self.dislikes]
+        if disliked:
+            o = disliked[0]
+            return self._say("gone_off" if o in self.liked_before else "disliked", x=o)
+        if not talk:
+            return ""
+        liked = [o for o in got if o in self.likes]
+        if liked:
+            return self._say("liked", x=liked[0])
+        for o in got:
+            y = self._favourite(self.kind_of(o))
+            if y:
+                return self._say("rather", x=o, y=y)
+        wanted = [v for spec in scenario.human.helpful_actions for v in spec.partition(":")[2].split(",")
+                  if v in self.likes]
+        if not got and wanted:
+            return self._say("want", y=wanted[0])
+        return ""
+
+    def react(self, scenario: Scenario, obs: Observation) -> Reaction:
+        """:meth:`SimulatedHuman.react`, then her remark (:meth:`remark`) after her words."""
+        reaction = super().react(scenario, obs)
+        said = self.remark(scenario, obs)
+        if said:
+            reaction = dc_replace(reaction, utterance=f"{reaction.utterance.rstrip()} {said}", remark=said)
+        return reaction

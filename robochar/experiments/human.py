@@ -159,6 +159,7 @@ class Reaction:
     llm_calls: int = 0
     llm: dict[str, float] = field(default_factory=dict)
     words_error: str | None = None  # why the LLM's words were rejected after the repairs (then the line is composed)
+    remark: str = ""  # a line the simulator composed from her profile, appended to her words (adaptation runs)
 
     @property
     def valence(self) -> float:
@@ -176,7 +177,8 @@ class Reaction:
     def to_dict(self) -> dict[str, Any]:
         return {"utterance": self.utterance, "utterance_provenance": self.utterance_provenance, "cues": self.cues,
                 **self.state_dict(), "reasons": self.reasons, "llm_calls": self.llm_calls, "llm": self.llm,
-                "words_error": self.words_error}
+                "words_error": self.words_error, **({"remark": self.remark, "remark_provenance": "profile"}
+                                                    if self.remark else {})}
 
 
 def _clip(x: float, lo: float, hi: float) -> float:

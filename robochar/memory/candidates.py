@@ -147,7 +147,10 @@ def extract_candidates(episodes: list[dict], col: MemoryCollection) -> tuple[lis
         common = dict(subject=who, evidence=[eid], importance=imp, people=[who], objects=objs)
         feeling = f.get("human_emotion") or ""  # the robot's perception of her emotion at that turn
         # what she said, in words: preferences, routines, people, concerns, events (robochar.memory.statements)
-        for st in statements(f.get("utterance", ""), who) + statements(reaction_words, who):
+        said_after = statements(reaction_words, who)
+        # what she says she likes instead ("Thanks, but I prefer coffee"): her liking, not of what I brought
+        prefers_other = {st.obj for st in said_after if st.relation == "likes"} - {o.lower() for o in objs}
+        for st in statements(f.get("utterance", ""), who) + said_after:
             add(Candidate(st.text, subject=st.subject, relation=st.relation, obj=st.obj, polarity=st.polarity,
                           evidence=[eid], importance=imp, people=list(st.people or (who,)), objects=objs))
             if st.relation in PERSON_RELATIONS[:5] or st.relation == "person":
@@ -167,8 +170,8 @@ def extract_candidates(episodes: list[dict], col: MemoryCollection) -> tuple[lis
             for o in objs:
                 if set(tokens(words(o))) <= set(tokens(said)):
                     add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
-        if rv is not None and rv >= cfg.reflection_like_valence:
-            for o in objs:
+        if rv is not None and rv >= cfg.reflection_like_valence and not prefers_other:
+            for o in objs[:1]:  # what I gave her (the action's first object), not the cup it came in
                 add(Candidate(f"{who} likes {words(o)}.", relation="likes", obj=o, polarity=1, **common))
         went_down = rv is not None and hv - rv >= cfg.reflection_comfort_gain  # her reaction worse than before
         if rv is not None and (rv <= cfg.reflection_dislike_valence or went_down) and objs:

@@ -53,3 +53,12 @@ def add_fact(col: MemoryCollection, text: str, now: SimTime, *, subject: str = "
     sid = fact_id or col.unique_id("semantic", f"sem-{short_hash(col.robot, subject, relation, obj, text)}")
     col.write("semantic", [sid], [text.strip()], [meta])
     return sid
+
+
+def facts_about(col: MemoryCollection, subject: str, relations: Sequence[str]) -> list[dict]:
+    """Live semantic memories about ``subject`` (case-insensitive) with one of ``relations``: not superseded, not
+    archived (the archive is another collection), oldest first as stored."""
+    low = subject.strip().lower()
+    return [r for r in col.records("semantic")
+            if str(r["metadata"].get("subject", "")).strip().lower() == low
+            and r["metadata"].get("relation") in relations and not r["metadata"].get("superseded_by")]

@@ -290,6 +290,7 @@ def _integrate(col: MemoryCollection, facts: list[Candidate], llm: Any, now: Sim
                  if live else {"ids": [], "embeddings": []})
     emb_of = dict(zip(live_vecs["ids"], live_vecs["embeddings"]))
     decisions: list[tuple[str, dict | None]] = []  # ("add"|"merge"|"supersede"|"ask", stored record)
+    also: dict[int, list[dict]] = {}  # fact index -> further stored records its "supersede" replaces
     asks: list[tuple[int, dict]] = []
     for n, (fact, v) in enumerate(zip(facts, vecs)):
         best, best_cos, decision = None, -1.0, ("add", None)
@@ -301,6 +302,11 @@ def _integrate(col: MemoryCollection, facts: list[Candidate], llm: Any, now: Sim
             if same_target:
                 if m["polarity"] * fact.polarity < 0 or (m["relation"] == "person" and fact.relation in PERSON_RELATIONS):
                     decision = ("supersede", r)  # opposite polarity, or a known relation replaces "mentioned"
+                    # she no longer likes coffee: every stored fact of the other sign about it goes, not only the
+                    # first ("likes coffee" and "coffee comforts her" alike)
+                    also[n] = [o for o in live if o is not r and o["metadata"]["subject"].lower() == fact.subject.lower()
+                               and o["metadata"]["object"].lower() == fact.obj.lower()
+                               and o["metadata"]["polarity"] * fact.polarity < 0]
                     break
                 if m["relation"] == fact.relation or fact.relation == "person":
                     decision = ("merge", r)
@@ -330,7 +336,7 @@ def _integrate(col: MemoryCollection, facts: list[Candidate], llm: Any, now: Sim
             v = verdict.get(k, "compatible")
             decisions[n] = ("merge", r) if v == "same" else ("supersede", r) if v == "contradicts" else ("add", None)
     out: list[str] = []
-    for fact, (action, rec) in zip(facts, decisions):
+    for n, (fact, (action, rec)) in enumerate(zip(facts, decisions)):
         if action == "ask":
             action = "add"
         if action == "merge":
@@ -340,8 +346,11 @@ def _integrate(col: MemoryCollection, facts: list[Candidate], llm: Any, now: Sim
                           polarity=fact.polarity, evidence=fact.evidence, importance=fact.importance,
                           people=fact.people, objects=fact.objects, sources=fact.evidence)
         if action == "supersede":
-            old = dict(rec["metadata"], superseded_by=new_id, superseded_at=now.hours)
-            col.update_metadata("semantic", [rec["id"]], [old])
+            replaced = [rec] + [o for o in also.get(n, []) if not o["metadata"].get("superseded_by")]
+            olds = [dict(o["metadata"], superseded_by=new_id, superseded_at=now.hours) for o in replaced]
+            for o, m in zip(replaced, olds):
+                o["metadata"] = m  # later facts of the day see it superseded
+            col.update_metadata("semantic", [o["id"] for o in replaced], olds)
         out.append(new_id)
     return list(dict.fromkeys(out))
 

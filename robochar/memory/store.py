@@ -231,6 +231,16 @@ class MemoryStore:
         return recall.retrieve(self.backend, query, now, k, include_archived=include_archived,
                                include_superseded=include_superseded, refresh=refresh)
 
+    def known_about(self, subject: str, relations: Sequence[str] = ("likes", "dislikes", "comforted_by")
+                    ) -> list[Retrieved]:
+        """What the robot knows of ``subject``'s likes and dislikes, whether or not a query would retrieve it: the
+        live semantic memories about them with one of ``relations`` (no refresh, no strengthening; ``score`` 0,
+        so retrieved memories rank first). For grounding: a person's dislike vetoes an offer on every turn.
+        """
+        return [Retrieved(id=r["id"], text=r["text"], kind="semantic", score=0.0, recency=0.0, importance=0.0,
+                          relevance=0.0, metadata=r["metadata"]) for r in facts.facts_about(self.backend, subject,
+                                                                                           relations)]
+
     def flush(self) -> None:
         """Write the pending recall refreshes (last access, strength) and confirm them.
 
