@@ -66,3 +66,12 @@ plt.show()
 display(Markdown((out / "claims.md").read_text(encoding="utf-8")))
 calibration = {sid: c for r in runs for sid, c in run_metrics(r, embedder)["summary"]["calibration"].items()}
 print("embedding-margin threshold per scenario (null baseline):", calibration)
+
+# %% [markdown]
+# Every figure of the recording that the README and `docs/` quote, computed from these runs (`robochar/experiments/quoted.py`; the pages hold the same blocks, updated by `python -m robochar.experiments.quoted --write`).
+
+# %%
+from robochar.experiments import quoted
+
+(out / "quoted.md").write_text(quoted.quoted_markdown(quoted.blocks(runs, embedder, agreement, claim_rows=rows), runs),
+                               encoding="utf-8")
