@@ -51,7 +51,7 @@ help:
 	@echo "make test    run the whole test suite (builds .venv first)"
 	@echo "make fig7    render the paper's Fig. 5 (figures/fig5_*) and every arm skill (notebooks/04_arm_actions.ipynb)"
 	@echo "make lab     open JupyterLab on notebooks/ with the robochar kernel (05_talk_to_a_robot: talk to a robot)"
-	@echo "make notebook-outputs  re-execute the committed-output notebooks on data/recorded (after re-recording)"
+	@echo "make notebook-outputs  re-execute the committed-output notebooks on data/recorded and update the figures README.md and docs/ quote (after re-recording)"
 	@echo "make bench   run the benchmarks (print numbers)"
 
 venv: $(STAMP)
@@ -107,6 +107,7 @@ lab: $(STAMP)
 # place with the robochar kernel; nbval then checks them strictly (tests/test_figures_recorded.py).
 notebook-outputs: $(STAMP)
 	$(BIN)/python tools/refresh_notebook_outputs.py
+	$(BIN)/python -m robochar.experiments.quoted --write
 
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b --quick || exit 1; done

@@ -123,7 +123,7 @@ def pdf_differences(ours: bytes, theirs: bytes, points: float = 0.01, limit: int
 def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> None:
     """Every figure file of the manifest regenerated from the recorded runs equals the committed one: PNGs pixel by
     pixel, PDFs drawing command by drawing command (positions to 0.01 pt, see :func:`pdf_differences`), and the
-    claims and metrics tables as text."""
+    claims, metrics and quoted tables as text."""
     from matplotlib.image import imread
 
     compared = 0
@@ -140,7 +140,7 @@ def assert_same_figures(regenerated: Path, committed: Path, manifest: dict) -> N
             else:
                 assert new.read_bytes() == old.read_bytes(), f"{f}: differs from the committed file"
             compared += 1
-    for table in ("claims.md", "metrics_summary.md"):
+    for table in ("claims.md", "metrics_summary.md", "quoted.md"):
         if (regenerated / table).is_file():
             assert (regenerated / table).read_text() == (committed / table).read_text(), table
             compared += 1

@@ -24,8 +24,9 @@ from typing import Any
 
 from robochar import PROJECT_ROOT
 from robochar.experiments.claims import CLAIMS, evaluate_claims
+from robochar.experiments.grounding_eval import fmt_rate, run_turns, summarise
 from robochar.experiments.metrics import run_metrics
-from robochar.experiments.runfolder import CALLS_FILE, find_runs, read_jsonl, run_label
+from robochar.experiments.runfolder import CALLS_FILE, find_runs, read_jsonl, run_label, scenario_file_of
 from robochar.experiments.stats import VARIANT_LABELS, VARIANTS, fmt
 
 RECORDED = PROJECT_ROOT / "data" / "recorded"
@@ -83,6 +84,11 @@ def count_action(recs: list[dict[str, Any]], who: str, action: str, scenario: st
     """(turns of robot ``who`` whose action is ``action``, its turns), in ``scenario`` or all."""
     mine = [r for r in recs if r["who"] == who and (scenario is None or r["scenario"] == scenario)]
     return sum(r["m"]["action"] == action for r in mine), len(mine)
+
+
+def _names_id(s: dict[str, Any]) -> bool:
+    """Whether the student-ID fact was used (in the speech or the action's arguments) as the robot ran."""
+    return any(ok for fact, ok in ((s.get("ran") or {}).get("facts") or {}).items() if "student id" in fact.lower())
 
 
 def first_offer(rec: dict[str, Any]) -> str | None:
@@ -145,6 +151,26 @@ def reflection_table(days: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def grounding_text(runs: list[dict[str, Any]]) -> str:
+    """The exam-week row of ``benchmarks/grounding.py`` (:mod:`robochar.experiments.grounding_eval`) over these runs,
+    and the LLM-written speeches that contradict the robot's own perception."""
+    files: dict[str, Any] = {}
+    turns_ = []
+    for r in runs:
+        name = r["config"]["scenario_file"]
+        files.setdefault(name, scenario_file_of(r))
+        turns_ += run_turns(r["dir"], files[name])
+    summ, ran, so = summarise(turns_), "ran", "structure_only"
+    bad = [t for t in turns_ if t[f"{ran}.contradicts"]]
+    lines = "; ".join(f'"{t[f"{ran}.speech"]}" ({t["robot"]}{"" if t["ablation"] == "none" else "+" + t["ablation"]}'
+                      f", seed {t['seed']}, Scenario {t['scenario']})" for t in bad)
+    return (f"Exam week (`data/recorded`, {summ['turns']} turns, no request in its gold), as the robots ran: a needed "
+            f"fact used {fmt_rate(summ[ran]['fact_used'])} (structure only {fmt_rate(summ[so]['fact_used'])}); "
+            f"action fit (mean) {fmt_rate(summ[ran]['action_fit'])}; speech contradicts perception "
+            f"{fmt_rate(summ[ran]['contradicts_perception'])} (structure only "
+            f"{fmt_rate(summ[so]['contradicts_perception'])})" + (f": {lines}." if lines else "."))
+
+
 def _ratio(k: int, n: int) -> str:
     return f"{k} of {n}"
 
@@ -178,11 +204,12 @@ def blocks(runs: list[dict[str, Any]], embedder: Any = None, agreement: dict[str
 
     Returns:
         ``{key: markdown}`` for ``recording``, ``claims``, ``actions``, ``caleb``, ``student_id_offer``, ``copies``,
-        ``reflection``, ``reflection_summary``.
+        ``reflection``, ``reflection_summary``, ``grounding``.
     """
     recs = turns(runs)
     rows = claim_rows if claim_rows is not None else evaluate_claims(runs, embedder, agreement=agreement)
     n = len(recs)
+    shas = sorted({f"`{str((r['config'].get('git') or {}).get('sha') or 'unknown')[:7]}`" for r in runs})
     robots = list(dict.fromkeys(r["who"] for r in recs))
     seeds = sorted({r["seed"] for r in recs})
     speech, thought, action = (provenance_counts(recs, f) for f in ("speech", "thought", "action"))
@@ -199,7 +226,8 @@ def blocks(runs: list[dict[str, Any]], embedder: Any = None, agreement: dict[str
     llm_texts = {f: c.get("llm", 0) + c.get("copied", 0) for f, c in (("speech", speech), ("thought", thought))}
     out: dict[str, str] = {}
     out["recording"] = (
-        f"The recording (`data/recorded`): {len(runs)} runs, {', '.join(robots)} with seeds "
+        f"The recording (`data/recorded`, from commit{'s' if len(shas) > 1 else ''} {', '.join(shas)}): "
+        f"{len(runs)} runs, {', '.join(robots)} with seeds "
         f"{', '.join(map(str, seeds))}, {n} turns. The speech was composed from structure in "
         f"{_ratio(speech.get('composed', 0), n)} turns and written by the LLM in {_ratio(speech.get('llm', 0), n)}; "
         f"the LLM chose an action other than the ranker's first offer in {_ratio(action.get('llm', 0), n)} turns "
@@ -212,8 +240,13 @@ def blocks(runs: list[dict[str, Any]], embedder: Any = None, agreement: dict[str
     out["caleb"] = ("In Scenario II Caleb chose " + "; ".join(f"`{action_text(r['m'])}` (seed {r['seed']})"
                                                               for r in ii)
                     + f"; in all his turns `slide_plate` {_ratio(plate, caleb_n)}.")
+    named = [r for r in recs if r["scenario"] == "II" and r["ablation"] != "no_memory" and _names_id(r["m"])]
+    composed = sum((r["m"].get("provenance") or {}).get("speech") not in ("llm", "copied") for r in named)
+    memory_ii = sum(r["scenario"] == "II" and r["ablation"] != "no_memory" for r in recs)
     out["student_id_offer"] = (f"In Scenario II the memory's first offer was `hand_over(object=student_id)` in "
-                               f"{len(offers)} turns; the robot took it in {taken}.")
+                               f"{len(offers)} turns; the robot took it in {taken}. The memory robots' speech or "
+                               f"action named the student ID in {_ratio(len(named), memory_ii)} of their Scenario II "
+                               f"turns, in {composed} of them with speech composed from structure.")
     out["copies"] = (f"In the recording the LLM-written speeches and thoughts number {sum(llm_texts.values())} "
                      f"(speech {llm_texts['speech']}, thought {llm_texts['thought']}); the rule tags "
                      f"{speech.get('copied', 0) + thought.get('copied', 0)} of them as copies.")
@@ -221,6 +254,7 @@ def blocks(runs: list[dict[str, Any]], embedder: Any = None, agreement: dict[str
                                  f"reflected days) the reflection stored a new fact on {_ratio(with_facts, len(days))} "
                                  f"days; {_ratio(len(mike), len(memory_runs))} runs stored \"{MIKE}\"")
     out["reflection"] = reflection_table(days)
+    out["grounding"] = grounding_text(runs)
     return out
 
 
