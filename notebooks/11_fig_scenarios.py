@@ -14,9 +14,9 @@
 # ---
 
 # %% [markdown]
-# # Figs. 3, 4, 6 and 7 · the scenario panels, and Fig. 2
+# # Figs. 3, 4, 6 and 7 · the scenario panels
 #
-# The paper's Figs. 3, 4, 6 and 7 (Scenarios I-IV; its Fig. 5 is the robot actions, `notebooks/04_arm_actions.ipynb`). For each scenario, each robot's thought process, action, speech and Ella's reaction side by side, with the paper's own answer for that robot beneath (grey, the scenario file's `reference`). Text the pipeline composed from structure (not the LLM's words) is grey and marked `[composed from structure]`.
+# The paper's Figs. 3, 4, 6 and 7 (Scenarios I-IV; its Fig. 5 is the robot actions, `notebooks/04_arm_actions.ipynb`; its Fig. 2, the components, is `notebooks/08_fig_components.ipynb`). For each scenario, each robot's thought process, action, speech and Ella's reaction side by side, with the paper's own answer for that robot beneath (grey, the scenario file's `reference`). Text the pipeline composed from structure (not the LLM's words) is grey and marked `[composed from structure]`.
 
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)
@@ -48,25 +48,3 @@ for sid in scenario_ids:
                     f"{title}: each robot's thought, action, speech and Ella's reaction, the paper's answer "
                     f"beneath; grey [composed from structure] = text the pipeline wrote, not the LLM.", files)
     plt.show()
-
-# %% [markdown]
-# ## Fig. 2 · how each component influences the robot's response
-#
-# The paper's source holds only this figure's caption. Here it is read as the ablation runs can show it: in Scenario II (the student ID), the full robot beside the same robot without memory and without emotion (same seed), each component's contribution that turn (personality, retrieved memories and grounding's offer, perception and appraisal, emotion and mood) above the response and Ella's reaction.
-
-# %%
-from robochar.experiments.fig_components import ablation_columns, components_figure
-
-fig2_scenario = "II" if "II" in scenario_ids else scenario_ids[0]
-shown_runs = [run for _, _, run in ablation_columns(runs, fig2_scenario)]  # the runs the columns come from
-if shown_runs:
-    fig = components_figure(runs, fig2_scenario)
-    files = F.save(fig, out, "fig2_components")
-    F.record_figure(out, "fig2_components", shown_runs, "notebooks/11_fig_scenarios.ipynb",
-                    "How each component influences the robot's response: one scenario, the full robot beside the same "
-                    "robot with a component turned off (same seed); shaded rows are what each component gave that "
-                    "turn (off where removed), then the response and Ella's reaction. The paper's image is not in "
-                    "its source; this is its caption as the ablation runs can show it.", files)
-    plt.show()
-else:
-    print("no robot ran both in full and with an ablation: Fig. 2 needs the ablation runs")

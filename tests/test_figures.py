@@ -54,7 +54,7 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path, capfd):
     # the kernels' stderr is this process's: no "Kernel is running over TCP without encryption" per notebook
     assert "without encryption" not in capfd.readouterr().err
     assert [Path(p).name for p in executed] == [Path(nb).name for nb in FIGURE_NOTEBOOKS]
-    expected = ["fig1_overview", "table1_personalities", "fig6_scenario_III", "fig7_scenario_IV", "own_affect",
+    expected = ["fig1_overview", "fig2_components", "table1_personalities", "fig6_scenario_III", "fig7_scenario_IV", "own_affect",
                 "own_ablation", "own_internal_diagnostics", "own_actions", "own_claims"]
     for name in expected:
         for ext in ("png", "pdf"):
@@ -64,6 +64,7 @@ def test_figure_notebooks_write_every_figure(runs_dir, tmp_path, capfd):
     assert list(manifest) == sorted(expected)  # every notebook's entry, whichever finished first
     run_ids = sorted(r["config"]["run_id"] for r in find_runs(runs_dir))
     assert sorted(r["run_id"] for r in manifest["fig6_scenario_III"]["runs"]) == run_ids
+    assert sorted(r["run_id"] for r in manifest["fig2_components"]["runs"]) == run_ids  # its columns' runs
     assert manifest["fig1_overview"]["runs"] == [] and manifest["fig1_overview"]["paper"].startswith("Fig. 1")
     assert manifest["own_claims"]["paper"] == F.PROJECT_OWN and manifest["fig7_scenario_IV"]["paper"].startswith("Fig. 7")
     readme = (out / "README.md").read_text()
@@ -124,3 +125,86 @@ def test_scenario_panel_texts_mark_composed_text_and_show_the_papers_answer(runs
     texts = F._panel_texts(composed, ref)
     assert texts["speech"].startswith(F.COMPOSED_MARK) and not texts["thought"].startswith(F.COMPOSED_MARK)
     assert ref.speech in texts["paper"]
+
+
+def test_fig2_columns_come_from_the_runs_and_stand_beside_the_papers_expectation(runs_dir):
+    """Fig. 2 on the fake sweep (Adam, Bella, Caleb without memory): only the robots that ran, in the expectation
+    file's order, each cell read from that robot's trace, the expectation row drawn."""
+    import matplotlib.pyplot as plt
+
+    from robochar.experiments import fig_components as C
+
+    expectations = C.load_expectations()
+    assert expectations["scenario"] == "III"
+    assert [c["robot"] for c in expectations["columns"]] == ["caleb", "caleb+no_emotion", "caleb+no_memory",
+                                                               "bella", "adam"]
+    runs = find_runs(runs_dir)
+    cols = C.components_columns(runs, expectations)
+    assert [c["label"] for c in cols] == ["Caleb (no memory)", "Bella", "Adam"]  # no full Caleb ran here
+    for col in cols:
+        step = col["shown"][1]["step"]
+        assert col["shown"][1]["scenario_id"] == "III"
+        assert col["texts"]["action"].startswith(C.action_text(step))
+        assert col["texts"]["emotion"].startswith(f"feels {step['emotion']['name']}")
+    nomem = cols[0]["texts"]
+    assert nomem["memory"].startswith("off: nothing retrieved") and "none \u00d71" in nomem["memory"]
+    fig = C.components_figure(runs, expectations)
+    texts = [t.get_text().replace("\n", " ") for ax in fig.axes for t in ax.texts]
+    wanted = {c["robot"]: c["expectation"] for c in expectations["columns"]}
+    for key in ("caleb+no_memory", "bella", "adam"):
+        assert any(" ".join(wanted[key].split()[:4]) in t for t in texts), key  # the paper's expectation row
+    assert len(fig.axes) == len(C.ROWS) * 3
+    plt.close(fig)
+    other_story = {**expectations, "scenario_file": "birthday"}
+    assert C.components_columns(runs, other_story) == []  # another story's Scenario III is not the paper's
+    with pytest.raises(ValueError, match="played scenario"):
+        C.components_figure([r for r in runs if r["config"]["robot"] == "adam"],
+                            {"scenario": "III", "columns": [{"robot": "caleb", "expectation": "x"}]})
+
+
+def test_fig2_shows_a_representative_seed_and_counts_the_others():
+    from robochar.experiments import fig_components as C
+
+    def row(action, emotion, speech_from="llm", seed=0):
+        step = {"action": {"name": action, "args": {}}, "emotion": emotion and {"name": emotion, "intensity": 0.5},
+                "perception": {}, "appraisal": {}, "retrieved": [], "speech": f"said {seed}.",
+                "provenance": {"speech": speech_from, "thought": "llm", "intended_meaning": "llm", "action": "llm"},
+                "switches": {"memory": True, "emotion": emotion is not None}}
+        return {"config": {"seed": seed}}, {"step": step}
+
+    rows = [row("tap_counter", "concern", seed=0), row("brew_drink", "concern", "composed", 1),
+            row("brew_drink", "concern", seed=2)]
+    assert C.representative(rows) == 1  # the first seed with the most common action and emotion
+    texts = C.cell_texts(rows, "expected")
+    assert texts["action"].startswith("brew_drink() [llm]")
+    assert "brew_drink() \u00d72, tap_counter() \u00d71" in texts["action"]
+    assert texts["speech"].startswith("[composed] \u201csaid 1") and "composed \u00d71" in texts["speech"]
+    assert texts["paper"] == "expected" and texts["perception"].startswith("off:")
+    off = C.cell_texts([row("fetch", None)], "e")
+    assert off["emotion"].startswith("off: no emotion") and "in 1 seed: off \u00d71" in off["emotion"]
+
+
+@pytest.mark.skipif(not any((Path(__file__).parents[1] / "data" / "recorded").glob("*/DONE")),
+                    reason="no recorded sweep")
+def test_fig2_on_the_recorded_sweep_has_five_robots_of_three_seeds_each():
+    import matplotlib.pyplot as plt
+
+    from robochar import PROJECT_ROOT
+    from robochar.experiments import fig_components as C
+
+    runs = find_runs(PROJECT_ROOT / "data" / "recorded")
+    cols = C.components_columns(runs)
+    assert [c["label"] for c in cols] == ["Caleb", "Caleb (no emotion)", "Caleb (no memory)", "Bella", "Adam"]
+    for col in cols:
+        assert sorted(r["config"]["seed"] for r, _ in col["rows"]) == [0, 1, 2]
+        actions = [C.action_text(t["step"]) for _, t in col["rows"]]
+        for action in set(actions):  # the count names every seed's action as the trace has it
+            assert f"{action} \u00d7{actions.count(action)}" in col["texts"]["action"]
+    no_emotion = cols[1]["texts"]
+    assert no_emotion["perception"].startswith("off:") and no_emotion["emotion"].startswith("off: no emotion")
+    assert cols[2]["texts"]["memory"].startswith("off: nothing retrieved")
+    fig = C.components_figure(runs)
+    assert len(fig.axes) == len(C.ROWS) * 5
+    grey = [t for ax in fig.axes for t in ax.texts if t.get_text().startswith("[composed]")]
+    assert grey and all(t.get_color() == "0.45" for t in grey)  # the pipeline's own text is marked and grey
+    plt.close(fig)

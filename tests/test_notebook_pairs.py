@@ -20,7 +20,7 @@ NOTEBOOKS = PROJECT_ROOT / "notebooks"
 FORMATS = "ipynb,py:percent"
 #: The notebooks whose source is a paired script (every notebook once built by a generator script).
 PAIRED = ("01_personality_generation", "02_interaction", "05_talk_to_a_robot", "06_personality_fidelity",
-          "07_adaptation", "09_fig_overview", "10_fig_table1", "11_fig_scenarios", "12_fig_affect", "13_fig_ablation",
+          "07_adaptation", "08_fig_components", "09_fig_overview", "10_fig_table1", "11_fig_scenarios", "12_fig_affect", "13_fig_ablation",
           "14_fig_actions",
           "15_fig_claims")
 

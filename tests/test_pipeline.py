@@ -75,24 +75,3 @@ def test_the_overview_draws_every_declared_stage():
     texts = " ".join(t.get_text() for t in fig.axes[0].texts)
     assert all(s.title.split()[0] in texts for s in PIPELINE_STAGES)
     plt.close(fig)
-
-
-def test_fig2_shows_each_component_of_the_recorded_ablation_runs():
-    import matplotlib.pyplot as plt
-
-    from robochar import PROJECT_ROOT
-    from robochar.experiments.fig_components import ablation_columns, components_figure
-    from robochar.experiments.runfolder import find_runs
-
-    runs = find_runs(PROJECT_ROOT / "data" / "recorded")
-    if not runs:
-        pytest.skip("no recorded sweep")
-    cols = ablation_columns(runs, "II")
-    assert [label for label, _, _ in cols] == ["Caleb", "Caleb (no memory)", "Caleb (no emotion)"]
-    assert len({run["config"]["seed"] for _, _, run in cols}) == 1
-    fig = components_figure(runs, "II")
-    texts = [t.get_text() for ax in fig.axes for t in ax.texts]
-    assert any(t.startswith("off: nothing retrieved") for t in texts)  # no memory: says so, not blank
-    assert any(t.startswith("off: no emotion") for t in texts)
-    plt.close(fig)
-    assert ablation_columns([r for r in runs if not r["config"].get("ablations")], "II") == []

@@ -3,7 +3,8 @@
 ``python tools/refresh_notebook_outputs.py`` (or ``make notebook-outputs``) runs, with the ``robochar`` kernel and the
 project root as working directory:
 
-* the figure notebooks (``notebooks/09_fig_overview.ipynb``, ``notebooks/1x_fig_*.ipynb``) on ``data/recorded``
+* the figure notebooks (``notebooks/08_fig_components.ipynb``, ``notebooks/09_fig_overview.ipynb``,
+  ``notebooks/1x_fig_*.ipynb``) on ``data/recorded``
   (their figures go to a temporary folder, the committed ``figures/`` are left alone);
 * ``notebooks/01_personality_generation.ipynb`` with ``modes=[]`` (no LLM call): only its ``NBVAL_CHECK_OUTPUT`` cell
   (Table I) keeps an output, every ``NBVAL_IGNORE_OUTPUT`` cell is left empty.

@@ -1,5 +1,5 @@
 """Figures of the paper made only from run folders (``runs/``), and the ``figures/README.md`` that says which run
-made each and which figure of the paper it stands for. Used by ``notebooks/1x_fig_*.ipynb``; every function takes
+made each and which figure of the paper it stands for. Used by ``notebooks/08_fig_components.ipynb`` and ``notebooks/1x_fig_*.ipynb``; every function takes
 the loaded runs (:func:`runfolder.find_runs`). Fig. 1 is drawn from the code: :mod:`robochar.experiments.fig_overview`.
 The metric figures (outcomes with intervals, internal diagnostics, claims, affect) are in
 :mod:`robochar.experiments.figures_metrics`. No module switches matplotlib's backend: notebooks show figures inline.
@@ -37,11 +37,11 @@ SCENARIO_FIGURES = {"I": 3, "II": 4, "III": 6, "IV": 7}
 #: Each file stem in ``figures/`` -> the paper's figure or table it stands beside (by the paper's numbering and
 #: ``\label``); a stem not listed (``own_*``, ``lab_*``) is the project's own, named so it cannot be mistaken for one.
 #: The paper's Fig. 2 (fig:internal): its image is not in the paper's source, only its caption; fig2_components shows
-#: it as the ablation runs can (:mod:`robochar.experiments.fig_components`).
+#: its Section IV text as the runs can (:mod:`robochar.experiments.fig_components`).
 PAPER_FIGURES = {
     "fig1_overview": "Fig. 1 (fig:overview): overview of the framework",
     "fig2_components": "Fig. 2 (fig:internal): how each component influences the robot's response (the paper's "
-                       "image is not in its source; made from the ablation runs as its caption reads)",
+                       "image is not in its source; made from the runs as its Section IV text describes it)",
     "table1_personalities": "Table I (tab:robot_traits): personality traits of the robots",
     "table1_from_profiles": "Table I (tab:robot_traits), from the personality files",
     "fig3_scenario_I": "Fig. 3 (fig:day1): Scenario I",
@@ -304,13 +304,15 @@ def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
     """``figures/README.md``: every figure, the paper's figure it stands for (or the project's own), its caption,
     the notebook and the runs (backend, model, git SHA); then the figures not made from ``runs/``."""
     lines = ["# Figures", "",
-             "Written by the figure notebooks (`notebooks/09_fig_overview.ipynb`, `notebooks/1x_fig_*.ipynb`) from "
+             "Written by the figure notebooks (`notebooks/08_fig_components.ipynb`, `notebooks/09_fig_overview.ipynb`, "
+             "`notebooks/1x_fig_*.ipynb`) from "
              "run folders only (Fig. 1 from the code's declared pipeline stages); do not edit by hand. Each entry "
              "names the paper's figure it stands beside (files named `figN_*` / `tableN_*` follow the paper's "
              "numbering; `own_*` are the project's own) and the runs that made it, with their backend, model and "
              "git commit. The paper's source holds only the caption of its Fig. 2 (fig:internal, \"How each component "
-             "influences the robot's response\"), not its image: `fig2_components` shows it as the ablation runs can "
-             "(the full robot beside the same robot without memory, without emotion).", "",
+             "influences the robot's response\"), not its image: `fig2_components` shows its Section IV text as the "
+             "runs can (Scenario III, Ella's sarcasm, played by Caleb, Caleb without emotion, Caleb without memory, "
+             "Bella and Adam, every seed, beside the paper's expectation for each).", "",
              "Outcome metrics read only what the person observes (the robot's speech, its action and arguments, the "
              "arm's success); the robot's own readings are a separate figure labelled INTERNAL. Every number is a "
              "mean with a 95 % bootstrap interval over seeds x scenarios, with n. In the scenario figures, grey "

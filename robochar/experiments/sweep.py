@@ -36,7 +36,8 @@ PAPER_ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "none"), ("caleb"
                 ("caleb", "no_emotion"))
 INTERACTION_NOTEBOOK = "notebooks/02_interaction.ipynb"
 #: The figure notebooks; 09 draws Fig. 1 from the code (robochar.pipeline), the others read the runs.
-FIGURE_NOTEBOOKS = ("notebooks/09_fig_overview.ipynb", "notebooks/10_fig_table1.ipynb",
+FIGURE_NOTEBOOKS = ("notebooks/08_fig_components.ipynb", "notebooks/09_fig_overview.ipynb",
+                    "notebooks/10_fig_table1.ipynb",
                     "notebooks/11_fig_scenarios.ipynb", "notebooks/12_fig_affect.ipynb",
                     "notebooks/13_fig_ablation.ipynb", "notebooks/14_fig_actions.ipynb",
                     "notebooks/15_fig_claims.ipynb")
