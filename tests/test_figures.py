@@ -4,18 +4,21 @@ paper's answer beside each robot's)."""
 
 from __future__ import annotations
 
+import copy
 import json
 from pathlib import Path
 
 import pytest
 from test_experiments import fake_run
 
+from robochar import PROJECT_ROOT
 from robochar.experiments import figures as F
 from robochar.experiments.runfolder import find_runs
 from robochar.experiments.sweep import FIGURE_NOTEBOOKS, SweepConfig, run_figure_notebooks
 
 ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "no_memory"))
 SCENARIOS = ["III", "IV"]
+RECORDED = PROJECT_ROOT / "data" / "recorded"
 
 
 @pytest.fixture(scope="module")
@@ -112,15 +115,89 @@ def test_no_thought_is_cut_mid_word():
     assert cut.endswith("I will \u2026") and "sli" not in cut.split()
 
 
-def test_scenario_panel_texts_mark_composed_text_and_show_the_papers_answer(runs_dir):
+def _seeded(run: dict, scores: dict[int, float], words: dict[int, str], sid: str) -> list[dict]:
+    """Copies of ``run`` as seeds with the given judge scores and Ella's words in scenario ``sid``."""
+    out = []
+    for seed, score in scores.items():
+        r = copy.deepcopy(run)
+        r["config"]["seed"] = seed
+        row = next(t for t in r["trace"] if t["scenario_id"] == sid)
+        row["judgement"]["outcome"]["score"] = score
+        row["human"]["utterance"] = words[seed]
+        out.append(r)
+    return out
+
+
+def _figure_text(fig) -> str:
+    from matplotlib.text import Text
+
+    return "\n".join(t.get_text() for t in fig.findobj(Text))
+
+
+def test_scenario_panel_shows_the_median_outcome_seed_its_reaction_and_the_papers_row(runs_dir):
+    import matplotlib.pyplot as plt
+
+    from robochar.experiments import fig_scenarios as S
     from robochar.experiments.metrics import scenario_file_of
+
+    adam = next(r for r in find_runs(runs_dir) if r["config"]["robot"] == "adam")
+    words = {0: "Seed zero words.", 1: "Seed one words.", 2: "Seed two words."}
+    runs = _seeded(adam, {0: 0.9, 1: -0.25, 2: 0.5}, words, "III")
+    (col,) = S.panel_columns(runs, "III")
+    assert col.run["config"]["seed"] == 2 and col.n_seeds == 3  # scores 0.9, -0.25, 0.5: the median is seed 2's
+    assert [r["config"]["seed"] for r, _ in col.others] == [0, 1]
+    ref = S.reference_for(col.run, scenario_file_of(col.run).get("III"))
+    assert ref is not None and ref.action.name == "brew_drink" and ref.thought  # the paper's Adam brews jasmine tea
+    cells = S.cell_segments(col, ref)
+    reaction = " ".join(t for t, _ in cells["reaction"])
+    assert words[2] in reaction and words[0] not in reaction  # the shown seed's own words
+    h = col.row["human"]
+    assert f"{h['before']['valence']:+.2f} \u2192 {h['state']['valence']:+.2f}" in reaction
+    judge = " ".join(t for t, _ in cells["judge"])
+    assert "score +0.50" in judge and "s0 +0.90" in judge and "s1 -0.25" in judge
+    paper = " ".join(t for t, _ in cells["paper"])
+    assert all(part in paper for part in (ref.thought, ref.speech, ref.reaction, ref.reaction_cues))
+    fig = S.scenario_panel(runs, "III")
+    drawn = " ".join(_figure_text(fig).split())
+    plt.close(fig)
+    assert "seed 2 (median of 3 seeds)" in drawn and words[2] in drawn and words[0] not in drawn
+    assert " ".join(ref.thought.split()) in drawn  # the paper's thought, whole, in the bottom row
+    # ties: the lowest seed among equal median scores
+    tied = S.panel_columns(_seeded(adam, {0: 0.1, 1: 0.4, 2: 0.4}, words, "III"), "III")[0]
+    assert tied.run["config"]["seed"] == 1  # two seeds have the median score: the lower one
+
+
+def test_scenario_panel_marks_composed_and_copied_text(runs_dir):
+    from robochar.experiments import fig_scenarios as S
 
     run = next(r for r in find_runs(runs_dir) if r["config"]["robot"] == "adam")
     row = next(t for t in run["trace"] if t["scenario_id"] == "III")
-    ref = F.reference_for(run, scenario_file_of(run).get("III"))
-    assert ref is not None and ref.action.name == "brew_drink"  # the paper's Adam brews jasmine tea
-    composed = {**row, "step": {**row["step"], "provenance": {"speech": "composed", "thought": "llm",
-                                                               "intended_meaning": "llm"}}}
-    texts = F._panel_texts(composed, ref)
-    assert texts["speech"].startswith(F.COMPOSED_MARK) and not texts["thought"].startswith(F.COMPOSED_MARK)
-    assert ref.speech in texts["paper"]
+    for thought, speech, said in (("copied", "composed", "composed"), ("llm", "llm", "llm")):
+        marked = {**row, "step": {**row["step"], "provenance": {"speech": speech, "thought": thought,
+                                                                 "intended_meaning": "llm", "action": "llm"}},
+                  "human": {**row["human"], "utterance_provenance": said}}
+        cells = S.cell_segments(S.Column("Adam", run, marked, [], 1))
+        (t_text, t_style), (s_text, s_style) = cells["thought"][0], cells["speech"][0]
+        assert t_text.startswith(F.COPIED_MARK) == (thought == "copied")
+        assert (t_style == S.NOT_OWN) == (thought != "llm")
+        assert s_text.startswith(F.COMPOSED_MARK) == (speech == "composed") and (s_style == S.NOT_OWN) == (
+            speech != "llm")
+        words = next(seg for seg in cells["reaction"] if row["human"]["utterance"] in seg[0])
+        assert words[0].startswith(F.COMPOSED_MARK) == (said == "composed") and (words[1] == S.NOT_OWN) == (
+            said == "composed")
+
+
+@pytest.mark.skipif(not any(RECORDED.glob("*/trace.jsonl")), reason="no recorded sweep")
+def test_recorded_panels_show_each_robots_median_outcome_seed():
+    import statistics
+
+    from robochar.experiments import fig_scenarios as S
+
+    runs = find_runs(RECORDED)
+    for sid in ("I", "II", "III", "IV"):
+        for col in S.panel_columns(runs, sid):
+            scores = [S.outcome_of(t)["score"] for _, t in [(col.run, col.row), *col.others]]
+            assert len(scores) == 3 and S.outcome_of(col.row)["score"] == statistics.median_low(scores), sid
+            median = [r["config"]["seed"] for r, t in [(col.run, col.row), *col.others]
+                      if S.outcome_of(t)["score"] == statistics.median_low(scores)]
+            assert col.run["config"]["seed"] == min(median), (sid, col.label)

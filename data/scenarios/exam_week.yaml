@@ -350,7 +350,7 @@ scenarios:
         args:
           times: 2
       action_text: Tilt the arm slightly, then tap the counter twice in acknowledgment.
-      thought: I detected a mismatch between the words and the tone. The phrase That went so well typically conveys success,
+      thought: I detected a mismatch between the words and the tone. The phrase "That went so well" typically conveys success,
         but the dry and flat delivery suggests possible sarcasm, disappointment, or emotional exhaustion. This makes me feel
         concerned. I can help by offering encouragement or gentle reassurance. I will respond with a supportive statement to
         invite further expression.

@@ -2,14 +2,14 @@
 made each and which figure of the paper it stands for. Used by ``notebooks/1x_fig_*.ipynb``; every function takes
 the loaded runs (:func:`runfolder.find_runs`). Fig. 1 is drawn from the code: :mod:`robochar.experiments.fig_overview`.
 The metric figures (outcomes with intervals, internal diagnostics, claims, affect) are in
-:mod:`robochar.experiments.figures_metrics`. No module switches matplotlib's backend: notebooks show figures inline.
+:mod:`robochar.experiments.figures_metrics`, the scenario panels (Figs. 3, 4, 6, 7) in
+:mod:`robochar.experiments.fig_scenarios`. No module switches matplotlib's backend: notebooks show figures inline.
 """
 
 from __future__ import annotations
 
 import fcntl
 import json
-import textwrap
 from collections import OrderedDict
 from pathlib import Path
 from typing import Any
@@ -17,17 +17,15 @@ from typing import Any
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from robochar.experiments.judge import provenance_of
 # metrics_frame, group_runs and run_label are used by the figure notebooks as F.<name> (they live in the lower layers)
-from robochar.experiments.metrics import metrics_frame, scenario_file_of
+from robochar.experiments.metrics import metrics_frame
 from robochar.experiments.runfolder import CALLS_FILE, group_runs, read_jsonl, run_label, write_json
 
 TRAIT_COLUMNS = ("openness", "conscientiousness", "extraversion", "agreeableness", "neuroticism")
-PANEL_ROWS = (("Thought", "thought"), ("Action", "action"), ("Speech", "speech"), ("Reaction", "reaction"),
-              ("Paper's answer", "paper"))
 COMPOSED_MARK = "[composed from structure] "  # prefix of a text the pipeline composed (not the LLM's words)
 COPIED_MARK = "[copied from the pipeline] "  # prefix of an LLM text that copies the pipeline's readings in its prompt
-#: Provenance -> mark of a text that is not the LLM's own words (drawn grey in the scenario panels).
+#: Provenance -> mark of a text that is not the LLM's own words (grey italics in the scenario panels,
+#: :mod:`robochar.experiments.fig_scenarios`).
 NOT_OWN_MARKS = {"composed": COMPOSED_MARK, "fallback": COMPOSED_MARK, "copied": COPIED_MARK}
 SENTENCE_END = (".", "!", "?", "\u2026", '"', "'", "\u201d", ")")
 MANIFEST = "manifest.json"
@@ -143,95 +141,6 @@ def whole_words(text: str) -> str:
     return head.rstrip(",;:-") + " \u2026"
 
 
-def _marked(text: str, provenance: str) -> str:
-    return NOT_OWN_MARKS.get(provenance, "") + text
-
-
-def reference_for(run: dict[str, Any], scenario: Any) -> Any:
-    """The scenario's published answer for this run's robot (``caleb+no_memory`` style), or ``None``."""
-    cfg = run["config"]
-    key = "+".join([cfg["robot"], *cfg.get("ablations", [])])
-    return next((r for r in scenario.reference if r.robot == key), None)
-
-
-def _panel_texts(row: dict[str, Any], ref: Any = None) -> dict[str, str]:
-    step, human = row["step"], row["human"]
-    prov = provenance_of(step)
-    action = step.get("action") or {}
-    args = ", ".join(f"{k}={v}" for k, v in (action.get("args") or {}).items())
-    arm = row.get("arm")
-    arm_note = "" if arm is None else (" [arm: ok]" if arm.get("success") else f" [arm failed: {arm.get('reason')}]")
-    st = human["state"]
-    said = human.get("utterance") or ""
-    said_mark = COMPOSED_MARK if human.get("utterance_provenance") == "composed" else ""
-    paper = "(no published answer)"
-    if ref is not None:
-        ref_args = ", ".join(f"{k}={v}" for k, v in ref.action.args.items())
-        paper = f"{ref.action.name}({ref_args})\n\u201c{ref.speech}\u201d\n[{ref.reaction_cues}] ({ref.direction})"
-    return {"thought": _marked(whole_words(step.get("thought") or ""), prov["thought"]),
-            "action": f"{action.get('name', '')}({args}){arm_note}",
-            "speech": _marked(f"\u201c{whole_words(step.get('speech') or '')}\u201d", prov["speech"]),
-            "reaction": f"[{human['cues']}] {said_mark}\u201c{said}\u201d\nvalence {st['valence']:+.2f}, "
-                        f"engagement {st['engagement']:.2f}",
-            "paper": paper}
-
-
-def scenario_panel(runs: list[dict[str, Any]], scenario_id: str, width: int = 34) -> plt.Figure:
-    """One scenario (the paper's Figs. 3, 4, 6 and 7): each robot's thought, action, speech, the person's reaction,
-    and the paper's own answer for that robot (the scenario file's ``reference``) beneath. Text the pipeline composed
-    from structure is marked ``[composed from structure]`` and drawn grey. With several seeds per robot, the first
-    seed's turn is shown.
-    """
-    groups = group_runs(runs)
-    cols = []
-    for label, members in groups.items():
-        rows = [t for t in members[0]["trace"] if t["scenario_id"] == scenario_id]
-        if rows:
-            cols.append((label, rows[0], members[0]))
-    if not cols:
-        raise ValueError(f"no run played scenario {scenario_id!r}")
-    try:
-        scenario = scenario_file_of(cols[0][2]).get(scenario_id)
-    except (KeyError, OSError, ValueError):
-        scenario = None
-    texts = [_panel_texts(row, reference_for(run, scenario) if scenario is not None else None)
-             for _, row, run in cols]
-    wrapped = {(i, key): "\n".join(textwrap.fill(par, width, break_long_words=False) for par in texts[i][key].split("\n"))
-               for i in range(len(cols)) for _, key in PANEL_ROWS}
-    heights = [max(wrapped[(i, key)].count("\n") + 1 for i in range(len(cols))) for _, key in PANEL_ROWS]
-    line_h = 0.16  # inches per text line at 8 pt
-    fig_h = 1.6 + sum(h * line_h + 0.35 for h in heights)
-    fig, axes = plt.subplots(len(PANEL_ROWS), len(cols), figsize=(2.9 * len(cols) + 0.8, fig_h), squeeze=False,
-                             gridspec_kw={"height_ratios": [h + 2 for h in heights]})
-    for i, (label, row, _) in enumerate(cols):
-        prov = provenance_of(row["step"])
-        for j, (title, key) in enumerate(PANEL_ROWS):
-            ax = axes[j][i]
-            ax.set_xticks([])
-            ax.set_yticks([])
-            grey = (key in ("thought", "speech") and prov[key] in NOT_OWN_MARKS) or key == "paper"
-            ax.text(0.03, 0.97, wrapped[(i, key)], va="top", ha="left", fontsize=8, transform=ax.transAxes,
-                    family="DejaVu Sans", color="0.45" if grey else "black",
-                    style="italic" if key == "paper" else "normal")
-            if key == "paper":
-                ax.set_facecolor("0.95")
-            if j == 0:
-                ax.set_title(label, fontsize=10, fontweight="bold")
-            if i == 0:
-                ax.set_ylabel(title, fontsize=10)
-    first = cols[0][1]
-    person = first["percept"]["speaker"]
-    seeds = max(len(m) for m in groups.values())
-    shown = f"Each robot's first seed of {seeds} is shown." if seeds > 1 else "One seed per robot."
-    fig.suptitle(f"{first['title']}\n{person}: [{first['percept']['cues']}] \u201c{first['percept']['utterance']}\u201d"
-                 f"\nGrey {COMPOSED_MARK.strip()}: text the pipeline wrote, not the LLM; {COPIED_MARK.strip()}: the LLM's text "
-                 f"copying the pipeline's own readings. Bottom row: the paper's answer. "
-                 f"{shown}",
-                 fontsize=10)
-    fig.tight_layout()
-    return fig
-
-
 def actions_figure(runs: list[dict[str, Any]]) -> plt.Figure:
     """How often each robot chose each action (all scenarios and seeds; n turns per robot in the labels)."""
     rows = [{"label": label, "action": (t["step"].get("action") or {}).get("name", "speak_only")}
@@ -313,10 +222,13 @@ def write_readme(out_dir: Path, manifest: dict[str, Any]) -> Path:
              "(the full robot beside the same robot without memory, without emotion).", "",
              "Outcome metrics read only what the person observes (the robot's speech, its action and arguments, the "
              "arm's success); the robot's own readings are a separate figure labelled INTERNAL. Every number is a "
-             "mean with a 95 % bootstrap interval over seeds x scenarios, with n. In the scenario figures, grey "
-             "text marked [composed from structure] was written by the pipeline, not the LLM, and the paper's own "
-             "answer is shown beneath each robot's. The claims of the paper and their verdicts: `claims.md`; every "
-             "metric with its interval: `metrics_summary.md`.", ""]
+             "mean with a 95 % bootstrap interval over seeds x scenarios, with n. The scenario figures show, per "
+             "robot, the seed whose judge score is the median (the other seeds' outcomes summarised in the cell): "
+             "its thought, action, speech, Ella's reaction words and valence change, the judge's outcome, and the "
+             "paper's own thought, action, speech and reaction (quoted) beneath; grey italics marked [composed from "
+             "structure] were written by the pipeline, not the LLM, and [copied from the pipeline] marks the LLM's "
+             "text that copies the pipeline's own readings. The claims of the paper and their verdicts: "
+             "`claims.md`; every metric with its interval: `metrics_summary.md`.", ""]
     models = sorted({f"{r['backend']}: {r['model']}" for e in manifest.values() for r in e["runs"]})
     if models:
         lines += ["Models that made these figures: " + "; ".join(models) + ".", ""]
