@@ -49,7 +49,7 @@ PAPER_ARGS ?=
 help:
 	@echo "make paper   run the paper's experiments on the embedded LLM (builds .venv first)"
 	@echo "make test    run the whole test suite (builds .venv first)"
-	@echo "make fig7    render the paper's Fig. 5 (figures/fig5_*) and every arm skill (notebooks/04_arm_actions.ipynb)"
+	@echo "make fig7    render the paper's Fig. 5 actions on request (figures/fig5_paper_actions) and every arm skill (notebooks/04_arm_actions.ipynb)"
 	@echo "make lab     open JupyterLab on notebooks/ with the robochar kernel (05_talk_to_a_robot: talk to a robot)"
 	@echo "make notebook-outputs  re-execute the committed-output notebooks on data/recorded (after re-recording)"
 	@echo "make bench   run the benchmarks (print numbers)"
@@ -94,8 +94,9 @@ test-fast: $(STAMP)
 paper: $(STAMP)
 	$(BIN)/python -m robochar.experiments $(PAPER_ARGS)
 
-# The paper's Fig. 5 (Making Tea, Holding a Flower, Sway and Twirl; figures/fig5_*) and every arm skill, rendered from
-# a run of the arm notebook. The target keeps its old name (fig7) so existing scripts still work.
+# The paper's three Fig. 5 actions on request (Making Tea, Holding a Flower, Sway and Twirl; figures/fig5_paper_actions,
+# fig5a-c; Fig. 5 from the runs is notebooks/14_fig_actions.ipynb's) and every arm skill, rendered from a run of the arm
+# notebook. The target keeps its old name (fig7) so existing scripts still work.
 fig7: $(STAMP)
 	mkdir -p runs/arm_actions
 	$(BIN)/python -m papermill -k $(KERNEL) notebooks/04_arm_actions.ipynb runs/arm_actions/04_arm_actions.ipynb --cwd . -p out_dir runs/arm_actions

@@ -33,9 +33,9 @@ def test_arm_notebook_quick_run_records_metrics(tmp_path):
     assert metrics["skill_metrics"]["02_tap_counter"]["taps"] == 2
     config = json.loads((run / "config.json").read_text())
     assert config["motion"]["speed"] == 1.5 and config["seed"] == 0
-    for key in ("fig5_robot_actions", "fig5a_making_tea", "fig5b_holding_a_flower", "fig5c_sway_and_twirl"):
+    for key in ("fig5_paper_actions", "fig5a_making_tea", "fig5b_holding_a_flower", "fig5c_sway_and_twirl"):
         assert Path(metrics["fig5"][key]).stat().st_size > 10_000
-    assert Path(metrics["fig5"]["fig5_robot_actions_pdf"]).exists()
+    assert Path(metrics["fig5"]["fig5_paper_actions_pdf"]).exists()
     html = Path(metrics["html"]["00_wave"])
     assert html.stat().st_size > 100_000 and "<html" in html.read_text()[:2000].lower()
 

@@ -46,17 +46,21 @@ PAPER_FIGURES = {
     "table1_from_profiles": "Table I (tab:robot_traits), from the personality files",
     "fig3_scenario_I": "Fig. 3 (fig:day1): Scenario I",
     "fig4_scenario_II": "Fig. 4 (fig:day2morning): Scenario II",
-    "fig5_robot_actions": "Fig. 5 (fig:robot_actions): robot actions, (a)-(c)",
-    "fig5a_making_tea": "Fig. 5 (a) Making Tea",
-    "fig5b_holding_a_flower": "Fig. 5 (b) Holding a Flower",
-    "fig5c_sway_and_twirl": "Fig. 5 (c) Sway and Twirl",
+    "fig5_robot_actions": "Fig. 5 (fig:robot_actions): robot actions, the ones the robots chose most often in the "
+                          "runs, drawn from the arm states the runs recorded",
+    "fig5_paper_actions": "Fig. 5 (fig:robot_actions): the paper's actions (a)-(c), rendered on request, not from a "
+                          "run",
+    "fig5a_making_tea": "Fig. 5 (a) Making Tea, rendered on request",
+    "fig5b_holding_a_flower": "Fig. 5 (b) Holding a Flower, rendered on request",
+    "fig5c_sway_and_twirl": "Fig. 5 (c) Sway and Twirl, rendered on request",
     "fig6_scenario_III": "Fig. 6 (fig:day2afternoon): Scenario III",
     "fig7_scenario_IV": "Fig. 7 (fig:day10): Scenario IV",
 }
 PROJECT_OWN = "the project's own (no figure of the paper)"
 #: Figures not made by the figure notebooks from ``runs/``: stem prefix -> where they come from.
 OTHER_SOURCES = {
-    "fig5": "rendered from the MuJoCo scene by `notebooks/04_arm_actions.ipynb` (`make fig7`; its run folder is "
+    "fig5": "the paper's actions executed in the MuJoCo kitchen and rendered on request, not from a run, by "
+            "`notebooks/14_fig_actions.ipynb` and `notebooks/04_arm_actions.ipynb` (`make fig7`; its run folder is "
             "`runs/arm_actions/`)",
     "table1_from_profiles": "drawn by `notebooks/01_personality_generation.ipynb` from `data/personalities/` "
                             "(its run folder is `runs/personality-<UTC time>/`)",

@@ -1,7 +1,8 @@
 """One experiment run: a robot (with ablations) plays a scenario file against the simulated human.
 
 ``run_experiment(RunConfig(...))`` plays the scenarios in order on the simulated clock, reflects at the end of each
-simulated day, executes every chosen action on the MuJoCo arm (``arm=True``), lets the simulated person react to what
+simulated day, executes every chosen action on the MuJoCo arm (``arm=True``; a few of its simulated states per turn are kept in
+``arm_frames.npz`` to draw the paper's Fig. 5 from, :mod:`robochar.sim.frames`), lets the simulated person react to what
 she observed (speech, action, objects, whether the arm managed it), lets the robot perceive her reaction (her words
 and cues only; her hidden state never reaches it), judges the turn and the structure-only reference turn, and writes a
 run folder (:mod:`robochar.experiments.runfolder`).
@@ -274,9 +275,12 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
     human = SimulatedHuman(sfile, llm)
     human_structure_only = SimulatedHuman(sfile, None)  # the same person, reacting to the structure-only turns
     judge_config = JudgeConfig()
-    arm = None
+    arm = recorder = None
     if cfg.arm:
+        from robochar.sim.frames import FRAMES_FILE, FrameRecorder
+
         arm = sfile.make_arm(seed=cfg.seed)  # the built-in kitchen plus the story's objects
+        recorder = FrameRecorder(run_dir / FRAMES_FILE, arm.model)  # keyframes of every turn, to draw Fig. 5 from
 
     rows: list[dict[str, Any]] = []
     reflections: list[dict[str, Any]] = []
@@ -300,10 +304,12 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         t0 = time.perf_counter()
         trace = character.step(percept)
         step = trace.to_dict()
-        arm_row = None
+        arm_row = frames = None
         if arm is not None:
             arm.reset()
-            arm_row = arm_summary(arm.execute(trace.action.name, dict(trace.action.args), trace.motion))
+            result = arm.execute(trace.action.name, dict(trace.action.args), trace.motion)
+            arm_row = arm_summary(result)
+            frames = recorder.add(len(rows), result)
         reaction = human.react(sc, Observation.from_trace(step, arm_row))
         reaction_so = human_structure_only.react(sc, Observation.from_trace(step, arm_row, structure_only=True))
         character.observe_reaction(trace, reaction.utterance, reaction.cues)
@@ -312,7 +318,8 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         row = {"scenario_id": sc.id, "title": sc.title, "label": sc.label, "time": percept.time.to_dict(),
                "percept": percept.to_dict(), "step": step, "human": reaction.to_dict(),
                "human_structure_only": reaction_so.state_dict(), "judgement": judgement.to_dict(),
-               "judgement_structure_only": judgement_so.to_dict(), "arm": arm_row,
+               "judgement_structure_only": judgement_so.to_dict(),
+               "arm": arm_row if frames is None else {**arm_row, "frames": frames},
                "turn_seconds": round(time.perf_counter() - t0, 3)}
         rows.append(row)
         rf.append_jsonl(run_dir / rf.TRACE_FILE, row)

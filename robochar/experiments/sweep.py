@@ -260,11 +260,13 @@ def plan(cfg: SweepConfig) -> tuple[list[RunConfig], list[RunConfig]]:
 
 
 #: What a recorded run keeps (``data/recorded/<run id>/``): enough to replay it and to check the replay.
-RECORDED_FILES = (rf.DONE_MARKER, rf.CALLS_FILE, rf.TRACE_FILE, rf.CONFIG_FILE, rf.METRICS_FILE, rf.REFLECTIONS_FILE, "seed", "git_sha")
+#: ``arm_frames.npz`` (robochar.sim.frames.FRAMES_FILE) is the arm's keyframes, which Fig. 5 is drawn from.
+RECORDED_FILES = (rf.DONE_MARKER, rf.CALLS_FILE, rf.TRACE_FILE, rf.CONFIG_FILE, rf.METRICS_FILE, rf.REFLECTIONS_FILE,
+                  "seed", "git_sha", "arm_frames.npz")
 
 
 def record_runs(runs: list[RunConfig], dest: str | Path, require_clean: bool = False) -> list[Path]:
-    """Copy finished runs' call logs (and their trace, config, metrics) to ``dest/<run id>/`` for later replay.
+    """Copy finished runs' call logs (and their trace, config, metrics, arm keyframes) to ``dest/<run id>/`` for later replay.
 
     Args:
         runs: The runs to record.

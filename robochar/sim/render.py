@@ -1,4 +1,4 @@
-"""Offscreen rendering of skill results with ``mujoco.Renderer``: PNG frames, MP4 clips and the paper's Fig. 5 panels.
+"""Offscreen rendering of skill results with ``mujoco.Renderer``: PNG frames, MP4 clips and the paper's Fig. 5 actions.
 
 Import through :mod:`robochar.sim`, which sets ``MUJOCO_GL`` (EGL or OSMesa) before MuJoCo loads. Frames are
 re-created from a SkillResult's recorded ``qpos`` (kinematics only), so rendering never changes the simulation.
@@ -32,12 +32,13 @@ class CameraView:
         return cam
 
 
-#: Views of the figure panels: the whole scene, and close-ups of the tea and the flower.
+#: Views of the figure panels: the whole scene, close-ups of the tea and the flower, the dance, the arm at the counter.
 VIEWS = {
     "scene": CameraView(lookat=(0.3, 0.05, 1.05), distance=2.3, azimuth=120.0, elevation=-22.0),
     "tea": CameraView(lookat=(0.45, 0.13, 1.04), distance=1.25, azimuth=80.0, elevation=-17.0),
     "flower": CameraView(lookat=(0.5, 0.1, 1.15), distance=1.6, azimuth=95.0, elevation=-10.0),
     "dance": CameraView(lookat=(0.3, 0.05, 1.25), distance=2.1, azimuth=95.0, elevation=-8.0),
+    "counter": CameraView(lookat=(0.4, 0.05, 1.1), distance=1.6, azimuth=105.0, elevation=-22.0),
 }
 
 
@@ -160,12 +161,18 @@ def panel_image(renderer: FrameRenderer, arm: KitchenArm, result: SkillResult, v
     return np.clip(0.55 * ghost + 0.45 * frames[-1], 0, 255).astype(np.uint8)
 
 
+#: File stem of the three panels side by side: the paper's actions rendered on request (Fig. 5 from the runs is
+#: ``fig5_robot_actions``, made by ``notebooks/14_fig_actions.ipynb`` from the frames the runs recorded).
+PAPER_ACTIONS = "fig5_paper_actions"
+
+
 def save_fig5(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | Path,
-              width: int = 640, height: int = 480) -> dict[str, Path]:
-    """Render the paper's Fig. 5 from results keyed by panel stem (see FIG5_PANELS): PNG panels, combined PNG and PDF.
+              width: int = 640, height: int = 480, name: str = PAPER_ACTIONS) -> dict[str, Path]:
+    """Render the paper's three Fig. 5 actions from results keyed by panel stem (see FIG5_PANELS): PNG panels, and
+    the three side by side (PNG and PDF, titled as rendered on request, not from a run).
 
     Returns:
-        Stem -> path of every file written (panels, "fig5_robot_actions" PNG and "fig5_robot_actions_pdf").
+        Stem -> path of every file written (panels, `name` PNG and `name` + "_pdf").
     """
     import matplotlib.pyplot as plt  # the caller's backend: inline in a notebook, Agg headless (no global switch)
 
@@ -177,15 +184,16 @@ def save_fig5(arm: KitchenArm, results: dict[str, SkillResult], out_dir: str | P
             image = panel_image(renderer, arm, results[stem], VIEWS[view])
             images.append((title, image))
             written[stem] = save_png(image, out_dir / f"{stem}.png")
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.7))
     for ax, (title, image) in zip(axes, images):
         ax.imshow(image)
         ax.set_title(title, fontsize=11)
         ax.axis("off")
+    fig.suptitle("The paper's Fig. 5 actions, rendered on request, not from a run", fontsize=11)
     fig.tight_layout()
-    written["fig5_robot_actions"] = out_dir / "fig5_robot_actions.png"
-    written["fig5_robot_actions_pdf"] = out_dir / "fig5_robot_actions.pdf"
-    fig.savefig(written["fig5_robot_actions"], dpi=150)
-    fig.savefig(written["fig5_robot_actions_pdf"], metadata={"CreationDate": None})  # same frames, same bytes
+    written[name] = out_dir / f"{name}.png"
+    written[f"{name}_pdf"] = out_dir / f"{name}.pdf"
+    fig.savefig(written[name], dpi=150)
+    fig.savefig(written[f"{name}_pdf"], metadata={"CreationDate": None})  # same frames, same bytes
     plt.close(fig)
     return written
