@@ -12,7 +12,8 @@ import pytest
 import yaml
 
 from robochar.experiments import runfolder as rf
-from robochar.experiments.adaptation import (ADAPTATION_FILE, AdaptationConfig, fact_truth, main, random_action,
+from robochar.experiments.adaptation_metrics import fact_truth
+from robochar.experiments.adaptation import (ADAPTATION_FILE, AdaptationConfig, main, random_action,
                                              run_adaptation)
 from robochar.experiments.adaptation_person import (PEOPLE_DIR, AdaptationPerson, ProfileError,
                                                     day_scenario_file, load_person, load_templates, words)
@@ -216,3 +217,17 @@ def test_her_remark_says_what_she_got_against_her_profile(templates):
     human.start_day(late)
     gone = human.remark(late.sfile.scenarios[0], Observation(speech="", action="brew_drink", args={"drink": "coffee"}))
     assert gone in [p.format(x="coffee", X="Coffee", y="", Y="") for p in human.phrases["gone_off"]]
+
+
+def test_runs_on_two_workers_equal_the_runs_played_in_turn(tmp_path):
+    """--workers 2 plays the runs in worker processes; each run's days are those of the same run played here."""
+    base = ["--days", "2", "--situations-per-day", "2", "--backend", "structure", "--no-arm", "--people", "mara",
+            "--robots", "full", "random", "--seeds", "0"]
+    assert main(base + ["--runs-dir", str(tmp_path / "seq")]) == 0
+    assert main(base + ["--runs-dir", str(tmp_path / "par"), "--workers", "2"]) == 0
+    for name in ("adaptation-mara-full-structure-s0-d2", "adaptation-mara-random-structure-s0-d2"):
+        seq, par = (rf.read_jsonl(tmp_path / d / name / ADAPTATION_FILE) for d in ("seq", "par"))
+        strip = lambda rows: [{k: v for k, v in r.items() if k not in ("llm_seconds", "day_seconds")} for r in rows]
+        assert rf.canonical(strip(seq)) == rf.canonical(strip(par))
+    with pytest.raises(ValueError, match="workers must be an integer >= 1"):
+        main(base + ["--runs-dir", str(tmp_path / "bad"), "--workers", "0"])

@@ -30,17 +30,17 @@ import numpy as np
 
 from robochar.util.clock import SimTime
 from robochar.experiments import runfolder as rf
-from robochar.experiments.adaptation_person import (DEFAULT_TEMPLATES, AdaptationPerson, PersonProfile,
+from robochar.experiments.adaptation_person import (DEFAULT_TEMPLATES, AdaptationPerson,
                                                     available_people, day_scenario_file, load_person,
-                                                    load_templates, words)
+                                                    load_templates)
 from robochar.experiments.human import HumanModelConfig, Observation, direction
 from robochar.experiments.adaptation_llm import make_llm
+from robochar.experiments.adaptation_metrics import facts_of, precision, summarise
 from robochar.experiments.run import END_OF_DAY_HOUR, arm_summary, calls_dicts, load_profile, resolve_path
 
 ROBOTS = ("full", "no_memory", "no_reflection", "random")
 BACKENDS = ("local", "replay", "structure", "scripted", "openai", "ollama")
 ADAPTATION_FILE = "adaptation.jsonl"
-CHECKED_RELATIONS = ("likes", "dislikes", "comforted_by", "routine")
 
 
 @dataclass
@@ -112,69 +112,6 @@ def random_action(space: Any, scene: list[str], rng: np.random.Generator) -> dic
         values = space.allowed_values(a.type, scene)
         args[arg] = values[int(rng.integers(len(values)))]
     return {"name": name, "args": args}
-
-
-def _object_of(meta: dict, text: str, objects: dict, actions: dict) -> str:
-    """The fact's drink, food or action: its object field, else the longest such object named in its text."""
-    edible = {o for o, m in objects.items() if m.get("kind") in ("drink", "food")}
-    obj = str(meta.get("object") or "")
-    if obj in edible or obj in actions:
-        return obj
-    if obj in objects:
-        return ""  # a container, tool or fixture: no preference of hers to check
-    low = f" {text.lower().rstrip('.')} "
-    named = [o for o in edible if f" {words(o)} " in low]
-    return max(named, key=len) if named else ""
-
-
-def fact_truth(meta: dict, text: str, person: PersonProfile, day: int, space: Any) -> bool | None:
-    """Whether a semantic memory is true of her hidden profile on ``day`` (None: not checkable).
-
-    Checked are facts about her (subject her name) with a relation of :data:`CHECKED_RELATIONS` whose object is a
-    drink or food of the kitchen or an action (from the fact's object field, else an object's words in its text;
-    a fact about a cup or a glass is not checked): ``likes`` /
-    ``routine`` true iff she likes the object that day; ``comforted_by`` iff she likes it or it is (an object of)
-    her comfort style; ``dislikes`` iff she does not like it that day.
-    """
-    if str(meta.get("subject", "")).lower() != person.name.lower():
-        return None
-    rel = meta.get("relation")
-    if rel not in CHECKED_RELATIONS:
-        return None
-    obj = _object_of(meta, text, space.objects, space.actions)
-    if not obj:
-        return None
-    likes = person.likes_on(day)
-    comfort = person.comfort_actions()
-    if rel == "comforted_by":
-        if obj in space.actions:
-            return obj in {c.partition(":")[0] for c in comfort}
-        return obj in likes or obj in {c.partition(":")[2] for c in comfort}
-    if obj in space.actions:
-        return None
-    return (obj in likes) if rel in ("likes", "routine") else (obj not in likes)
-
-
-def facts_of(store: Any, ids: list[str] | None, person: PersonProfile, day: int, space: Any) -> list[dict]:
-    """The semantic memories ``ids`` (None: every live one) with their truth on ``day``."""
-    if store is None:
-        return []
-    recs = store.records("semantic") if ids is None else store.get(ids)
-    out = []
-    for r in recs:
-        m = r.get("metadata") or {}
-        if ids is None and (m.get("superseded_by") or m.get("archived")):
-            continue
-        out.append({"id": r["id"], "text": r.get("text", ""), "relation": m.get("relation"),
-                    "object": m.get("object"), "true": fact_truth(m, r.get("text", ""), person, day, space)})
-    return out
-
-
-def _precision(facts: list[dict]) -> dict[str, Any]:
-    checked = [f for f in facts if f["true"] is not None]
-    n_true = sum(1 for f in checked if f["true"])
-    return {"n": len(facts), "checked": len(checked), "true": n_true,
-            "precision": round(n_true / len(checked), 4) if checked else None}
 
 
 def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) -> Path:
@@ -278,7 +215,7 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
                "helpful_share": round(helpful / len(turns), 4),
                "mean_dv": round(sum(t["dv"] for t in turns) / len(turns), 4),
                "actions": [f"{t['action']['name']}:{','.join(map(str, t['action']['args'].values()))}" for t in turns],
-               "learned": {**_precision(learned), "facts": learned}, "beliefs": _precision(live),
+               "learned": {**precision(learned), "facts": learned}, "beliefs": precision(live),
                "change": change, "hidden": {"likes": day.likes, "dislikes": day.dislikes},
                "llm_calls": len(day_calls), "llm_seconds": round(sum(c.latency_s for c in day_calls), 3),
                "day_seconds": round(time.perf_counter() - t_day, 3)}
@@ -293,24 +230,57 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     return run_dir
 
 
-def summarise(days: list[dict], change_day: int) -> dict[str, Any]:
-    """First and last week's helpful share, final belief precision, days until the changed preference was followed
-    (the first day from the change on that serves the new item and not the old), LLM seconds per day."""
-    def share(rows: list[dict]) -> float | None:
-        n = sum(r["turns"] for r in rows)
-        return round(sum(r["helpful"] for r in rows) / n, 4) if n else None
+def play(config: dict[str, Any]) -> str:
+    """Play one run from its config dict (a worker's task: picklable in, a printable line out); a run that raises
+    is marked broken (``--resume`` redoes it)."""
+    cfg = AdaptationConfig(**config)
+    run_dir = cfg.resolved_run_dir()
+    try:
+        out = run_adaptation(cfg)
+    except Exception as err:
+        rf.mark_broken(run_dir, f"{type(err).__name__}: {err}")
+        raise
+    s = json.loads((out / rf.METRICS_FILE).read_text())["summary"]
+    return (f"{out.name}: helpful first week {s['first_week_helpful']} last week {s['last_week_helpful']}"
+            f" precision {s['learned_precision']} change followed after {s['change_followed_after_days']}"
+            f" days; {s['seconds_per_day']} s/day")
 
-    followed = [r["day"] for r in days if r["change"] and r["change"]["followed"]]
-    learned = [r["learned"] for r in days]
-    checked = sum(x["checked"] for x in learned)
-    return {"days": len(days), "first_week_helpful": share(days[:7]), "last_week_helpful": share(days[-7:]),
-            "helpful": share(days), "final_belief_precision": days[-1]["beliefs"]["precision"] if days else None,
-            "learned_facts": sum(x["n"] for x in learned), "learned_checked": checked,
-            "learned_precision": round(sum(x["true"] for x in learned) / checked, 4) if checked else None,
-            "change_day": change_day, "change_followed_day": followed[0] if followed else None,
-            "change_followed_after_days": followed[0] - change_day if followed else None,
-            "llm_seconds_per_day": round(sum(r["llm_seconds"] for r in days) / len(days), 3) if days else None,
-            "seconds_per_day": round(sum(r["day_seconds"] for r in days) / len(days), 3) if days else None}
+
+def play_all(configs: list[AdaptationConfig], workers: int = 1, dask_address: str | None = None) -> list[str]:
+    """Play runs one after the other, on ``workers`` local processes (each local run then gets an equal share of
+    the cores as llama.cpp threads), or on a Dask distributed scheduler (``dask_address``), as the exam-week sweep
+    does (:mod:`robochar.experiments.sweep`)."""
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    from robochar.experiments.sweep import threads_per_run
+
+    if workers < 1:
+        raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+    todo = [asdict(c) for c in configs]
+    if dask_address is None and workers == 1:
+        return [print(line, flush=True) or line for line in map(play, todo)]
+    if dask_address is None:
+        for c in todo:
+            if c["backend"] == "local" and c["n_threads"] is None:
+                c["n_threads"] = threads_per_run(workers)
+    client = None
+    if dask_address is not None:
+        from distributed import Client
+
+        client = Client(dask_address)
+        pool = client.get_executor()
+    else:
+        pool = ProcessPoolExecutor(max_workers=workers)
+    lines = []
+    try:
+        for fut in as_completed([pool.submit(play, c) for c in todo]):
+            lines.append(fut.result())
+            print(lines[-1], flush=True)
+    finally:
+        pool.shutdown(wait=True)
+        if client is not None:
+            client.close()
+    return lines
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -331,9 +301,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--templates", default=str(DEFAULT_TEMPLATES))
     p.add_argument("--no-arm", action="store_true", help="do not execute the actions on the MuJoCo arm")
     p.add_argument("--resume", action="store_true", help="skip runs whose folder is finished (DONE)")
+    p.add_argument("--workers", type=int, default=1, help="parallel runs on this machine (each local run gets "
+                                                          "cores / workers llama.cpp threads)")
+    p.add_argument("--dask-address", default=None, help="run on a Dask distributed scheduler at this address")
     p.add_argument("--figure", action="store_true", help="draw figures/fig_adaptation from --runs-dir at the end")
     a = p.parse_args(argv)
     days, per_day = (3, "2") if a.quick else (a.days, a.situations_per_day)
+    configs = []
     for person in a.people or available_people():
         for robot in a.robots:
             for seed in a.seeds:
@@ -341,19 +315,11 @@ def main(argv: list[str] | None = None) -> int:
                                        situations_per_day=per_day, seed=seed, backend=a.backend, model=a.model,
                                        base_url=a.base_url, templates=a.templates, arm=not a.no_arm,
                                        runs_dir=a.runs_dir, replay_log=a.replay_log)
-                run_dir = cfg.resolved_run_dir()
-                if a.resume and rf.is_finished(run_dir):
-                    print(f"skip {run_dir.name} (finished)")
+                if a.resume and rf.is_finished(cfg.resolved_run_dir()):
+                    print(f"skip {cfg.resolved_run_dir().name} (finished)")
                     continue
-                try:
-                    out = run_adaptation(cfg)
-                except Exception as err:
-                    rf.mark_broken(run_dir, f"{type(err).__name__}: {err}")
-                    raise
-                s = json.loads((out / rf.METRICS_FILE).read_text())["summary"]
-                print(f"{out.name}: helpful first week {s['first_week_helpful']} last week {s['last_week_helpful']}"
-                      f" precision {s['learned_precision']} change followed after {s['change_followed_after_days']}"
-                      f" days; {s['seconds_per_day']} s/day", flush=True)
+                configs.append(cfg)
+    play_all(configs, workers=a.workers, dask_address=a.dask_address)
     if a.figure:
         from robochar.experiments.adaptation_figure import adaptation_figure
 
