@@ -32,7 +32,7 @@ from robochar.util.clock import SimTime
 from robochar.experiments import runfolder as rf
 from robochar.experiments.adaptation_person import (DEFAULT_TEMPLATES, AdaptationPerson,
                                                     available_people, day_scenario_file, load_person,
-                                                    load_templates)
+                                                    load_templates, words)
 from robochar.experiments.human import HumanModelConfig, Observation, direction
 from robochar.experiments.adaptation_llm import make_llm
 from robochar.experiments.adaptation_metrics import facts_of, precision, summarise
@@ -181,7 +181,7 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
             dv = reaction.state.valence - reaction.before.valence
             served = human.objects_of(obs) if obs.arm_success is not False else []
             turn = {"scenario_id": sc.id, "kind": sc.id.split("-", 1)[1], "action": step["action"],
-                    "served": served, "dv": round(dv, 4), "direction": direction(dv, human.config),
+                    "served": served, "asked": [o for o in served if f" {words(o)}" in f" {sc.utterance.lower()}"], "dv": round(dv, 4), "direction": direction(dv, human.config),
                     "helpful": direction(dv, human.config) == "better", "score": round(reaction.score, 4)}
             turns.append(turn)
             rf.append_jsonl(run_dir / rf.TRACE_FILE, {
@@ -205,9 +205,13 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
         live = facts_of(store, None, person, d, space)
         change = None
         if d >= changed.day:
-            new_n = sum(changed.starts_liking in t["served"] for t in turns)
+            # followed: the new item served unasked (not in a turn whose words named it) and the old one not at all
+            new_n = sum(changed.starts_liking in t["served"] and changed.starts_liking not in t["asked"]
+                        for t in turns)
+            asked_n = sum(changed.starts_liking in t["asked"] for t in turns)
             old_n = sum(changed.stops_liking in t["served"] for t in turns)
-            change = {"served_new": new_n, "served_old": old_n, "followed": new_n > 0 and old_n == 0}
+            change = {"served_new": new_n, "served_new_asked": asked_n, "served_old": old_n,
+                      "followed": new_n > 0 and old_n == 0}
         helpful = sum(t["helpful"] for t in turns)
         day_calls = llm.calls_since(calls_at) if llm else []
         row = {"day": d, "person": person.id, "robot": cfg.robot, "seed": cfg.seed, "backend": cfg.backend,
