@@ -1,8 +1,9 @@
 # What a person of the adaptation experiment says about what the robot handed, served or showed her, after her
 # reaction's words (robochar.experiments.adaptation_person.AdaptationPerson.remark). The simulator composes the line
 # from her hidden profile; the robot only hears it, as her words. Everyday English written from the four categories
-# below before any adaptation run, not from the robot's reflection patterns: some lines state a preference in a way
-# the robot's reflection reads, some do not ("I'd rather have ..."), as people do.
+# below before any run that used it (after reading runs without it), by someone who knew the robot's reflection
+# patterns: some lines state a preference in a way they read ("I prefer coffee"), some do not ("I'd rather have
+# coffee"), as people do.
 #
 #   {x}: what she got (a drink or food of the kitchen);  {y}: what she would rather have (the drink or food of the
 #   same kind that she likes most that day);  {X}, {Y}: the same, capitalised.

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 from typing import Any
 
@@ -190,3 +191,83 @@ def adaptation_figure(runs_dir: str | Path, out_dir: str | Path = "figures",
         files.append(path)
     plt.close(fig)
     return files
+
+
+def _ci(v: tuple[float | None, float | None, float | None]) -> str:
+    m, lo, hi = v
+    if m is None:
+        return "–"
+    return f"{m:.2f}" + (f" [{lo:.2f}, {hi:.2f}]" if lo is not None else "")
+
+
+def results_markdown(runs: list[dict[str, Any]]) -> str:
+    """The runs' results as a markdown table (one row per person x robot: seeds, first and last week's helpful
+    share and learned-fact precision with their 95 % t intervals over seeds, days until the change was followed per
+    seed, LLM seconds per day) and the goals per person (:func:`goals`), for docs/adaptation.md."""
+    lines = ["| backend | person | robot | seeds | first week helpful | last week helpful | learned-fact precision "
+             "| change followed after (days, per seed) | LLM s/day |", "|---|---|---|---|---|---|---|---|---|"]
+    key = lambda r: (r["config"]["backend"], r["config"]["person_id"], ROBOT_ORDER.index(r["config"]["robot"]))
+    groups: dict[tuple, list] = {}
+    for r in sorted(runs, key=key):
+        groups.setdefault(key(r), []).append(r)
+    for (backend, person, robot_i), rs in groups.items():
+        s = [r["summary"] for r in rs]
+        lat = ", ".join("never" if x["change_followed_after_days"] is None else str(x["change_followed_after_days"])
+                        for x in s)
+        llm = [x["llm_seconds_per_day"] for x in s if x["llm_seconds_per_day"] is not None]
+        prec = [x["learned_precision"] for x in s if x["learned_precision"] is not None]
+        llm_txt = f"{sum(llm) / len(llm):.1f}" if llm else "–"
+        prec_txt = _ci(t_interval(prec)) if prec else "–"
+        lines.append(f"| {backend} | {person} | {ROBOT_ORDER[robot_i]} | {len(rs)} | "
+                     f"{_ci(t_interval([_week_share(r, True) for r in rs]))} | "
+                     f"{_ci(t_interval([_week_share(r, False) for r in rs]))} | {prec_txt} | {lat} | {llm_txt} |")
+    out = ["\n".join(lines), ""]
+    for backend in sorted({r["config"]["backend"] for r in runs}):
+        for person, g in goals([r for r in runs if r["config"]["backend"] == backend]).items():
+            verdict = lambda k: {True: "met", False: "not met", None: "cannot tell"}[g.get(k)]
+            above = verdict("above_no_memory_goal_met") if "above_no_memory_goal_met" in g else "cannot tell"
+            out.append(f"- {backend}, {person}: gain >= 0.25 {verdict('gain_goal_met')}; above no_memory "
+                       f"(non-overlapping intervals) {above}; precision >= 0.8 {verdict('precision_goal_met')}; "
+                       f"change within 5 days {verdict('change_goal_met')}.")
+    return "\n".join(out)
+
+
+#: the generated block of docs/adaptation.md (``python -m robochar.experiments.adaptation_figure --write-docs``)
+DOCS_BLOCK = re.compile(r"(<!-- adaptation:begin results -->\n)(.*?)(<!-- adaptation:end -->)", re.S)
+
+
+def fill_docs(text: str, runs: list[dict[str, Any]]) -> str:
+    """``text`` with its results block replaced by :func:`results_markdown` of ``runs``.
+
+    Raises:
+        ValueError: the text has no ``<!-- adaptation:begin results -->`` ... ``<!-- adaptation:end -->`` block.
+    """
+    if not DOCS_BLOCK.search(text):
+        raise ValueError("no <!-- adaptation:begin results --> ... <!-- adaptation:end --> block")
+    return DOCS_BLOCK.sub(lambda m: f"{m.group(1)}{results_markdown(runs)}\n{m.group(3)}", text)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    from robochar.experiments.run import resolve_path
+
+    p = argparse.ArgumentParser(prog="python -m robochar.experiments.adaptation_figure",
+                                description="results of the adaptation runs under --runs (every subfolder)")
+    p.add_argument("--runs", default="data/adaptation/runs", help="a folder of run folders, or of such folders")
+    p.add_argument("--write-docs", default=None, help="fill the results block of this markdown file")
+    a = p.parse_args(argv)
+    root = resolve_path(a.runs)
+    runs = adaptation_runs(root) + [r for sub in sorted(root.iterdir()) if sub.is_dir()
+                                    for r in adaptation_runs(sub)] if root.is_dir() else []
+    if a.write_docs:
+        path = resolve_path(a.write_docs)
+        path.write_text(fill_docs(path.read_text(encoding="utf-8"), runs), encoding="utf-8")
+        print(f"wrote {path}")
+    else:
+        print(results_markdown(runs))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
