@@ -23,7 +23,8 @@
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)
 runs_dir = "runs/adaptation"   # the adaptation run folders to read (figures are made from these only)
-out_dir = "figures"            # where fig_adaptation.png / .pdf go
+out_dir = "figures"            # where the figure's .png / .pdf go
+figure_name = "fig_adaptation" # its file name (fig_adaptation: the structure runs; fig_adaptation_local: the model's)
 
 # %%
 import os
@@ -46,8 +47,8 @@ if not runs:
 print(len(runs), "runs:", ", ".join(r["config"]["run_id"] for r in runs))
 
 # %%
-files = AF.adaptation_figure(runs_dir, out_dir)
-F.record_figure(resolve_path(out_dir), "fig_adaptation", runs, "notebooks/07_adaptation.ipynb",
+files = AF.adaptation_figure(runs_dir, out_dir, name=figure_name)
+F.record_figure(resolve_path(out_dir), figure_name, runs, "notebooks/07_adaptation.ipynb",
                 "Adaptation over a simulated month: helpful share of turns and precision of the robot's live beliefs "
                 "about her, per day, per robot; mean over seeds, 95 % t interval.", files)
 display(Image(filename=str(files[0])))

@@ -231,3 +231,24 @@ def test_runs_on_two_workers_equal_the_runs_played_in_turn(tmp_path):
         assert rf.canonical(strip(seq)) == rf.canonical(strip(par))
     with pytest.raises(ValueError, match="workers must be an integer >= 1"):
         main(base + ["--runs-dir", str(tmp_path / "bad"), "--workers", "0"])
+
+
+@pytest.mark.notebook
+def test_the_adaptation_notebook_draws_the_curves_from_run_folders(tmp_path):
+    """notebooks/07_adaptation.ipynb under papermill with small parameters: the figure from a quick structure run's
+    folders, recorded in the manifest with those runs, and the goals table."""
+    import papermill as pm
+
+    assert main(["--quick", "--backend", "structure", "--no-arm", "--people", "mara", "--robots", "full",
+                 "no_memory", "--seeds", "0", "--runs-dir", str(tmp_path / "runs")]) == 0
+    nb = Path(__file__).resolve().parents[1] / "notebooks" / "07_adaptation.ipynb"
+    pm.execute_notebook(str(nb), str(tmp_path / "executed.ipynb"), kernel_name="robochar", progress_bar=False,
+                        cwd=str(nb.parents[1]), parameters={"runs_dir": str(tmp_path / "runs"),
+                                                              "out_dir": str(tmp_path / "figs"),
+                                                              "figure_name": "fig_adaptation_test"})
+    assert (tmp_path / "figs" / "fig_adaptation_test.png").stat().st_size > 10_000
+    manifest = json.loads((tmp_path / "figs" / "manifest.json").read_text())
+    assert sorted(r["run_id"] for r in manifest["fig_adaptation_test"]["runs"]) == [
+        "adaptation-mara-full-structure-s0-d3", "adaptation-mara-no_memory-structure-s0-d3"]
+    executed = (tmp_path / "executed.ipynb").read_text()
+    assert "gain_goal_met" in executed and "learned_precision" in executed

@@ -56,3 +56,26 @@ def test_dask_sweep_equals_the_local_sweep(recorded, tmp_path):
     dask_table, local_table = load_summary(tmp_path / "dask"), load_summary(tmp_path / "local")
     assert len(dask_table) == 2 and _untimed(dask_table).reset_index(drop=True).equals(
         _untimed(local_table).reset_index(drop=True))
+
+
+@pytest.mark.slow
+def test_adaptation_runs_on_a_dask_cluster_equal_those_played_here(tmp_path):
+    """The adaptation month's --dask-address: two short structure runs as tasks of a LocalCluster on 127.0.0.1 give
+    the days of the same runs played in this process."""
+    from distributed import Client, LocalCluster
+
+    from robochar.experiments.adaptation import ADAPTATION_FILE, main
+
+    base = ["--days", "2", "--situations-per-day", "2", "--backend", "structure", "--no-arm", "--people", "mara",
+            "--robots", "full", "no_memory", "--seeds", "0"]
+    assert main(base + ["--runs-dir", str(tmp_path / "here")]) == 0
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        assert main(base + ["--runs-dir", str(tmp_path / "dask"), "--dask-address", cluster.scheduler_address]) == 0
+        with Client(cluster.scheduler_address) as client:
+            prefixes = client.run_on_scheduler(lambda dask_scheduler: sorted(dask_scheduler.task_prefixes))
+    assert "play" in prefixes, prefixes
+    untimed = lambda rows: [{k: v for k, v in r.items() if k not in ("llm_seconds", "day_seconds")} for r in rows]
+    for name in ("adaptation-mara-full-structure-s0-d2", "adaptation-mara-no_memory-structure-s0-d2"):
+        here, there = (read_jsonl(tmp_path / d / name / ADAPTATION_FILE) for d in ("here", "dask"))
+        assert canonical(untimed(there)) == canonical(untimed(here))
