@@ -21,7 +21,8 @@ from typing import Any
 import matplotlib.pyplot as plt
 
 from robochar import DATA_DIR
-from robochar.experiments.figures import NOT_OWN_MARKS, reference_for, whole_words
+from robochar.experiments.fig_scenarios import reference_for
+from robochar.experiments.figures import NOT_OWN_MARKS, whole_words
 from robochar.experiments.judge import provenance_of
 from robochar.experiments.runfolder import run_label, scenario_file_of
 from robochar.util.yamlio import safe_load
