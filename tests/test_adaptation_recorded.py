@@ -10,7 +10,7 @@ import json
 import pytest
 
 from robochar import PROJECT_ROOT
-from robochar.experiments.adaptation_figure import adaptation_runs, fill_docs, main
+from robochar.experiments.adaptation_figure import adaptation_figure, adaptation_runs, fill_docs, main
 from robochar.experiments.adaptation_metrics import summarise
 
 RUNS = PROJECT_ROOT / "data" / "adaptation" / "runs"
@@ -56,3 +56,35 @@ def test_fill_docs_needs_its_block():
     with pytest.raises(ValueError, match="adaptation:begin results"):
         fill_docs("no block here", [])
     assert main(["--runs", str(RUNS)]) == 0
+
+
+@pytest.mark.parametrize("name, sub", [("fig_adaptation", "structure"), ("fig_adaptation_local", "local")])
+def test_the_committed_adaptation_figures_are_what_the_kept_runs_draw(tmp_path, name, sub):
+    """figures/fig_adaptation (structure runs) and fig_adaptation_local (the embedded model's) are redrawn from the
+    kept run folders alone, pixel for pixel (notebook 07 draws them with the same call)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.image import imread
+
+    files = adaptation_figure(RUNS / sub, tmp_path, name=name)
+    png = next(f for f in files if f.suffix == ".png")
+    committed = PROJECT_ROOT / "figures" / png.name
+    assert committed.is_file(), f"{png.name} is not committed: run notebooks/07_adaptation.ipynb on {RUNS / sub}"
+    a, b = imread(png), imread(committed)
+    assert a.shape == b.shape and (a == b).all(), f"{png.name}: pixels differ from what the kept runs draw"
+
+
+def test_a_kept_structure_run_is_what_the_committed_code_plays(tmp_path):
+    """The kept structure runs were played from a tree whose uncommitted changes were not code (their config says
+    ``dirty``): Mara's full robot, seed 0, played again now gives the same 28 days (timings aside)."""
+    from robochar.experiments.adaptation import main as adaptation_main
+    from robochar.experiments.runfolder import read_jsonl, run_differences
+
+    kept = RUNS / "structure" / "adaptation-mara-full-structure-s0-d28"
+    assert adaptation_main(["--days", "28", "--backend", "structure", "--no-arm", "--people", "mara", "--robots",
+                            "full", "--seeds", "0", "--runs-dir", str(tmp_path)]) == 0
+    timing = ("llm_seconds", "day_seconds")
+    days = [[{k: v for k, v in d.items() if k not in timing} for d in read_jsonl(run / "adaptation.jsonl")]
+            for run in (tmp_path / kept.name, kept)]
+    assert len(days[0]) == 28 and run_differences(*days) == []

@@ -268,6 +268,12 @@ def test_run_differences_allow_float_noise_only():
                                                                    "4.215876279"]
     theirs[0]["step"]["retrieved"][0]["score"] = 4.23
     assert run_differences(ours, theirs) == ["$[0].step.retrieved[0].score: 4.215876142 != 4.23"]
+    # a value stored at 4 decimals flips by one unit of its last place across a rounding boundary, not more
+    assert run_differences([{"score": 3.5312}], [{"score": 3.5311}]) == []
+    assert run_differences([{"score": 3.53}], [{"score": 3.5301}]) == []
+    assert run_differences([{"score": 3.5312}], [{"score": 3.531}]) == ["$[0].score: 3.5312 != 3.531"]
+    assert run_differences([{"score": 0.5}], [{"score": 0.4}]) == ["$[0].score: 0.5 != 0.4"]
+    assert run_differences([{"score": 3.5312}], [{"score": 3.5311}], tolerance=(0.0, 0.0)) != []
     theirs[0]["step"]["retrieved"][0].update(score=4.215876142, id="b")
     assert run_differences(ours, theirs) == ["$[0].step.retrieved[0].id: 'a' != 'b'"]
     assert run_differences([1, (2, 3.0)], [1, (2, 3.0), 4]) == ["$: 2 items != 3"]

@@ -173,13 +173,19 @@ def test_scenario_panel_marks_composed_and_copied_text(runs_dir):
 
     run = next(r for r in find_runs(runs_dir) if r["config"]["robot"] == "adam")
     row = next(t for t in run["trace"] if t["scenario_id"] == "III")
-    ref = F.reference_for(run, scenario_file_of(run).get("III"))
-    assert ref is not None and ref.action.name == "brew_drink"  # the paper's Adam brews jasmine tea
-    composed = {**row, "step": {**row["step"], "provenance": {"speech": "composed", "thought": "llm",
-                                                               "intended_meaning": "llm"}}}
-    texts = F._panel_texts(composed, ref)
-    assert texts["speech"].startswith(F.COMPOSED_MARK) and not texts["thought"].startswith(F.COMPOSED_MARK)
-    assert ref.speech in texts["paper"]
+    for thought, speech, said in (("copied", "composed", "composed"), ("llm", "llm", "llm")):
+        marked = {**row, "step": {**row["step"], "provenance": {"speech": speech, "thought": thought,
+                                                                 "intended_meaning": "llm", "action": "llm"}},
+                  "human": {**row["human"], "utterance_provenance": said}}
+        cells = S.cell_segments(S.Column("Adam", run, marked, [], 1))
+        (t_text, t_style), (s_text, s_style) = cells["thought"][0], cells["speech"][0]
+        assert t_text.startswith(F.COPIED_MARK) == (thought == "copied")
+        assert (t_style == S.NOT_OWN) == (thought != "llm")
+        assert s_text.startswith(F.COMPOSED_MARK) == (speech == "composed") and (s_style == S.NOT_OWN) == (
+            speech != "llm")
+        words = next(seg for seg in cells["reaction"] if row["human"]["utterance"] in seg[0])
+        assert words[0].startswith(F.COMPOSED_MARK) == (said == "composed") and (words[1] == S.NOT_OWN) == (
+            said == "composed")
 
 
 def test_fig2_columns_come_from_the_runs_and_stand_beside_the_papers_expectation(runs_dir):
@@ -263,19 +269,6 @@ def test_fig2_on_the_recorded_sweep_has_five_robots_of_three_seeds_each():
     grey = [t for ax in fig.axes for t in ax.texts if t.get_text().startswith("[composed]")]
     assert grey and all(t.get_color() == "0.45" for t in grey)  # the pipeline's own text is marked and grey
     plt.close(fig)
-    for thought, speech, said in (("copied", "composed", "composed"), ("llm", "llm", "llm")):
-        marked = {**row, "step": {**row["step"], "provenance": {"speech": speech, "thought": thought,
-                                                                 "intended_meaning": "llm", "action": "llm"}},
-                  "human": {**row["human"], "utterance_provenance": said}}
-        cells = S.cell_segments(S.Column("Adam", run, marked, [], 1))
-        (t_text, t_style), (s_text, s_style) = cells["thought"][0], cells["speech"][0]
-        assert t_text.startswith(F.COPIED_MARK) == (thought == "copied")
-        assert (t_style == S.NOT_OWN) == (thought != "llm")
-        assert s_text.startswith(F.COMPOSED_MARK) == (speech == "composed") and (s_style == S.NOT_OWN) == (
-            speech != "llm")
-        words = next(seg for seg in cells["reaction"] if row["human"]["utterance"] in seg[0])
-        assert words[0].startswith(F.COMPOSED_MARK) == (said == "composed") and (words[1] == S.NOT_OWN) == (
-            said == "composed")
 
 
 @pytest.mark.skipif(not any(RECORDED.glob("*/trace.jsonl")), reason="no recorded sweep")

@@ -78,7 +78,8 @@ def test_committed_outputs_pass_strict_nbval_on_the_recorded_sweep(tmp_path):
         assert sorted(r["run_id"] for r in entry["runs"]) == sorted(
             r["run_id"] for r in committed[name]["runs"]), name
     assert sorted({r["run_id"] for e in manifest.values() for r in e["runs"]}) == recorded_ids
-    assert set(manifest) == set(committed)
+    # the recorded sweep's figures (the adaptation figures come from data/adaptation/runs: test_adaptation_recorded)
+    assert set(manifest) == {k for k, e in committed.items() if e["notebook"] in refresh.committed_output_notebooks()}
     assert_same_figures(out, COMMITTED_MANIFEST.parent, manifest)
 
 

@@ -227,13 +227,19 @@ CANONICAL_DECIMALS = 9
 #: and verdict was the same).
 CROSS_MACHINE_TOLERANCE = (1e-5, 1e-6)
 
+#: A float the pipeline stores rounded (e.g. a grounding score at 4 decimals) flips by one unit of its last place
+#: when its unrounded value moves by 1e-7 across a rounding boundary on another CPU (seen: 3.5312 != 3.5311).
+#: :func:`run_differences` takes such a pair as equal when the finer of the two has at least this many decimals.
+ROUNDED_FLIP_MIN_DECIMALS = 4
+
 
 def run_differences(ours: Any, theirs: Any, tolerance: tuple[float, float] = CROSS_MACHINE_TOLERANCE,
                     limit: int = 10, path: str = "") -> list[str]:
     """Where two run records (traces, metrics, reflections) differ, after :func:`canonical`.
 
     Everything must be equal except floats, which may differ by the relative / absolute ``tolerance``
-    (``(0, 0)``: exactly). Use it to compare a run with one recorded on another machine; on one machine the same
+    (``(0, 0)``: exactly), or, with a non-zero tolerance, by one unit of the last decimal place of a value
+    stored rounded at :data:`ROUNDED_FLIP_MIN_DECIMALS` or more decimals. Use it to compare a run with one recorded on another machine; on one machine the same
     seed gives the same record exactly (``canonical(a) == canonical(b)``).
 
     Args:
@@ -277,8 +283,20 @@ def _differences(a: Any, b: Any, tolerance: tuple[float, float], limit: int, pat
     if isinstance(a, int) and isinstance(b, int):
         if a != b:
             out.append(f"{path}: {a} != {b}")
-    elif not math.isclose(a, b, rel_tol=tolerance[0], abs_tol=tolerance[1]):
+    elif not (math.isclose(a, b, rel_tol=tolerance[0], abs_tol=tolerance[1])
+              or (any(tolerance) and _rounding_flip(a, b))):
         out.append(f"{path}: {a!r} != {b!r}")
+
+
+def _decimals(x: float) -> int:
+    text = repr(float(x))
+    return len(text.split(".")[1]) if "." in text and "e" not in text else 0
+
+
+def _rounding_flip(a: float, b: float) -> bool:
+    """Two rounded floats one unit of the last place apart (``3.5312`` / ``3.5311``), at 4 decimals or finer."""
+    places = max(_decimals(a), _decimals(b))
+    return places >= ROUNDED_FLIP_MIN_DECIMALS and abs(a - b) <= 10.0 ** -places * (1 + 1e-9)
 
 
 def load_run(run_dir: str | Path) -> dict[str, Any]:
