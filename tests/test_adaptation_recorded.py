@@ -88,3 +88,14 @@ def test_a_kept_structure_run_is_what_the_committed_code_plays(tmp_path):
     days = [[{k: v for k, v in d.items() if k not in timing} for d in read_jsonl(run / "adaptation.jsonl")]
             for run in (tmp_path / kept.name, kept)]
     assert len(days[0]) == 28 and run_differences(*days) == []
+
+
+def test_one_seed_a_side_cannot_tell_the_no_memory_goal():
+    """With one seed of each robot there is no interval: the non-overlap goal is undecided, not 'not met'."""
+    from robochar.experiments.adaptation_figure import goals
+
+    g = goals(adaptation_runs(RUNS / "local"))["mara"]
+    assert g["seeds_full"] == 1 and g["seeds_no_memory"] == 1
+    assert g["above_no_memory_goal_met"] is None and g["full_last_week"][1] is None
+    structure = goals(adaptation_runs(RUNS / "structure"))["mara"]
+    assert structure["seeds_full"] == 10 and structure["above_no_memory_goal_met"] in (True, False)

@@ -126,7 +126,8 @@ def goals(runs: list[dict[str, Any]]) -> dict[str, Any]:
             nm = t_interval([_week_share(r, False) for r in nomem])
             res["no_memory_last_week"] = nm
             fl = res["full_last_week"]
-            res["above_no_memory_goal_met"] = (None not in (fl[1], nm[2])) and fl[1] > nm[2]
+            # None: one seed on either side gives no interval, so non-overlap cannot be checked
+            res["above_no_memory_goal_met"] = None if None in (fl[1], nm[2]) else fl[1] > nm[2]
         out[person] = res
     return out
 
