@@ -239,8 +239,9 @@ def run_differences(ours: Any, theirs: Any, tolerance: tuple[float, float] = CRO
 
     Everything must be equal except floats, which may differ by the relative / absolute ``tolerance``
     (``(0, 0)``: exactly), or, with a non-zero tolerance, by one unit of the last decimal place of a value
-    stored rounded at :data:`ROUNDED_FLIP_MIN_DECIMALS` or more decimals. Use it to compare a run with one recorded on another machine; on one machine the same
-    seed gives the same record exactly (``canonical(a) == canonical(b)``).
+    stored rounded at :data:`ROUNDED_FLIP_MIN_DECIMALS` or more decimals. Use it to compare a run with one
+    recorded on another machine; on one machine the same seed gives the same record exactly
+    (``canonical(a) == canonical(b)``).
 
     Args:
         ours: A run record (JSON-like: dicts, lists, strings, numbers).
