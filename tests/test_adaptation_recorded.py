@@ -99,3 +99,14 @@ def test_one_seed_a_side_cannot_tell_the_no_memory_goal():
     assert g["above_no_memory_goal_met"] is None and g["full_last_week"][1] is None
     structure = goals(adaptation_runs(RUNS / "structure"))["mara"]
     assert structure["seeds_full"] == 10 and structure["above_no_memory_goal_met"] in (True, False)
+
+
+def test_no_runs_are_refused_and_the_docs_are_left_as_they_were(tmp_path, capsys):
+    """``--runs`` naming a folder with no finished adaptation run is an error naming the field; the results block of
+    the page given to ``--write-docs`` keeps what it had."""
+    page = tmp_path / "page.md"
+    page.write_text(DOCS.read_text(encoding="utf-8"), encoding="utf-8")
+    with pytest.raises(SystemExit) as exit_:
+        main(["--runs", str(tmp_path / "nothing"), "--write-docs", str(page)])
+    assert exit_.value.code == 2 and "--runs: no finished adaptation run" in capsys.readouterr().err
+    assert page.read_text(encoding="utf-8") == DOCS.read_text(encoding="utf-8")

@@ -40,5 +40,11 @@ def keep(src_root: Path, dest_root: Path) -> list[Path]:
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
-    for p in keep(Path(sys.argv[1]), Path(sys.argv[2])):
+    src = Path(sys.argv[1])
+    if not src.is_dir():
+        sys.exit(f"keep_adaptation_runs: the source {src} is not a folder (give the --runs-dir of the runs)")
+    kept = keep(src, Path(sys.argv[2]))
+    if not kept:
+        sys.exit(f"keep_adaptation_runs: no finished adaptation run (DONE and adaptation.jsonl) in {src}")
+    for p in kept:
         print(p)

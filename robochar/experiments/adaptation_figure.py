@@ -261,6 +261,9 @@ def main(argv: list[str] | None = None) -> int:
     root = resolve_path(a.runs)
     runs = adaptation_runs(root) + [r for sub in sorted(root.iterdir()) if sub.is_dir()
                                     for r in adaptation_runs(sub)] if root.is_dir() else []
+    if not runs:  # an empty table would overwrite the docs' results with nothing
+        p.error(f"--runs: no finished adaptation run under {root} (a folder of run folders, or of such folders; "
+                "python -m robochar.experiments.adaptation makes them)")
     if a.write_docs:
         path = resolve_path(a.write_docs)
         path.write_text(fill_docs(path.read_text(encoding="utf-8"), runs), encoding="utf-8")
