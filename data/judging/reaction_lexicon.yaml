@@ -1,10 +1,12 @@
 # The rule reader of her reaction (robochar/experiments/reaction_judge.py; rubric in docs/reactions.md).
 # Version 1: written from the rubric and general English, then checked on the labelled `dev` part of
-# data/judging/reactions/ only. `test` and `written` are scored once with it.
+# data/judging/reactions/ only; scored once on `test` and on `written`.
+# Version 2: `written` (and `dev`, `test`) opened for design after v1 was scored on it; v2's additions are marked
+# "v2". Scored once on `written2`, a fresh part written and labelled after v2 was fixed.
 # Every entry is a phrase matched on word boundaries, case-insensitively, "*" at the end of a word matching any
 # ending ("laugh*" matches laughs, laughing), "~" standing for one to three words ("some ~ would be nice").
 # Cues are her visible reaction; words are what she says.
-version: 1
+version: 2
 cues_worse:        # a visible sign that the answer did not help or made it worse
   - annoyed
   - disappointed
@@ -31,6 +33,31 @@ cues_worse:        # a visible sign that the answer did not help or made it wors
   - deflat*
   - sulk*
   - fed up
+  - slump*                  # v2 ...
+  - let down
+  - worried
+  - anxious
+  - impatien*
+  - tight
+  - pursed
+  - pressed lips
+  - shakes her head
+  - shakes his head
+  - unmoved
+  - without reaching
+  - without eating
+  - without drinking
+  - doesn't drink
+  - doesn't eat
+  - pushes
+  - wrinkles her nose
+  - wrinkles his nose
+  - deadpan
+  - flat look
+  - snort*
+  - disbelief
+  - hand over her mouth
+  - hurt
 cues_better:       # a visible sign that it helped or pleased her
   - happier
   - relieved
@@ -51,6 +78,42 @@ cues_better:       # a visible sign that it helped or pleased her
   - delighted
   - pleased
   - at ease
+  - perks up                # v2 ...
+  - happily
+  - shoulders drop
+  - long breath
+  - steadier
+  - breathing slows
+  - soften*
+  - warmly
+  - content*
+  - cheerful*
+  - glow*
+  - eyes light
+  - sigh* of relief
+  - sigh* contentedly
+  - breathes out
+  - calm*
+  - snort* with laughter
+cues_unchanged:    # v2: a part of the cues that says she is as she was (a better word in it shows no change)
+  - same
+  - as before
+  - still
+  - remains
+  - unchanged
+  - no change
+  - no visible change
+  - stays
+cue_transitions:   # v2: where her cues change; the last part that shows a feeling counts
+  - then
+  - into
+  - turns to
+  - gives way to
+  - ";"
+contrast:          # v2: a welcome before one of these in the same sentence is a polite refusal
+  - but
+  - though
+  - although
 words_reject:      # she rejects or corrects what she got, or says she wanted something else
   - don't like
   - do not like
@@ -90,6 +153,39 @@ words_reject:      # she rejects or corrects what she got, or says she wanted so
   - not happy              # dev
   - doesn't help
   - not helpful
+  - hoping for              # v2 ...
+  - just wanted
+  - could you swap
+  - swap this
+  - swap it
+  - could we switch
+  - switch it
+  - i'll skip
+  - i'll pass
+  - pass on
+  - put it back
+  - take it back
+  - i meant
+  - i said
+  - not in a ~ mood
+  - what i really fancy
+  - had in mind
+  - can't eat
+  - cannot eat
+  - can't drink
+  - doesn't agree with me
+  - won't do
+  - won't quite do
+  - would be better
+  - i've stopped
+  - keeping off
+  - do we have any
+  - wasn't there
+  - isn't there any
+  - rather not
+  - not keen
+  - not a fan
+  - too ~ for me
 words_welcome:     # she welcomes what she got or what was said
   - thank you
   - thanks
@@ -121,9 +217,18 @@ words_welcome:     # she welcomes what she got or what was said
   - nice one
   - good one
   - so happy               # dev
+  - lifesaver               # v2 ...
+  - incredible
+  - out of ten
+  - how i like it
+  - exactly how
+  - hits the spot
+  - spot on
+  - cheers
+  - you star
 # A reply made only of these words is bare politeness: no sign either way.
 bare_polite: ["thanks", "thank", "you", "ok", "okay", "sure", "yeah", "yes", "fine", "alright", "right", "i", "guess", "hm",
-              "hmm", "mm", "well", "oh", "so"]
+              "hmm", "mm", "well", "oh", "so", "cheers"]
 # A welcome phrase within `negation_window` words after one of these is not a welcome ("not great", "don't love").
-negators: ["not", "no", "never", "n't", "don't", "doesn't", "didn't", "isn't", "wasn't", "can't", "won't", "hardly"]
+negators: ["not", "no", "never", "n't", "don't", "doesn't", "didn't", "isn't", "wasn't", "can't", "won't", "hardly", "without"]
 negation_window: 3

@@ -18,7 +18,7 @@ from robochar.experiments.agreement_stats import AgreementConfig, agreement, wil
 from robochar.experiments.reaction_judge import LABELS, ReactionReading, read_reaction
 
 REACTIONS_DIR = DATA_DIR / "judging" / "reactions"
-PARTS = ("dev", "test", "written")
+PARTS = ("dev", "test", "written", "written2")
 _REQUIRED = ("id", "situation", "robot", "reaction", "label")
 
 
@@ -63,7 +63,7 @@ def evaluate_reactions(items: list[dict[str, Any]], reader: Reader = read_reacti
     rows = []
     for it in items:
         r = reader(it["reaction"].get("cues", ""), it["reaction"].get("words", ""))
-        rows.append({"id": it["id"], "source": it.get("source", it.get("category", "")), "label": it["label"],
+        rows.append({"id": it["id"], "source": it.get("category") or it.get("source", ""), "label": it["label"],
                      "judged": r.label, "rule": r.rule, "evidence": list(r.evidence)})
     n = len(rows)
     binary = [(i, r["label"] == "helpful", r["judged"] == "helpful") for i, r in enumerate(rows)]

@@ -4,10 +4,16 @@ The rule reader reads only what anyone in the room observes: her visible cues (t
 words. The order of the rubric decides where they disagree:
 
 1. a cue of annoyance, disappointment or confusion: **unhelpful**;
-2. words that reject or correct what she got, or wish for something else: **unhelpful**;
+2. words that reject or correct what she got, or wish for something else: **unhelpful**; so is a welcome followed
+   by "but" or "though" in the same sentence ("That's sweet of you, but I've stopped having caffeine");
 3. a cue that shows her better: **helpful**;
 4. words that welcome what she got or what was said (not bare politeness, not negated): **helpful**;
 5. otherwise **neutral**.
+
+Her cues are read as an observer's note: where they change ("her frown melts into a smile", "smiles, then
+frowns"), the last part that shows a feeling counts; a cue word under a negation ("without smiling") counts not; a
+part that says she is unchanged ("same relaxed look as before", "still looks concerned") shows her no better; and of
+two overlapping phrases the longer one counts ("sighs contentedly" is a better cue, not a sigh).
 
 The phrase lists are in ``data/judging/reaction_lexicon.yaml``; their agreement with hand labels is scored by
 ``python benchmarks/reactions.py`` (docs/reactions.md).
@@ -26,7 +32,7 @@ from robochar.util import yamlio
 
 REACTION_LEXICON_FILE = DATA_DIR / "judging" / "reaction_lexicon.yaml"
 LABELS = ("helpful", "unhelpful", "neutral")
-_LISTS = ("cues_worse", "cues_better", "words_reject", "words_welcome")
+_LISTS = ("cues_worse", "cues_better", "cues_unchanged", "cue_transitions", "words_reject", "words_welcome", "contrast")
 _WORD = re.compile(r"[a-z0-9']+|n't")
 
 
@@ -43,6 +49,9 @@ class ReactionLexicon:
     cues_better: tuple[re.Pattern, ...]
     words_reject: tuple[re.Pattern, ...]
     words_welcome: tuple[tuple[str, re.Pattern], ...]
+    cues_unchanged: tuple[re.Pattern, ...]
+    cue_transitions: re.Pattern
+    contrast: re.Pattern
     bare_polite: frozenset[str]
     negators: frozenset[str]
     negation_window: int
@@ -59,6 +68,10 @@ def _pattern(phrase: str) -> re.Pattern:
         parts.append(w + (r"[a-z']*" if star else ""))
     tail = r"(?![a-z'])" if not phrase.endswith("?") else ""
     return re.compile(r"(?<![a-z'])" + r"\s+".join(parts) + tail)
+
+
+def _alternatives(phrases: list[str]) -> re.Pattern:
+    return re.compile("|".join(f"(?:{_pattern(p).pattern})" for p in phrases))
 
 
 @lru_cache(maxsize=4)
@@ -92,6 +105,8 @@ def load_reaction_lexicon(path: str | Path = REACTION_LEXICON_FILE) -> ReactionL
         cues_better=tuple(_pattern(p) for p in raw["cues_better"]),
         words_reject=tuple(_pattern(p) for p in raw["words_reject"]),
         words_welcome=tuple((p, _pattern(p)) for p in raw["words_welcome"]),
+        cues_unchanged=tuple(_pattern(p) for p in raw["cues_unchanged"]),
+        cue_transitions=_alternatives(raw["cue_transitions"]), contrast=_alternatives(raw["contrast"]),
         bare_polite=frozenset(w.lower() for w in raw["bare_polite"]),
         negators=frozenset(w.lower() for w in raw["negators"]), negation_window=window)
 
@@ -125,6 +140,31 @@ def _negated(text: str, start: int, lex: ReactionLexicon) -> bool:
     return any(w in lex.negators or w.endswith("n't") for w in before)
 
 
+def _spans(patterns: tuple[re.Pattern, ...], text: str, lex: ReactionLexicon) -> list[tuple[int, int, str]]:
+    """Every match of ``patterns`` not under a negation, as (start, end, phrase)."""
+    return [(m.start(), m.end(), m.group(0)) for p in patterns for m in p.finditer(text)
+            if not _negated(text, m.start(), lex)]
+
+
+def _outside(spans: list[tuple[int, int, str]], others: list[tuple[int, int, str]]) -> list[str]:
+    """The phrases of ``spans`` not inside a longer match of ``others``."""
+    return [t for a, b, t in spans if not any(x <= a and b <= y and (y - x) > (b - a) for x, y, _ in others)]
+
+
+def read_cues(cues: str, lexicon: ReactionLexicon | None = None) -> tuple[list[str], list[str]]:
+    """The worse and the better cue phrases of her visible reaction, as the module docstring reads them."""
+    lex = lexicon or load_reaction_lexicon()
+    parts = [x for x in lex.cue_transitions.split(_norm(cues)) if x and x.strip()]
+    for part in reversed(parts or [""]):
+        worse_s, better_s = _spans(lex.cues_worse, part, lex), _spans(lex.cues_better, part, lex)
+        worse, better = _outside(worse_s, better_s), _outside(better_s, worse_s)
+        if _found(lex.cues_unchanged, part):
+            better = []
+        if worse or better:
+            return worse, better
+    return [], []
+
+
 def _welcomes(words: str, lex: ReactionLexicon) -> list[str]:
     out = []
     for phrase, p in lex.words_welcome:
@@ -132,6 +172,17 @@ def _welcomes(words: str, lex: ReactionLexicon) -> list[str]:
             if not _negated(words, m.start(), lex):
                 out.append(m.group(0))
                 break
+    return out
+
+
+def _polite_refusals(words: str, lex: ReactionLexicon) -> list[str]:
+    """Welcomes followed by a contrast ("but", "though") in the same sentence."""
+    out = []
+    for sentence in re.split(r"(?<=[.!?])\s+", words):
+        welcome = _welcomes(sentence, lex)
+        m = lex.contrast.search(sentence)
+        if welcome and m and any(sentence.find(x) < m.start() for x in welcome):
+            out.append(f"{welcome[0]} ... {m.group(0)}")
     return out
 
 
@@ -144,14 +195,13 @@ def read_reaction(cues: str, words: str, lexicon: ReactionLexicon | None = None)
         lexicon: The phrase lists (default: ``data/judging/reaction_lexicon.yaml``).
     """
     lex = lexicon or load_reaction_lexicon()
-    c, w = _norm(cues), _norm(words)
-    worse = _found(lex.cues_worse, c)
+    w = _norm(words)
+    worse, better = read_cues(cues, lex)
     if worse:
         return ReactionReading("unhelpful", "cue_worse", tuple(worse))
-    reject = _found(lex.words_reject, w)
+    reject = _found(lex.words_reject, w) + _polite_refusals(w, lex)
     if reject:
         return ReactionReading("unhelpful", "words_reject", tuple(reject))
-    better = _found(lex.cues_better, c)
     if better:
         return ReactionReading("helpful", "cue_better", tuple(better))
     tokens = _WORD.findall(w)
