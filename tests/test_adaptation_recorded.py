@@ -46,6 +46,24 @@ def test_each_kept_trace_holds_every_turn_of_its_days(runs):
         assert [sum(v) for _, v in sorted(per_day.items())] == [d["helpful"] for d in r["days"]]
 
 
+def test_each_kept_turn_is_counted_by_the_reaction_reader_from_what_she_showed(runs):
+    """A turn counts as helpful exactly when the current reaction reader reads her cues and words so
+    (docs/reactions.md); her hidden valence change is kept beside it as ``state_better``. After a change to the
+    reader, tools/rescore_adaptation_runs.py counts the kept runs again."""
+    from robochar.experiments.adaptation_metrics import reader_name
+    from robochar.experiments.reaction_judge import read_turn
+
+    for r in runs:
+        assert r["summary"]["reader"] == reader_name(), r["config"]["run_id"]
+        with gzip.open(r["dir"] / "trace.jsonl.gz", "rt", encoding="utf-8") as f:
+            for line in f:
+                x = json.loads(line)
+                reading = read_turn(x["human"])
+                assert x["adaptation"]["helpful"] is reading.helpful and x["adaptation"]["reaction_read"] == \
+                    reading.label, (r["config"]["run_id"], x["scenario_id"])
+                assert x["adaptation"]["state_better"] is (x["adaptation"]["direction"] == "better")
+
+
 def test_the_docs_results_table_is_what_the_kept_runs_give(runs):
     text = DOCS.read_text(encoding="utf-8")
     assert fill_docs(text, runs) == text, ("docs/adaptation.md is stale: python -m "

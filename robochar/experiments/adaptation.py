@@ -11,7 +11,8 @@ Robots: ``full``; ``no_memory`` (no store); ``no_reflection`` (episodes only: th
 reflection); ``random`` (a uniform choice among the actions the scene allows, seeded; it says nothing).
 
 Each run folder holds ``config.json``, ``seed``, ``git_sha``, ``trace.jsonl``, ``llm_calls.jsonl``,
-``reflections.jsonl``, ``memory/``, ``adaptation.jsonl`` (one row per day: helpful share, facts learned and how many
+``reflections.jsonl``, ``memory/``, ``adaptation.jsonl`` (one row per day: the share of turns her reaction shows as
+helpful, read from her cues and words by :mod:`robochar.experiments.reaction_judge`; facts learned and how many
 are true of her hidden profile that day, whether the changed preference is followed, LLM seconds), ``metrics.json``
 and ``DONE``. :mod:`robochar.experiments.adaptation_figure` draws the learning curves from run folders only.
 """
@@ -35,7 +36,7 @@ from robochar.experiments.adaptation_person import (DEFAULT_TEMPLATES, Adaptatio
                                                     load_templates, words)
 from robochar.experiments.human import HumanModelConfig, Observation, direction
 from robochar.experiments.adaptation_llm import make_llm
-from robochar.experiments.adaptation_metrics import facts_of, precision, summarise
+from robochar.experiments.adaptation_metrics import facts_of, precision, summarise, turn_outcome
 from robochar.experiments.run import END_OF_DAY_HOUR, arm_summary, calls_dicts, load_profile, resolve_path
 
 ROBOTS = ("full", "no_memory", "no_reflection", "random")
@@ -181,8 +182,9 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
             dv = reaction.state.valence - reaction.before.valence
             served = human.objects_of(obs) if obs.arm_success is not False else []
             turn = {"scenario_id": sc.id, "kind": sc.id.split("-", 1)[1], "action": step["action"],
-                    "served": served, "asked": [o for o in served if f" {words(o)}" in f" {sc.utterance.lower()}"], "dv": round(dv, 4), "direction": direction(dv, human.config),
-                    "helpful": direction(dv, human.config) == "better", "score": round(reaction.score, 4)}
+                    "served": served, "asked": [o for o in served if f" {words(o)}" in f" {sc.utterance.lower()}"],
+                    "dv": round(dv, 4), "direction": direction(dv, human.config),
+                    **turn_outcome(reaction.to_dict(), direction(dv, human.config)), "score": round(reaction.score, 4)}
             turns.append(turn)
             rf.append_jsonl(run_dir / rf.TRACE_FILE, {
                 "scenario_id": sc.id, "title": sc.title, "time": percept.time.to_dict(),
@@ -213,10 +215,11 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
             change = {"served_new": new_n, "served_new_asked": asked_n, "served_old": old_n,
                       "followed": new_n > 0 and old_n == 0}
         helpful = sum(t["helpful"] for t in turns)
+        state_better = sum(t["state_better"] for t in turns)
         day_calls = llm.calls_since(calls_at) if llm else []
         row = {"day": d, "person": person.id, "robot": cfg.robot, "seed": cfg.seed, "backend": cfg.backend,
                "situations": [t["kind"] for t in turns], "turns": len(turns), "helpful": helpful,
-               "helpful_share": round(helpful / len(turns), 4),
+               "helpful_share": round(helpful / len(turns), 4), "state_better": state_better,
                "mean_dv": round(sum(t["dv"] for t in turns) / len(turns), 4),
                "actions": [f"{t['action']['name']}:{','.join(map(str, t['action']['args'].values()))}" for t in turns],
                "learned": {**precision(learned), "facts": learned}, "beliefs": precision(live),

@@ -95,6 +95,13 @@ def _week_share(run: dict[str, Any], first: bool) -> float | None:
     return sum(d["helpful"] for d in days) / n if n else None
 
 
+def _week_state_better(run: dict[str, Any], first: bool) -> float | None:
+    """The week's share of turns after which her hidden valence went up (no one in the room sees it)."""
+    days = run["days"][:WEEK] if first else run["days"][-WEEK:]
+    n = sum(d["turns"] for d in days)
+    return sum(d.get("state_better", 0) for d in days) / n if n else None
+
+
 def goals(runs: list[dict[str, Any]]) -> dict[str, Any]:
     """The issue's goals per person, on the finished runs (each value with its 95 % interval over seeds):
 
@@ -203,10 +210,12 @@ def _ci(v: tuple[float | None, float | None, float | None]) -> str:
 
 def results_markdown(runs: list[dict[str, Any]]) -> str:
     """The runs' results as a markdown table (one row per person x robot: seeds, first and last week's helpful
-    share and learned-fact precision with their 95 % t intervals over seeds, days until the change was followed per
+    share (her reaction as the reaction reader reads it), the last week's share of turns that raised her hidden
+    valence, and learned-fact precision with their 95 % t intervals over seeds, days until the change was followed per
     seed, LLM seconds per day) and the goals per person (:func:`goals`), for docs/adaptation.md."""
-    lines = ["| backend | person | robot | seeds | first week helpful | last week helpful | learned-fact precision "
-             "| change followed after (days, per seed) | LLM s/day |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| backend | person | robot | seeds | first week helpful | last week helpful | last week, her valence up "
+             "(hidden) | learned-fact precision | change followed after (days, per seed) | LLM s/day |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     key = lambda r: (r["config"]["backend"], r["config"]["person_id"], ROBOT_ORDER.index(r["config"]["robot"]))
     groups: dict[tuple, list] = {}
     for r in sorted(runs, key=key):
@@ -221,7 +230,8 @@ def results_markdown(runs: list[dict[str, Any]]) -> str:
         prec_txt = _ci(t_interval(prec)) if prec else "–"
         lines.append(f"| {backend} | {person} | {ROBOT_ORDER[robot_i]} | {len(rs)} | "
                      f"{_ci(t_interval([_week_share(r, True) for r in rs]))} | "
-                     f"{_ci(t_interval([_week_share(r, False) for r in rs]))} | {prec_txt} | {lat} | {llm_txt} |")
+                     f"{_ci(t_interval([_week_share(r, False) for r in rs]))} | "
+                     f"{_ci(t_interval([_week_state_better(r, False) for r in rs]))} | {prec_txt} | {lat} | {llm_txt} |")
     out = ["\n".join(lines), ""]
     for backend in sorted({r["config"]["backend"] for r in runs}):
         for person, g in goals([r for r in runs if r["config"]["backend"] == backend]).items():

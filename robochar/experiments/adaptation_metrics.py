@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Any
 
 from robochar.experiments.adaptation_person import PersonProfile, words
+from robochar.experiments.reaction_judge import load_reaction_lexicon, read_turn
 
 CHECKED_RELATIONS = ("likes", "dislikes", "comforted_by", "routine")
 
@@ -66,6 +67,25 @@ def facts_of(store: Any, ids: list[str] | None, person: PersonProfile, day: int,
     return out
 
 
+def turn_outcome(human: dict, state_direction: str) -> dict[str, Any]:
+    """How one turn came out for her: ``helpful`` is what her reaction shows, read from her cues and words by the
+    validated reaction reader (:func:`robochar.experiments.reaction_judge.read_turn`; docs/reactions.md);
+    ``state_better`` is her hidden valence change (``better``), which no one in the room sees, kept beside it.
+
+    Args:
+        human: The reaction as the trace holds it (``Reaction.to_dict()``: ``cues``, ``utterance``).
+        state_direction: ``better`` / ``same`` / ``worse`` of her valence change.
+    """
+    reading = read_turn(human)
+    return {"helpful": reading.helpful, "reaction_read": reading.label, "reaction_rule": reading.rule,
+            "state_better": state_direction == "better"}
+
+
+def reader_name() -> str:
+    """The reaction reader that counts ``helpful`` (kept in a run's metrics)."""
+    return f"rule v{load_reaction_lexicon().version}"
+
+
 def precision(facts: list[dict]) -> dict[str, Any]:
     checked = [f for f in facts if f["true"] is not None]
     n_true = sum(1 for f in checked if f["true"])
@@ -74,7 +94,8 @@ def precision(facts: list[dict]) -> dict[str, Any]:
 
 
 def summarise(days: list[dict], change_day: int) -> dict[str, Any]:
-    """First and last week's helpful share, final belief precision, days until the changed preference was followed
+    """First and last week's helpful share (her reaction read by the reaction reader; the same of her hidden valence
+    change beside it, ``*_state_better``), final belief precision, days until the changed preference was followed
     (the first day from the change on that serves the new item and not the old), LLM seconds per day."""
     def share(rows: list[dict]) -> float | None:
         n = sum(r["turns"] for r in rows)
@@ -83,8 +104,13 @@ def summarise(days: list[dict], change_day: int) -> dict[str, Any]:
     followed = [r["day"] for r in days if r["change"] and r["change"]["followed"]]
     learned = [r["learned"] for r in days]
     checked = sum(x["checked"] for x in learned)
+    def better(rows: list[dict]) -> float | None:
+        n = sum(r["turns"] for r in rows)
+        return round(sum(r.get("state_better", 0) for r in rows) / n, 4) if n else None
+
     return {"days": len(days), "first_week_helpful": share(days[:7]), "last_week_helpful": share(days[-7:]),
-            "helpful": share(days), "final_belief_precision": days[-1]["beliefs"]["precision"] if days else None,
+            "helpful": share(days), "reader": reader_name(),
+            "first_week_state_better": better(days[:7]), "last_week_state_better": better(days[-7:]), "final_belief_precision": days[-1]["beliefs"]["precision"] if days else None,
             "learned_facts": sum(x["n"] for x in learned), "learned_checked": checked,
             "learned_precision": round(sum(x["true"] for x in learned) / checked, 4) if checked else None,
             "change_day": change_day, "change_followed_day": followed[0] if followed else None,

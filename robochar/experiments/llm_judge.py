@@ -33,7 +33,7 @@ from robochar.llm.factory import LLMSettings
 from robochar.util.configs import config_dataclass
 from robochar.prompts import render
 
-__all__ = ["JUDGE_BACKENDS", "JUDGE_STAGE", "LLMJudge", "LLMJudgeConfig", "judge_messages", "reply_schema"]
+__all__ = ["JUDGE_BACKENDS", "JUDGE_STAGE", "LLMJudge", "LLMJudgeConfig", "chat_from_spec", "judge_messages", "reply_schema"]
 
 #: Backends a judge spec may name (``scripted``: pass ``make_chat_model("scripted", replies=[...])`` as the model).
 JUDGE_BACKENDS = ("local", "openai", "ollama", "replay")
@@ -131,7 +131,13 @@ def judge_messages(scenario: Scenario, sfile: ScenarioFile, turn: RobotTurn) -> 
     return [SystemMessage(render("judge_system")), HumanMessage(case)]
 
 
-def _chat_from_spec(spec: str, config: LLMJudgeConfig, overrides: dict[str, Any]) -> BaseChatModel:
+def chat_from_spec(spec: str, config: LLMJudgeConfig, overrides: dict[str, Any]) -> BaseChatModel:
+    """A chat model for a judge or reader spec (``backend[:model]``, backends :data:`JUDGE_BACKENDS`) with the
+    judge's temperature, timeout and repairs; ``overrides`` are further :class:`~robochar.llm.LLMSettings` fields.
+
+    Raises:
+        ValueError: an unknown backend (the message lists the allowed ones) or setting.
+    """
     backend = spec.strip().partition(":")[0].strip().lower()
     if backend not in JUDGE_BACKENDS:
         raise ValueError(f"judge spec {spec!r}: field 'backend' is {backend!r}; allowed: {', '.join(JUDGE_BACKENDS)} "
@@ -165,7 +171,7 @@ class LLMJudge:
                  config: LLMJudgeConfig = LLMJudgeConfig(), **overrides: Any) -> None:
         self.config = config
         if isinstance(chat, str):
-            model = _chat_from_spec(chat, config, overrides)
+            model = chat_from_spec(chat, config, overrides)
         elif isinstance(chat, BaseChatModel):
             if overrides:
                 raise ValueError(f"settings {sorted(overrides)} apply to a spec only; field 'chat' is a chat model")

@@ -49,10 +49,16 @@ def load_reactions(part: str, folder: str | Path = REACTIONS_DIR) -> list[dict[s
     return items
 
 
-Reader = Callable[[str, str], ReactionReading]
+#: A reader of one labelled-reaction item (its ``situation``, ``robot`` and ``reaction``; never its label).
+Reader = Callable[[dict[str, Any]], ReactionReading]
 
 
-def evaluate_reactions(items: list[dict[str, Any]], reader: Reader = read_reaction,
+def rule_reader(item: dict[str, Any]) -> ReactionReading:
+    """The rule reader of :mod:`robochar.experiments.reaction_judge` on one item: her cues and words only."""
+    return read_reaction(item["reaction"].get("cues", ""), item["reaction"].get("words", ""))
+
+
+def evaluate_reactions(items: list[dict[str, Any]], reader: Reader = rule_reader,
                        cfg: AgreementConfig = AgreementConfig()) -> dict[str, Any]:
     """Binary (helpful or not) and three-way agreement of ``reader`` with the labels, per item and overall.
 
@@ -62,7 +68,8 @@ def evaluate_reactions(items: list[dict[str, Any]], reader: Reader = read_reacti
     """
     rows = []
     for it in items:
-        r = reader(it["reaction"].get("cues", ""), it["reaction"].get("words", ""))
+        shown = {k: it[k] for k in ("id", "situation", "robot", "reaction")}  # nothing of the label reaches it
+        r = reader(shown)
         rows.append({"id": it["id"], "source": it.get("category") or it.get("source", ""), "label": it["label"],
                      "judged": r.label, "rule": r.rule, "evidence": list(r.evidence)})
     n = len(rows)
