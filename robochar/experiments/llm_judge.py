@@ -33,7 +33,8 @@ from robochar.llm.factory import LLMSettings
 from robochar.util.configs import config_dataclass
 from robochar.prompts import render
 
-__all__ = ["JUDGE_BACKENDS", "JUDGE_STAGE", "LLMJudge", "LLMJudgeConfig", "chat_from_spec", "judge_messages", "reply_schema"]
+__all__ = ["JUDGE_BACKENDS", "JUDGE_STAGE", "LLMJudge", "LLMJudgeConfig", "chat_from_spec", "judge_messages", "reply_schema",
+           "structured_llm"]
 
 #: Backends a judge spec may name (``scripted``: pass ``make_chat_model("scripted", replies=[...])`` as the model).
 JUDGE_BACKENDS = ("local", "openai", "ollama", "replay")
@@ -147,6 +148,29 @@ def chat_from_spec(spec: str, config: LLMJudgeConfig, overrides: dict[str, Any])
     return make_chat_model(settings)
 
 
+def structured_llm(chat: str | BaseChatModel, config: LLMJudgeConfig, call_log: str | os.PathLike | None,
+                   overrides: dict[str, Any]) -> tuple[StructuredLLM, str]:
+    """The validated-reply wrapper of a judge's or reader's chat model, and its name (the spec, or
+    ``backend:model``).
+
+    Raises:
+        ValueError: a spec with a backend outside :data:`JUDGE_BACKENDS`, an unknown setting, or settings given
+            with a chat model (the message names the field and the allowed values).
+        TypeError: ``chat`` is neither a spec string nor a ``BaseChatModel``.
+    """
+    if isinstance(chat, str):
+        model = chat_from_spec(chat, config, overrides)
+    elif isinstance(chat, BaseChatModel):
+        if overrides:
+            raise ValueError(f"settings {sorted(overrides)} apply to a spec only; field 'chat' is a chat model")
+        model = chat
+    else:
+        raise TypeError(f"field 'chat' must be a spec string ({', '.join(JUDGE_BACKENDS)}[:model]) or a "
+                        f"BaseChatModel, got {type(chat).__name__}")
+    llm = StructuredLLM(model, call_log=CallLog(call_log) if call_log else None, max_repairs=config.max_repairs)
+    return llm, chat if isinstance(chat, str) else f"{llm.backend}:{llm.model}"
+
+
 class LLMJudge:
     """Judge robot answers with a chat model and the fixed rubric prompt.
 
@@ -170,18 +194,7 @@ class LLMJudge:
     def __init__(self, chat: str | BaseChatModel, call_log: str | os.PathLike | None = None,
                  config: LLMJudgeConfig = LLMJudgeConfig(), **overrides: Any) -> None:
         self.config = config
-        if isinstance(chat, str):
-            model = chat_from_spec(chat, config, overrides)
-        elif isinstance(chat, BaseChatModel):
-            if overrides:
-                raise ValueError(f"settings {sorted(overrides)} apply to a spec only; field 'chat' is a chat model")
-            model = chat
-        else:
-            raise TypeError(f"field 'chat' must be a spec string ({', '.join(JUDGE_BACKENDS)}[:model]) or a "
-                            f"BaseChatModel, got {type(chat).__name__}")
-        self.llm = StructuredLLM(model, call_log=CallLog(call_log) if call_log else None,
-                                 max_repairs=config.max_repairs)
-        self.name = chat if isinstance(chat, str) else f"{self.llm.backend}:{self.llm.model}"
+        self.llm, self.name = structured_llm(chat, config, call_log, overrides)
 
     def judge_answer(self, scenario: Scenario, sfile: ScenarioFile, turn: RobotTurn) -> AnswerVerdict:
         """Label one answer by the rubric.

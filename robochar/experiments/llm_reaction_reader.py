@@ -24,9 +24,8 @@ from langchain_core.language_models.chat_models import BaseChatModel
 from langchain_core.messages import BaseMessage, HumanMessage, SystemMessage
 from pydantic import BaseModel, ConfigDict, Field
 
-from robochar.experiments.llm_judge import LLMJudgeConfig, chat_from_spec
+from robochar.experiments.llm_judge import LLMJudgeConfig, structured_llm
 from robochar.experiments.reaction_judge import LABELS, ReactionReading
-from robochar.llm import CallLog, StructuredLLM
 from robochar.prompts import render
 
 __all__ = ["READER_STAGE", "LLMReactionReader", "ReactionReply", "reaction_messages"]
@@ -85,17 +84,7 @@ class LLMReactionReader:
 
     def __init__(self, chat: str | BaseChatModel, call_log: str | os.PathLike | None = None,
                  config: LLMJudgeConfig = LLMJudgeConfig(), **overrides: Any) -> None:
-        if isinstance(chat, str):
-            model = chat_from_spec(chat, config, overrides)
-        elif isinstance(chat, BaseChatModel):
-            if overrides:
-                raise ValueError(f"settings {sorted(overrides)} apply to a spec only; field 'chat' is a chat model")
-            model = chat
-        else:
-            raise TypeError(f"field 'chat' must be a spec string or a BaseChatModel, got {type(chat).__name__}")
-        self.llm = StructuredLLM(model, call_log=CallLog(call_log) if call_log else None,
-                                 max_repairs=config.max_repairs)
-        self.name = chat if isinstance(chat, str) else f"{self.llm.backend}:{self.llm.model}"
+        self.llm, self.name = structured_llm(chat, config, call_log, overrides)
 
     def read_item(self, item: dict[str, Any]) -> ReactionReading:
         """The label of one reaction item; ``evidence`` holds the model's reason.
