@@ -112,7 +112,7 @@ def test_one_seed_a_side_cannot_tell_the_no_memory_goal():
     """With one seed of each robot there is no interval: the non-overlap goal is undecided, not 'not met'."""
     from robochar.experiments.adaptation_figure import goals
 
-    g = goals(adaptation_runs(RUNS / "local"))["mara"]
+    g = goals([r for r in adaptation_runs(RUNS / "local") if r["config"]["seed"] == 0])["mara"]
     assert g["seeds_full"] == 1 and g["seeds_no_memory"] == 1
     assert g["above_no_memory_goal_met"] is None and g["full_last_week"][1] is None
     structure = goals(adaptation_runs(RUNS / "structure"))["mara"]
@@ -128,3 +128,14 @@ def test_no_runs_are_refused_and_the_docs_are_left_as_they_were(tmp_path, capsys
         main(["--runs", str(tmp_path / "nothing"), "--write-docs", str(page)])
     assert exit_.value.code == 2 and "--runs: no finished adaptation run" in capsys.readouterr().err
     assert page.read_text(encoding="utf-8") == DOCS.read_text(encoding="utf-8")
+
+
+def test_an_interval_of_shares_stays_within_what_a_share_can_be():
+    """Two seeds give a t interval of +-12.7 standard errors: clipped to [0, 1], never a negative share."""
+    from robochar.experiments.adaptation_figure import t_interval
+
+    mean, low, high = t_interval([0.40, 0.70])
+    assert mean == pytest.approx(0.55) and (low, high) == (0.0, 1.0)
+    mean, low, high = t_interval([0.50, 0.52, 0.54, 0.56])
+    assert 0.0 < low < mean < high < 1.0 and high - mean == pytest.approx(mean - low)
+    assert t_interval([0.3]) == (0.3, None, None) and t_interval([]) == (None, None, None)

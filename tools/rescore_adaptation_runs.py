@@ -59,8 +59,11 @@ def rescore(run: Path, sha: str) -> dict:
         d["helpful_share"] = round(d["helpful"] / d["turns"], 4)
         d["state_better"] = sum(t["state_better"] for t in turns)
     metrics = json.loads((run / rf.METRICS_FILE).read_text(encoding="utf-8"))
-    change_day = metrics["summary"]["change_day"]
-    metrics["summary"] = summarise(days, change_day)
+    summary = summarise(days, metrics["summary"]["change_day"])
+    if metrics.get("rescored", {}).get("reader") == reader_name() and summary == metrics["summary"] \
+            and days == _read(run / "adaptation.jsonl"):
+        return summary  # counted by this reader already: nothing to write
+    metrics["summary"] = summary
     metrics["rescored"] = {"reader": reader_name(), "git_sha": sha}
     _write(trace_path, rows)
     _write(run / "adaptation.jsonl", days)

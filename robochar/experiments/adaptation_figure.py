@@ -64,8 +64,11 @@ def t975(df: int) -> float:
     return _T975[df - 1] if 1 <= df <= len(_T975) else 1.96
 
 
-def t_interval(values: list[float]) -> tuple[float | None, float | None, float | None]:
-    """(mean, low, high): mean over seeds with a 95 % Student-t interval (None bounds for fewer than two values)."""
+def t_interval(values: list[float], bounds: tuple[float, float] = (0.0, 1.0)
+               ) -> tuple[float | None, float | None, float | None]:
+    """(mean, low, high): mean over seeds with a 95 % Student-t interval (None bounds for fewer than two values),
+    clipped to ``bounds``, the range the value can take (every value here is a share or a precision: [0, 1]; with
+    two or three seeds the t interval can reach far beyond it)."""
     vals = [float(v) for v in values if v is not None and not (isinstance(v, float) and math.isnan(v))]
     if not vals:
         return None, None, None
@@ -74,7 +77,7 @@ def t_interval(values: list[float]) -> tuple[float | None, float | None, float |
         return mean, None, None
     sd = math.sqrt(sum((v - mean) ** 2 for v in vals) / (len(vals) - 1))
     half = t975(len(vals) - 1) * sd / math.sqrt(len(vals))
-    return mean, mean - half, mean + half
+    return mean, max(bounds[0], mean - half), min(bounds[1], mean + half)
 
 
 def curves(frame, metric: str = "helpful_share"):
