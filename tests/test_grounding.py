@@ -270,3 +270,20 @@ def test_what_someone_else_likes_is_no_offer_to_the_speaker(exam):
                                     "objects": ["sparkling_juice"]})
     assert grounder.memory_objects(hit, scene, "Ella") == []
     assert grounder.memory_objects(hit, scene, "Mike") == ["sparkling_juice"]
+
+
+def test_a_remembered_dislike_of_a_container_does_not_refuse_the_drink_asked_for(birthday, perception, tmp_path):
+    """Reflection may store "Noah did not like the glass I offered." (he disliked what came in it); the glass that
+    ``pour`` binds does not make the robot refuse the lemonade he asks for (it did, on the embedded model)."""
+    store = store_with(tmp_path, [
+        {"id": "noah-glass", "kind": "semantic", "subject": "Noah", "relation": "dislikes", "object": "glass",
+         "objects": ["glass"], "people": ["Noah"], "importance": 7, "text": "Noah did not like the glass I offered."}])
+    llm = scripted(appraisal_reply(), reply("pour", drink="lemonade", container="glass"), max_repairs=0)
+    ch = Character(load_personality("Caleb"), llm, memory=store, action_space=birthday.action_space(),
+                   perception=perception, seed=0)
+    t = ch.step(birthday_percept(birthday, "Pour me a lemonade, please."))
+    g = t.grounding
+    assert g["request"]["args"] == {"drink": "lemonade", "container": "glass"}
+    assert "vetoed_by" not in g["request"]
+    assert g["first"]["source"] == "request" and g["first"]["args"]["drink"] == "lemonade"
+    assert t.action.name == "pour" and t.action.args["drink"] == "lemonade"
