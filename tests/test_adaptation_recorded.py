@@ -139,3 +139,24 @@ def test_an_interval_of_shares_stays_within_what_a_share_can_be():
     mean, low, high = t_interval([0.50, 0.52, 0.54, 0.56])
     assert 0.0 < low < mean < high < 1.0 and high - mean == pytest.approx(mean - low)
     assert t_interval([0.3]) == (0.3, None, None) and t_interval([]) == (None, None, None)
+
+
+def test_rescoring_a_run_counted_by_this_reader_writes_nothing_and_bad_roots_are_refused(tmp_path, capsys):
+    """tools/rescore_adaptation_runs.py leaves a run that the current reader counted byte for byte as it was, and
+    refuses a missing folder or one with no finished run (exit 2, with the reason)."""
+    import shutil
+    import sys
+
+    sys.path.insert(0, str(PROJECT_ROOT / "tools"))
+    from rescore_adaptation_runs import main as rescore_main
+
+    kept = RUNS / "structure" / "adaptation-mara-full-structure-s0-d28"
+    root = tmp_path / "runs"
+    shutil.copytree(kept, root / kept.name)
+    before = {p.name: p.read_bytes() for p in (root / kept.name).iterdir()}
+    assert rescore_main([str(root)]) == 0
+    assert {p.name: p.read_bytes() for p in (root / kept.name).iterdir()} == before
+    assert rescore_main([str(tmp_path / "nowhere")]) == 2
+    (tmp_path / "empty").mkdir()
+    assert rescore_main([str(tmp_path / "empty")]) == 2
+    assert "no finished adaptation run" in capsys.readouterr().err
