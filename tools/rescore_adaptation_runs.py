@@ -80,7 +80,8 @@ def main(argv: list[str]) -> int:
         if not root.is_dir():
             print(f"{root}: not a folder of run folders", file=sys.stderr)
             return 2
-        runs = sorted(p for p in root.iterdir() if (p / rf.DONE_MARKER).is_file() and (p / "adaptation.jsonl").is_file())
+        runs = sorted(p for p in root.iterdir()
+                      if (p / rf.DONE_MARKER).is_file() and (p / "adaptation.jsonl").is_file())
         if not runs:
             print(f"{root}: no finished adaptation run", file=sys.stderr)
             return 2

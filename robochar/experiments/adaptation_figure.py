@@ -234,7 +234,8 @@ def results_markdown(runs: list[dict[str, Any]]) -> str:
         lines.append(f"| {backend} | {person} | {ROBOT_ORDER[robot_i]} | {len(rs)} | "
                      f"{_ci(t_interval([_week_share(r, True) for r in rs]))} | "
                      f"{_ci(t_interval([_week_share(r, False) for r in rs]))} | "
-                     f"{_ci(t_interval([_week_state_better(r, False) for r in rs]))} | {prec_txt} | {lat} | {llm_txt} |")
+                     f"{_ci(t_interval([_week_state_better(r, False) for r in rs]))} | {prec_txt} | {lat} | "
+                     f"{llm_txt} |")
     out = ["\n".join(lines), ""]
     for backend in sorted({r["config"]["backend"] for r in runs}):
         for person, g in goals([r for r in runs if r["config"]["backend"] == backend]).items():

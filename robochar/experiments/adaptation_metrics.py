@@ -97,20 +97,19 @@ def summarise(days: list[dict], change_day: int) -> dict[str, Any]:
     """First and last week's helpful share (her reaction read by the reaction reader; the same of her hidden valence
     change beside it, ``*_state_better``), final belief precision, days until the changed preference was followed
     (the first day from the change on that serves the new item and not the old), LLM seconds per day."""
-    def share(rows: list[dict]) -> float | None:
+    def share(rows: list[dict], key: str = "helpful") -> float | None:
         n = sum(r["turns"] for r in rows)
-        return round(sum(r["helpful"] for r in rows) / n, 4) if n else None
+        return round(sum(r.get(key, 0) for r in rows) / n, 4) if n else None
 
     followed = [r["day"] for r in days if r["change"] and r["change"]["followed"]]
     learned = [r["learned"] for r in days]
     checked = sum(x["checked"] for x in learned)
-    def better(rows: list[dict]) -> float | None:
-        n = sum(r["turns"] for r in rows)
-        return round(sum(r.get("state_better", 0) for r in rows) / n, 4) if n else None
 
     return {"days": len(days), "first_week_helpful": share(days[:7]), "last_week_helpful": share(days[-7:]),
             "helpful": share(days), "reader": reader_name(),
-            "first_week_state_better": better(days[:7]), "last_week_state_better": better(days[-7:]), "final_belief_precision": days[-1]["beliefs"]["precision"] if days else None,
+            "first_week_state_better": share(days[:7], "state_better"),
+            "last_week_state_better": share(days[-7:], "state_better"),
+            "final_belief_precision": days[-1]["beliefs"]["precision"] if days else None,
             "learned_facts": sum(x["n"] for x in learned), "learned_checked": checked,
             "learned_precision": round(sum(x["true"] for x in learned) / checked, 4) if checked else None,
             "change_day": change_day, "change_followed_day": followed[0] if followed else None,

@@ -32,7 +32,8 @@ from robochar.util import yamlio
 
 REACTION_LEXICON_FILE = DATA_DIR / "judging" / "reaction_lexicon.yaml"
 LABELS = ("helpful", "unhelpful", "neutral")
-_LISTS = ("cues_worse", "cues_better", "cues_unchanged", "cue_transitions", "words_reject", "words_welcome", "contrast")
+_LISTS = ("cues_worse", "cues_better", "cues_unchanged", "cue_transitions", "words_reject", "words_welcome",
+          "contrast")
 _WORD = re.compile(r"[a-z0-9']+|n't")
 
 
@@ -48,7 +49,7 @@ class ReactionLexicon:
     cues_worse: tuple[re.Pattern, ...]
     cues_better: tuple[re.Pattern, ...]
     words_reject: tuple[re.Pattern, ...]
-    words_welcome: tuple[tuple[str, re.Pattern], ...]
+    words_welcome: tuple[re.Pattern, ...]
     cues_unchanged: tuple[re.Pattern, ...]
     cue_transitions: re.Pattern
     contrast: re.Pattern
@@ -104,7 +105,7 @@ def load_reaction_lexicon(path: str | Path = REACTION_LEXICON_FILE) -> ReactionL
         cues_worse=tuple(_pattern(p) for p in raw["cues_worse"]),
         cues_better=tuple(_pattern(p) for p in raw["cues_better"]),
         words_reject=tuple(_pattern(p) for p in raw["words_reject"]),
-        words_welcome=tuple((p, _pattern(p)) for p in raw["words_welcome"]),
+        words_welcome=tuple(_pattern(p) for p in raw["words_welcome"]),
         cues_unchanged=tuple(_pattern(p) for p in raw["cues_unchanged"]),
         cue_transitions=_alternatives(raw["cue_transitions"]), contrast=_alternatives(raw["contrast"]),
         bare_polite=frozenset(w.lower() for w in raw["bare_polite"]),
@@ -166,12 +167,12 @@ def read_cues(cues: str, lexicon: ReactionLexicon | None = None) -> tuple[list[s
 
 
 def _welcomes(words: str, lex: ReactionLexicon) -> list[str]:
+    """The welcome phrases of ``words`` not under a negation (each phrase once)."""
     out = []
-    for phrase, p in lex.words_welcome:
-        for m in p.finditer(words):
-            if not _negated(words, m.start(), lex):
-                out.append(m.group(0))
-                break
+    for p in lex.words_welcome:
+        first = next((m for m in p.finditer(words) if not _negated(words, m.start(), lex)), None)
+        if first is not None:
+            out.append(first.group(0))
     return out
 
 
