@@ -76,6 +76,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--per-part", type=int, default=100)
     p.add_argument("--out", default=str(ROOT / "data/judging/reactions"))
     a = p.parse_args(argv)
+    if a.per_part < 1:
+        p.error(f"--per-part must be an integer >= 1, got {a.per_part}")
+    missing = [f"{name}: {folder}" for name, folder in SOURCES.items() if not folder.is_dir()]
+    if missing:
+        p.error("source folder(s) of kept runs not found: " + "; ".join(missing))
     rng = np.random.default_rng(a.seed)
     parts: dict[str, list[dict]] = {"dev": [], "test": []}
     for source, items in collect().items():
