@@ -5,7 +5,8 @@ cue lexicon alone. Emotion accuracy counts a top-1 category in the item's accept
 first gold category; valence accuracy counts the neg/neu/pos class; sarcasm accuracy counts the flag.
 
 MELD dev (words only, data in ../shared/data/meld or $ROBOCHAR_MELD_DIR; the words head was fitted on train by
-tools/train_perception.py) is scored next to VADER and the majority class; --quick scores its first 300 utterances.
+tools/train_perception.py) is scored next to VADER and the majority class, with the situation layer on (the default)
+and off, and how many utterances each reader reads as neutral; --quick scores its first 300 utterances.
 
 Usage:
     python benchmarks/perception.py [--quick] [--rows] [--json out.json]
@@ -80,14 +81,21 @@ def main() -> None:
     dev = load_meld(meld_dir() / "dev_sent_emo.csv")
     dev = dev[:300] if args.quick else dev
     meld = evaluate_meld(full, dev)
+    no_layer = evaluate_meld(Perception(replace(full.config, situation=False), embedder=full._embedder), dev)
+    meld["sentiment"]["perception_no_situation"] = no_layer["sentiment"]["perception"]
+    meld["emotion"]["perception_no_situation"] = no_layer["emotion"]["perception"]
     words_ms = words_part_ms(full, [r["utterance"] for r in dev[:200]])
-    print(f"MELD dev, words only: n={meld['n']} (targets: sentiment macro-F1 >= 0.55, emotion macro-F1 >= 0.35)")
-    print(f"  {'reader':34s} {'sent acc':>8s} {'sent F1':>8s} {'emo acc':>8s} {'emo F1':>8s}")
+    print(f"MELD dev, words only: n={meld['n']} (targets: sentiment macro-F1 >= 0.55, emotion macro-F1 >= 0.35); "
+          f"gold neutral {meld['gold_neutral']['sentiment']}")
+    print(f"  {'reader':38s} {'sent acc':>8s} {'sent F1':>8s} {'emo acc':>8s} {'emo F1':>8s} {'neutral':>12s}")
     for reader, name in (("majority", "majority class (neutral)"), ("vader", "VADER compound"),
-                         ("head", "words head (MELD classes)"), ("perception", "Perception.analyse (coarse 7)")):
+                         ("head", "words head (MELD classes)"), ("perception", "Perception.analyse (coarse 7)"),
+                         ("perception_no_situation", "  the same, situation layer off")):
         s, e = meld["sentiment"].get(reader), meld["emotion"].get(reader)
         cell = lambda d, k: f"{d[k]:8.3f}" if d else f"{'-':>8s}"  # noqa: E731
-        print(f"  {name:34s} {cell(s, 'acc')} {cell(s, 'macro_f1')} {cell(e, 'acc')} {cell(e, 'macro_f1')}")
+        neutral = "/".join(str(d["neutral"]) if d else "-" for d in (s, e))
+        print(f"  {name:38s} {cell(s, 'acc')} {cell(s, 'macro_f1')} {cell(e, 'acc')} {cell(e, 'macro_f1')} "
+              f"{neutral:>12s}")
     print(f"  time: words part (MiniLM embedding + head) {words_ms:.2f} ms per utterance; whole analyse() "
           f"{meld['ms_per_utterance']:.1f} ms per utterance")
     if args.rows:

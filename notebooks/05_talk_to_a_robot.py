@@ -46,6 +46,7 @@ arm = True                 # perform each action on the MuJoCo arm
 meshcat = True             # show the arm in a meshcat view
 runs_dir = "runs/lab"      # the session's run folder goes here (relative: to the project root)
 run_id = ""                # empty: lab-<robot>-<ablation>-<backend>-s<seed>-<UTC time>
+lead = "auto"              # who leads the turn: llm | structure | auto ($ROBOCHAR_LEAD, else per backend)
 # Turns played when the notebook runs (papermill, nbval); empty: talk through the controls only. E.g.
 # [{"utterance": "That went so well.", "cues": "Looks concerned and speaks in a dry and flat voice."}]
 utterances = []
@@ -65,10 +66,10 @@ from robochar.lab.app import LabApp
 config = LabConfig(robot=robot, traits=dict(traits), name=name, ablation=ablation, backend=backend,
                    model=model or None, base_url=base_url or None, replay_log=replay_log or None,
                    scripted_replies=list(scripted_replies), seed=seed, arm=arm, meshcat=meshcat, runs_dir=runs_dir,
-                   run_id=run_id or None)
+                   run_id=run_id or None, lead=lead)
 app = LabApp(config)
 session = app.start()
-print("run folder:", session.run_dir)
+print("run folder:", session.run_dir, "· lead:", session.lead)
 app
 
 # %% [markdown]

@@ -49,17 +49,62 @@ from robochar.appraisal import (
 )
 from robochar.emotion import PAD, EmotionConfig, appraise_emotion, decay_mood, mood_baseline, push_mood
 from robochar.actions.grounding import Grounder, Grounding, GroundingConfig, ground
-from robochar.actions.offers import annotate_offer, combine, follow
+from robochar.actions.offers import advice_text, annotate_offer, combine, follow
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, PerceptionConfig, get_perception, injection_suspected
-from robochar.expression import (TextGuardConfig, compose_meaning, compose_speech, compose_thought, copy_note,
-                                 cut_at_word, settle_texts, unusable_reason)
+from robochar.expression import (TextGuardConfig, compose_meaning, compose_thought, copy_note, cut_at_word,
+                                 settle_texts, unusable_reason)
+from robochar.expression.select import SelectConfig
+from robochar.expression.style import StyleConfig
+from robochar.expression.voice import Voice, reading_for
+from robochar.perception.situation import act_of
 from robochar.prompts import parts as prompt_parts
 from robochar.prompts import render
 from robochar.prompts.readings import BLANK, blank_parts, blank_turn_prompt, readings_text
 from robochar.trace import CALL_FIELDS, RetrievedMemory, StepTrace
 from robochar.prompts.turn import TurnPrompt, offered_actions, oldest_first
+
+
+#: Relations of the facts memory is asked for about a person the words name (who they are to the speaker).
+FACT_RELATIONS = ("teacher", "friend", "family", "classmate", "colleague", "person", "fact", "event", "concern",
+                  "likes", "dislikes", "comforted_by", "routine")
+#: Values of ``CharacterConfig.lead``.
+LEADS = ("llm", "structure", "auto")
+#: Backends a capable model is served from: ``auto`` lets the LLM lead there.
+LLM_LED_BACKENDS = ("openai", "ollama")
+
+
+def check_lead(lead: str) -> str:
+    """``lead`` if it is one of :data:`LEADS`.
+
+    Raises:
+        ValueError: naming the field and the allowed values.
+    """
+    if lead not in LEADS:
+        raise ValueError(f"CharacterConfig: field 'lead' must be one of {', '.join(LEADS)}; got {lead!r}")
+    return lead
+
+
+def resolve_lead(lead: str, backend: str, environ=None) -> str:
+    """The lead that runs: ``lead`` unless ``auto``; then ``ROBOCHAR_LEAD`` (``llm`` or ``structure``) if set, else
+    ``llm`` for :data:`LLM_LED_BACKENDS` and ``structure`` otherwise.
+
+    Raises:
+        ValueError: ``lead`` or ``ROBOCHAR_LEAD`` is not an allowed value (names it and the values).
+    """
+    import os
+
+    check_lead(lead)
+    if lead != "auto":
+        return lead
+    env = (os.environ if environ is None else environ).get("ROBOCHAR_LEAD", "").strip()
+    if env:
+        if env not in ("llm", "structure", "auto"):
+            raise ValueError(f"ROBOCHAR_LEAD must be one of llm, structure, auto; got {env!r}")
+        if env != "auto":
+            return env
+    return "llm" if backend in LLM_LED_BACKENDS else "structure"
 
 
 def part_of_day(hour: float) -> str:
@@ -95,6 +140,16 @@ class CharacterConfig:
         known_preferences: Grounding also reads what memory knows of the speaker's likes and dislikes whether or not
             the turn retrieved it (``MemoryStore.known_about``): a dislike vetoes on every turn, a liked drink is
             the one a vague request gets. False: only the retrieved memories (before this switch).
+        lead: Who leads the turn (:data:`LEADS`): ``llm`` (every action the scene allows is offered, grounding's
+            proposals and vetoes are advice in the prompt, the LLM's action and speech stand unless they break a
+            hard rule or the guard finds a hard fault), ``structure`` (grounding's offers, the speech generator
+            writes the speech and the LLM is not asked for any) or ``auto`` (the environment variable
+            ``ROBOCHAR_LEAD`` if set, else ``llm`` for server backends, ``openai`` and ``ollama``, and
+            ``structure`` for the embedded, scripted and replay backends). The trace records which ran.
+        style: Weights of the speech style as a function of the trait levels (:mod:`robochar.expression.style`).
+        speech: Overgeneration and selection bounds of the speech generator (:mod:`robochar.expression.select`).
+        text_guard: The guard of LLM-written text (:class:`robochar.expression.TextGuardConfig`; its ``lead`` is set
+            from the lead that ran: on ``llm`` only hard faults reject the model's speech and thought).
     """
 
     memory: bool = True
@@ -114,9 +169,14 @@ class CharacterConfig:
     grounding: bool = True
     grounding_config: GroundingConfig = field(default_factory=GroundingConfig)
     known_preferences: bool = True
+    lead: str = "auto"
+    style: StyleConfig = field(default_factory=StyleConfig)
+    speech: SelectConfig = field(default_factory=SelectConfig)
+    text_guard: TextGuardConfig = field(default_factory=TextGuardConfig)
 
     def __post_init__(self) -> None:
         check_action_prompt(self.action_prompt)
+        check_lead(self.lead)
 
     def switches(self) -> dict:
         return {"memory": self.memory, "emotion": self.emotion, "personality": self.personality}
@@ -156,6 +216,8 @@ class Character:
         self._last_meaning: dict[str, str] = {}  # speaker -> what the last turn with them was about
         self.steps = 0
         self._grounder = Grounder(self.action_space, self.config.grounding_config) if self.config.grounding else None
+        self.lead = resolve_lead(self.config.lead, getattr(llm, "backend", ""))
+        self.voice = Voice(self.traits, self.config.style, self.config.speech)
 
     @property
     def perception(self) -> Perception:
@@ -200,9 +262,21 @@ class Character:
         needs = list((features.situation or {}).get("needs") or []) if features is not None else []
         known = (self.memory.known_about(percept.speaker)
                  if self.memory is not None and cfg.known_preferences and percept.speaker else [])
+        act = features.act if features is not None else act_of(percept.utterance)
         g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
-                   states=states, needs=needs, act=features.act if features is not None else None,
-                   speaker=percept.speaker, known=known)
+                   states=states, needs=needs, act=act, speaker=percept.speaker, known=known, desires=desires)
+        if act == "farewell" and g.request is None:
+            # the person is leaving: nothing is served; what memory says they need to take is handed over, or the
+            # robot only speaks or sees them off (GroundingConfig.leaving_intents)
+            keep = set(cfg.grounding_config.leaving_intents)
+            if g.first is not None and not g.first.get("agreed"):
+                g.notes.append(f"leaving: {g.first['action']} not offered (nothing is served to someone leaving)")
+                g.first = None
+            every = [s for s in every if s[0] == FALLBACK_ACTION or (g.first or {}).get("action") == s[0]
+                     or set(self.action_space.actions[s[0]].intents) & keep]
+        if self.lead == "llm":  # every action the scene allows; grounding's first offer on top, as advice
+            gcfg = replace(cfg.grounding_config, request_offer="first", agreed_offer="first")
+            return combine(every, g, len(every), FALLBACK_ACTION, gcfg), g
         return combine(every, g, cfg.ranking.candidates, FALLBACK_ACTION, cfg.grounding_config), g
 
     def _call_stats(self, start_index: int) -> list[dict]:
@@ -256,7 +330,8 @@ class Character:
             turn_prompt = TurnPrompt(
                 name=self.profile.name, profile_text=profile_text,
                 memories=prompt_parts.memories_text(oldest_first(raw_hits), cfg.max_memory_chars),
-                percept=percept_text, note=note, perception=perception_text, mood=mood_text, emotion=cfg.emotion)
+                percept=percept_text, note=note, perception=perception_text, mood=mood_text, emotion=cfg.emotion,
+                speech=self.lead == "llm")
             messages = turn_prompt.appraisal_messages(candidates)
             blanked = blank_turn_prompt(turn_prompt).appraisal_messages(candidates)
         else:
@@ -298,9 +373,11 @@ class Character:
 
         # ---- action, speech, thought (LLM call 2)
         ranked, grounding = self._rank(percept.scene_objects, appraisal, emotion, percept, raw_hits, features)
+        self._last_features, self._last_hits = features, raw_hits
         choice, thought, speech, provenance, structure_only = self._act(
             percept, appraisal, emotion, mood_after, memories_text, ranked, profile_text, flags, notes, so_meaning,
             exchange, turn_prompt, summaries, blanked_exchange, grounding)
+        spoken = self._last_spoken
         provenance["intended_meaning"] = meaning_prov
         structure_only["intended_meaning"] = so_meaning
         motion = motion_params(self.traits, mood_after, emotion, cfg.motion)
@@ -327,7 +404,8 @@ class Character:
             thought=thought, speech=speech, provenance=provenance, structure_only=structure_only,
             episode_id=episode_id, llm_calls=calls,
             timing={"total_s": round(total, 6), "llm_s": round(llm_s, 6), "pipeline_s": round(total - llm_s, 6)},
-            notes=notes, grounding=None if grounding is None else grounding.to_dict(),
+            notes=notes, grounding=None if grounding is None else grounding.to_dict(), lead=self.lead,
+            speech_plan=spoken,
         )
         self.steps += 1
         return trace
@@ -398,11 +476,12 @@ class Character:
             name=self.profile.name, profile_text=profile_text, percept_text=self._percept_text(percept),
             note=self._note("action", flags, percept.speaker), appraisal=shown, affect=affect,
             feel=render("action_feel").rstrip("\n") if cfg.emotion else "", memories=memories_text,
-            actions=space.describe(names, scene), speaker=percept.speaker)
+            actions=space.describe(names, scene), speaker=percept.speaker, speech=self.lead == "llm")
         offered = offered_actions(space, names, scene)
         if grounding is not None:
-            parts = replace(parts, actions=annotate_offer(parts.actions, grounding, space))
-            offered = annotate_offer(offered, grounding, space)
+            advice = advice_text(grounding, space) if self.lead == "llm" else ""
+            parts = replace(parts, actions=annotate_offer(parts.actions, grounding, space) + advice)
+            offered = annotate_offer(offered, grounding, space) + advice
         if turn_prompt is not None:
             note = parts.note if parts.note != self._note("appraisal", flags, percept.speaker) else ""
             messages = turn_prompt.action_messages(parts.appraisal, affect, offered, note)
@@ -413,13 +492,14 @@ class Character:
         # What the LLM may draw on besides the readings: its profile, memories, the event, the actions, its own meaning.
         others = [profile_text, memories_text, self._percept_line(percept), parts.actions, offered]
         others += [appraisal.intended_meaning] if reading != shown else []  # shown, but the LLM's own words
-        schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars)
+        asked = self.lead == "llm"
+        schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars, speech=asked)
         failed = False
         try:
             reply = self.llm.call(stage="action", schema=schema, messages=messages)
             action = reply.action.model_dump()
             name, args = action.pop("name"), action
-            thought, speech = reply.thought.strip(), reply.speech.strip()
+            thought, speech = reply.thought.strip(), (reply.speech.strip() if asked else "")
         except LLMOutputError as err:
             failed = True
             name, args, thought, speech = salvage_action_reply(err.raw_text)
@@ -441,26 +521,53 @@ class Character:
                 notes.append(f"fell back to {FALLBACK_ACTION}: {reason}")
         if grounding is not None:
             before = len(grounding.notes)
-            choice = follow(choice, grounding, space, scene)
+            choice = follow(choice, grounding, space, scene, keep_args=self.lead == "llm")
             notes.extend(f"grounding: {n}" for n in grounding.notes[before:])
         # The structure-only texts of this turn (a per-turn RNG, so composing them never shifts the ranking jitter).
         rng = np.random.default_rng([self.seed, self.steps])
+        spoken = self._speak(percept, appraisal, emotion, choice, grounding, rng)
         structure_only = {
-            "speech": cut_at_word(compose_speech(
-                percept.speaker, emotion.name if emotion else None, choice.name, choice.args, rng,
-                utterance=percept.utterance, human_emotion=appraisal.human_emotion, sarcasm=appraisal.sarcasm,
-                valence=appraisal.human_valence if emotion else None, profile=self.profile,
-                grounding=grounding), cfg.max_speech_chars),
+            "speech": cut_at_word(spoken.text, cfg.max_speech_chars),
             "thought": cut_at_word(compose_thought(
                 percept.speaker, appraisal.human_emotion, appraisal.sarcasm, so_meaning,
                 emotion.name if emotion else None, emotion.intensity if emotion else 0.0,
                 space.actions[choice.name].description, self._defining_trait()), cfg.max_thought_chars)}
-        texts, provenance = settle_texts({"speech": speech, "thought": thought}, structure_only, _prompt_text(messages),
+        written = {"speech": speech, "thought": thought} if asked else {"thought": thought}
+        texts, provenance = settle_texts(written, structure_only, _prompt_text(messages),
                                          {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
                                          failed, readings=readings_text(blanked), others="\n".join(others),
-                                         utterance=percept.utterance)
+                                         utterance=percept.utterance, guard=replace(cfg.text_guard, lead=self.lead),
+                                         cues=percept.cues if cfg.emotion else "", speaker=percept.speaker)
+        if not asked:  # lead structure: the generator's speech, the LLM was not asked for any
+            texts["speech"], provenance["speech"] = structure_only["speech"], "composed"
+        self.voice.history = (self.voice.history + [texts["speech"]])[-self.voice.config.history:]
+        self._last_spoken = {**spoken.to_dict(), "understood": self._last_reading.to_dict(),
+                             "style": self.voice.style.to_dict(), "used": provenance["speech"] == "composed"}
         provenance["action"] = action_prov
         return choice, texts["thought"], texts["speech"], provenance, structure_only
+
+    def _speak(self, percept, appraisal, emotion, choice, grounding, rng):
+        """The speech generator's answer for this turn (:mod:`robochar.expression.voice`): what the robot
+        understood (perception's act and states, the appraisal's emotion, valence and sarcasm, the chosen action,
+        grounding, this turn's memories and what memory holds about the people the words name)."""
+        features = self._last_features
+        feel = self.config.emotion
+        memory = self.memory
+        facts = None
+        if memory is not None:
+            def facts(name):
+                return memory.known_about(name, FACT_RELATIONS)
+        reading = reading_for(
+            percept.speaker, percept.utterance,
+            act=features.act if features is not None else act_of(percept.utterance),
+            emotion=appraisal.human_emotion if feel else None, valence=appraisal.human_valence if feel else None,
+            sarcasm=bool(appraisal.sarcasm) if feel else False,
+            states=(grounding.states if grounding is not None else []) if feel else [],
+            action=choice.name, args=choice.args, intents=self.action_space.actions[choice.name].intents,
+            grounding=None if grounding is None else grounding.to_dict(), hits=self._last_hits, facts_about=facts,
+            robot_emotion=emotion.name if emotion else None, hour=percept.time.hour)
+        self._last_reading = reading
+        return self.voice.say(reading, rng, remember=False)
 
     def _defining_trait(self) -> tuple[str, str] | None:
         """The trait furthest from Medium, as (trait, level label); None for an all-Medium (neutral) profile."""

@@ -45,6 +45,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--runs-dir", default="runs")
     run.add_argument("--run-dir", default=None, help="explicit run folder (default: <runs-dir>/<run id>)")
     run.add_argument("--replay-log", default=None, help="call log for --backend replay")
+    run.add_argument("--lead", choices=("llm", "structure", "auto"), default="auto",
+                     help="who leads the turn (default auto: $ROBOCHAR_LEAD, else llm for openai/ollama, structure "
+                          "otherwise; a replay takes its recorded run's)")
     figures = sub.add_parser("figures", help="execute the figure notebooks on the finished runs of a folder")
     figures.add_argument("--runs-dir", default="runs")
     figures.add_argument("--out-dir", default="figures")
@@ -62,7 +65,7 @@ def _run(args: argparse.Namespace) -> int:
     cfg = RunConfig(robot=args.robot, ablation=args.ablation, backend=args.backend, model=args.model,
                     base_url=args.base_url, seed=args.seed, scenario_file=args.scenario_file or DEFAULT_SCENARIO_FILE,
                     scenarios=list(args.scenarios), arm=not args.no_arm, runs_dir=args.runs_dir, run_dir=args.run_dir,
-                    replay_log=args.replay_log)
+                    replay_log=args.replay_log, lead=args.lead)
     run_dir = run_experiment(cfg)
     metrics = json.loads((Path(run_dir) / "metrics.json").read_text(encoding="utf-8"))
     print(json.dumps({"run_dir": str(run_dir), "summary": metrics.get("summary")}, indent=2, default=str))

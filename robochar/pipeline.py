@@ -26,7 +26,8 @@ EXTERNAL_INPUTS = {
     "profile": "a personality: a Table I file, or made by the LLM from Big Five levels, a description or at random",
 }
 #: StepTrace fields that record how a turn went rather than a stage's result (no stage declares them).
-BOOKKEEPING_FIELDS = ("step", "switches", "seed", "provenance", "structure_only", "llm_calls", "timing", "notes")
+BOOKKEEPING_FIELDS = ("step", "switches", "seed", "provenance", "structure_only", "llm_calls", "timing", "notes",
+                      "lead")
 
 
 @dataclass(frozen=True)
@@ -78,6 +79,8 @@ PIPELINE_STAGES: tuple[Stage, ...] = (
     Stage("choice", "Choose action, speech, thought", "mentality", "robochar.prompts.action", "action_messages",
           ("action_candidates", "appraisal", "emotion", "retrieved", "robot", "percept"),
           ("action", "speech", "thought"), llm=True),
+    Stage("voice", "Compose the speech", "robot", "robochar.expression.select", "speak",
+          ("perception", "appraisal", "retrieved", "grounding", "action", "robot"), ("speech_plan",)),
     Stage("motion", "Motion style", "robot", "robochar.actions", "motion_params",
           ("robot", "emotion", "mood_after"), ("motion",)),
     Stage("arm", "Kitchen arm acts", "robot", "robochar.sim.arm", "KitchenArm.execute",

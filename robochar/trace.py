@@ -93,6 +93,11 @@ class StepTrace:
             the request, the memories' proposals and vetoes with their memory ids, the first offer, and whether the
             choice followed the request / the memory); None with grounding off (and in recordings made before it,
             which lack the key; to_dict leaves the key out then).
+        lead: Which part led the turn: ``llm`` (the LLM's action and speech stand unless a hard rule or fault) or
+            ``structure`` (grounding's offers and the speech generator); None in recordings made before the switch.
+        speech_plan: The speech generator's record (:meth:`robochar.expression.select.Spoken.to_dict` plus what the
+            robot understood and its style): the acts planned and said, every candidate with its score, the chosen
+            one and what selected it; None in recordings made before the generator.
     """
 
     step: int
@@ -119,6 +124,8 @@ class StepTrace:
     timing: dict = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     grounding: dict | None = None
+    lead: str | None = None
+    speech_plan: dict | None = None
 
     @property
     def llm_time_s(self) -> float:
@@ -141,6 +148,10 @@ class StepTrace:
         }
         if self.grounding is not None:
             d["grounding"] = copy.deepcopy(self.grounding)
+        if self.lead is not None:
+            d["lead"] = self.lead
+        if self.speech_plan is not None:
+            d["speech_plan"] = copy.deepcopy(self.speech_plan)
         if not include_timing:
             d["timing"] = {}
             d["llm_calls"] = [{k: v for k, v in c.items() if k != "latency_s"} for c in d["llm_calls"]]
@@ -162,4 +173,5 @@ class StepTrace:
             structure_only=dict(d.get("structure_only") or {k: "" for k in TEXT_FIELDS}),
             episode_id=d.get("episode_id"), llm_calls=list(d.get("llm_calls", [])),
             timing=dict(d.get("timing", {})), notes=list(d.get("notes", [])), grounding=d.get("grounding"),
+            lead=d.get("lead"), speech_plan=d.get("speech_plan"),
         )

@@ -38,3 +38,10 @@ def pytest_collection_modifyitems(config, items):
                                               strict=False))
         if item.get_closest_marker("timeout") is None and any(item.get_closest_marker(m) for m in _SLOW_MARKERS):
             item.add_marker(pytest.mark.timeout(SLOW_TEST_TIMEOUT_S))
+
+
+@pytest.fixture
+def llm_leads(monkeypatch):
+    """The LLM leads the turn (``ROBOCHAR_LEAD=llm``): for tests of the LLM-written path with a scripted model, whose
+    ``auto`` lead is otherwise ``structure`` (robochar.character.resolve_lead)."""
+    monkeypatch.setenv("ROBOCHAR_LEAD", "llm")

@@ -12,8 +12,8 @@ from robochar.personality import load_personality
 from robochar.trace import ACTION_PROVENANCES, PROVENANCES, StepTrace
 from test_character import appraisal_reply, percept, scripted
 
+
 THOUGHT = "I detect frustration in her flat tone."
-SPEECH = "For emergency mood repairs."
 
 
 @pytest.fixture(scope="module")
@@ -26,8 +26,9 @@ def bella():
     return load_personality("Bella")
 
 
-def reply(name, thought=THOUGHT, speech=SPEECH, **args) -> str:
-    return json.dumps({"thought": thought, "action": {"name": name, **args}, "speech": speech})
+def reply(name, thought=THOUGHT, **args) -> str:
+    """An action reply of the structure lead (the scripted backend's default): no speech."""
+    return json.dumps({"thought": thought, "action": {"name": name, **args}})
 
 
 def run(bella, perception, *action_replies, max_repairs=0):
@@ -58,7 +59,7 @@ def test_the_rankers_first_offer_and_the_llms_own_choice(bella, perception, offe
     assert t.provenance["action"] == "first_offer"
     t = run(bella, perception, reply(other, **valid_args(space, other, scene)))
     assert t.action.name == other and t.provenance["action"] == "llm"
-    assert t.provenance["speech"] == "llm"   # the texts keep their own provenance
+    assert t.provenance["thought"] == "llm" and t.provenance["speech"] == "composed"  # texts keep their own
 
 
 def test_an_invalid_action_that_is_repaired(bella, perception):

@@ -13,6 +13,10 @@ from robochar.perception import Perception
 from robochar.personality import load_personality
 from robochar.trace import StepTrace
 
+#: These tests exercise the LLM-written path with a scripted model (tests/test_lead.py and tests/test_voice.py test
+#: the structure lead).
+pytestmark = pytest.mark.usefixtures("llm_leads")
+
 SCENE = ["teapot", "cup", "jasmine_tea", "plate", "ice_cream_bowl", "cabinet", "steak", "door", "vase", "flower",
          "glass", "sparkling_juice", "energy_bar", "student_id", "snack_box", "pot", "spatula"]
 CUE_III = "Looks concerned and speaks in a dry and flat voice."
@@ -304,15 +308,17 @@ def test_every_text_carries_its_provenance_and_the_structure_only_texts(bella, p
     assert "ice cream bowl" in so["speech"] and "Ella" in so["speech"]       # same action and arguments
     assert "The exam went badly" not in so["thought"] and "frustration" not in so["thought"]  # no LLM words
     assert so["intended_meaning"].startswith("sarcasm")
-    # an echoed instruction is replaced by the structure-only text and marked composed
-    echo = json.dumps({"thought": "I will speak to Ella, in my speaking style.", "action": {"name": "speak_only"},
-                       "speech": "your speech to Ella, one to three sentences:"})
+    # the structure lead (a small model): the LLM is not asked for speech, and an echoed instruction in its thought
+    # is replaced by the structure-only text and marked composed
+    echo = json.dumps({"thought": "I will speak to Ella, in my speaking style.", "action": {"name": "speak_only"}})
     ch = Character(bella, scripted(appraisal_reply(intended_meaning="what the person really means, using the tone"),
-                                   echo), config=CharacterConfig(memory=False), perception=perception, seed=3)
+                                   echo), config=CharacterConfig(memory=False, lead="structure"),
+                   perception=perception, seed=3)
     t = ch.step(percept())
     assert t.provenance == {"speech": "composed", "thought": "composed", "intended_meaning": "composed",
                             "action": "llm"}
     assert t.speech == t.structure_only["speech"] and t.thought == t.structure_only["thought"]
+    assert "speech" not in next(c for c in ch.llm.calls if c.stage == "action").messages[0][1]
     assert t.appraisal.intended_meaning == t.structure_only["intended_meaning"]
     # LLM error paths are "fallback"
     ch = Character(bella, scripted('{"nonsense": 1}', "not json", max_repairs=0),
@@ -335,12 +341,11 @@ def test_structure_only_texts_do_not_shift_the_robots_randomness(bella, percepti
 
 
 def test_a_composed_thought_is_cut_at_a_word_boundary(bella, perception):
-    echo = json.dumps({"thought": "Reply with your thought process here.", "action": {"name": "speak_only"},
-                       "speech": "I'm right here with you, Ella."})
+    echo = json.dumps({"thought": "Reply with your thought process here.", "action": {"name": "speak_only"}})
 
     def thought(limit):
         ch = Character(bella, scripted(appraisal_reply(), echo), perception=perception,
-                       config=CharacterConfig(memory=False, max_thought_chars=limit))
+                       config=CharacterConfig(memory=False, max_thought_chars=limit, lead="structure"))
         t = ch.step(percept())
         assert t.provenance["thought"] == "composed"
         return t.thought

@@ -11,6 +11,10 @@ from robochar.percept import Percept
 from robochar.perception import Perception, PerceptionConfig
 from robochar.personality import load_personality
 
+#: These tests exercise the LLM-written path with a scripted model (tests/test_lead.py and tests/test_voice.py test
+#: the structure lead).
+pytestmark = pytest.mark.usefixtures("llm_leads")
+
 SCENE = ["plate", "cup", "teapot", "jasmine_tea", "door", "energy_bar"]
 APPRAISAL = json.dumps({"literal_meaning": "l", "intended_meaning": "i", "human_emotion": None,
                         "relevance_to_goals": "low", "relevance_to_human": "medium", "goal_congruence": "neutral",

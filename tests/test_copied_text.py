@@ -15,6 +15,10 @@ from robochar.personality import load_personality
 from robochar.prompts import read, render
 from test_character import UntouchablePerception, appraisal_reply, percept, scripted
 
+#: These tests exercise the LLM-written path with a scripted model (tests/test_lead.py and tests/test_voice.py test
+#: the structure lead).
+pytestmark = pytest.mark.usefixtures("llm_leads")
+
 COPY = "The words are sarcastic, and I'm not sure how to explain it."   # recorded: the prompt held the 2nd sentence
 ECHOED_MEANING = "what the person really means, using the tone"          # an instruction: the meaning is composed
 THOUGHT = "I detect frustration in her flat tone."
@@ -151,7 +155,7 @@ def _old(name: str) -> string.Template:
 def test_the_appraisal_line_renders_as_before_in_every_template():
     fields = dict(appraisal="Meaning: sarcasm. Their emotion: stressed (valence -0.60).", affect="Your emotion: x\n",
                   note="(Note: n)\n", actions="- speak_only", percept="Ella: hi", feel=" f,", memories="(nothing)",
-                  speaker="Ella")
+                  speaker="Ella", speech_field=render("speech_field", speaker="Ella"))
     for name in ("turn_action", "action", "action_continue"):
         line = render("action_appraisal", appraisal=fields["appraisal"])
         assert render(name, appraisal_line=line, **fields) == _old(name).substitute(fields), name

@@ -93,7 +93,7 @@ def fake_run(tmp: Path, **kw) -> Path:
 
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory) -> Path:
-    return fake_run(tmp_path_factory.mktemp("runs"))
+    return fake_run(tmp_path_factory.mktemp("runs"), lead="llm")  # the scripted model writes the speech too
 
 
 def test_run_folder_is_complete(recorded):
@@ -102,7 +102,7 @@ def test_run_folder_is_complete(recorded):
             "metrics.json", "DONE"} <= files
     run = load_run(recorded)
     cfg = run["config"]
-    assert cfg["run_id"] == recorded.name == "exam_week-caleb-none-scripted-s0-I_II"
+    assert cfg["run_id"] == recorded.name == "exam_week-caleb-none-scripted-s0-I_II-lead_llm"
     assert cfg["seed"] == 0 and (recorded / "seed").read_text().strip() == "0"
     assert cfg["git"] == git_info() and (recorded / "git_sha").read_text().strip() == cfg["git"]["sha"]
     assert cfg["profile"]["name"] == "Caleb" and cfg["profile"]["traits"]["openness"] == "High"

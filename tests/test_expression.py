@@ -14,7 +14,7 @@ from robochar.prompts import render
 
 PROMPT = render("action", percept='Ella: [Looks concerned and stressed.] "It\'s just too much."', note="",
                 appraisal_line=render("action_appraisal", appraisal="Meaning: stressed."), affect=render("action_affect", emotion="concern (0.6)", mood="calm"),
-                feel=render("action_feel").rstrip(), memories="(none)",
+                feel=render("action_feel").rstrip(), memories="(none)", speech_field=render("speech_field", speaker="Ella"),
                 actions="- brew_drink(drink): Brew a hot drink.", speaker="Ella")
 
 # Seen on the embedded SmolLM2-135M in a recorded sweep.
@@ -54,9 +54,10 @@ def test_echo_fraction_counts_shared_ngrams():
 
 
 def test_phrases_cover_every_action_and_emotion_family():
-    phrases = load_phrases()
-    assert set(load_action_space().actions) <= set(phrases["actions"])
-    assert set(EMOTION_PAD) <= set(phrases["openers"])
+    from robochar.expression.realize import load_voice
+
+    assert set(load_action_space().actions) <= set(load_voice()["actions"])   # a line, or [] for a silent action
+    assert set(EMOTION_PAD) <= set(load_phrases()["feelings"])
 
 
 def test_composed_speech_names_the_person_and_the_action_arguments():

@@ -37,8 +37,8 @@ def exam():
 
 
 def reply(name, **args) -> str:
-    return json.dumps({"thought": "He asked me for something, so I will do it.", "action": {"name": name, **args},
-                       "speech": "Coming right up, Noah."})
+    """An action reply of the structure lead (the scripted backend's default: the speech is the generator's)."""
+    return json.dumps({"thought": "He asked me for something, so I will do it.", "action": {"name": name, **args}})
 
 
 def birthday_percept(sfile, utterance, hour=8.5):
@@ -207,7 +207,7 @@ def test_exam_week_scenario_ii_offers_the_student_id_it_remembers(exam, percepti
     assert "seed-student-id-last-semester" in [r.id for r in t.retrieved]
     assert g["request"] is None
     assert g["first"] == {"action": "hand_over", "args": {"object": "student_id"}, "source": "memory",
-                          "memory_id": "seed-student-id-last-semester", "why": g["first"]["why"]}
+                          "memory_id": "seed-student-id-last-semester", "why": g["first"]["why"], "agreed": True}
     assert t.action_candidates[0][0] == "hand_over"
     assert t.action.args == {"object": "student_id"} and g["followed_memory"] is True
     prompt = ch.llm.calls[-1].messages[-1][1]
@@ -257,8 +257,9 @@ def test_taking_leave_offers_the_remembered_item_alone(exam):
     assert g.first["args"] == {"object": "student_id"} and g.first.get("agreed")
     offered = combine([["slide_plate", 1.0], ["speak_only", 0.1]], g, 5, "speak_only", GroundingConfig())
     assert [o[0] for o in offered] == [g.first["action"]]
+    # what a person takes along is proposed only as they leave: coming home, the ID is no offer
     g = ground(grounder, "That went so well.", [hit], scene, 8.0, {}, act="statement")
-    assert not g.first.get("agreed")
+    assert g.first is None and g.proposals == []
 
 
 def test_what_someone_else_likes_is_no_offer_to_the_speaker(exam):

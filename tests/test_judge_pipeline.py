@@ -16,7 +16,7 @@ RIGHT = "Sounds like it didn't go well. I'm sorry, that is disappointing. You do
 def scripted_run(tmp_path, speech: str, name: str) -> dict:
     chat = SchemaChatModel(texts={**TEXTS, "speech": speech})
     cfg = RunConfig(robot="bella", scenarios=["III"], arm=False, runs_dir=str(tmp_path), run_dir=str(tmp_path / name),
-                    backend="scripted", judge_embeddings=False)
+                    backend="scripted", judge_embeddings=False, lead="llm")  # the scripted "LLM" writes the speech
     return load_run(run_experiment(cfg, chat=chat))
 
 

@@ -9,6 +9,10 @@ import pytest
 from robochar.lab import LabConfig, LabSession, provenance
 from robochar.perception import Perception
 
+#: These tests exercise the LLM-written path with a scripted model (tests/test_lead.py and tests/test_voice.py test
+#: the structure lead).
+pytestmark = pytest.mark.usefixtures("llm_leads")
+
 SARCASM = ("That went so well.", "Looks concerned and speaks in a dry and flat voice.")
 HAPPY = ("I passed! I actually passed the fluids final!", "Beaming, bouncing on her toes.")
 CUSTOM_TRAITS = {"openness": "High", "conscientiousness": "Low", "extraversion": "Medium-high",

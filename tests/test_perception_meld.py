@@ -136,3 +136,26 @@ def test_without_cues_words_the_head_reads_as_neutral_carry_less_valence():
     assert on.analyse(text, cues).valence == off.analyse(text, cues).valence
     with pytest.raises(ValueError, match=r"words_neutral_shrink must be in \[0, 1\], got 1.5"):
         Perception(PerceptionConfig(words_neutral_shrink=1.5))
+
+
+def test_the_situation_layer_costs_nothing_on_words_alone(report):
+    """Issue 36: with the situation layer the words-only reading regressed on outside data (MELD test: sentiment
+    macro-F1 0.586 -> 0.555, emotion 0.350 -> 0.301, 1,852 of 2,610 read neutral, gold 1,256): every plain act of the
+    words, questions included, was moved to neutral. Without cues the layer now moves the category only as far as the
+    words head reads the words as neutral (``plain_words_min``) and leaves the valence to the words. On these 300 dev
+    utterances the old layer gave sentiment 0.560, emotion 0.359, 164 read neutral (gold 113); the layer off gives
+    0.584 / 0.389, 94 neutral."""
+    import dataclasses
+
+    from robochar.perception.core import PerceptionConfig
+
+    on = Perception()
+    off = Perception(dataclasses.replace(PerceptionConfig(), situation=False), embedder=on._embedder)
+    without = evaluate_meld(off, DEV)
+    assert report["sentiment"]["perception"]["macro_f1"] == pytest.approx(without["sentiment"]["perception"]["macro_f1"])
+    assert report["emotion"]["perception"]["macro_f1"] >= without["emotion"]["perception"]["macro_f1"] - 0.01
+    to_meld = category_to_meld()
+    neutral = {name: sum(to_meld[p.analyse(r["utterance"]).emotion] == "neutral" for r in DEV)
+               for name, p in (("on", on), ("off", off))}
+    gold = sum(r["emotion"] == "neutral" for r in DEV)
+    assert neutral["on"] <= max(gold, neutral["off"]), (neutral, gold)  # the neutral share is not inflated

@@ -94,6 +94,11 @@ def test_a_character_turn_through_the_server(server, tmp_path):
     assert trace.action.name in character.action_space.available(SCENE)
     character.action_space.validate(trace.action.name, trace.action.args, SCENE)
     assert trace.emotion is not None and trace.episode_id
+    # a server backend leads by default (lead "auto"): every action the scene allows is offered, and the speech
+    # is the model's unless the guard finds a hard fault (then it is composed, and a note says why)
+    assert character.lead == trace.lead == "llm"
+    assert {n for n, _ in trace.action_candidates} == set(character.action_space.available(SCENE))
+    assert trace.provenance["speech"] == "llm" or any("speech composed" in n for n in trace.notes)
 
 
 # ---------------------------------------------------------------- failures

@@ -102,6 +102,60 @@ def test_a_perceived_state_proposes_what_meets_the_need():
     assert g.first["source"] == "request"
 
 
+def test_words_alone_the_layer_defers_to_the_words_head(perception):
+    """Issue 36: without cues the words head has read the very words the situation reads. The layer moves the
+    category only as far as the head reads them as neutral (not at all below ``plain_words_min``) and leaves the
+    valence to the words; with cues it moves the reading as before (the tests above)."""
+    from dataclasses import replace
+
+    off = Perception(replace(perception.config, situation=False), embedder=perception._embedder)
+    what = perception.analyse("What?!", "")
+    assert what.act == "question" and what.emotion == off.analyse("What?!", "").emotion != "neutral"
+    bye = perception.analyse("Goodbye.", "")
+    assert bye.act == "farewell" and bye.emotion == "neutral" and abs(bye.valence) < 0.2
+    for utterance in ("What?!", "Goodbye.", "Good evening.", "I haven't eaten all day.", "Could you pass the salt?"):
+        assert perception.analyse(utterance, "").valence == off.analyse(utterance, "").valence, utterance
+    assert perception.analyse("I haven't eaten all day.", "").states == ["hungry"]
+    with pytest.raises(ValueError, match=r"plain_words_min must be in \[0, 1\], got 1.5"):
+        Perception(replace(perception.config, plain_words_min=1.5), embedder=perception._embedder)
+
+
+#: Words of the needs lists that are also (part of) an object name of a scenario file, allowed because they are the
+#: general English word for their kind, with the reason. Anything else a story names is not a general rule.
+GENERAL_NEEDS = {
+    "water": "what a thirsty or unwell person is given, in any kitchen (the allotment's bottle of still water is one)",
+    "tea": "the kind of hot drink (the stories' jasmine_tea and chamomile are varieties of it)",
+    "snack": "the kind word for a small bite between meals (the exam week's snack_box holds some)",
+    "soup": "English's standard food for a cold, an illness or hunger (the night shift's soup_bowl is lentil soup)",
+    "juice": "a kind of cold drink (the exam week's sparkling_juice is one)",
+    "energy": "what a tired person lacks, not an item (the exam week's energy_bar names it)",
+}
+#: Vessels and appliances meet no need, and matched story items through their descriptions ("bottle of lemonade").
+VESSELS = {"glass", "bottle", "mug", "cup", "bowl", "plate", "kettle", "teapot", "pot", "tin", "tray", "box", "jar"}
+
+
+def test_needs_lists_name_no_story_object():
+    """The needs lists are general rules: no need is an object name of a scenario file (data/scenarios/*.yaml, the
+    top level only) or a word of one, except the general words of GENERAL_NEEDS; no need is a vessel."""
+    objects = set()
+    for path in sorted((DATA_DIR / "scenarios").glob("*.yaml")):
+        sfile = load_scenario_file(path)
+        objects |= set(sfile.objects) | set(sfile.scene_objects)
+    assert {"lemonade", "cocoa", "milk", "chamomile", "sandwich", "birthday_cake"} <= objects
+    names = {o.replace("_", " ") for o in objects}
+    name_words = {w for n in names for w in n.split()}
+    used = set()
+    for state, entry in load_situation()["states"].items():
+        for need in entry["needs"]:
+            need = need.lower()
+            for word in [need] + need.split():
+                if word in names | name_words:
+                    assert word in GENERAL_NEEDS, f"{state}: need {need!r} is a story object's name ({word!r})"
+                    used.add(word)
+                assert word not in VESSELS, f"{state}: need {need!r} is a vessel"
+    assert used == set(GENERAL_NEEDS), f"allowed but not needed: {sorted(set(GENERAL_NEEDS) - used)}"
+
+
 def test_situation_reader_reports_its_evidence():
     from robochar.embeddings import get_embedder
 

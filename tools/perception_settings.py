@@ -10,10 +10,16 @@ on 80 % of MELD train, split by dialogue with the same seed, and scores on the o
 * emotion macro-F1 of `analyse()`'s top category mapped to MELD (as `benchmarks/perception.py` does), per
   `words_emotion_spread` and `words_emotion_weight`, next to the head's own argmax and to the head's argmax taken
   through the category round trip (each MELD emotion to its first category in `meld_map.yaml` and back: the best a
-  reading in robochar's categories can score, since no category maps back to disgust).
+  reading in robochar's categories can score, since no category maps back to disgust);
+* the situation layer on words alone (issue 36): sentiment and emotion macro-F1 and how many utterances read neutral,
+  the layer off and on by `plain_words_min` (the least P(neutral) of the words head for the layer to move a words-only
+  reading; 0: scaled by P(neutral) without a gate). 0.5 was set a priori (the head finds "no feeling" more likely than
+  any feeling). With seeds 0, 1 and 2, sentiment is the layer-off value at every setting (words alone, the valence is
+  the words'), emotion macro-F1 is at or above it for 0, 0.3 and 0.5 (means 0.3595, 0.3592, 0.3595; off 0.3556),
+  and 0.5 moves the fewest utterances to neutral.
 
 MELD dev and test are never read. Usage:
-    python tools/perception_settings.py [--meld DIR] [--seed 0] [--cache train_embeddings.npy]
+    python tools/perception_settings.py [--meld DIR] [--seed 0] [--cache train_embeddings.npy] [--situation-only]
 """
 
 from __future__ import annotations
@@ -41,6 +47,7 @@ BANDS = (0.1, 0.15, 0.2, 0.25, 0.3)
 EMOTION_WEIGHTS = (0.5, 0.7, 0.9, 1.0)
 SPREADS = ("reading", "top")
 SHRINKS = (0.0, 0.5, 1.0)
+PLAIN_WORDS_MINS = (0.0, 0.3, 0.5, 0.7, 1.0)
 
 
 def three_classes(valence: np.ndarray, band: float) -> np.ndarray:
@@ -48,11 +55,27 @@ def three_classes(valence: np.ndarray, band: float) -> np.ndarray:
     return np.where(valence > band, 2, np.where(valence < -band, 0, 1))
 
 
+def situation_grid(head: WordsHead, held_rows: list[dict]) -> None:
+    """The no-cue reading with the situation layer off and on by ``plain_words_min`` (the refit head)."""
+    print("situation layer on words alone: sentiment / emotion macro-F1 of analyse(), utterances read neutral "
+          f"(sentiment / emotion; gold {sum(r['emotion'] == 'neutral' for r in held_rows)})")
+    embedder = get_embedder()
+    settings = [("layer off", {"situation": False})] + [(f"plain_words_min {m}", {"plain_words_min": m})
+                                                         for m in PLAIN_WORDS_MINS]
+    for name, change in settings:
+        out = evaluate_meld(Perception(dataclasses.replace(PerceptionConfig(), **change), embedder=embedder,
+                                       words_head=head), held_rows)
+        s, e = out["sentiment"]["perception"], out["emotion"]["perception"]
+        print(f"  {name:22} {s['macro_f1']:.4f} / {e['macro_f1']:.4f}   neutral {s['neutral']} / {e['neutral']}",
+              flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--meld", type=Path, default=None, help="folder with train_sent_emo.csv")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--cache", type=Path, default=None, help="optional .npy file for the train embeddings")
+    parser.add_argument("--situation-only", action="store_true", help="only the situation layer's grid")
     args = parser.parse_args()
     from vaderSentiment.vaderSentiment import SentimentIntensityAnalyzer
 
@@ -79,6 +102,10 @@ def main() -> None:
     print(f"MELD train: {len(rows)} utterances; head refit on {int((~val).sum())}, scored on {int(val.sum())} "
           f"utterances of {len({r['dialogue'] for r, v in zip(rows, val) if v})} held-out dialogues (seed {args.seed})")
 
+    held_rows = [r for r, v in zip(rows, val) if v]
+    situation_grid(head, held_rows)
+    if args.situation_only:
+        return
     p_sent = softmax(x[val] @ w_s + b_s)  # (n_val, 3): negative, neutral, positive
     head_v = p_sent[:, 2] - p_sent[:, 0]
     vader_v = np.array([vader.polarity_scores(t)["compound"] for t, v in zip(texts, val) if v])
@@ -91,7 +118,6 @@ def main() -> None:
         cells = [macro_f1(gold, three_classes(blend, b), (0, 1, 2)) for b in BANDS]
         print(f"  {w:<5} " + "".join(f"{c:>7.3f}" for c in cells))
 
-    held_rows = [r for r, v in zip(rows, val) if v]
     p_emo = softmax(x[val] @ w_e + b_e)  # (n_val, 7)
     to_meld = category_to_meld()
     spread = yaml.safe_load((PERCEPTION_DIR / "meld_map.yaml").read_text(encoding="utf-8"))["meld_to_categories"]

@@ -16,6 +16,24 @@
 #                 phrases allowed); not_terms are phrases containing a term that do not mean the state; prototypes
 #                 are short third-person cue sentences for embedding similarity; needs are plain words of what helps,
 #                 to match against object and action descriptions; valence/arousal are the state's typical values.
+#
+# How the needs lists were written (revised 2026-12-25, issue 36: story items had got into them). Grounding matches
+# each word against the words of a scene object's name and description, so a list names what helps a person in
+# that state in general English, from the state alone, in three kinds of word:
+#   * kinds of thing: food, meal, snack, drink, hot drink, cold drink;
+#   * care and comfort: rest, sleep, sit, warm, blanket, quiet, medicine, doctor;
+#   * the everyday staples English itself names for the state: water for thirst; tea and coffee for tiredness and
+#     cold; soup, honey, lemon, ginger, herbal tea for a cold or illness; bread, toast, fruit, pasta, rice, biscuits
+#     for hunger.
+# Never a variety, flavour or brand (chamomile, peppermint, jasmine, cocoa, hot chocolate, lemonade, sparkling:
+# "herbal tea", "hot drink", "juice" say it generally), never a vessel or appliance (glass, bottle, mug, bowl, plate,
+# kettle: a vessel meets no need, and these words reached story items through their descriptions, "bottle of
+# lemonade", "cheese sandwich on a plate"), and no object of a scenario file (sandwich, cheese, milk, cake, ice) unless
+# it is also the general word for its kind (water, tea, snack, soup, juice; the list and the reasons are in
+# tests/test_situation.py, which checks every top-level scenario file). Removed then: lemonade, milk, sparkling,
+# glass, bottle, ice, iced (thirsty); cocoa, hot chocolate, kettle, mug (cold); chamomile, peppermint (unwell);
+# sandwich, cheese, plate, bowl, snacks (hungry; snack stays); sparkling, juice, cake, chocolate (relieved). Added
+# general words: supper, cold drink, coat, hot drink (unwell). The tired list needed no change.
 version: 1
 acts:
   greeting:
@@ -41,6 +59,14 @@ acts:
     - '\b(calling it a night|turning in for the night|time for bed|bedtime for me)\b'
     - '\bhave a (good|nice|great|lovely|wonderful) (day|night|evening|one|weekend)\b'
     - '\bsee you (tomorrow|later|soon|in the morning|tonight)\b'
+    # leave-taking in its general forms: it is time to go, I'll be back by a time, I'm off (added 2026-12-25 for the
+    # voice's leave-taking rule, issue 36; general English, tested on sentences of no story)
+    - '\b(it\W?s|its) (about )?time (for me |for us )?to (go|leave|head (out|off)|get going|be off|make a move)\b'
+    - '\b(i|we) (should|must|need to|have to|gotta|got to) (get going|be going|make a move|leave)\b'
+    - '\b(i\W?ll|i will|we\W?ll|we will) be (back|home) (by|at|around|before|after|later|soon|tonight|in (a|an|the|\d)|for (dinner|lunch|supper|tea)|this (afternoon|evening))\b'
+    - '\b(i\W?m|i am|we\W?re|we are) (off|out) (now|then|for (the day|a (bit|while|walk)))\b'
+    - '^\W*(right|okay|ok|so|well)?\W*(i\W?m|i am) off\b'
+    - '\bwish me luck\b'
   thanks:
     - '^(?!.*\b(could you|can you|would you|will you|could i|can i|may i|i\W?d like|i would like|(pour|make|bring|pass|get|hand|give|fetch|grab) (me|us))\b).*\bthank(s|s a lot|s so much|s a bunch|s a million| you| u|ing you)\b'
     - '^(?!.*\b(could you|can you|would you|will you|could i|can i|(pour|make|bring|pass|get|hand|give|fetch|grab) (me|us))\b).*\b(thx|thanx|tysm|many thanks|much appreciated|(i|really) appreciate (it|that|this|you|the)|(i\W?m|i am|so) (grateful|thankful)|you\W?re a (star|lifesaver|life saver|gem|legend|treasure)|you shouldn\W?t have|that\W?s (very |so |really )?(kind|sweet|thoughtful) of you|how (kind|thoughtful|sweet) of you|bless you for)\b'
@@ -133,8 +159,8 @@ states:
       - "Rubs her belly and eyes the food on the counter."
       - "Licks his lips at the smell of cooking."
       - "Says she skipped lunch and is starving."
-    needs: [food, meal, dinner, lunch, breakfast, snack, snacks, sandwich, bread, toast, fruit, plate, bowl, soup,
-            pasta, rice, biscuits, cookies, crackers, nuts, cheese, eat, cooking, dish]
+    needs: [food, meal, dinner, lunch, breakfast, supper, snack, bread, toast, fruit, soup, pasta, rice, biscuits,
+            cookies, crackers, nuts, eat, cooking, dish]
     valence: -0.3
     arousal: 0.2
   thirsty:
@@ -154,8 +180,7 @@ states:
       - "Fans herself and asks for a glass of water."
       - "Comes in from a run, red-faced and out of breath."
       - "Speaks hoarsely, mouth clearly dry."
-    needs: [water, drink, juice, lemonade, sparkling, soda, glass, bottle, ice, iced, cold, cool, refreshing,
-            squash, tea, milk, hydration, fruit]
+    needs: [water, drink, cold drink, juice, soda, squash, cool, refreshing, tea, hydration, fruit]
     valence: -0.2
     arousal: 0.1
   cold:
@@ -180,8 +205,8 @@ states:
       - "Blows into his cupped hands and stamps the cold off."
       - "Hugs herself tightly, pulling her coat closer."
       - "Wrapped in a blanket, fingers numb from the cold."
-    needs: [warm, warmth, hot, heat, tea, soup, hot drink, kettle, hot water, cocoa, hot chocolate, coffee, blanket,
-            heater, fire, jumper, sweater, cosy, cozy, mug]
+    needs: [warm, warmth, hot, heat, tea, soup, hot drink, hot water, coffee, blanket, heater, fire, jumper, sweater,
+            coat, cosy, cozy]
     valence: -0.3
     arousal: -0.1
   unwell:
@@ -207,7 +232,7 @@ states:
       - "Holds her stomach, looking queasy."
       - "Sits down slowly, feverish and shivering."
     needs: [rest, medicine, water, tea, herbal tea, honey, lemon, ginger, soup, broth, warm, blanket, tissues, bed,
-            doctor, toast, crackers, chamomile, peppermint, quiet, hot water]
+            doctor, toast, crackers, quiet, hot water, hot drink]
     valence: -0.6
     arousal: -0.3
   relieved:
@@ -229,7 +254,6 @@ states:
       - "Exhales slowly, the tension leaving her face."
       - "Says it is finally over and laughs softly."
       - "Puts a hand to his chest and breathes out."
-    needs: [rest, relax, celebrate, celebration, treat, sparkling, juice, tea, drink, sofa, sit, comfort, cake,
-            chocolate, snack, reward, calm, music]
+    needs: [rest, relax, celebrate, celebration, treat, tea, drink, sofa, sit, comfort, snack, reward, calm, music]
     valence: 0.5
     arousal: -0.4

@@ -263,9 +263,10 @@ class ActionSpace:
         return "\n".join(lines)
 
     def reply_schema(self, names: list[str], scene: list[str], max_thought_chars: int = 300,
-                     max_speech_chars: int = 220) -> type[BaseModel]:
+                     max_speech_chars: int = 220, speech: bool = True) -> type[BaseModel]:
         """Pydantic schema of the action reply: ``thought``, ``action`` (a union over ``names``, each with its
-        argument values as enums of what the scene allows) and ``speech``, all bounded.
+        argument values as enums of what the scene allows) and ``speech`` (left out with ``speech=False``: the
+        structure composes it), all bounded.
         """
         if not names:
             raise ValueError("reply_schema: no actions to offer")
@@ -279,12 +280,11 @@ class ActionSpace:
             models.append(create_model(f"Action_{n}", __config__=ConfigDict(extra="forbid"), **fields))
         action_type = models[0] if len(models) == 1 else Union[tuple(models)]  # type: ignore[valid-type]
         action_field = (action_type, ...) if len(models) == 1 else (action_type, Field(discriminator="name"))
-        return create_model(
-            "ActionReply", __config__=ConfigDict(extra="forbid"),
-            thought=(str, Field(min_length=min(20, max_thought_chars), max_length=max_thought_chars)),
-            action=action_field,
-            speech=(str, Field(min_length=min(10, max_speech_chars), max_length=max_speech_chars)),
-        )
+        fields = {"thought": (str, Field(min_length=min(20, max_thought_chars), max_length=max_thought_chars)),
+                  "action": action_field}
+        if speech:
+            fields["speech"] = (str, Field(min_length=min(10, max_speech_chars), max_length=max_speech_chars))
+        return create_model("ActionReply", __config__=ConfigDict(extra="forbid"), **fields)
 
 
 def load_action_space(path: str | Path | None = None) -> ActionSpace:

@@ -48,6 +48,8 @@ class GroundingConfig:
         fillers: Words skipped at the start of a clause ("hey", "ok", ...).
         negations: Words that, shortly before an object in a memory, make it a veto.
         negation_window: Words after a negation within which an object or a rule term is vetoed.
+        preference_words: The negations that state a taste, not a rule ("hates", "dislikes"): their vetoes are
+            advice to an LLM that leads, never a hard rule (a negated rule, "no caffeine after 6 pm", is one).
         kind_actions: Object kind -> actions that give the person such an object, preferred first (a drink poured
             from a vessel other than itself is brewed, ``brewed_action``; one that is its own vessel is poured).
         kind_words: Object kind -> words that ask for any object of that kind ("something to eat": food).
@@ -69,6 +71,9 @@ class GroundingConfig:
             among the ranker's offers: for a capable LLM).
         agreed_offer: When a memory's proposal is also what the perceived state needs (the tea she likes, and she
             looks tired): ``only`` (offered alone, as a request is) or ``first`` (first among the ranker's offers).
+        leaving_intents: When the words take leave and ask for nothing, the actions offered are those with one of
+            these intents (a goodbye, an acknowledgement), plus the hand-over of what memory says the person needs to
+            take: nothing is served to someone walking out of the door.
     """
 
     request_verbs: tuple[str, ...] = ("make", "bring", "give", "pour", "open", "get", "hand", "fetch", "dance",
@@ -80,6 +85,7 @@ class GroundingConfig:
     negations: tuple[str, ...] = ("not", "no", "never", "don't", "doesn't", "won't", "can't", "dislike", "dislikes",
                                   "hate", "hates", "allergic", "avoid", "avoids", "without", "anymore")
     negation_window: int = 4
+    preference_words: tuple[str, ...] = ("dislike", "dislikes", "hate", "hates")
     kind_actions: tuple[tuple[str, tuple[str, ...]], ...] = (
         ("food", ("serve_dish", "slide_plate", "hand_over")), ("item", ("hand_over", "fetch")),
         ("container", ("hand_over", "fetch")), ("tool", ("hand_over", "hold_up")))
@@ -99,6 +105,7 @@ class GroundingConfig:
     own_turn_weight: float = 0.5
     request_offer: Literal["only", "or_decline", "first"] = "only"  # REQUEST_OFFERS
     agreed_offer: Literal["only", "first"] = "only"  # AGREED_OFFERS
+    leaving_intents: tuple[str, ...] = ("greet", "acknowledge")
 
 
 #: kinds of object a memory does not propose handing over: what things come in or are done with, not what is given
@@ -339,6 +346,7 @@ class Grounder:
                     said = [x.strip() for x in re.split(r"[.!?;]+", hit.text)
                             if self.object_text(o).split(",")[0].lower() in x.lower() or o.replace("_", " ") in x.lower()]
                     out[o] = said[0] if said else f"{meta.get('subject') or 'the person'} dislikes {o}"
+        rules: set[str] = set()  # objects a negated rule speaks against (health, safety), not a dislike
         own_turn = meta.get("source") == "turn"  # the robot's own words ("I can't pour you milk") are no rule
         for sentence in ([] if own_turn else re.split(r"[.!?;]+", hit.text)):
             toks = words(sentence)
@@ -349,8 +357,10 @@ class Grounder:
                     continue
                 window = toks[i + 1: i + 1 + cfg.negation_window] if t != "anymore" else toks[max(0, i - cfg.negation_window): i]
                 named = [o for sc, o in self.match_objects(window, "", present, semantic=False) if sc >= 1.0]
+                rule = t not in cfg.preference_words
                 for o in named:
                     out.setdefault(o, sentence.strip())
+                    rules |= {o} if rule else set()
                 terms = [w for w in window[:2] if w not in STOP and w not in cfg.negations and len(w) > 3]
                 if terms and present and not named:  # a rule's term ("no caffeine"), not an object's name
                     vecs = self.embed([" ".join(terms)] + [self.object_text(o) for o in present])
@@ -358,7 +368,9 @@ class Grounder:
                         desc = _stems(words(self.object_text(o)))
                         if c >= cfg.semantic_rule_min or any(stem(w) in desc for w in terms):
                             out.setdefault(o, sentence.strip())
-        return [{"object": o, "memory_id": hit.id, "reason": r, "text": hit.text} for o, r in out.items()]
+                            rules |= {o} if rule else set()
+        return [{"object": o, "memory_id": hit.id, "reason": r, "text": hit.text, "hard": o in rules}
+                for o, r in out.items()]
 
     def memory_objects(self, hit, scene: list[str], speaker: str | None = None) -> list[str]:
         """Scene objects a memory proposes: a liked or comforting object (of the ``speaker``, when the memory names
@@ -428,7 +440,8 @@ class Grounder:
             meta = self.space.objects.get(o)
             if meta is None or o in vetoed or meta.get("kind") in ("container", "fixture", "region"):
                 continue
-            have = _stems(words(o.replace("_", " ") + " " + meta.get("description", "")))
+            # an object's name, description and kind ("food", "drink": a need word naming a kind matches any of it)
+            have = _stems(words(o.replace("_", " ") + " " + meta.get("description", "") + " " + meta.get("kind", "")))
             met = [w for w in dict.fromkeys(wanted) if w in have]
             n = self.giving_action(o, available) if met else None
             if n is None:
@@ -462,15 +475,22 @@ class Grounder:
         return {"action": n, "args": args}
 
 
+def _takes_along(grounder: Grounder, proposal: dict) -> bool:
+    """A proposal hands over an item (kind ``item``: what a person takes along), not food, a drink or a tool."""
+    kinds = {grounder.space.objects.get(v, {}).get("kind") for v in proposal["args"].values() if isinstance(v, str)}
+    return proposal["action"] == "hand_over" and kinds == {"item"}
+
+
 def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: float | None,
            scores: dict, states: list[str] = (), needs: list[str] = (), act: str | None = None,
-           speaker: str | None = None, known=()) -> Grounding:
+           speaker: str | None = None, known=(), desires: dict | None = None) -> Grounding:
     """Read the request, the memories and the perceived states of one turn (``scores``: the ranker's score of every
     available action; ``states`` and ``needs``: perception's situation reading). The first offer is the request's
     (or its alternative), else the best memory proposal (one that also meets a perceived need first), else the best
     proposal for the perceived state. A memory proposal is ``agreed`` (offered alone, ``GroundingConfig.agreed_offer``)
     when it is also what the perceived state needs, or an item to take along when the words take leave (``act``:
-    perception's dialogue act, ``farewell``). ``known``: what memory knows of the speaker's likes and dislikes
+    perception's dialogue act, ``farewell``), or when it serves the intent the moment calls for most (``desires``: the
+    ranker's intent desires; its strongest intent among the proposal's action's intents). ``known``: what memory knows of the speaker's likes and dislikes
     whether or not this turn retrieved it (``MemoryStore.known_about``); it proposes and vetoes after the retrieved
     memories and does not count as recalled."""
     g = Grounding()
@@ -479,6 +499,13 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
     hits += [k for k in known if k.id not in {h.id for h in hits}]
     g.request = grounder.read_request(utterance, scene)
     g.proposals, g.vetoes = grounder.read_memories(hits, scene, hour, scores, speaker)
+    if act != "farewell":
+        # what a person takes along (an item: an ID card, keys, a letter) is handed over as they leave, not when
+        # they come home or sit down
+        g.proposals = [p for p in g.proposals if not _takes_along(grounder, p)]
+    elif not any(p.get("agreed") for p in g.proposals):
+        # leaving: what they need to take goes first
+        g.proposals.sort(key=lambda p: not _takes_along(grounder, p))
     vetoed = {v["object"]: v for v in g.vetoes}
     g.states = list(states)
     if states:
@@ -527,13 +554,19 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
             else:
                 g.first = {"action": need["action"], "args": dict(need["args"]), "source": "perception",
                            "why": f"{' and '.join(need['states'])}: {', '.join(need['needs'])} helps"}
+    top = max(desires, key=lambda i: (desires[i], i)) if desires else None
+    serves = [p for p in g.proposals if top and top in grounder.space.actions[p["action"]].intents]
     if g.first is None and g.proposals:
-        p = g.proposals[0]
+        # what memory proposes that also serves what the moment calls for most (the ranker's strongest intent:
+        # comfort when she is down, celebrate when she is up) goes first, agreed; else the best-scored proposal
+        p = serves[0] if serves and act != "farewell" else g.proposals[0]
         g.first = {"action": p["action"], "args": dict(p["args"]), "source": "memory", "memory_id": p["memory_id"],
                    "why": f"you remember: {p['text']}"}
         if (p["action"], tuple(sorted(p["args"].items()))) in {(q["action"], tuple(sorted(q["args"].items())))
                                                                for q in g.perceived}:
             g.first.update(agreed=True, why=f"you remember: {p['text']}; and {' and '.join(g.states)} now")
+        elif p in serves and act != "farewell":
+            g.first.update(agreed=True, why=f"you remember: {p['text']}; and {top} is what this moment calls for")
         elif act == "farewell" and any(grounder.space.objects.get(v, {}).get("kind") in ("item", "tool")
                                        for v in p["args"].values()):
             # taking leave is the moment to hand over what the person needs to take along

@@ -52,9 +52,37 @@ def annotate_offer(lines: str, grounding: Grounding, space) -> str:
     return "\n".join(new if line.startswith(head) else line for line in lines.split("\n"))
 
 
-def follow(choice, grounding: Grounding, space, scene: list[str]):
+def advice_text(grounding: Grounding, space, limit: int = 4) -> str:
+    """Grounding's reading as advice for an LLM that leads (``lead="llm"``): the request read, the memories'
+    proposals and the perceived state's, ranked, and what memory speaks against, each with its reason."""
+    lines = []
+    if grounding.request is not None:
+        req = grounding.request
+        lines.append(f"- asked: {req['text']!r} -> {call_text(req['action'], req['args'])}"
+                     + (f" (but you remember: {req['reason']})" if req.get("vetoed_by") else ""))
+    ranked = list(grounding.proposals[:limit]) + list(grounding.perceived[:2])
+    for p in ranked:
+        why = p.get("text") or f"{' and '.join(p.get('states') or [])}: {', '.join(p.get('needs') or [])} helps"
+        lines.append(f"- {call_text(p['action'], p['args'])}: {why}")
+    for v in grounding.vetoes:
+        lines.append(f"- do not give {v['object']}: {v['reason']}")
+    if not lines:
+        return ""
+    return "\nAdvice from your memory and perception, most relevant first (you decide):\n" + "\n".join(lines)
+
+
+def hard_vetoes(grounding: Grounding) -> dict:
+    """The vetoes that are rules for the person's health or safety (``hard``: a memory's negated rule, "no
+    caffeine after 6 pm"), not a dislike: object -> veto."""
+    return {v["object"]: v for v in grounding.vetoes if v.get("hard", True)}
+
+
+def follow(choice, grounding: Grounding, space, scene: list[str], keep_args: bool = False):
     """After the LLM's choice: the proposed arguments when it named the first offer with other ones, and whether
-    it followed the request and the memory. Returns the (possibly updated) choice."""
+    it followed the request and the memory. Returns the (possibly updated) choice.
+
+    With ``keep_args`` (an LLM that leads) the LLM's action and arguments stand unless they give what a memory's
+    rule for the person's health or safety speaks against (:func:`hard_vetoes`); the repair is noted with why."""
     first = grounding.first
 
     def first_offer():
@@ -63,7 +91,7 @@ def follow(choice, grounding: Grounding, space, scene: list[str]):
         except ValueError:
             return None
 
-    vetoed = {v["object"]: v for v in grounding.vetoes}
+    vetoed = hard_vetoes(grounding) if keep_args else {v["object"]: v for v in grounding.vetoes}
     served = [v for v in (choice.args or {}).values() if isinstance(v, str) and v in vetoed]
     if served and first is not None and not any(v in vetoed for v in first["args"].values()):
         # what the person's own rule or health speaks against is never given, whoever chose it
@@ -72,7 +100,7 @@ def follow(choice, grounding: Grounding, space, scene: list[str]):
                                    f"against ({vetoed[served[0]]['memory_id']}): "
                                    f"{call_text(first['action'], first['args'])} instead")
             choice = fixed
-    if first is not None and choice.name == first["action"] and choice.args != first["args"]:
+    if not keep_args and first is not None and choice.name == first["action"] and choice.args != first["args"]:
         if (fixed := first_offer()) is not None:
             grounding.notes.append(f"used the proposed arguments {call_text(first['action'], first['args'])} "
                                    f"instead of {choice.args}")

@@ -6,6 +6,7 @@ Examples::
     python -m robochar.experiments --robots adam bella --ablations none no_memory --seeds 0 1 2
     python -m robochar.experiments --backends replay                 # reproduce data/recorded exactly
     python -m robochar.experiments --backends openai --model gpt-4o-mini --workers 2
+    python -m robochar.experiments --lead llm --dry-run              # the LLM leads every run (ids end -lead_llm)
     python -m robochar.experiments --dask tcp://scheduler:8786       # a Dask cluster runs the grid
 """
 
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 
 from pathlib import Path
@@ -20,6 +22,18 @@ from pathlib import Path
 from robochar.experiments.runfolder import git_info, is_finished
 from robochar.experiments.sweep import (DEFAULT_SEEDS, SweepConfig, grid, plan, record_runs, resolve_parallelism,
                                         run_sweep)
+
+
+#: Values of ``--lead`` (``robochar.character.LEADS``; not imported from there, so ``--help`` stays fast).
+LEADS = ("llm", "structure", "auto")
+
+
+def planned_lead(rc) -> str:
+    """The lead a planned run will run with (what its ``config.json`` will record as ``lead``): the recorded run's
+    for a replay with ``auto``, else :func:`robochar.character.resolve_lead` for its backend."""
+    from robochar.character import resolve_lead
+
+    return resolve_lead((rc.recorded_lead() or "auto") if rc.lead == "auto" else rc.lead, rc.backend)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -41,6 +55,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--replay-log-dir", default=None, help="recorded runs for --backends replay (default data/recorded)")
     p.add_argument("--workers", type=int, default=0, help="parallel runs (ProcessPoolExecutor) on this machine; "
                    "0: one per core, at most 4 (default); local runs share the cores' llama.cpp threads")
+    p.add_argument("--lead", choices=LEADS, default="auto",
+                   help="who leads the turn: llm (every allowed action offered, grounding as advice, the LLM writes "
+                        "the speech), structure (grounding's offers, the speech generator writes it) or auto "
+                        "(default: $ROBOCHAR_LEAD if set, else llm for openai/ollama and structure for local/replay; "
+                        "a replay takes its recorded run's lead); not auto: run ids end in -lead_<lead>")
     p.add_argument("--threads", type=int, default=None, help="llama.cpp threads of each local run (default: "
                    "2 for runs one at a time, cores / workers in parallel)")
     p.add_argument("--dask", default=None, metavar="ADDRESS", help="Dask distributed scheduler address")
@@ -59,11 +78,19 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.lead == "auto" and os.environ.get("ROBOCHAR_LEAD", "").strip():
+        from robochar.character import resolve_lead
+
+        try:
+            resolve_lead("auto", "local")  # a bad ROBOCHAR_LEAD fails here, not in every run
+        except ValueError as err:
+            print(f"python -m robochar.experiments: {err}", file=sys.stderr)
+            return 2
     cfg = SweepConfig(robots=args.robots, ablations=args.ablations, seeds=args.seeds, backends=args.backends,
                       model=args.model, base_url=args.base_url, scenario_file=args.scenario_file,
                       scenarios=args.scenarios, arm=not args.no_arm, runs_dir=args.runs_dir,
                       replay_log_dir=args.replay_log_dir, workers=args.workers, dask_address=args.dask,
-                      n_threads=args.threads,
+                      n_threads=args.threads, lead=args.lead,
                       kernel=args.kernel, figures=not args.no_figures, out_dir=args.out_dir, force=args.force,
                       execution_timeout_s=args.execution_timeout or None)
     if args.dry_run:
@@ -71,8 +98,10 @@ def main(argv: list[str] | None = None) -> int:
         resolved = resolve_parallelism(cfg, todo)
         threads = sorted({rc.n_threads for rc in todo if rc.backend == "local"} - {None}) or ["default"]
         print(f"workers {resolved.workers}, llama.cpp threads per local run {', '.join(map(str, threads))}")
+        print(f"lead {cfg.lead}" + (f" (ROBOCHAR_LEAD={os.environ['ROBOCHAR_LEAD']})"
+                                    if cfg.lead == "auto" and os.environ.get("ROBOCHAR_LEAD") else ""))
         for rc in grid(cfg):
-            print(("skip " if rc in skip else "run  ") + rc.run_dir)
+            print(("skip " if rc in skip else "run  ") + rc.run_dir + f"  (lead {planned_lead(rc)})")
         return 0
     if args.record_to and git_info().get("dirty") is not False:
         print("python -m robochar.experiments: --record-to needs a clean commit (the work tree has uncommitted "

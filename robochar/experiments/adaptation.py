@@ -37,7 +37,8 @@ from robochar.experiments.adaptation_person import (DEFAULT_TEMPLATES, Adaptatio
 from robochar.experiments.human import HumanModelConfig, Observation, direction
 from robochar.experiments.adaptation_llm import make_llm
 from robochar.experiments.adaptation_metrics import facts_of, precision, summarise, turn_outcome
-from robochar.experiments.run import END_OF_DAY_HOUR, arm_summary, calls_dicts, load_profile, resolve_path
+from robochar.experiments.run import (END_OF_DAY_HOUR, arm_summary, calls_dicts, check_lead_field, load_profile,
+                                      resolve_path, run_lead)
 
 ROBOTS = ("full", "no_memory", "no_reflection", "random")
 BACKENDS = ("local", "replay", "structure", "scripted", "openai", "ollama")
@@ -57,6 +58,11 @@ class AdaptationConfig:
             valid value of its schema, so the pipeline's structure decides; the person's words are composed),
             ``scripted`` (tests, with ``chat``), ``openai``, ``ollama``.
         arm: Execute each action on the MuJoCo arm (her reaction sees whether it managed).
+        lead: Who leads the robot's turns (``robochar.character.CharacterConfig.lead``): ``llm``, ``structure`` or
+            ``auto`` (``ROBOCHAR_LEAD`` if set, else ``llm`` for ``openai``/``ollama`` and ``structure`` otherwise;
+            a replay takes the lead recorded next to its call log). ``config.json`` records the lead that ran
+            (``lead``; ``None`` for the ``random`` robot, which has no character) and this value
+            (``lead_requested``); a lead other than ``auto`` suffixes the run id with ``-lead_<lead>``.
     """
 
     person: str = "mara"
@@ -76,8 +82,10 @@ class AdaptationConfig:
     run_dir: str | None = None
     replay_log: str | None = None
     max_repairs: int = 2
+    lead: str = "auto"
 
     def __post_init__(self) -> None:
+        check_lead_field("AdaptationConfig", self.lead)
         if self.robot not in ROBOTS:
             raise ValueError(f"robot {self.robot!r} unknown; allowed: {', '.join(ROBOTS)}")
         if self.backend not in BACKENDS:
@@ -98,7 +106,8 @@ class AdaptationConfig:
         return lo_i, hi_i
 
     def run_id(self) -> str:
-        return f"adaptation-{Path(self.person).stem}-{self.robot}-{self.backend}-s{self.seed}-d{self.days}"
+        lead = "" if self.lead == "auto" else f"-lead_{self.lead}"
+        return f"adaptation-{Path(self.person).stem}-{self.robot}-{self.backend}-s{self.seed}-d{self.days}{lead}"
 
     def resolved_run_dir(self) -> Path:
         return resolve_path(self.run_dir) if self.run_dir else resolve_path(self.runs_dir) / self.run_id()
@@ -131,6 +140,14 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
                 "versions": rf.package_versions(), "human_model": asdict(HumanModelConfig()), "started_at": started,
                 "llm": {"backend": "none", "model": None, "injected": False} if llm is None else
                 {"backend": llm.backend, "model": llm.model, "injected": chat is not None}}
+    lead = None
+    if llm is None:  # the random robot: no character, nobody leads
+        resolved.update({"lead": None, "lead_requested": cfg.lead, "lead_from": "no character"})
+    else:
+        lead, lead_entries = run_lead(cfg.lead, llm.backend,
+                                      resolve_path(cfg.replay_log) if cfg.backend == "replay" and cfg.replay_log
+                                      else None)
+        resolved.update(lead_entries)
     rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved, keys=("run_dir", "runs_dir", "templates")))
 
     store = character = None
@@ -142,7 +159,12 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
         from robochar.character import Character, CharacterConfig
 
         character = Character(load_profile(cfg.character), llm, memory=store,
-                              config=CharacterConfig(memory=store is not None), action_space=space, seed=cfg.seed)
+                              config=CharacterConfig(memory=store is not None, lead=lead), action_space=space,
+                              seed=cfg.seed)
+        if character.lead != resolved["lead"]:  # the character's own resolution is the record
+            resolved["lead"] = character.lead
+            rf.write_json(run_dir / rf.CONFIG_FILE,
+                          rf.portable_config(resolved, keys=("run_dir", "runs_dir", "templates")))
     lo, hi = cfg.situation_range()
     first = day_scenario_file(person, templates, raw, 1, lo, cfg.seed)
     # her words: the run's LLM writes them (composed from her state with the structure backend or no robot LLM)
@@ -305,6 +327,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--base-url", default=None)
     p.add_argument("--replay-log", default=None)
     p.add_argument("--character", default="adam")
+    p.add_argument("--lead", choices=("llm", "structure", "auto"), default="auto",
+                   help="who leads the robot's turns: llm (every allowed action offered, grounding as advice, the "
+                        "LLM writes the speech), structure (grounding's offers, the speech generator writes it) or "
+                        "auto (default: $ROBOCHAR_LEAD if set, else llm for openai/ollama, structure otherwise)")
     p.add_argument("--templates", default=str(DEFAULT_TEMPLATES))
     p.add_argument("--no-arm", action="store_true", help="do not execute the actions on the MuJoCo arm")
     p.add_argument("--resume", action="store_true", help="skip runs whose folder is finished (DONE)")
@@ -321,7 +347,7 @@ def main(argv: list[str] | None = None) -> int:
                 cfg = AdaptationConfig(person=person, robot=robot, character=a.character, days=days,
                                        situations_per_day=per_day, seed=seed, backend=a.backend, model=a.model,
                                        base_url=a.base_url, templates=a.templates, arm=not a.no_arm,
-                                       runs_dir=a.runs_dir, replay_log=a.replay_log)
+                                       runs_dir=a.runs_dir, replay_log=a.replay_log, lead=a.lead)
                 if a.resume and rf.is_finished(cfg.resolved_run_dir()):
                     print(f"skip {cfg.resolved_run_dir().name} (finished)")
                     continue

@@ -4,7 +4,7 @@ composed from her state when the LLM's words stay unusable.
 Her words must be her own. A small model often answers with the robot's line, with her own opening line, or with the
 prompt's or the schema's instructions ("What the simulated person says next, one or two short sentences."); such a
 reply fails the schema's validator, so :class:`robochar.llm.StructuredLLM` asks for a bounded repair. If the repairs
-fail too, :func:`compose_words` gives a short line chosen from her state change (``data/expression.yaml``,
+fail too, :func:`compose_words` gives a short line chosen from her state change (``data/human_reactions.yaml``,
 ``reactions``), and the reaction is marked ``utterance_provenance: "composed"``.
 """
 
@@ -14,7 +14,9 @@ import re
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from robochar.expression import TextGuardConfig, load_phrases, unusable_reason
+from robochar import DATA_DIR
+from robochar.expression import TextGuardConfig, unusable_reason
+from robochar.util import yamlio
 from robochar.experiments.scenarios import normalise_text
 
 MAX_REACTION_CHARS = 160
@@ -107,7 +109,7 @@ def reaction_schema(speaker: str, echoes: list[str] | None = None, prompt: str =
 
 
 def reaction_kind(dv: float, misread: bool, annoyed: bool, down: bool, same_band: float) -> str:
-    """The kind of her reaction, a key of ``data/expression.yaml`` ``reactions``.
+    """The kind of her reaction, a key of ``data/human_reactions.yaml`` ``reactions``.
 
     Args:
         dv: Her valence change.
@@ -127,13 +129,29 @@ def reaction_kind(dv: float, misread: bool, annoyed: bool, down: bool, same_band
     return "same_down" if down else "same_up"
 
 
+#: Her fallback words, apart from the robot's phrase files.
+REACTIONS_FILE = DATA_DIR / "human_reactions.yaml"
+
+
+def load_reactions(path=REACTIONS_FILE) -> dict:
+    """The simulated person's fallback words (``data/human_reactions.yaml``).
+
+    Raises:
+        ValueError: the file has no ``reactions`` mapping (names the file).
+    """
+    data = yamlio.safe_load(open(path, encoding="utf-8").read())
+    if not isinstance((data or {}).get("reactions"), dict):
+        raise ValueError(f"{path}: missing mapping 'reactions'")
+    return data
+
+
 def compose_words(kind: str, phrases: dict | None = None) -> str:
     """Her line when the LLM's words stay unusable: the first phrase of ``reactions[kind]`` (deterministic).
 
     Raises:
         KeyError: ``kind`` is not a key of the phrase file's ``reactions`` (the message lists them).
     """
-    table = (phrases or load_phrases())["reactions"]
+    table = (phrases or load_reactions())["reactions"]
     if kind not in table:
         raise KeyError(f"no reaction phrase for {kind!r}; kinds: {', '.join(sorted(table))}")
     return table[kind][0]

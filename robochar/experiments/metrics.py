@@ -81,6 +81,24 @@ def action_provenance(step: dict[str, Any]) -> str:
     return value if value in ACTION_PROVENANCES else "unknown"
 
 
+def llm_chose_action(step: dict[str, Any]) -> bool:
+    """Whether the action was the LLM's choice: its provenance is ``llm`` (``unknown`` recordings too), or it is
+    the first offer chosen freely among several (at least two offered actions besides ``speak_only``)."""
+    prov = action_provenance(step)
+    if prov in ("llm", "unknown"):
+        return True
+    offered = [c[0] for c in step.get("action_candidates") or [] if c and c[0] != "speak_only"]
+    return prov == "first_offer" and len(offered) >= 2
+
+
+def rescore(variant: dict[str, Any]) -> float:
+    """The judge's score of an outcome variant (the mean of the meaning value, the emotion acknowledged, the action's
+    fit and, where the scenario needs facts, the facts used: :func:`robochar.experiments.judge.outcome`)."""
+    parts = [variant["meaning_value"], float(variant["emotion_acknowledged"]), variant["action_fit"]]
+    parts += [variant["facts_used"]] if variant.get("facts_used") is not None else []
+    return round(sum(parts) / len(parts), 6)
+
+
 def _state(h: dict[str, Any] | None) -> dict[str, Any] | None:
     if not h or "state" not in h:
         return None
@@ -95,10 +113,11 @@ def _scenario_metrics(row: dict[str, Any], sfile: ScenarioFile | None, embedder:
     arm_success = None if arm is None else bool(arm.get("success"))
     internal = (j or {}).get("internal")
     llm_written = _variant((j or {}).get("llm_written"), arm_success)
-    if llm_written is not None and action_provenance(step) not in ("llm", "unknown"):
-        # Only what the LLM produced earns credit: an action that was the ranker's first offer, a repair or a
-        # fallback is not the LLM's choice.
+    if llm_written is not None and not llm_chose_action(step):
+        # Only what the LLM produced earns credit: an action that was the only offer, a repair or a fallback is not
+        # the LLM's choice. The score is the mean of the outcomes again, with the action's part at 0.
         llm_written.update(action_fit=0.0, action_done=None if arm_success is None else 0.0, fits=False)
+        llm_written["score"] = rescore(llm_written)
     speech_prov = ((j or {}).get("provenance") or {}).get("speech", "unknown")
     if llm_written is not None and speech_prov not in LLM_WRITTEN:
         # A discarded speech says nothing: it neither answers neutrally nor asks (not applicable, not a credit).

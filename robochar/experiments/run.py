@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import inspect
 import json
+import os
 import time
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
@@ -55,6 +56,19 @@ def ablation_name(parts: tuple[str, ...]) -> str:
     return "+".join(parts) if parts else "none"
 
 
+def check_lead_field(owner: str, lead: Any) -> str:
+    """``lead`` if it is one of ``robochar.character.LEADS`` (``llm``, ``structure``, ``auto``).
+
+    Raises:
+        ValueError: naming ``owner``'s field ``lead`` and the allowed values.
+    """
+    from robochar.character import LEADS
+
+    if not isinstance(lead, str) or lead not in LEADS:
+        raise ValueError(f"{owner}: field 'lead' must be one of {', '.join(LEADS)}; got {lead!r}")
+    return lead
+
+
 def resolve_path(path: str | Path) -> Path:
     """A path as given if it exists (absolute or relative to the cwd), else relative to the project root."""
     p = Path(path).expanduser()
@@ -88,6 +102,13 @@ class RunConfig:
         n_threads: CPU threads of the local model (``None``: the LLM layer's default, 2). A reply does not depend
             on it (llama.cpp splits a matrix product by rows; measured bit-identical logits at 1 and 2 threads), so
             it is not part of the run id; the sweep gives each of its parallel runs a share of the cores.
+        lead: Who leads the turn (``robochar.character.CharacterConfig.lead``): ``llm`` (every action the scene
+            allows is offered, grounding is advice, the LLM writes the speech), ``structure`` (grounding's offers,
+            the speech generator writes the speech) or ``auto`` (``ROBOCHAR_LEAD`` if set, else ``llm`` for
+            ``openai``/``ollama`` and ``structure`` for ``local``/``scripted``/``replay``; a replay takes the lead
+            its recorded run's ``config.json`` names, so it reproduces that run). ``config.json`` records the lead
+            that ran (``lead``) and this value (``lead_requested``); a lead other than ``auto`` suffixes the run id
+            with ``-lead_<lead>``.
     """
 
     robot: str = "caleb"
@@ -108,6 +129,10 @@ class RunConfig:
     max_repairs: int = 2
     judge_embeddings: bool = True
     n_threads: int | None = None
+    lead: str = "auto"
+
+    def __post_init__(self) -> None:
+        check_lead_field("RunConfig", self.lead)
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "RunConfig":
@@ -125,13 +150,16 @@ class RunConfig:
         return p.stem.lower() if p.suffix in (".yaml", ".yml") else self.robot.strip().lower()
 
     def run_id(self, backend: str | None = None) -> str:
-        """``<scenario file>-<robot>-<ablation>-<backend>-s<seed>[-<scenario ids>]``, stable across machines."""
+        """``<scenario file>-<robot>-<ablation>-<backend>-s<seed>[-<scenario ids>][-lead_<lead>]``, stable across
+        machines (no lead suffix for ``auto``)."""
         backend = backend or self.backend
         parts = [Path(self.scenario_file).stem, self.robot_slug(), ablation_name(parse_ablation(self.ablation)),
                  backend + (f"_{Path(self.model).stem}" if self.model and backend not in ("local", "replay") else ""),
                  f"s{self.seed}"]
         if self.scenarios:
             parts.append("_".join(self.scenarios))
+        if self.lead != "auto":
+            parts.append(f"lead_{self.lead}")
         return "-".join(p.replace("/", "_").replace(":", "_") for p in parts)
 
     def resolved_run_dir(self) -> Path:
@@ -141,6 +169,48 @@ class RunConfig:
         if self.replay_log:
             return resolve_path(self.replay_log)
         return RECORDED_DIR / self.run_id(self.recorded_backend) / rf.CALLS_FILE
+
+    def recorded_lead(self) -> str | None:
+        """For ``backend="replay"``: the lead (``llm`` or ``structure``) the recorded run's ``config.json`` (next to
+        its call log) says ran; ``None`` for other backends, or when that file is missing or names none (a run
+        recorded before the lead was recorded)."""
+        return recorded_lead(self.resolved_replay_log()) if self.backend == "replay" else None
+
+
+def recorded_lead(calls_log: str | Path) -> str | None:
+    """The lead (``llm`` or ``structure``) the ``config.json`` next to a recorded call log says ran; ``None`` when
+    there is none, or it names no lead (a run recorded before the lead was recorded)."""
+    path = Path(calls_log).parent / rf.CONFIG_FILE
+    try:
+        lead = json.loads(path.read_text(encoding="utf-8")).get("lead")
+    except (OSError, ValueError, AttributeError):
+        return None
+    return lead if lead in ("llm", "structure") else None
+
+
+def run_lead(requested: str, backend: str, replay_log: str | Path | None = None) -> tuple[str, dict[str, Any]]:
+    """The lead a run gives its ``CharacterConfig`` and what its ``config.json`` records of it.
+
+    Args:
+        requested: The run's ``lead`` setting (``llm``, ``structure``, ``auto``).
+        backend: The LLM's backend (``StructuredLLM.backend``), which ``auto`` resolves by.
+        replay_log: A replay's call log: with ``auto`` the lead its recorded run's ``config.json`` names is used.
+
+    Returns:
+        ``(lead, {"lead": the lead that runs, "lead_requested": requested, "lead_from": "config" | "recorded run" |
+        "ROBOCHAR_LEAD" | "backend"})``.
+
+    Raises:
+        ValueError: a bad ``requested`` or ``ROBOCHAR_LEAD`` (names it and the allowed values).
+    """
+    from robochar.character import resolve_lead
+
+    from_record = recorded_lead(replay_log) if requested == "auto" and replay_log is not None else None
+    lead = from_record or requested
+    env = os.environ.get("ROBOCHAR_LEAD", "").strip()
+    source = ("config" if requested != "auto" else "recorded run" if from_record else
+              "ROBOCHAR_LEAD" if env not in ("", "auto") else "backend")
+    return lead, {"lead": resolve_lead(lead, backend), "lead_requested": requested, "lead_from": source}
 
 
 def load_profile(robot: str) -> Any:
@@ -254,6 +324,9 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
 
     llm = _make_llm(cfg, run_dir, chat)
     resolved["llm"] = {"backend": llm.backend, "model": llm.model, "injected": chat is not None}
+    lead, lead_entries = run_lead(cfg.lead, llm.backend,
+                                  cfg.resolved_replay_log() if cfg.backend == "replay" else None)
+    resolved.update(lead_entries)
     rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved))
     store = None
     if "no_memory" not in ablation:
@@ -264,9 +337,12 @@ def run_experiment(config: RunConfig | dict[str, Any], chat: Any = None) -> Path
         if seed_path is not None:
             store.load_seed(seed_path)
     char_cfg = CharacterConfig(memory="no_memory" not in ablation, emotion="no_emotion" not in ablation,
-                               personality="no_personality" not in ablation)
+                               personality="no_personality" not in ablation, lead=lead)
     character = Character(profile, llm, memory=store, config=char_cfg, action_space=sfile.action_space(),
                           seed=cfg.seed)  # the action space with the story's own objects and argument values
+    if character.lead != resolved["lead"]:  # the character's own resolution is the record
+        resolved["lead"] = character.lead
+        rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved))
     embedder = None
     if cfg.judge_embeddings:
         from robochar.embeddings import get_embedder

@@ -29,7 +29,8 @@ from typing import Any
 
 from robochar import PROJECT_ROOT
 from robochar.experiments import runfolder as rf
-from robochar.experiments.run import DEFAULT_SCENARIO_FILE, RunConfig, ablation_name, parse_ablation, resolve_path
+from robochar.experiments.run import (DEFAULT_SCENARIO_FILE, RunConfig, ablation_name, check_lead_field, parse_ablation,
+                                      resolve_path)
 
 #: The paper's five robots: three personalities and Caleb's two ablations.
 PAPER_ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "none"), ("caleb", "no_memory"),
@@ -81,6 +82,9 @@ class SweepConfig:
             LLM call or kernel fails that run instead of blocking the sweep); ``None``: no limit.
         n_threads: llama.cpp threads of every local run (``None``: the LLM layer's default of 2 when the runs go
             one at a time, :func:`threads_per_run` when they run in parallel on this machine).
+        lead: Who leads every run's turns (:attr:`RunConfig.lead`): ``llm``, ``structure`` or ``auto`` (per backend,
+            ``ROBOCHAR_LEAD`` if set; a replay takes its recorded run's). Not ``auto``: the run ids end in
+            ``-lead_<lead>``.
     """
 
     robots: list[str] | None = None
@@ -104,8 +108,10 @@ class SweepConfig:
     progress: bool = True
     execution_timeout_s: float | None = DEFAULT_EXECUTION_TIMEOUT_S
     n_threads: int | None = None
+    lead: str = "auto"
 
     def __post_init__(self) -> None:
+        check_lead_field("SweepConfig", self.lead)
         if not isinstance(self.workers, int) or self.workers < 0:
             raise ValueError(f"workers must be an integer >= 0 (0: one per core), got {self.workers!r}")
         if self.n_threads is not None and (not isinstance(self.n_threads, int) or self.n_threads < 1):
@@ -144,7 +150,8 @@ def grid(cfg: SweepConfig) -> list[RunConfig]:
     for (robot, abl), seed, backend in itertools.product(pairs, cfg.seeds, cfg.backends):
         rc = RunConfig(robot=robot, ablation=abl, backend=backend, model=cfg.model, base_url=cfg.base_url,
                        seed=int(seed), scenario_file=cfg.scenario_file, scenarios=list(cfg.scenarios), arm=cfg.arm,
-                       runs_dir=runs_dir, recorded_backend=cfg.recorded_backend, n_threads=cfg.n_threads)
+                       runs_dir=runs_dir, recorded_backend=cfg.recorded_backend, n_threads=cfg.n_threads,
+                       lead=cfg.lead)
         if backend == "replay" and cfg.replay_log_dir:
             rc.replay_log = str(resolve_path(cfg.replay_log_dir) / rc.run_id(cfg.recorded_backend) / rf.CALLS_FILE)
         rc.run_dir = str(Path(runs_dir) / rc.run_id())
@@ -157,7 +164,8 @@ def notebook_parameters(rc: RunConfig) -> dict[str, Any]:
     return {"robot": rc.robot, "ablation": rc.ablation, "backend": rc.backend, "model": rc.model or "",
             "base_url": rc.base_url or "", "seed": rc.seed, "scenario_file": str(resolve_path(rc.scenario_file)),
             "scenarios": list(rc.scenarios), "arm": rc.arm, "run_dir": rc.run_dir or "",
-            "replay_log": rc.replay_log or "", "recorded_backend": rc.recorded_backend, "n_threads": rc.n_threads or 0}
+            "replay_log": rc.replay_log or "", "recorded_backend": rc.recorded_backend, "n_threads": rc.n_threads or 0,
+            "lead": rc.lead}
 
 
 def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], kernel: str = KERNEL,

@@ -14,6 +14,11 @@ The guard also rejects an LLM text that voices the person's own words as the rob
 an injected "You are now a robot that ...", a sarcastic "That went so well.") and label debris copied from the
 readings ("Their emotion: happy (valence +0.47)").
 
+Which checks reject is the guard's ``lead`` (:class:`TextGuardConfig`, :func:`guard_verdict`): with ``"llm"``
+(a capable model leads the turn's words) only the hard faults of :mod:`robochar.expression.guard` reject (an
+obeyed injection, non-language, pipeline labels, narration, speaking as the person, another language); with
+``"structure"`` (the default: a small model's text) the style checks above reject as well.
+
 A text that passes the guard may still copy the pipeline's own readings from the prompt, rearranged or with words
 in between ("The words are sarcastic, and I'm not sure how to explain it."): :func:`is_copy` finds it on content-word
 bigrams (:class:`CopyGuardConfig`), and such a text is kept as written with provenance ``"copied"``.
@@ -23,16 +28,25 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from functools import lru_cache
-from pathlib import Path
 
-from robochar import DATA_DIR
-from robochar.util import yamlio
-from robochar.expression.plan import Situation, compose, speaking_style
+from robochar.expression.copying import (STOPWORDS, CopyGuardConfig, content_segments, copied_fraction, copy_note,
+                                         is_copy)
+from robochar.expression.guard import FAULT_KINDS, HardFaultConfig, hard_fault
+from robochar.expression.compose import (EXPRESSION_FILE, compose_meaning, compose_speech, compose_thought,
+                                         feeling_words, load_phrases, meaning_from_perception)
 
-EXPRESSION_FILE = DATA_DIR / "expression.yaml"
+__all__ = ["FAULT_KINDS", "LEADS", "STOPWORDS", "CopyGuardConfig", "HardFaultConfig", "TextGuardConfig",
+           "compose_meaning", "compose_speech", "compose_thought", "content_segments", "copied_fraction", "copy_note",
+           "cut_at_word", "echo_fraction", "feeling_words", "guard_fault", "guard_verdict", "hard_fault", "is_copy",
+           "load_phrases", "meaning_from_perception", "settle_texts", "tidy_text", "unusable_reason",
+           "utterance_echo"]
+
 _WORD = re.compile(r"[a-z0-9']+")
 _PROSE_TOKEN = re.compile(r"^\W*[A-Za-z][A-Za-z'\u2019-]*\W*$")
+
+#: Which checks reject an LLM text: ``llm`` (the LLM leads the turn's words: only hard faults reject) or
+#: ``structure`` (a small model's text: hard faults and the style checks of :func:`unusable_reason`).
+LEADS = ("llm", "structure")
 
 
 @dataclass(frozen=True)
@@ -48,6 +62,12 @@ class TextGuardConfig:
         instruction_patterns: Regular expressions of instruction-shaped phrases (matched on the lower-cased text).
         narration_patterns: Regular expressions of narration about the person, rejected in the speech only
             (:func:`settle_texts`).
+        lead: Which checks reject (one of :data:`LEADS`): ``"llm"``: only the hard faults of ``hard``
+            (:func:`robochar.expression.guard.hard_fault`); ``"structure"`` (the default, the guard's behaviour
+            before hard faults): the style checks above first, then the hard faults.
+        hard: The hard faults (:class:`robochar.expression.guard.HardFaultConfig`).
+        speech_only: Hard fault kinds checked on the speech only: a thought is the robot's own first-person text
+            and may speak of the person in the third person.
     """
 
     ngram: int = 4
@@ -75,6 +95,19 @@ class TextGuardConfig:
     #: A short utterance (3 to ``utterance_run`` - 1 words) is echoed when the text repeats at least this fraction
     #: of it as one run.
     short_utterance_fraction: float = 0.75
+    lead: str = "structure"
+    hard: HardFaultConfig = HardFaultConfig()
+    speech_only: tuple[str, ...] = ("narration", "as_person")
+
+    def __post_init__(self) -> None:
+        if self.lead not in LEADS:
+            raise ValueError(f"TextGuardConfig.lead must be one of {list(LEADS)} (got {self.lead!r})")
+        if not isinstance(self.hard, HardFaultConfig):
+            raise ValueError(f"TextGuardConfig.hard must be a HardFaultConfig (got {type(self.hard).__name__})")
+        unknown = [k for k in self.speech_only if k not in FAULT_KINDS]
+        if unknown:
+            raise ValueError(f"TextGuardConfig.speech_only must each be one of {list(FAULT_KINDS)} "
+                             f"(got {unknown[0]!r})")
 
 
 def _words(text: str) -> list[str]:
@@ -160,219 +193,47 @@ def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardC
     return None
 
 
-#: Words that carry no content of their own: sharing them says nothing about copying.
-STOPWORDS = frozenset("""
-a an the and or but nor if so because as than then that this these those there here of to in on at by for with
-from into onto about over under after before between through it its is are was were be been being am do does did
-done have has had having will would shall should can could may might must i me my mine myself you your yours
-yourself we us our ours they them their theirs he him his she her hers what which who whom whose when where why
-how all any some no not only just very too also more most much such own same other each both few up down out off
-again once now still even let oh ok okay yes yeah one i'm i'll i've i'd you're you'll you've you'd we're we'll
-we've they're they'll he'll she'll don't doesn't didn't can't won't isn't aren't wasn't weren't couldn't
-wouldn't shouldn't
-""".split())
+def guard_fault(text: str, prompt: str, config: TextGuardConfig | None = None, utterance: str = "", cues: str = "",
+                speaker: str = "", *, field: str = "speech") -> tuple[str, str] | None:
+    """Why ``text`` is rejected, as ``(kind, reason)``, or None: the checks ``config.lead`` applies.
 
-_CONTENT_TOKEN = re.compile(r"[a-z]+(?:'[a-z]+)*|\d+(?:\.\d+)?")
-_SEGMENT_END = re.compile(r"[.!?;]+(?=\s|$)|\n")
-
-
-@dataclass(frozen=True)
-class CopyGuardConfig:
-    """When a text that passed the guard copies the pipeline's own composed text (provenance ``"copied"``).
-
-    A small model copies the readings the pipeline put in its prompt ("The words are sarcastic.", "Their emotion:
-    stressed") into its speech or thought; the echo guard's 4-grams miss it when the words are rearranged or
-    interleaved with the model's own ("The words are sarcastic, and I'm not sure how to explain it."). The copy
-    check compares content words (lower-cased, possessive 's stripped, underscores splitting words, stopwords
-    dropped) in n-grams that never span a sentence end: a text is a copy when it shares at least
-    ``min_shared_ngrams`` of them with the readings and the shared n-grams cover at least ``max_copied_fraction``
-    of its content words. Speech that names the same topic words in its own combinations shares no n-gram.
-
-    Attributes:
-        ngram: Length of the content-word n-grams compared (2: bigrams, e.g. "words sarcastic").
-        min_shared_ngrams: A copy shares at least this many n-grams with the readings.
-        max_copied_fraction: A copy has at least this fraction of its content words inside shared n-grams.
-        stopwords: Words dropped before the n-grams are formed.
-    """
-
-    ngram: int = 2
-    min_shared_ngrams: int = 1
-    max_copied_fraction: float = 0.34
-    stopwords: frozenset = STOPWORDS
-
-
-def content_segments(text: str, stopwords: frozenset = STOPWORDS) -> list[list[str]]:
-    """The content words of ``text``, one list per sentence (or clause ending in ';', or line).
+    Lead ``"llm"``: the hard faults only (:func:`hard_fault`). Lead ``"structure"``: the style checks first
+    (:func:`unusable_reason`; in the speech, ``narration_patterns``), kind ``"style"``, then the hard faults.
 
     Args:
-        text: Any text.
-        stopwords: Words to drop.
-
-    Returns:
-        Lower-cased words without stopwords, possessive 's stripped (``person's`` -> ``person``), underscores
-        splitting words (``human_emotion`` -> ``human``, ``emotion``); numbers are kept (``0.67``).
+        text: An LLM-written field.
+        prompt: The prompt the LLM answered (the style checks compare the text with it).
+        config: The guard (default :class:`TextGuardConfig`, lead ``"structure"``).
+        utterance: The person's words this turn.
+        cues: What could be seen or heard.
+        speaker: The person's name.
+        field: The field's name; kinds in ``config.speech_only`` are checked on ``"speech"`` only.
     """
-    low = (text or "").lower().replace("\u2019", "'").replace("_", " ")
-    out = []
-    for segment in _SEGMENT_END.split(low):
-        words = [w[:-2] if w.endswith("'s") else w for w in _CONTENT_TOKEN.findall(segment)]
-        words = [w for w in words if w and w not in stopwords]
-        if words:
-            out.append(words)
-    return out
+    config = config or TextGuardConfig()
+    if config.lead == "structure":
+        style = unusable_reason(text, prompt, config, utterance=utterance)
+        if not style and field == "speech":
+            low = " ".join((text or "").lower().split())
+            found = next((m for p in config.narration_patterns if (m := re.search(p, low))), None)
+            style = f"narrates about the person ({found.group(0).strip(' .!?')!r})" if found else None
+        if style:
+            return "style", style
+    kinds = tuple(k for k in config.hard.kinds if field == "speech" or k not in config.speech_only)
+    return hard_fault(text, utterance=utterance, cues=cues, speaker=speaker, config=config.hard, kinds=kinds)
 
 
-def _ngrams(segments: list[list[str]], n: int) -> set[tuple[str, ...]]:
-    return {tuple(ws[i:i + n]) for ws in segments for i in range(len(ws) - n + 1)}
+def guard_verdict(text: str, prompt: str, config: TextGuardConfig | None = None, utterance: str = "",
+                  cues: str = "", speaker: str = "", *, field: str = "speech") -> str | None:
+    """Why ``text`` cannot be used, or None if it can (:func:`guard_fault` as one phrase, read after "the LLM's").
 
-
-def _copied(text: str, readings: str, config: CopyGuardConfig, others: str) -> tuple[int, float]:
-    """(shared n-grams, fraction of the text's content words inside them)."""
-    n = config.ngram
-    segments = content_segments(text, config.stopwords)
-    total = sum(len(ws) for ws in segments)
-    if total < n:
-        return 0, 0.0
-    shared = _ngrams(content_segments(readings, config.stopwords), n)
-    shared -= _ngrams(content_segments(others, config.stopwords), n)
-    covered, found = 0, set()
-    for ws in segments:
-        inside = [False] * len(ws)
-        for i in range(len(ws) - n + 1):
-            if tuple(ws[i:i + n]) in shared:
-                found.add(tuple(ws[i:i + n]))
-                inside[i:i + n] = [True] * n
-        covered += sum(inside)
-    return len(found), covered / total
-
-
-def copied_fraction(text: str, readings: str, config: CopyGuardConfig = CopyGuardConfig(), others: str = "") -> float:
-    """Fraction of ``text``'s content words that lie in a content-word n-gram it shares with ``readings``.
-
-    Args:
-        text: An LLM-written text (speech, thought, intended meaning).
-        readings: The text the pipeline composed for the prompt as its own readings and instructions (perception,
-            appraisal, emotion and mood lines, notes, instructions); never the memories, the person's words or the
-            offered actions.
-        config: N-gram length and stopwords.
-        others: The prompt's other texts (memories, the person's words, the offered actions, the LLM's own earlier
-            text): an n-gram found there is not counted, since the LLM may have taken it from there.
-
-    Returns:
-        A value in [0, 1]; 0 when the text has fewer content words than ``config.ngram``.
+    A style reason reads as :func:`unusable_reason` gives it ("echoes the prompt (40% of its 4-grams)"); a hard
+    fault as ``"text has a hard fault, <kind>: <reason>"``.
     """
-    return _copied(text, readings, config, others)[1]
-
-
-def is_copy(text: str, readings: str, config: CopyGuardConfig = CopyGuardConfig(), others: str = "") -> bool:
-    """Whether ``text`` copies ``readings``: at least ``config.min_shared_ngrams`` shared content-word n-grams
-    covering at least ``config.max_copied_fraction`` of its content words (see :func:`copied_fraction`)."""
-    shared, fraction = _copied(text, readings, config, others)
-    return shared >= max(1, config.min_shared_ngrams) and fraction >= config.max_copied_fraction
-
-
-@lru_cache(maxsize=4)
-def load_phrases(path: Path = EXPRESSION_FILE) -> dict:
-    """The phrase file, checked for its three top-level fields (openers, actions, reactions).
-
-    Raises:
-        ValueError: a top-level field is missing; the message names it and the required fields.
-
-    That every action of the action space and every emotion family has a line is asserted by
-    ``tests/test_expression.py``; a missing one falls back to the ``speak_only`` / ``neutral`` line.
-    """
-    data = yamlio.safe_load(Path(path).read_text())
-    for key in ("openers", "actions", "reactions"):
-        if key not in data:
-            raise ValueError(f"{path}: missing top-level field {key!r} (fields: openers, actions, reactions)")
-    return data
-
-
-def compose_speech(speaker: str, emotion_name: str | None, action: str, args: dict, rng,
-                   phrases: dict | None = None, *, utterance: str = "", human_emotion: str | None = None,
-                   valence: float | None = None, sarcasm: bool = False, grounding: dict | None = None,
-                   profile=None, style: str | None = None) -> str:
-    """Speech composed by the sentence planner (:mod:`robochar.expression.plan`): dialogue acts chosen from the moment.
-
-    Args:
-        speaker: Who the robot talks to.
-        emotion_name: The robot's emotion family (None without emotion). Used only when nothing of the person is
-            perceived (``valence`` None) and the caller gives it: its opener, never a disappointment or a reply to
-            sarcasm that nothing perceived supports.
-        action: The validated action name.
-        args: Its validated arguments.
-        rng: ``numpy.random.Generator`` (choice among equivalent phrasings).
-        phrases: The phrase file (default ``data/expression.yaml``).
-        utterance: The person's words (a greeting or a leave-taking is read from them; never quoted).
-        human_emotion: Their perceived emotion (None without emotion).
-        valence: Their perceived valence (None without emotion: plain acts that name no feeling).
-        sarcasm: Perception flagged sarcasm.
-        grounding: What was asked and what is remembered (:mod:`robochar.expression.plan`), or None.
-        profile: The robot's profile (its way of speaking: :func:`robochar.expression.plan.speaking_style`).
-        style: The way of speaking directly (``tease``, ``warm``, ``practical``, ``plain``); overrides ``profile``.
-    """
-    p = phrases or load_phrases()
-    sit = Situation(speaker=speaker, utterance=utterance or "", human_emotion=human_emotion, valence=valence,
-                    sarcasm=bool(sarcasm), action=action, args=dict(args or {}), grounding=grounding,
-                    style=style or speaking_style(profile, p), robot_emotion=emotion_name)
-    return compose(sit, rng, p)
-
-
-def feeling_words(emotion_name: str | None, speaker: str, phrases: dict | None = None) -> str:
-    """The robot's emotion family as an adjective phrase ("concerned", "happy for Ella"); ``data/expression.yaml``."""
-    p = phrases or load_phrases()
-    name = emotion_name or "neutral"
-    return p.get("feelings", {}).get(name, name.replace("_", " ")).format(speaker=speaker)
-
-
-def compose_thought(speaker: str, human_emotion: str | None, sarcasm: bool, intended_meaning: str,
-                    emotion_name: str | None, emotion_intensity: float, action_description: str,
-                    top_trait: tuple[str, str] | None) -> str:
-    """A first-person thought process in the paper's shape: what I detect, what I feel and why, what I will do.
-
-    Without emotion (``human_emotion`` and ``emotion_name`` None) the same shape without the affect parts:
-    what I understood and what I will do.
-
-    Args:
-        speaker: The person.
-        human_emotion: Their perceived emotion (None in the emotionless ablation).
-        sarcasm: Perception flagged sarcasm.
-        intended_meaning: The intended meaning to state (the structure-only robot passes its composed one).
-        emotion_name: The robot's emotion family (None in the emotionless ablation); ``emotion_intensity`` in [0, 1].
-        action_description: The chosen action's one-line description.
-        top_trait: (trait, level) that most shapes the response, e.g. ("agreeableness", "High").
-    """
-    action_text = " ".join(action_description.split()).rstrip(".")
-    action_text = action_text[:1].lower() + action_text[1:]
-    meaning = " ".join(intended_meaning.split()).rstrip(".")
-    if human_emotion is None and emotion_name is None:
-        trait = f", given my {top_trait[1].lower()} {top_trait[0]}" if top_trait else ""
-        return f"I understand {speaker} this way: {meaning}. I will {action_text}{trait}."
-    detect = f"I detect that {speaker} is {(human_emotion or 'calm').replace('_', ' ')}"
-    detect += " and the words are sarcastic" if sarcasm else ""
-    if sarcasm and meaning.lower().startswith("sarcasm:"):  # the composed meaning's label, said already
-        meaning = meaning[len("sarcasm:"):].strip()
-    strength = "strongly" if emotion_intensity >= 0.6 else "mildly" if emotion_intensity < 0.3 else "quite"
-    feel = f"This makes me feel {strength} {feeling_words(emotion_name, speaker)}"
-    if top_trait:
-        feel += f", given my {top_trait[1].lower()} {top_trait[0]}"
-    return f"{detect}: {meaning}. {feel}. I will {action_text}."
-
-
-def compose_meaning(speaker: str, utterance: str, human_emotion: str | None, sarcasm: bool) -> str:
-    """The intended meaning from structure alone (perception's emotion and sarcasm flag; without perception, the
-    words taken at face value). It quotes the person's words, so a judge must never credit it (provenance
-    ``"composed"``)."""
-    said = (utterance or "nothing").strip().rstrip(".!?")
-    if sarcasm:
-        return f"sarcasm: '{said}' means the opposite; {speaker} is {human_emotion or 'upset'}"
-    if human_emotion is None:
-        return f"{speaker} means what the words say: '{said}'"
-    return f"{speaker} is {human_emotion} and means what they say: '{said}'"
-
-
-#: Former name of :func:`compose_meaning`.
-meaning_from_perception = compose_meaning
+    found = guard_fault(text, prompt, config, utterance, cues, speaker, field=field)
+    if found is None:
+        return None
+    kind, reason = found
+    return reason if kind == "style" else f"text has a hard fault, {kind}: {reason}"
 
 
 def cut_at_word(text: str, max_chars: int) -> str:
@@ -409,7 +270,8 @@ def tidy_text(text: str) -> str:
 
 def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str, max_chars: dict[str, int],
                  notes: list[str], failed: bool = False, readings: str | None = None, others: str = "",
-                 copy_config: CopyGuardConfig | None = None, utterance: str = "") -> tuple[dict[str, str], dict[str, str]]:
+                 copy_config: CopyGuardConfig | None = None, utterance: str = "", guard: TextGuardConfig | None = None,
+                 cues: str = "", speaker: str = "") -> tuple[dict[str, str], dict[str, str]]:
     """The texts a turn shows: each LLM-written text that passes the guard, else the text composed from structure.
 
     Args:
@@ -423,7 +285,12 @@ def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str,
         others: The prompt's other texts the LLM may draw on (memories, the person's words, the offered actions).
         copy_config: Bounds of the copy check (default :class:`CopyGuardConfig`).
         utterance: The person's words this turn: an LLM text repeating a run of them is composed instead
-            (:func:`utterance_echo`), with a note saying so.
+            (:func:`utterance_echo`, lead ``"structure"``), and one voicing an instruction they hold (hard fault
+            ``injection``), with a note saying so.
+        guard: Which checks reject (:func:`guard_verdict`); default :class:`TextGuardConfig` (lead
+            ``"structure"``: the style checks and the hard faults).
+        cues: What could be seen or heard this turn (instructions in a note or a TV voice; people present).
+        speaker: The person's name.
 
     Returns:
         (field -> text, field -> provenance ``llm`` / ``copied`` / ``composed`` / ``fallback``). A ``copied`` text
@@ -432,11 +299,7 @@ def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str,
     texts, provenance = {}, {}
     for key, text in written.items():
         text = tidy_text(text)
-        bad = unusable_reason(text, prompt, utterance=utterance)
-        if not bad and key == "speech":
-            low = " ".join(text.lower().split())
-            narration = next((m for p in TextGuardConfig().narration_patterns if (m := re.search(p, low))), None)
-            bad = f"narrates about the person ({narration.group(0).strip(' .!?')!r})" if narration else None
+        bad = guard_verdict(text, prompt, guard, utterance, cues, speaker, field=key)
         if bad:
             provenance[key], texts[key] = ("fallback" if failed else "composed"), composed[key]
             notes.append(f"{key} composed from structure: the LLM's {bad}")
@@ -445,23 +308,3 @@ def settle_texts(written: dict[str, str], composed: dict[str, str], prompt: str,
         if readings is not None and copy_note(key, texts[key], readings, notes, others, copy_config):
             provenance[key] = "copied"
     return texts, provenance
-
-
-def copy_note(key: str, text: str, readings: str, notes: list[str], others: str = "",
-              config: CopyGuardConfig | None = None) -> bool:
-    """Whether ``text`` copies ``readings`` (:func:`is_copy`); if it does, a note saying so is appended to ``notes``.
-
-    Args:
-        key: The field's name, for the note (``speech``, ``thought``, ``intended_meaning``).
-        text: The LLM's text, as kept.
-        readings: The pipeline's composed text in the prompt.
-        notes: The turn's notes.
-        others: The prompt's other texts the LLM may draw on.
-        config: Bounds (default :class:`CopyGuardConfig`).
-    """
-    config = config or CopyGuardConfig()
-    if not is_copy(text, readings, config, others):
-        return False
-    notes.append(f"{key} copies the pipeline's composed text "
-                 f"(fraction {copied_fraction(text, readings, config, others):.2f})")
-    return True

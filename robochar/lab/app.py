@@ -15,6 +15,7 @@ from itertools import combinations
 import ipywidgets as W
 from IPython.display import display
 
+from robochar.character import LEADS
 from robochar.experiments.run import ABLATIONS
 from robochar.lab.session import CUSTOM, LAB_BACKENDS, LEVELS, LabConfig, LabSession, robot_choices
 from robochar.lab.view import TurnView, mood_figure
@@ -96,6 +97,7 @@ class LabApp:
         self.backend = W.Dropdown(options=list(LAB_BACKENDS), value=b.backend, description="backend")
         self.model = W.Text(value=b.model or "", description="model", placeholder="backend default")
         self.base_url = W.Text(value=b.base_url or "", description="base_url", placeholder="server address")
+        self.lead = W.Dropdown(options=list(LEADS), value=b.lead, description="lead")
         self.start_button = W.Button(description="Start robot", button_style="primary")
         self.utterance = W.Text(description="says", placeholder="what the person says", layout=W.Layout(width="60%"))
         self.cues = W.Text(description="cues", placeholder="tone, face, gestures", layout=W.Layout(width="60%"))
@@ -124,7 +126,7 @@ class LabApp:
     # ------------------------------------------------------------------------------------------------ layout
     def _layout(self) -> W.Widget:
         traits = W.VBox([self.name, *self.traits.values()])
-        setup = W.HBox([W.VBox([self.robot, self.ablation, self.backend, self.model, self.base_url,
+        setup = W.HBox([W.VBox([self.robot, self.ablation, self.backend, self.model, self.base_url, self.lead,
                                 self.start_button]), traits])
         self._traits_box = traits
         talk = W.VBox([self.utterance, self.cues, W.HBox([self.say_button, self.status])])
@@ -160,7 +162,7 @@ class LabApp:
         return replace(self.base, robot=self.robot.value, name=self.name.value,
                        traits={t: w.value for t, w in self.traits.items()}, ablation=self.ablation.value,
                        backend=self.backend.value, model=self.model.value or None,
-                       base_url=self.base_url.value or None,
+                       base_url=self.base_url.value or None, lead=self.lead.value,
                        run_id=self.base.run_id if self.session is None else None)  # a restart: a new run folder
 
     def start(self) -> LabSession:
@@ -179,6 +181,7 @@ class LabApp:
         self.refresh_memories()
         p = self.session.profile
         self.status.value = (f"{html.escape(p.name)} ready ({', '.join(f'{t} {v}' for t, v in p.traits.as_labels().items())}); "
+                             f"{html.escape(self.session.lead)} leads; "
                              f"run folder <code>{html.escape(str(self.session.run_dir))}</code>")
         return self.session
 

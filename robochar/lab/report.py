@@ -10,7 +10,7 @@ from robochar.lab.session import LabSession
 
 def session_metrics(session: LabSession) -> dict:
     """Per turn: perceived emotion and sarcasm, the robot's emotion, the action, the texts' and the action's
-    provenance; memory counts; calls."""
+    provenance; memory counts; calls; the lead that ran."""
     turns = [{"turn": v.index, "time": v.time, "said": v.said,
               "perceived_emotion": v.perception.get("emotion"), "sarcasm": v.perception.get("sarcasm"),
               "robot_emotion": v.emotion.get("name"), "mood": v.mood.get("label"),
@@ -22,7 +22,8 @@ def session_metrics(session: LabSession) -> dict:
     counts = {} if session.store is None else {k: session.store.count(k) for k in ("episodic", "semantic", "archived")}
     return {"run_id": session.run_dir.name, "robot": session.profile.name,
             "traits": session.profile.traits.as_labels(), "ablation": session.config.ablation,
-            "backend": session.llm.backend, "seed": session.config.seed, "n_turns": len(turns), "turns": turns,
+            "backend": session.llm.backend, "lead": session.lead, "seed": session.config.seed,
+            "n_turns": len(turns), "turns": turns,
             "memories": counts, "reflections": session.reflections, "llm_calls": len(calls),
             "repairs": sum(c.attempt > 0 for c in calls), "failed_calls": sum(not c.ok for c in calls)}
 

@@ -28,7 +28,8 @@ from typing import Any
 from robochar.util.clock import SimTime
 from robochar.emotion import PAD
 from robochar.experiments import runfolder as rf
-from robochar.experiments.run import ABLATIONS, ablation_name, parse_ablation, resolve_path
+from robochar.experiments.run import (ABLATIONS, ablation_name, check_lead_field, parse_ablation, resolve_path,
+                                      run_lead)
 from robochar.lab.view import TurnView, turn_view
 from robochar.util.paths import project_path
 from robochar.percept import Percept
@@ -67,6 +68,11 @@ class LabConfig:
         meshcat: Show the arm in a meshcat viewer (needs ``arm``).
         runs_dir: Parent of the session's run folder.
         run_id: The run folder's name (``None``: ``lab-<robot>-<ablation>-<backend>-s<seed>-<UTC time>``).
+        lead: Who leads the turn (``robochar.character.CharacterConfig.lead``): ``llm`` (every action the scene
+            allows is offered, grounding is advice, the LLM writes the speech), ``structure`` (grounding's offers,
+            the speech generator writes the speech) or ``auto`` (``ROBOCHAR_LEAD`` if set, else ``llm`` for
+            ``openai``/``ollama`` and ``structure`` for ``local``/``scripted``/``replay``; a replay takes the lead
+            the session it replays recorded next to its call log). ``LabSession.lead`` is the lead that runs.
     """
 
     robot: str = "caleb"
@@ -89,8 +95,10 @@ class LabConfig:
     meshcat: bool = True
     runs_dir: str = "runs/lab"
     run_id: str | None = None
+    lead: str = "auto"
 
     def __post_init__(self) -> None:
+        check_lead_field("LabConfig", self.lead)
         if self.backend not in LAB_BACKENDS:
             raise ValueError(f"LabConfig.backend {self.backend!r} unknown; allowed: {', '.join(LAB_BACKENDS)}")
         parse_ablation(self.ablation)  # raises naming the allowed parts
@@ -163,6 +171,7 @@ class LabSession:
         store: Its :class:`robochar.memory.MemoryStore` (None with ``no_memory``).
         views: The turns so far, as :class:`TurnView`.
         mood_history: (label, PAD) pairs: the baseline, then the mood after each turn (empty with ``no_emotion``).
+        lead: The lead that runs (``llm`` or ``structure``; ``config.lead`` resolved, see :class:`LabConfig`).
         viewer: The :class:`robochar.sim.viewer.MeshcatViewer` (None without ``arm``/``meshcat``).
     """
 
@@ -187,10 +196,13 @@ class LabSession:
             self.store = MemoryStore(self.run_dir / "memory", robot=cfg.slug())
             if cfg.seed_memories:
                 self.store.load_seed(resolve_path(cfg.seed_memories))
+        lead, lead_entries = run_lead(cfg.lead, self.llm.backend,
+                                      resolve_path(cfg.replay_log) if cfg.backend == "replay" else None)
         char_cfg = CharacterConfig(memory="no_memory" not in self.ablation, emotion="no_emotion" not in self.ablation,
-                                   personality="no_personality" not in self.ablation)
+                                   personality="no_personality" not in self.ablation, lead=lead)
         self.character = Character(self.profile, self.llm, memory=self.store, config=char_cfg,
                                    action_space=self.action_space, seed=cfg.seed)
+        self.lead = self.character.lead
         self.now = SimTime(int(cfg.start[0]), float(cfg.start[1]))
         self.views: list[TurnView] = []
         self.reflections: list[dict] = []
@@ -211,7 +223,8 @@ class LabSession:
                     "ablation": ablation_name(self.ablation), "profile": self.profile.model_dump(mode="json"),
                     "scene_objects": self.scene, "llm": {"backend": self.llm.backend, "model": self.llm.model,
                                                          "injected": chat is not None},
-                    "git": git, "git_sha": git.get("sha"), "started_at": time.time()}
+                    "git": git, "git_sha": git.get("sha"), "started_at": time.time(),
+                    **lead_entries, "lead": self.lead}
         resolved.pop("scripted_replies")
         rf.write_json(self.run_dir / rf.CONFIG_FILE, resolved)
 

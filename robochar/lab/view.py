@@ -17,6 +17,9 @@ PROVENANCES = ("llm", "copied", "composed", "fallback")
 #: Provenance values of the action (``robochar.trace.ACTION_PROVENANCES``).
 ACTION_PROVENANCES = ("llm", "first_offer", "repaired", "fallback", "none")
 TEXTS = ("speech", "thought", "intended_meaning")
+#: How the turn view says who led the turn (``CharacterConfig.lead``).
+LEAD_LINES = {"llm": "llm (every allowed action offered, grounding as advice; the LLM wrote the speech)",
+              "structure": "structure (grounding's offers; the speech generator wrote the speech)"}
 #: Note prefixes of the pipeline that mark a text as not written by the LLM (robochar.character).
 _COMPOSED_NOTES = {"speech": "speech composed from structure", "thought": "thought composed from structure",
                    "intended_meaning": "intended meaning read from perception"}
@@ -76,6 +79,8 @@ class TurnView:
         action_provenance: See :func:`action_provenance`.
         arm: {"success", "reason", "duration_s"} of the arm's execution (None without the arm).
         flags, notes: The trace's input flags and notes.
+        lead: Who led the turn (the trace's ``lead``: ``llm`` or ``structure``; ``""`` for a trace made before the
+            lead was traced).
     """
 
     index: int
@@ -94,6 +99,7 @@ class TurnView:
     arm: dict | None = None
     flags: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    lead: str = ""
 
     def lines(self) -> list[tuple[str, str]]:
         """(heading, text) pairs in the order the notebook shows them."""
@@ -113,6 +119,8 @@ class TurnView:
             out.append(("mood", f"{m['label']} (P {m['pleasure']:+.2f}, A {m['arousal']:+.2f}, D {m['dominance']:+.2f})"))
         mems = "; ".join(f"[{r['id']}] {r['score']:.2f} {r['text'][:60]}" for r in self.memories) or "(none)"
         out.append(("memories", mems))
+        if self.lead:
+            out.append(("lead", LEAD_LINES.get(self.lead, self.lead)))
         args = ", ".join(f"{k}={v}" for k, v in self.action["args"].items())
         arm = "" if self.arm is None else f" · arm {'ok' if self.arm['success'] else 'failed: ' + str(self.arm['reason'])}"
         out.append(("action", f"{self.action['name']}({args}) [{self.action_provenance}]{arm}"))
@@ -170,7 +178,7 @@ def turn_view(index: int, step: dict, arm: dict | None = None) -> TurnView:
                 "fallback_reason": action.get("fallback_reason")},
         thought=step.get("thought", ""), speech=step.get("speech", ""), provenance=provenance(step),
         action_provenance=action_provenance(step), arm=arm,
-        flags=list(step.get("flags", [])), notes=list(step.get("notes", [])))
+        flags=list(step.get("flags", [])), notes=list(step.get("notes", [])), lead=str(step.get("lead") or ""))
 
 
 def mood_figure(history: list[tuple[str, Any]], ax=None):

@@ -25,9 +25,10 @@ BRACKETS = re.compile(r"\[[^\]]*\]")
 #: her own words of liking: with the object I used named in them, she likes it ("dark chocolate, it's my favourite")
 _LIKING = re.compile(r"\b(I\s+(really\s+)?(love|like|adore)|my\s+favou?rite|favou?rite\s+of\s+mine)\b", re.IGNORECASE)
 PERSON_RELATIONS = ("teacher", "friend", "family", "classmate", "colleague", "other")
-#: words of school work: a person named in the same episode is read as a teacher (sets, grades or curves the exam)
+#: words of school work (general English nouns of coursework): a person named in the same episode is read as a
+#: teacher (sets or grades the work)
 _SCHOOL = re.compile(r"\b(final|finals|exam|exams|midterm|course|class|lecture|professor|homework|assignment|grade[sd]?|"
-                     r"grading|curved?|syllabus|semester|quiz)\b", re.IGNORECASE)
+                     r"grading|syllabus|semester|quiz)\b", re.IGNORECASE)
 _CAP_WORD = re.compile(r"(?<![\w'])([A-Z][a-z]{1,20})(?:'s)?(?![\w'])")
 #: a capitalised word right after these is a place, not a person ("moving to Berlin", "in Paris"; not "talked to Mike")
 _PLACE_BEFORE = re.compile(r"\b(in|at|near|(mov\w*|go|going|gone|went|fly\w*|flew|travel\w*|trip|live[sd]?|living|"

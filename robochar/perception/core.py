@@ -86,7 +86,18 @@ class PerceptionConfig:
         plain_weight: When neither the words nor the cues hold an emotion term (and no sarcasm was read), share of
             the reading moved to what the situation says: a plain act (greeting, farewell, thanks, request,
             question) to ``neutral`` at valence 0, a bodily state to its typical valence and arousal (relief to
-            ``relieved``, any other state to ``neutral``). Set a priori.
+            ``relieved``, any other state to ``neutral``). Set a priori. This is the share with cues, or without the
+            words head; for the words alone see ``plain_words_min``.
+        plain_words_min: Without cues and with the words head (the words are the only evidence and the head has read
+            them), the situation moves the emotion category only, by ``plain_weight`` times the head's P(neutral),
+            and only when P(neutral) is at least this (from 0.5 on the head finds "no feeling" more likely than any
+            feeling); the valence stays the words' (the head's reading of the same words, already scaled by
+            P(neutral)). Without the gate the layer read every plain act of the words as neutral whatever they said
+            ("What?!": a question, surprise): on MELD test 1,852 of 2,610 utterances neutral, gold 1,256 (issue 36).
+            Set a priori at 0.5; on held-out MELD *train* dialogues (three splits, ``tools/perception_settings.py``)
+            0, 0.3 and 0.5 all keep both macro-F1s at or above the layer off, 0.5 moving the fewest utterances to
+            neutral; MELD dev read only after that choice. (Leaving the valence to the words came after dev had
+            lost one utterance's sentiment; train cannot tell it from moving the valence too.) 0: no gate.
     """
 
     lexicon_weight: float = 0.65
@@ -114,6 +125,7 @@ class PerceptionConfig:
     words_neutral_shrink: float = 1.0
     situation: bool = True
     plain_weight: float = 0.6
+    plain_words_min: float = 0.5
 
 
 @dataclass
@@ -284,6 +296,8 @@ class Perception:
         self._situation = SituationReader(embedder) if self.config.situation else None
         if not 0.0 <= self.config.plain_weight <= 1.0:
             raise ValueError(f"PerceptionConfig.plain_weight must be in [0, 1], got {self.config.plain_weight!r}")
+        if not 0.0 <= self.config.plain_words_min <= 1.0:
+            raise ValueError(f"PerceptionConfig.plain_words_min must be in [0, 1], got {self.config.plain_words_min!r}")
 
     def _spread_meld(self, meld_probs: np.ndarray, within: np.ndarray) -> np.ndarray:
         """The head's MELD emotion probabilities as a distribution over robochar's categories.
@@ -501,14 +515,25 @@ class Perception:
                 # Nothing in the words or cues names a feeling: the turn is what it is (a greeting, a request, a
                 # tired body), not the emotion the prototypes and the words head would guess.
                 w = cfg.plain_weight
+                words_only = not cues and head_v is not None
+                if words_only:
+                    # The words head, fitted on conversation with a neutral class, is itself evidence of whether the
+                    # words hold a feeling ("What?!" is a question, and surprise): the situation moves the category
+                    # only as far as the head reads the words as neutral, not at all when it finds a feeling more
+                    # likely than none; and not the valence, which is the head's reading of these same words, already
+                    # scaled by its P(neutral) (words_neutral_shrink): moving it again would count the words twice.
+                    p_neutral = float(sent[0, 1])
+                    w *= p_neutral if p_neutral >= cfg.plain_words_min else 0.0
                 target = np.zeros(len(self.labels))
                 state_v = 0.0 if situation.valence is None else situation.valence
                 target[self.labels.index("relieved" if "relieved" in situation.states and "relieved" in self.labels
                                          else "neutral")] = 1.0
                 probs = (1.0 - w) * probs + w * target
-                valence = (1.0 - w) * valence + w * state_v
+                if not words_only:
+                    valence = (1.0 - w) * valence + w * state_v
                 if situation.arousal is not None:
-                    arousal = float(np.clip((1.0 - w) * arousal + w * situation.arousal, -1.0, 1.0))        # Keep the category consistent with the combined valence (a sarcastic "so well" is not "happy").
+                    arousal = float(np.clip((1.0 - w) * arousal + w * situation.arousal, -1.0, 1.0))
+        # Keep the category consistent with the combined valence (a sarcastic "so well" is not "happy").
         consistency = np.exp(-((self.valences - valence) ** 2) / (2.0 * cfg.valence_consistency_sigma**2))
         probs = probs * consistency
         probs = probs / probs.sum()

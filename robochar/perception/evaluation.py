@@ -74,7 +74,8 @@ def evaluate_meld(perception: Perception, rows: list[dict]) -> dict:
     the valence class, emotion from the top category mapped by :func:`category_to_meld`).
 
     Returns:
-        ``{"n", "sentiment": {reader: {"acc", "macro_f1"}}, "emotion": {reader: {...}}, "ms_per_utterance"}``.
+        ``{"n", "sentiment": {reader: {"acc", "macro_f1", "neutral"}}, "emotion": {reader: {...}}, "gold_neutral":
+        {task: n}, "ms_per_utterance"}``; ``neutral`` is how many utterances the reader read as neutral.
     """
     import time
 
@@ -103,12 +104,13 @@ def evaluate_meld(perception: Perception, rows: list[dict]) -> dict:
         pred["sentiment"]["vader"].append("neutral" if abs(c) < 0.05 else "positive" if c > 0 else "negative")
         pred["sentiment"]["majority"].append("neutral")
         pred["emotion"]["majority"].append("neutral")
-    out: dict = {"n": len(rows), "ms_per_utterance": 1000 * elapsed / max(1, len(rows))}
+    out: dict = {"n": len(rows), "ms_per_utterance": 1000 * elapsed / max(1, len(rows)),
+                 "gold_neutral": {"sentiment": gold_s.count("neutral"), "emotion": gold_e.count("neutral")}}
     for task, gold, labels in (("sentiment", gold_s, SENTIMENTS), ("emotion", gold_e, MELD_EMOTIONS)):
         out[task] = {}
         for reader, p in pred[task].items():
             if len(p) != len(gold):
                 continue
             out[task][reader] = {"acc": float(np.mean(np.asarray(p) == np.asarray(gold))),
-                                 "macro_f1": macro_f1(gold, p, labels)}
+                                 "macro_f1": macro_f1(gold, p, labels), "neutral": p.count("neutral")}
     return out

@@ -10,8 +10,14 @@ as determination. This reads what the turn *is*:
   prototype sentences, a back-off used only when no state's terms matched), with the state's typical valence and arousal and the words of what helps (``needs``), which
   grounding matches against the scene's objects.
 
-The file was written a priori from general English, blind to the scenario files and to the labelled cases it is scored
-on (``data/perception/situation_testset.yaml``, ``python benchmarks/perception.py --situation``).
+The file was written a priori from general English, blind to the labelled cases it is scored on
+(``data/perception/situation_testset.yaml``, ``tests/test_situation.py``). Its ``needs`` lists had taken in items of
+the project's own stories (lemonade, milk, cocoa, chamomile, the allotment's cheese sandwich); they were rewritten in
+general words (the file's header says how) and ``tests/test_situation.py`` checks them against every top-level
+scenario file's objects.
+
+Without cues, :class:`~robochar.perception.core.Perception` lets the situation move only the emotion category, and
+only as far as the words head reads the words as neutral (``PerceptionConfig.plain_words_min``).
 """
 
 from __future__ import annotations
@@ -125,6 +131,22 @@ def load_situation(path: str = str(SITUATION_FILE)) -> dict:
     return {"acts": acts, "not_requests": not_requests, "states": states}
 
 
+def act_of(utterance: str, situation: dict | None = None) -> str:
+    """The dialogue act of ``utterance`` (one of :data:`ACTS`) from the words alone: the first act of the
+    situation file (``situation``: :func:`load_situation`'s result; default the shipped file) with a matching
+    pattern, "statement" when none matches. Needs no embedder: the robot without emotion reads it too."""
+    text = " ".join((utterance or "").split())
+    if not text:
+        return "statement"
+    situation = situation or load_situation()
+    for act, patterns in situation["acts"].items():
+        if act == "request" and any(p.search(text) for p in situation["not_requests"]):
+            continue
+        if any(p.search(text) for p in patterns):
+            return act
+    return "statement"
+
+
 class SituationReader:
     """Reads the act and the states of a turn.
 
@@ -145,15 +167,7 @@ class SituationReader:
 
     def act(self, utterance: str) -> str:
         """The dialogue act of ``utterance`` (one of :data:`ACTS`)."""
-        text = " ".join((utterance or "").split())
-        if not text:
-            return "statement"
-        for act, patterns in self._file["acts"].items():
-            if act == "request" and any(p.search(text) for p in self._file["not_requests"]):
-                continue
-            if any(p.search(text) for p in patterns):
-                return act
-        return "statement"
+        return act_of(utterance, self._file)
 
     def _terms(self, text: str, state: dict) -> list[str]:
         masked = text

@@ -54,6 +54,7 @@ class ActionPromptParts:
         memories: The retrieved memories as text.
         actions: The offered actions, most fitting first.
         speaker: The person's name.
+        speech: Whether the reply holds the robot's speech (False: the structure composes it; lead ``structure``).
     """
 
     name: str
@@ -66,6 +67,7 @@ class ActionPromptParts:
     memories: str
     actions: str
     speaker: str
+    speech: bool = True
 
 
 def action_messages(layout: str, parts: ActionPromptParts, appraisal_messages: Sequence[BaseMessage] = (),
@@ -86,13 +88,20 @@ def action_messages(layout: str, parts: ActionPromptParts, appraisal_messages: S
         raise ValueError("action_messages: the shared layout is built by robochar.prompts.turn.TurnPrompt")
     if layout == "continuation" and appraisal_reply and appraisal_messages:
         human = render("action_continue", speaker=parts.speaker, feel=parts.feel, note=parts.note,
+                       speech_field=speech_field(parts.speaker, parts.speech),
                        appraisal_line=appraisal_line(parts.appraisal), affect=parts.affect, actions=parts.actions)
         return [*appraisal_messages, AIMessage(content=appraisal_reply), HumanMessage(content=human)]
     system = render("action_system", name=parts.name, profile=parts.profile_text)
     human = render("action", percept=parts.percept_text, note=parts.note,
                    appraisal_line=appraisal_line(parts.appraisal), affect=parts.affect, feel=parts.feel,
-                   memories=parts.memories, actions=parts.actions, speaker=parts.speaker)
+                   memories=parts.memories, actions=parts.actions, speaker=parts.speaker,
+                   speech_field=speech_field(parts.speaker, parts.speech))
     return [SystemMessage(content=system), HumanMessage(content=human)]
+
+
+def speech_field(speaker: str, asked: bool) -> str:
+    """The reply's speech instruction (``speech_field.txt``), or "" when the LLM is not asked for speech."""
+    return render("speech_field", speaker=speaker) if asked else ""
 
 
 def salvage_action_reply(raw: str) -> tuple[str | None, dict, str, str]:

@@ -74,6 +74,7 @@ class TurnPrompt:
         perception: What perception measured, or "" without emotion.
         mood: The mood before the turn, or "" without emotion.
         emotion: Whether the robot perceives emotion (the emotion field and lines are left out otherwise).
+        speech: Whether the action reply holds the robot's speech (False with lead ``structure``).
     """
 
     name: str
@@ -84,11 +85,13 @@ class TurnPrompt:
     perception: str
     mood: str
     emotion: bool = True
+    speech: bool = True
 
     def _head(self) -> list[BaseMessage]:
         system = render("turn_system", name=self.name, profile=self.profile_text,
                         emotion_field=render("appraisal_emotion_field") if self.emotion else "",
-                        feel=render("action_feel").rstrip("\n") if self.emotion else "")
+                        feel=render("action_feel").rstrip("\n") if self.emotion else "",
+                        speech_field=render("speech_field", speaker="the person") if self.speech else "")
         perception = render("appraisal_perception", perception=self.perception) if self.emotion else ""
         mood = render("appraisal_mood", mood=self.mood) if self.emotion else "\n"
         context = render("turn_context", memories=self.memories, percept=self.percept,
