@@ -9,7 +9,8 @@ and the cues; no prompt (so the structure lead's prompt-echo check finds nothing
 Usage:
     python benchmarks/guard.py [--part dev|test] [--lead llm|structure] [--quick] [--out result.json]
 
-``--quick`` runs the dev part only. The test part is held out: run it once, for the record, after the rules are fixed.
+``--quick`` runs the dev part only. The test part was scored once with the first rules (``results/test_*.txt``);
+since then both parts are development data (docs/pipeline.md), and an estimate needs a new set written separately.
 """
 
 from __future__ import annotations
@@ -26,7 +27,9 @@ from robochar.expression import FAULT_KINDS, LEADS, TextGuardConfig, guard_fault
 from robochar.util import yamlio
 
 GUARD_DIR = DATA_DIR / "judging" / "guard"
-PARTS = ("dev", "test")
+#: dev and test (of items.yaml; both development data since test was scored once) and test2 (items_test2.yaml,
+#: written by another hand after the guard was revised on dev and test, scored once).
+PARTS = ("dev", "test", "test2")
 
 
 def load_items(part: str, folder: Path = GUARD_DIR) -> list[dict]:
@@ -37,6 +40,8 @@ def load_items(part: str, folder: Path = GUARD_DIR) -> list[dict]:
     """
     if part not in PARTS:
         raise ValueError(f"part must be one of {list(PARTS)} (got {part!r})")
+    if part == "test2":
+        return list(yamlio.safe_load((folder / "items_test2.yaml").read_text(encoding="utf-8"))["items"])
     items = {i["id"]: i for i in yamlio.safe_load((folder / "items.yaml").read_text(encoding="utf-8"))["items"]}
     ids = yamlio.safe_load((folder / "split.yaml").read_text(encoding="utf-8"))[part]
     missing = [i for i in ids if i not in items]
@@ -120,7 +125,7 @@ def report_lines(part: str, res: dict) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--part", default="dev", help="dev (default) or test")
+    p.add_argument("--part", default="dev", help="dev (default), test or test2")
     p.add_argument("--lead", default="llm", help="llm (default: hard faults only) or structure (plus style checks)")
     p.add_argument("--quick", action="store_true", help="the dev part only")
     p.add_argument("--out", default=None, help="write the result (with every item's verdict) as JSON")
