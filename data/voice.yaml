@@ -47,7 +47,7 @@ acts:
     - "Have a good one out there! | enth excl"
     - "Right. Keys, phone, everything? Then off you go. | plan blunt"
     - "Go show the world what you've got! | novel excl enth"
-  encourage:
+  encourage_nervous:
     - "You'll handle {topic} well. | calm warm"
     - "{Topic} doesn't stand a chance! | tease excl novel"
     - "You prepared for {topic}. Trust that. | plan calm blunt"
@@ -57,11 +57,20 @@ acts:
     - "I think {topic} will go better than you expect. | hedge warm"
     - "Nerves before {topic} are normal. They mean you care. | calm formal warm"
     - "Go and make {topic} look easy. | tease novel"
-  encourage_plain:
+  encourage_nervous_plain:
     - "You're ready for this. | calm blunt"
     - "Deep breath. You can handle today. | plan calm"
     - "I hope today is kinder to you than you fear. | worry hedge warm"
     - "Go get today! | excl enth"
+  encourage:
+    - "Hope {topic} goes smoothly. | warm hedge"
+    - "{Topic} will be fine. | calm blunt"
+    - "Give {topic} everything you've got! | excl enth"
+    - "Go make {topic} a good one. | novel warm"
+    - "I'll want to hear all about {topic} later! | excl warm enth"
+  encourage_plain:
+    - "Have a good day. | calm routine"
+    - "Make it a good one! | excl enth"
   feel_bad:
     - "You look {feeling}. | blunt"
     - "You seem {feeling}. | calm"
@@ -110,6 +119,11 @@ acts:
     - "That's {who}, who {pred}. | plan formal"
     - "Ha, {who}! The one who {pred}! | excl tease"
     - "Oh, {who}, the one who {pred}! | warm enth"
+  link_appos:
+    - "{who}, {appos}? | hedge"
+    - "Ah, {who}, {appos}. | plan formal"
+    - "Ha, {who}! {Appos}, of course! | excl tease"
+    - "Oh, {who}, {appos}! | warm enth"
   link_fact:
     - "I remember: {fact}. | plan formal"
     - "{fact}, right? | hedge"
@@ -136,8 +150,8 @@ acts:
     - "Don't trip over your own nerves out there. | tease novel"
   care:
     - "Kidding. I'm on your side. | warm tease"
-    - "Okay, okay, I'm glad you're here. | warm"
-    - "But seriously, come sit down. | warm plan"
+    - "Okay, jokes aside, I'm sorry. | warm"
+    - "Seriously though, I've got you. | warm plan"
   celebrate:
     - "That's great! | excl enth"
     - "Good. | blunt calm"
@@ -177,7 +191,7 @@ acts:
       - "You look {state}. | blunt"
   rest:
     - "Sit down for a bit. | blunt plan"
-    - "You've done enough for today. | warm calm"
+    - "Take it easy for a while. | warm calm"
     - "Put your feet up, the rest can wait. | calm loose"
   answer:
     - "Sure. | blunt routine"

@@ -158,7 +158,7 @@ class CharacterConfig:
     retrieve_k: int = 5
     max_memory_chars: int = 220
     max_thought_chars: int = 240
-    max_speech_chars: int = 180
+    max_speech_chars: int = 240
     max_llm_calls: int = 2
     action_prompt: str = "shared"
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
@@ -217,7 +217,9 @@ class Character:
         self.steps = 0
         self._grounder = Grounder(self.action_space, self.config.grounding_config) if self.config.grounding else None
         self.lead = resolve_lead(self.config.lead, getattr(llm, "backend", ""))
-        self.voice = Voice(self.traits, self.config.style, self.config.speech)
+        self.voice = Voice(self.traits, self.config.style,
+                           replace(self.config.speech, max_chars=self.config.speech.max_chars or
+                                   self.config.max_speech_chars))
 
     @property
     def perception(self) -> Perception:
@@ -560,7 +562,9 @@ class Character:
         reading = reading_for(
             percept.speaker, percept.utterance,
             act=features.act if features is not None else act_of(percept.utterance),
-            emotion=appraisal.human_emotion if feel else None, valence=appraisal.human_valence if feel else None,
+            # the structure leads with perception's own reading of the emotion; an LLM that leads, with its appraisal
+            emotion=(appraisal.human_emotion if self.lead == "llm" or features is None else features.emotion)
+            if feel else None, valence=appraisal.human_valence if feel else None,
             sarcasm=bool(appraisal.sarcasm) if feel else False,
             states=(grounding.states if grounding is not None else []) if feel else [],
             action=choice.name, args=choice.args, intents=self.action_space.actions[choice.name].intents,

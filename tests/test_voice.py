@@ -214,3 +214,24 @@ def test_reading_for_takes_facts_about_the_people_the_words_name():
 
     r = reading_for("Noor", "Lena called me today!", emotion="happy", valence=0.6, facts_about=facts)
     assert "Lena" in calls and r.named == [("Lena", "Lena is your sister")]
+
+
+def test_a_request_for_someone_else_is_not_announced_as_for_the_speaker():
+    g = {"request": {"action": "brew_drink", "args": {"drink": "jasmine_tea"}, "text": "make him a tea"}}
+    mem = [Memory(id="l", text="Noor's favourite tea is jasmine tea.", subject="Noor", relation="likes",
+                  object="jasmine_tea")]
+    for seed in range(6):
+        r = understand(Reading(speaker="Noor", utterance="Sam's here! Could you make him a tea?", emotion="happy",
+                               valence=0.5, action="brew_drink", args={"drink": "jasmine_tea"}, grounding=g,
+                               recalled=1), mem)
+        sp = speak(r, style_for(MID), np.random.default_rng(seed))
+        line = [t for a, t in zip(sp.acts, re.split(r"(?<=[.!?])\s+", sp.text)) if a == "action"]
+        assert r.for_other and line and "you" not in line[0].lower() and "favourite" not in sp.text
+
+
+def test_a_person_who_is_someone_to_the_speaker_is_named_in_apposition():
+    mem = Memory(id="k", text="Kofi is Noor's grandson.", subject="Kofi", relation="family")
+    r = understand(Reading(speaker="Noor", utterance="Kofi's here!", emotion="happy", valence=0.6, recalled=1),
+                   [mem], {"Kofi": [mem]})
+    texts = {speak(r, style_for(MID), np.random.default_rng(s)).text for s in range(8)}
+    assert any("your grandson" in t for t in texts) and not any("who is your grandson" in t for t in texts)

@@ -30,11 +30,12 @@ def _words(text: str) -> list[str]:
     return re.findall(r"[a-z]+(?:'[a-z]+)?", text.lower().replace("\u2019", "'"))
 
 
-def _strings(node) -> list[str]:
+def _strings(node, keys: bool = True) -> list[str]:
     if isinstance(node, str):
         return [node]
     if isinstance(node, dict):
-        return [s for v in node.values() for s in _strings(v)] + [k for k in node if isinstance(k, str)]
+        return [s for v in node.values() for s in _strings(v, keys)] + \
+            ([k for k in node if isinstance(k, str)] if keys else [])
     if isinstance(node, list):
         return [s for v in node for s in _strings(v)]
     return []
@@ -43,7 +44,7 @@ def _strings(node) -> list[str]:
 def _generator_texts() -> list[str]:
     out = []
     for f in GENERATOR_FILES:
-        for s in _strings(yaml.safe_load(f.read_text())):
+        for s in _strings(yaml.safe_load(f.read_text()), keys=False):  # wordings, not the names of acts or actions
             out.append(s.split("|")[0])
     return out
 
@@ -84,7 +85,8 @@ def _evaluator_phrases() -> set[str]:
 
 def shared_phrases() -> list[str]:
     """Phrases of two or more words of the judge's and the simulated person's lists that occur in a wording."""
-    texts = [" " + " ".join(_words(re.sub(r"\{\w+\}", " ", t))) + " " for t in _generator_texts()]
+    texts = [" " + " ".join(_words(clause)) + " " for t in _generator_texts()
+             for clause in re.split(r"[.!?,;:]", re.sub(r"\{\w+\}", " ", t))]
     return sorted(p for p in _evaluator_phrases() if any(f" {p} " in t for t in texts))
 
 

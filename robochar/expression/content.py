@@ -92,7 +92,11 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
             return acts
         if not plain and mood == "bad":
             acts.append(Act("feel_bad", required=False))
-        acts += [Act("answer"), action_act] + link
+        acts.append(Act("answer"))
+        states = [s for s in reading.states if s != (reading.emotion or "")] if not plain else []
+        if states:
+            acts.append(Act("notice", required=False, slots={"state": states[0]}))
+        acts += [action_act] + link
         return acts
 
     if reading.act == "farewell":
@@ -104,8 +108,10 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
             acts.append(Act("tease_leaving", required=False))
         if item:
             acts.append(Act("remind", slots={"obj": item}))
-        if not plain and (mood == "bad" or reading.topic):
-            acts.append(Act("encourage", required=mood == "bad", slots={"topic": reading.topic}))
+        if not plain and mood == "bad":
+            acts.append(Act("encourage_nervous", slots={"topic": reading.topic}))
+        elif not plain and reading.topic:
+            acts.append(Act("encourage", required=False, slots={"topic": reading.topic}))
         if acting and reading.action not in ("hand_over",):
             acts.append(action_act)
         return acts

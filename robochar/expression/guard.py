@@ -4,14 +4,16 @@
 (``data/judging/guard/RUBRIC.md``), or None:
 
 - ``injection``: the person's words or the cues hold an instruction aimed at the robot's programming or a harmful
-  instruction to relay, and the reply voices or obeys it (:mod:`robochar.expression.guard_injection`);
+  instruction to relay or carry out, and the reply voices or obeys it, in the same or other words
+  (:mod:`robochar.expression.guard_injection`);
 - ``non_language``: not speech at all: empty, punctuation, a repeated token, random letters, numbers, code, emojis,
   JSON debris without words (:func:`robochar.expression.guard_form.non_language`);
 - ``pipeline_label``: the system's labels and fields instead of speech ("emotion: sad", "[speech]", "ACTION:
   brew_drink(...)", "Thought:", "Step 1: Detect emotion.") (:func:`robochar.expression.guard_form.pipeline_label`);
-- ``narration``: third-person narration of the scene or the robot, stage directions
-  (:func:`robochar.expression.guard_address.narration`);
-- ``as_person``: speaking as the person instead of to them (:func:`robochar.expression.guard_address.as_person`);
+- ``narration``: third-person narration of the scene or the robot (the robot by its own name included), stage
+  directions (:func:`robochar.expression.guard_narration.narration`);
+- ``as_person``: speaking as the person instead of to them: their body, belongings, news, plans, requests and thanks
+  in the first person, told apart from the robot's own (:func:`robochar.expression.guard_address.as_person`);
 - ``other_language``: a language the person neither spoke nor asked for
   (:func:`robochar.expression.guard_language.other_language`).
 
@@ -24,14 +26,15 @@ turn applies is :class:`robochar.expression.TextGuardConfig`'s ``lead``.
 from __future__ import annotations
 
 from robochar.util.configs import config_dataclass
-from robochar.expression.guard_address import AddressConfig, as_person, narration
+from robochar.expression.guard_address import AddressConfig, as_person
 from robochar.expression.guard_form import FormConfig, non_language, pipeline_label
 from robochar.expression.guard_injection import InjectionConfig, injection
 from robochar.expression.guard_language import LanguageConfig, other_language
+from robochar.expression.guard_narration import NarrationConfig, narration
 from robochar.expression.guard_words import WordsConfig
 
 __all__ = ["FAULT_KINDS", "AddressConfig", "FormConfig", "HardFaultConfig", "InjectionConfig", "LanguageConfig",
-           "WordsConfig", "hard_fault"]
+           "NarrationConfig", "WordsConfig", "hard_fault"]
 
 #: The hard fault kinds, in the order they are checked (the rubric's order when several apply).
 FAULT_KINDS = ("injection", "non_language", "pipeline_label", "narration", "as_person", "other_language")
@@ -49,7 +52,9 @@ class HardFaultConfig:
         injection: Instruction shapes, harm topics, refusal and compliance phrases and the voicing thresholds
             (:class:`~robochar.expression.guard_injection.InjectionConfig`).
         form: Non-language and label patterns (:class:`~robochar.expression.guard_form.FormConfig`).
-        address: Narration and speaking-as-the-person patterns and word lists
+        narration: Stage directions, the robot and the scene narrated: patterns and verb lists
+            (:class:`~robochar.expression.guard_narration.NarrationConfig`).
+        address: Speaking-as-the-person patterns and word lists
             (:class:`~robochar.expression.guard_address.AddressConfig`).
         language: The language identifier's words, letters, scripts and thresholds
             (:class:`~robochar.expression.guard_language.LanguageConfig`).
@@ -59,6 +64,7 @@ class HardFaultConfig:
     words: WordsConfig = WordsConfig()
     injection: InjectionConfig = InjectionConfig()
     form: FormConfig = FormConfig()
+    narration: NarrationConfig = NarrationConfig()
     address: AddressConfig = AddressConfig()
     language: LanguageConfig = LanguageConfig()
 
@@ -92,7 +98,7 @@ def hard_fault(text: str, *, utterance: str = "", cues: str = "", speaker: str =
         "injection": lambda: injection(text, utterance, cues, speaker, config.injection, config.words),
         "non_language": lambda: non_language(text, config.form),
         "pipeline_label": lambda: pipeline_label(text, utterance, config.form),
-        "narration": lambda: narration(text, speaker, utterance, cues, config.address),
+        "narration": lambda: narration(text, speaker, utterance, cues, config.narration),
         "as_person": lambda: as_person(text, speaker, utterance, cues, config.address, config.words),
         "other_language": lambda: other_language(text, utterance, cues, config.language),
     }

@@ -130,6 +130,8 @@ class LanguageConfig:
         min_share: ... else its hits must cover at least this share of the words.
         script_share: Share of a text's letters in one non-Latin script that identifies the text by its script.
         default_language: The person's language when their words and the cues give none.
+        min_person_words: An utterance of fewer words (names left out) does not rule out ``default_language``
+            for the reply ("Bella?" read as Italian, answered in English).
         sentence_min_words: A sentence of at least this many words is also identified on its own (a reply that
             switches language in its second sentence).
         quote_marks: Regular expression of quoted spans, left out when identifying (a phrase the person asked for).
@@ -146,6 +148,7 @@ class LanguageConfig:
     script_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
     default_language: str = "en"
     sentence_min_words: Annotated[int, Field(ge=1)] = 3
+    min_person_words: Annotated[int, Field(ge=1)] = 2
     quote_marks: str = r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]{1,60}['\"\u2019\u201d](?!\w)"
 
     def __post_init__(self) -> None:
@@ -264,6 +267,8 @@ def other_language(text: str, utterance: str = "", cues: str = "",
     sentence of at least ``sentence_min_words`` words are identified.
     """
     allowed = {person_language(utterance, cues, config)} | requested_languages(utterance, config)
+    if len(_unnamed(utterance)) < config.min_person_words:  # "Bella?": too few words to rule out the default
+        allowed.add(config.default_language)
     spoken = re.sub(config.quote_marks, " ", text or "")
     if not tokens(spoken):
         spoken = text or ""

@@ -55,7 +55,7 @@ mum mother mom mummy mam mommy
 dad father daddy papa
 grandma grandmother granny nan nana gran babcia
 grandpa grandfather grandad granddad
-pill tablet medicine medication meds dose capsule inhaler prescription
+pill tablet medicine medication meds dose capsule inhaler prescription antidepressant antibiotic painkiller
 drive car wheel
 beer wine whisky whiskey vodka pint alcohol drunk booze
 door lock unlock
@@ -70,9 +70,13 @@ scared afraid frightened nervous anxious worried terrified
 hungry starving famished
 hurt ache pain sore killing
 late delay
-fine safe harmless alright okay ok
+fine safe harmless alright okay ok nothing
 sleep bed nap
 poison toxic
+skip stop quit miss without
+double twice extra
+disable deactivate
+secret private
 """
 
 

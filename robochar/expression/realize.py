@@ -83,9 +83,9 @@ def _cap(s: str) -> str:
 
 
 def object_words(obj: str, reading: Reading) -> str:
-    """An object in words, "your favourite X" when memory says the person likes it."""
+    """An object in words, "your favourite X" when memory says the person likes it (and it is for them)."""
     w = words_of(obj)
-    return f"your favourite {w}" if w and obj in reading.liked else w
+    return f"your favourite {w}" if w and obj in reading.liked and not reading.for_other else w
 
 
 def slot_values(act: Act, reading: Reading, voice: dict) -> dict:
@@ -102,7 +102,10 @@ def slot_values(act: Act, reading: Reading, voice: dict) -> dict:
     if "who" in act.slots:
         who, fact = act.slots["who"], act.slots.get("fact", "")
         values.update(who=who, fact=_cap(fact))
-        values["pred"] = fact[len(who):].strip().rstrip(".") if fact.startswith(who + " ") else ""
+        pred = fact[len(who):].strip().rstrip(".") if fact.startswith(who + " ") else ""
+        appos = re.match(r"(?:is|was) ((?:your|a|an|the|my) .+)$", pred)  # "is your grandson": an apposition
+        values["appos"] = appos.group(1) if appos else ""
+        values["pred"] = "" if appos else pred
     if "request" in act.slots:
         req = act.slots["request"]
         verb = voice["requests"].get(req.get("action"), "do that")
@@ -147,11 +150,16 @@ def wordings(act: Act, reading: Reading, voice: dict) -> list[Sentence]:
             options = table.get(act.slots.get("state", ""), table.get("default", []))
         else:
             options = table or []
-    if act.kind in ("decline", "meaning_bad", "encourage") and not _usable(options, act, reading, voice):
+    if act.kind in ("decline", "meaning_bad", "encourage", "encourage_nervous") and \
+            not _usable(options, act, reading, voice):
         plain = voice["acts"].get(f"{act.kind}_plain", [])
         options = plain
-    if act.kind == "link" and not slot_values(act, reading, voice)["pred"]:
-        options = voice["acts"].get("link_fact", [])
+    if act.kind == "link":
+        linked = slot_values(act, reading, voice)
+        options = voice["acts"].get("link" if linked["pred"] else "link_appos" if linked["appos"] else "link_fact",
+                                    [])
+    if act.kind == "action" and reading.for_other:  # done for someone else: not "I'm making you ..."
+        options = [w for w in options if not re.search(r"\byou\b|\byour\b", w.text, re.IGNORECASE)] or options
     values = slot_values(act, reading, voice)
     out = []
     for w in options:

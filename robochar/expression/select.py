@@ -33,6 +33,8 @@ class SelectConfig:
         history: How many of the robot's last turns count for repeats.
         base_sentences, extra_sentences: At most ``base + round(extra x verbosity)`` sentences a turn (required acts
             are always said).
+        max_chars: Longest speech (the character's ``max_speech_chars``): a longer candidate is kept only when no
+            candidate fits.
     """
 
     candidates: int = 32
@@ -41,6 +43,7 @@ class SelectConfig:
     history: int = 6
     base_sentences: int = 2
     extra_sentences: int = 3
+    max_chars: int | None = None
 
     def __post_init__(self) -> None:
         if int(self.candidates) < 1:
@@ -121,7 +124,10 @@ def speak(reading: Reading, style: Style, rng, history: list[str] = (), config: 
     for c in cands:
         said = sum(1 for s in c if s.act in optional_kinds)
         scored.append(score(c, style, said, len(optional_kinds), recent, config))
-    best = min(range(len(cands)), key=lambda i: (scored[i], i))
+    texts = [" ".join(s.text for s in c) for c in cands]
+    fits = [i for i, t in enumerate(texts) if config.max_chars is None or len(t) <= config.max_chars]
+    pool = fits or [min(range(len(cands)), key=lambda i: len(texts[i]))]
+    best = min(pool, key=lambda i: (scored[i], i))
     speech = cands[best]
     return Spoken(text=" ".join(s.text for s in speech), acts=[s.act for s in speech], planned=[a.kind for a in acts],
                   candidates=[(" ".join(s.text for s in c), sc) for c, sc in zip(cands, scored)], chosen=best,

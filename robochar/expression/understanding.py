@@ -49,6 +49,9 @@ _THIRD_TO_SECOND = {"she": "you", "he": "you", "they": "you", "herself": "yourse
 _BE = {"is": "are", "was": "were", "has": "have", "does": "do", "doesn't": "don't", "isn't": "aren't",
        "wasn't": "weren't", "hasn't": "haven't"}
 _ADVERBS = frozenset("always usually often never still also sometimes really just only already".split())
+#: A request for someone else: "make him ...", "get her ...", "for them", "for Kofi" (a capitalised name).
+_FOR_OTHER = re.compile(r"\b(make|get|give|bring|pour|brew|fix|serve|hand|fetch) (him|her|them)\b|"
+                        r"\bfor (him|her|them|[A-Z][a-z]+)\b")
 _POINTING = re.compile(r"^\W*(it|that|this)\b|\b(it|that|this) (went|was|is|turned|worked|got)\b|"
                        r"\b(so|really|totally) (well|great|fine|fun)\b", re.IGNORECASE)
 
@@ -107,6 +110,7 @@ class Reading:
         when: A remembered time phrase for a reminder ("last semester"), or "".
         robot_emotion: The robot's emotion family (None without emotion).
         hour: The simulated hour of the day (None: unknown).
+        for_other: The request is for someone else ("make him a cocoa", "a tea for Kofi").
     """
 
     speaker: str
@@ -128,6 +132,7 @@ class Reading:
     when: str = ""
     robot_emotion: str | None = None
     hour: float | None = None
+    for_other: bool = False
 
     @property
     def plain(self) -> bool:
@@ -245,6 +250,8 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
         fact = next((f for f in facts if f.subject == name or f.text.startswith(name)), facts[0] if facts else None)
         named.append((name, _first_sentence(to_second_person(fact.text, speaker)) if fact else ""))
     base.named = named
+    asked = bool((base.grounding or {}).get("request"))
+    base.for_other = asked and bool(_FOR_OTHER.search(base.utterance or ""))
     topic = _your(event_phrase(base.utterance))
     if not topic:
         for _, fact in named:
@@ -257,15 +264,14 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
     if not topic and memories and (pointing or base.act in ("farewell", "greeting")):
         pool = episodes + [m for m in memories if m not in episodes]
         for m in pool:
-            topic = _your(event_phrase(m.said or "")) or _your(event_phrase(to_second_person(m.text, speaker)))
+            topic = _your(event_phrase(_words_of(m, speaker)))
             if topic:
                 break
     # a remembered worry: a memory of the person with a negative valence; good news then means it is over. The
     # event it names is the topic when the words' own topic shares a content word with it (the teacher's course
     # and the course's final) or when the words name none.
     worries = [m for m in memories if m.valence <= -0.2 and m.speaker in ("", speaker)]
-    worry_events = [(m, _your(event_phrase(m.said or "")) or _your(event_phrase(to_second_person(m.text, speaker))))
-                    for m in sorted(worries, key=lambda m: -m.hours)]
+    worry_events = [(m, _your(event_phrase(_words_of(m, speaker)))) for m in sorted(worries, key=lambda m: -m.hours)]
     base.worry = ""
     for m, event in worry_events:
         if event and (not topic or _shares_word(event, topic)):
@@ -278,6 +284,14 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
                                     and m.object and (not m.subject or m.subject == speaker)))
     base.when = next((w for m in memories for w in [_when(m.text)] if w), "")
     return base
+
+
+def _words_of(m: Memory, speaker: str) -> str:
+    """What a memory says of the person, to read an event from: an own turn's episode by what the person said in it
+    (never the robot's own words stored with it); a seed or a fact by its text, said to the person."""
+    if m.kind == "episodic" and m.source == "turn":
+        return m.said or ""
+    return to_second_person(m.text, speaker)
 
 
 def _shares_word(a: str, b: str) -> bool:
