@@ -22,14 +22,14 @@ acts:
     - "There you are. | routine calm"
     - "Oh, hi! I was hoping you'd come in. | worry excl warm"
     - "Well, well, look who's here. | tease"
-    - "Hey! Perfect timing, I was just thinking about you. | enth warm novel"
-    - "Hi there, right on schedule. | plan routine"
+    - "Hey! Perfect timing, I was just thinking about you. | enth warm novel cheer"
+    - "Hi there. All well? | plan calm"
   greet_morning:
     - "Morning. | blunt routine"
     - "Good morning. | formal calm"
-    - "Good morning! Did you sleep all right? | warm worry excl"
-    - "Morning, sunshine! | excl enth tease"
-    - "Good morning. Same time as always. | routine plan"
+    - "Good morning! Did you sleep all right? | warm worry excl cheer"
+    - "Morning, sunshine! | excl enth tease cheer"
+    - "Good morning. Up and about, then. | routine plan"
   greet_return:
     - "Welcome back. | formal warm"
     - "Hey, you're back! | excl enth"
@@ -124,6 +124,12 @@ acts:
     - "Ah, {who}, {appos}. | plan formal"
     - "Ha, {who}! {Appos}, of course! | excl tease"
     - "Oh, {who}, {appos}! | warm enth"
+  greet_guest:
+    - "Hello, {who}! | excl warm"
+    - "Oh, hi, {who}! Come on in. | warm enth"
+    - "Welcome, {who}. | formal calm"
+    - "Look who it is, {who}! | tease excl"
+    - "Hi, {who}. | blunt"
   link_fact:
     - "I remember: {fact}. | plan formal"
     - "{fact}, right? | hedge"
@@ -142,7 +148,7 @@ acts:
     - "Cheer up, you're scaring the cutlery. | tease novel"
     - "Wow, and I thought I was the grumpy one in this kitchen. | tease excl"
   tease_good:
-    - "Don't let it go to your head. | tease blunt"
+    - "Careful, you'll float off the floor at this rate. | tease novel"
     - "Look who's smug now. | tease"
     - "Careful, all that smiling is blinding my sensors. | tease novel"
   tease_leaving:
@@ -174,19 +180,30 @@ acts:
       - "You look worn out. | blunt"
       - "You must be exhausted. | warm"
       - "You look like you could sleep standing up. | tease novel"
+      - "Long day, by the look of you. | calm routine"
+      - "Oh, you look so tired. | worry warm"
+      - "Your eyes are half shut. | blunt tease"
     hungry:
       - "You must be starving. | warm"
       - "I can hear your stomach from here. | tease"
       - "You need food. | blunt plan"
+      - "Sounds like someone skipped a meal. | tease routine"
+      - "Hungry? Of course you are. | calm warm"
     thirsty:
       - "You must be thirsty. | warm"
       - "You need something to drink. | blunt plan"
+      - "Parched, by the look of it. | tease"
     cold:
       - "You look frozen. | blunt"
       - "Come warm up. | warm plan"
+      - "Brr, you're shivering. | worry excl"
     unwell:
       - "You don't look well. | blunt worry"
       - "Are you feeling all right? | warm worry hedge"
+      - "You look a bit pale. | calm"
+    relieved:
+      - "What a relief that must be. | warm calm"
+      - "You can breathe again. | calm"
     default:
       - "You look {state}. | blunt"
   rest:
@@ -198,13 +215,13 @@ acts:
     - "Of course! | excl warm"
     - "Coming right up. | enth"
     - "Right away. | plan formal"
-    - "Fine, just for you. | tease blunt"
+    - "Coming right up, your highness. | tease"
     - "Happy to! | excl warm enth"
   decline:
     - "I'd better not {request}: {reason}. | formal plan"
     - "No {request}, sorry. {Reason}. | blunt"
     - "Hmm, I don't think I should {request}. {Reason}. | hedge worry"
-    - "Nice try, but {reason}. | tease"
+    - "Good try! But {reason}. | tease"
   decline_plain:
     - "I'd better not {request} right now. | formal hedge"
     - "Not {request}, sorry. | blunt"
@@ -249,7 +266,7 @@ actions:
     - "I'm making you a warm {drink}. | warm"
     - "A cup of {drink} is on its way. | enth"
     - "Here's some {drink}, nice and hot. | warm calm"
-    - "{Drink}. The usual. | routine blunt"
+    - "{Drink}, the way you like it. | routine blunt liked"
     - "I'm brewing {drink}, ready in two minutes. | plan"
   pour:
     - "Here's a {container} of {drink}. | calm"
@@ -257,8 +274,8 @@ actions:
     - "{Drink}, coming up! | excl enth"
     - "I poured you some {drink}. | warm"
   pour_good:
-    - "A {drink} to celebrate! | excl enth"
-    - "This calls for {drink}! | excl novel"
+    - "A {drink} to celebrate! | excl enth liked"
+    - "This calls for {drink}! | excl novel liked"
   fetch:
     - "I brought you the {obj}. | warm"
     - "Here's the {obj}. | calm blunt"
@@ -271,11 +288,11 @@ actions:
     - "Here's the {obj} for you. | warm"
   serve_dish:
     - "Here's the {obj}. | calm"
-    - "The {obj}, ready for you. | plan routine"
+    - "Your {obj}, ready to eat. | plan routine"
     - "Dig into the {obj}! | excl enth"
   slide_plate:
     - "Here comes the {obj}, with style! | excl tease novel"
-    - "The {obj}, sliding your way. | novel"
+    - "One {obj}, sliding your way. | novel"
     - "Here's the {obj}. | calm blunt"
   offer_flower:
     - "A flower for you. | warm"

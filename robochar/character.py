@@ -253,6 +253,11 @@ class Character:
         """
         cfg = self.config
         desires = intent_desires(appraisal, emotion, self.traits, cfg.ranking)
+        act = None
+        if percept is not None:
+            act = features.act if features is not None else act_of(percept.utterance)
+            if act in ("greeting", "farewell"):  # a hello or a goodbye calls for a greeting gesture first
+                desires["greet"] = max(desires.get("greet", 0.0), cfg.ranking.greeting_desire)
         if self._grounder is None or percept is None:
             return rank_actions(self.action_space, scene, desires, self.rng, cfg.ranking), None
         every = rank_actions(self.action_space, scene, desires, self.rng,
@@ -264,7 +269,6 @@ class Character:
         needs = list((features.situation or {}).get("needs") or []) if features is not None else []
         known = (self.memory.known_about(percept.speaker)
                  if self.memory is not None and cfg.known_preferences and percept.speaker else [])
-        act = features.act if features is not None else act_of(percept.utterance)
         g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
                    states=states, needs=needs, act=act, speaker=percept.speaker, known=known, desires=desires)
         if act == "farewell" and g.request is None:

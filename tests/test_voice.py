@@ -26,7 +26,7 @@ def levels(**kw):
     return {**MID, **kw}
 
 
-MEMS = [Memory(id="f1", text="Sam is Noor's neighbour who waters her plants.", subject="Sam", relation="person"),
+MEMS = [Memory(id="f1", text="Sam teaches Noor's driving lessons.", subject="Sam", relation="teacher"),
         Memory(id="f2", text="Noor's favourite drink is sparkling juice.", subject="Noor", relation="likes",
                object="sparkling_juice"),
         Memory(id="e1", kind="episodic", speaker="Noor", source="turn", valence=-0.6, hours=30.0, text="...",
@@ -146,7 +146,7 @@ def test_names_and_events_are_read_generally():
 def test_a_named_person_is_linked_to_memory_and_good_news_ends_a_remembered_worry():
     r = understand(Reading(speaker="Noor", utterance="It went fine, Sam drove me there!", emotion="happy",
                            valence=0.6, recalled=3), MEMS, {"Sam": [MEMS[0]]})
-    assert r.named == [("Sam", "Sam is your neighbour who waters your plants")]
+    assert r.named == [("Sam", "Sam teaches your driving lessons")]
     assert r.topic == "your driving test" and r.worry == "e1"
     sp = speak(r, style_for(MID), np.random.default_rng(0))
     assert "meaning_good" in sp.acts and "driving test" in sp.text
@@ -209,11 +209,11 @@ def test_reading_for_takes_facts_about_the_people_the_words_name():
 
     def facts(name):
         calls.append(name)
-        return [Hit("f9", "Lena is Noor's sister.", {"subject": "Lena", "relation": "family"})] if name == "Lena" \
-            else []
+        return [Hit("f9", "Lena is Noor's coach for the marathon race.", {"subject": "Lena", "relation": "person"})] \
+            if name == "Lena" else []
 
     r = reading_for("Noor", "Lena called me today!", emotion="happy", valence=0.6, facts_about=facts)
-    assert "Lena" in calls and r.named == [("Lena", "Lena is your sister")]
+    assert "Lena" in calls and r.named == [("Lena", "Lena is your coach for the marathon race")]
 
 
 def test_a_request_for_someone_else_is_not_announced_as_for_the_speaker():
@@ -229,9 +229,22 @@ def test_a_request_for_someone_else_is_not_announced_as_for_the_speaker():
         assert r.for_other and line and "you" not in line[0].lower() and "favourite" not in sp.text
 
 
-def test_a_person_who_is_someone_to_the_speaker_is_named_in_apposition():
+def test_a_family_member_is_not_explained_and_an_arriving_guest_is_greeted():
     mem = Memory(id="k", text="Kofi is Noor's grandson.", subject="Kofi", relation="family")
-    r = understand(Reading(speaker="Noor", utterance="Kofi's here!", emotion="happy", valence=0.6, recalled=1),
-                   [mem], {"Kofi": [mem]})
-    texts = {speak(r, style_for(MID), np.random.default_rng(s)).text for s in range(8)}
-    assert any("your grandson" in t for t in texts) and not any("who is your grandson" in t for t in texts)
+    talk = understand(Reading(speaker="Noor", utterance="Kofi phoned me today.", emotion="happy", valence=0.6,
+                              recalled=1), [mem], {"Kofi": [mem]})
+    assert talk.named == [("Kofi", "")] and talk.guests == []
+    here = understand(Reading(speaker="Noor", utterance="Kofi's here!", emotion="happy", valence=0.6, recalled=1),
+                      [mem], {"Kofi": [mem]})
+    assert here.guests == ["Kofi"]
+    texts = [speak(here, style_for(MID), np.random.default_rng(s)) for s in range(6)]
+    assert all("greet_guest" in t.acts and "Kofi" in t.text and "grandson" not in t.text for t in texts)
+
+
+def test_a_linked_fact_names_what_the_words_may_be_about():
+    mem = Memory(id="c", text="Ines coaches Noor for the marathon race.", subject="Ines", relation="person")
+    r = understand(Reading(speaker="Noor", utterance="Ines says I'm ready!", emotion="happy", valence=0.6,
+                           recalled=1), [mem], {"Ines": [mem]})
+    assert r.named == [("Ines", "Ines coaches you for the marathon race")]
+    texts = {speak(r, style_for(MID), np.random.default_rng(s)).text for s in range(6)}
+    assert any("marathon race" in t for t in texts)

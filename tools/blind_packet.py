@@ -46,7 +46,10 @@ def action_words(space, name: str, args: dict) -> str:
     """The action as a person sees it: its description and its arguments in words."""
     spec = space.actions[name]
     text = spec.description.rstrip(".")
-    parts = [f"{k.replace('_', ' ')}: {str(v).replace('_', ' ')}" for k, v in (args or {}).items()]
+    parts = []
+    for k, v in (args or {}).items():
+        desc = space.objects.get(v, {}).get("description") if isinstance(v, str) else None
+        parts.append(f"{k.replace('_', ' ')}: {str(v).replace('_', ' ')}" + (f" ({desc})" if desc else ""))
     return text + (f" ({'; '.join(parts)})" if parts else "")
 
 

@@ -347,12 +347,14 @@ class RankConfig:
         jitter: Uniform noise on each score from the character's seeded RNG (the paper's non-determinism).
         secondary_intent: Weight of an action's other intents after its best one.
         meal_nourish: Baseline desire to feed the person.
+        greeting_desire: The desire to greet when the words are a hello or a goodbye (perception's dialogue act).
     """
 
     candidates: int = 5
     jitter: float = 0.05
     secondary_intent: float = 0.1
     meal_nourish: float = 0.3
+    greeting_desire: float = 0.6
 
 
 def intent_desires(appraisal, emotion, traits: dict[str, float], config: RankConfig = RankConfig()) -> dict[str, float]:

@@ -69,6 +69,18 @@ def _item_to_take(reading: Reading) -> str:
     return ""
 
 
+#: States whose notice says what the action should answer ("You need food" goes with food, not with a glass of
+#: water): noticed only when the action is what grounding proposed for the state, or the robot only speaks.
+ANSWERED_STATES = ("hungry", "thirsty")
+
+
+def _noticed(reading: Reading) -> list[str]:
+    """The perceived states to notice aloud (not the emotion itself; a hunger or thirst only when answered)."""
+    g = reading.grounding or {}
+    answered = bool(g.get("followed_perception")) or reading.action in SILENT
+    return [s for s in reading.states if s != (reading.emotion or "") and (s not in ANSWERED_STATES or answered)]
+
+
 def plan_acts(reading: Reading, teases: bool) -> list[Act]:
     """The acts of the turn, in the order they are said.
 
@@ -83,6 +95,7 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
     req, vetoed, reason = _request(reading)
     named = [(w, f) for w, f in reading.named if f]
     link = [Act("link", required=mood == "good" or plain, slots={"who": w, "fact": f}) for w, f in named[:1]]
+    link += [Act("greet_guest", slots={"who": w}) for w in reading.guests[:1]]
 
     if req is not None:
         if vetoed:
@@ -93,7 +106,7 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
         if not plain and mood == "bad":
             acts.append(Act("feel_bad", required=False))
         acts.append(Act("answer"))
-        states = [s for s in reading.states if s != (reading.emotion or "")] if not plain else []
+        states = _noticed(reading) if not plain else []
         if states:
             acts.append(Act("notice", required=False, slots={"state": states[0]}))
         acts += [action_act] + link
@@ -127,7 +140,7 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
             acts.append(Act("noted"))
         return acts + link + [action_act]
 
-    states = [s for s in reading.states if s != (reading.emotion or "")]
+    states = _noticed(reading)
     if mood == "bad":
         acts.append(Act("feel_bad", required=not states and not reading.sarcasm))
         if states:

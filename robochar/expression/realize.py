@@ -40,11 +40,12 @@ class Wording:
 
 @dataclass
 class Sentence:
-    """A realised sentence: the act it says, its text, its markers."""
+    """A realised sentence: the act it says, its text, its markers and the wording it was made from."""
 
     act: str
     text: str
     markers: set = field(default_factory=set)
+    template: str = ""
 
 
 def _parse(entry: str, where: str) -> Wording:
@@ -160,13 +161,29 @@ def wordings(act: Act, reading: Reading, voice: dict) -> list[Sentence]:
                                     [])
     if act.kind == "action" and reading.for_other:  # done for someone else: not "I'm making you ..."
         options = [w for w in options if not re.search(r"\byou\b|\byour\b", w.text, re.IGNORECASE)] or options
+    options = [w for w in options if _suits(w, reading)]
     values = slot_values(act, reading, voice)
     out = []
     for w in options:
         text = _fill(w.text, values)
         if text:
-            out.append(Sentence(act.kind, _cap(text), set(w.markers)))
+            out.append(Sentence(act.kind, _cap(text), set(w.markers), w.text))
     return out
+
+
+#: Content tags of a wording (not style markers): ``cheer`` (chirpy: not for a person who is down or worn out),
+#: ``liked`` (says the drink is the person's own: only when memory says they like it).
+CONTENT_TAGS = ("cheer", "liked")
+
+
+def _suits(w: Wording, reading: Reading) -> bool:
+    """Whether a wording's content tags fit the reading (:data:`CONTENT_TAGS`)."""
+    if "cheer" in w.markers and (reading.mood == "bad" or reading.states):
+        return False
+    if "liked" in w.markers:
+        drink = (reading.args or {}).get("drink") or (reading.args or {}).get("object")
+        return bool(drink) and drink in reading.liked and not reading.for_other
+    return True
 
 
 def _usable(options, act: Act, reading: Reading, voice: dict) -> bool:
@@ -178,7 +195,7 @@ def decorate(sentences: list[Sentence], speaker: str, rng, voice: dict, *, excl:
              name: bool) -> list[Sentence]:
     """A copy of ``sentences`` with at most one full stop made an exclamation (``excl``), a filler before the first
     sentence (``hedge``) and the person's name in one short sentence (``name``)."""
-    out = [Sentence(s.act, s.text, set(s.markers)) for s in sentences]
+    out = [Sentence(s.act, s.text, set(s.markers), s.template) for s in sentences]
     if not out:
         return out
     if excl:

@@ -35,6 +35,8 @@ class SelectConfig:
             are always said).
         max_chars: Longest speech (the character's ``max_speech_chars``): a longer candidate is kept only when no
             candidate fits.
+        jitter: Uniform noise on each candidate's score from the turn's seeded RNG, so that near-equal candidates
+            are chosen in turn across seeds (the paper's non-determinism), as the action ranker's jitter does.
     """
 
     candidates: int = 32
@@ -44,6 +46,7 @@ class SelectConfig:
     base_sentences: int = 2
     extra_sentences: int = 3
     max_chars: int | None = None
+    jitter: float = 0.15
 
     def __post_init__(self) -> None:
         if int(self.candidates) < 1:
@@ -65,6 +68,7 @@ class Spoken:
         chosen: Index of the chosen candidate.
         selected_by: ``structure`` (the style selector) or ``llm``.
         markers: The chosen candidate's markers.
+        templates: The wordings (before their slots were filled) of the chosen candidate's sentences.
     """
 
     text: str
@@ -74,10 +78,11 @@ class Spoken:
     chosen: int = 0
     selected_by: str = "structure"
     markers: list = field(default_factory=list)
+    templates: list = field(default_factory=list)
 
     def to_dict(self) -> dict:
         return {"acts": self.acts, "planned": self.planned, "chosen": self.chosen, "selected_by": self.selected_by,
-                "markers": self.markers, "candidates": [[t, round(s, 4)] for t, s in self.candidates]}
+                "markers": self.markers, "templates": self.templates, "candidates": [[t, round(s, 4)] for t, s in self.candidates]}
 
 
 def _markers(speech: list[Sentence]) -> dict[str, float]:
@@ -123,7 +128,8 @@ def speak(reading: Reading, style: Style, rng, history: list[str] = (), config: 
     scored = []
     for c in cands:
         said = sum(1 for s in c if s.act in optional_kinds)
-        scored.append(score(c, style, said, len(optional_kinds), recent, config))
+        scored.append(score(c, style, said, len(optional_kinds), recent, config)
+                      + config.jitter * float(rng.uniform()))
     texts = [" ".join(s.text for s in c) for c in cands]
     fits = [i for i, t in enumerate(texts) if config.max_chars is None or len(t) <= config.max_chars]
     pool = fits or [min(range(len(cands)), key=lambda i: len(texts[i]))]
@@ -131,7 +137,7 @@ def speak(reading: Reading, style: Style, rng, history: list[str] = (), config: 
     speech = cands[best]
     return Spoken(text=" ".join(s.text for s in speech), acts=[s.act for s in speech], planned=[a.kind for a in acts],
                   candidates=[(" ".join(s.text for s in c), sc) for c, sc in zip(cands, scored)], chosen=best,
-                  markers=sorted(_markers(speech)))
+                  markers=sorted(_markers(speech)), templates=[s.template for s in speech])
 
 
 def _split(text: str) -> list[str]:

@@ -52,6 +52,9 @@ _ADVERBS = frozenset("always usually often never still also sometimes really jus
 #: A request for someone else: "make him ...", "get her ...", "for them", "for Kofi" (a capitalised name).
 _FOR_OTHER = re.compile(r"\b(make|get|give|bring|pour|brew|fix|serve|hand|fetch) (him|her|them)\b|"
                         r"\bfor (him|her|them|[A-Z][a-z]+)\b")
+#: Someone named is arriving or here ("Kofi's here", "Lena is coming over", "Sam just arrived").
+_ARRIVES = (r"\b{name}(?:'s|\s+is|\s+has)?\s+(?:just\s+)?(?:here|home|back|arrived|arriving|coming|on\s+(?:his|her|their)"
+            r"\s+way|at\s+the\s+door|outside)\b|\b{name}\s+just\s+(?:arrived|got\s+here|texted)")
 _POINTING = re.compile(r"^\W*(it|that|this)\b|\b(it|that|this) (went|was|is|turned|worked|got)\b|"
                        r"\b(so|really|totally) (well|great|fine|fun)\b", re.IGNORECASE)
 
@@ -111,6 +114,7 @@ class Reading:
         robot_emotion: The robot's emotion family (None without emotion).
         hour: The simulated hour of the day (None: unknown).
         for_other: The request is for someone else ("make him a cocoa", "a tea for Kofi").
+        guests: People the words say are arriving or here ("Kofi's here!"): greeted, not explained.
     """
 
     speaker: str
@@ -133,6 +137,7 @@ class Reading:
     robot_emotion: str | None = None
     hour: float | None = None
     for_other: bool = False
+    guests: list = field(default_factory=list)
 
     @property
     def plain(self) -> bool:
@@ -244,12 +249,18 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
     speaker = base.speaker
     name_facts = name_facts or {}
     known = set(name_facts) | {p for m in memories for p in m.people}
-    named = []
+    named, guests = [], []
     for name in names_in(base.utterance, speaker, known):
+        if re.search(_ARRIVES.format(name=re.escape(name)), base.utterance or "", re.IGNORECASE):
+            guests.append(name)  # someone arriving is greeted; who they are is known to the person
+            continue
         facts = list(name_facts.get(name, [])) + [m for m in memories if m.kind == "semantic" and name in m.text]
         fact = next((f for f in facts if f.subject == name or f.text.startswith(name)), facts[0] if facts else None)
-        named.append((name, _first_sentence(to_second_person(fact.text, speaker)) if fact else ""))
-    base.named = named
+        said = _first_sentence(to_second_person(fact.text, speaker)) if fact else ""
+        # a link is said when the fact ties the person to something the words may be about (an event, a course):
+        # telling someone who their own family is says nothing they do not know
+        named.append((name, said if said and event_phrase(said) else ""))
+    base.named, base.guests = named, guests
     asked = bool((base.grounding or {}).get("request"))
     base.for_other = asked and bool(_FOR_OTHER.search(base.utterance or ""))
     topic = _your(event_phrase(base.utterance))
@@ -281,9 +292,17 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
         base.worry = worries[0].id
     base.topic = topic
     base.liked = list(dict.fromkeys(m.object for m in memories if m.relation in ("likes", "comforted_by")
-                                    and m.object and (not m.subject or m.subject == speaker)))
+                                    and m.object and _about_speaker(m, speaker)))
     base.when = next((w for m in memories for w in [_when(m.text)] if w), "")
     return base
+
+
+def _about_speaker(m: Memory, speaker: str) -> bool:
+    """A fact about the speaker: its subject is them, or it has none and names only them."""
+    if m.subject:
+        return m.subject.strip().lower() == speaker.strip().lower()
+    others = [p for p in m.people if p.strip().lower() != speaker.strip().lower()]
+    return speaker in m.text and not others
 
 
 def _words_of(m: Memory, speaker: str) -> str:
