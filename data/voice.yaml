@@ -27,9 +27,9 @@ acts:
   greet_morning:
     - "Morning. | blunt routine"
     - "Good morning. | formal calm"
-    - "Good morning! Did you sleep all right? | warm worry excl cheer"
+    - "Good morning! How are you doing? | warm worry excl cheer"
     - "Morning, sunshine! | excl enth tease cheer"
-    - "Good morning. Up and about, then. | routine plan"
+    - "Morning. The kitchen's ready when you are. | routine plan"
   greet_return:
     - "Welcome back. | formal warm"
     - "Hey, you're back! | excl enth"
@@ -108,8 +108,8 @@ acts:
     - "See? {Topic} turned out fine. | routine blunt"
     - "{Topic}, sorted, and you were so worried! | tease excl"
     - "I'm so relieved {topic} went well. | worry warm enth"
-    - "All that dread about {topic}, and look how it ended! | novel excl tease"
-    - "Good. {Topic} is behind you now. | plan calm formal"
+    - "{Topic} came good in the end, didn't it! | novel excl tease"
+    - "So {topic} is behind you now. | plan calm formal"
   good_news:
     - "Good news about {topic}, then! | excl enth"
     - "So {topic} went well. | calm blunt"
@@ -150,10 +150,10 @@ acts:
   tease_good:
     - "Careful, you'll float off the floor at this rate. | tease novel"
     - "Look who's smug now. | tease"
-    - "Careful, all that smiling is blinding my sensors. | tease novel"
+    - "That grin is going to need its own room. | tease novel"
   tease_leaving:
     - "Try not to get lost on the way. | tease"
-    - "Don't trip over your own nerves out there. | tease novel"
+    - "Don't have all the fun without me. | tease novel"
   care:
     - "Kidding. I'm on your side. | warm tease"
     - "Okay, jokes aside, I'm sorry. | warm"
@@ -165,7 +165,7 @@ acts:
     - "Nice. | blunt routine"
     - "I love that for you. | warm enth"
     - "That sounds wonderful! | excl warm"
-    - "Oh, that's exciting! I can barely sit still. | excl worry enth"
+    - "Oh, that's exciting! | excl worry enth"
     - "Now that is a bright spot in the day! | novel excl"
   praise:
     - "That's great news! | excl enth"
@@ -180,7 +180,7 @@ acts:
       - "You look worn out. | blunt"
       - "You must be exhausted. | warm"
       - "You look like you could sleep standing up. | tease novel"
-      - "Long day, by the look of you. | calm routine"
+      - "You look done in. | calm routine"
       - "Oh, you look so tired. | worry warm"
       - "Your eyes are half shut. | blunt tease"
     hungry:
@@ -215,13 +215,13 @@ acts:
     - "Of course! | excl warm"
     - "Coming right up. | enth"
     - "Right away. | plan formal"
-    - "Coming right up, your highness. | tease"
+    - "Coming right up, chef's orders. | tease"
     - "Happy to! | excl warm enth"
   decline:
     - "I'd better not {request}: {reason}. | formal plan"
     - "No {request}, sorry. {Reason}. | blunt"
     - "Hmm, I don't think I should {request}. {Reason}. | hedge worry"
-    - "Good try! But {reason}. | tease"
+    - "I wish I could, but {reason}. | warm"
   decline_plain:
     - "I'd better not {request} right now. | formal hedge"
     - "Not {request}, sorry. | blunt"
@@ -268,6 +268,11 @@ actions:
     - "Here's some {drink}, nice and hot. | warm calm"
     - "{Drink}, the way you like it. | routine blunt liked"
     - "I'm brewing {drink}, ready in two minutes. | plan"
+    - "Kettle's on: {drink} for you. | loose"
+    - "Let me make you a {drink}. | warm calm"
+    - "{Drink}, steeping now. | plan blunt"
+    - "How about a {drink}? Already brewing. | novel warm"
+    - "Hot {drink} coming up! | excl enth"
   pour:
     - "Here's a {container} of {drink}. | calm"
     - "One {drink}, poured. | blunt"
@@ -288,7 +293,7 @@ actions:
     - "Here's the {obj} for you. | warm"
   serve_dish:
     - "Here's the {obj}. | calm"
-    - "Your {obj}, ready to eat. | plan routine"
+    - "There you go, the {obj}. | plan routine"
     - "Dig into the {obj}! | excl enth"
   slide_plate:
     - "Here comes the {obj}, with style! | excl tease novel"

@@ -271,9 +271,16 @@ class Character:
                  if self.memory is not None and cfg.known_preferences and percept.speaker else [])
         g = ground(self._grounder, percept.utterance, hits, scene, percept.time.hour, {n: s for n, s in every},
                    states=states, needs=needs, act=act, speaker=percept.speaker, known=known, desires=desires)
-        if act == "farewell" and g.request is None:
+        if self.lead != "llm":
+            # gestures of one moment only (GroundingConfig.situational: the playful door block as someone leaves,
+            # moving things about when asked): not offered in another
+            only = {a: set(acts) for a, acts in cfg.grounding_config.situational}
+            asked = g.request.get("action") if g.request else None
+            every = [s for s in every if s[0] not in only or act in only[s[0]] or s[0] == asked]
+        if act == "farewell" and g.request is None and self.lead != "llm":
             # the person is leaving: nothing is served; what memory says they need to take is handed over, or the
-            # robot only speaks or sees them off (GroundingConfig.leaving_intents)
+            # robot only speaks or sees them off (GroundingConfig.leaving_intents). An LLM that leads is offered
+            # everything, with grounding's reading as advice.
             keep = set(cfg.grounding_config.leaving_intents)
             if g.first is not None and not g.first.get("agreed"):
                 g.notes.append(f"leaving: {g.first['action']} not offered (nothing is served to someone leaving)")
@@ -573,7 +580,9 @@ class Character:
             states=(grounding.states if grounding is not None else []) if feel else [],
             action=choice.name, args=choice.args, intents=self.action_space.actions[choice.name].intents,
             grounding=None if grounding is None else grounding.to_dict(), hits=self._last_hits, facts_about=facts,
-            robot_emotion=emotion.name if emotion else None, hour=percept.time.hour)
+            robot_emotion=emotion.name if emotion else None, hour=percept.time.hour,
+            descriptions={o: m.get("description", "") for o, m in self.action_space.objects.items()
+                          if o in percept.scene_objects})
         self._last_reading = reading
         return self.voice.say(reading, rng, remember=False)
 

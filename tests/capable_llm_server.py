@@ -12,6 +12,7 @@ situation (they are not the paper's answers).
 from __future__ import annotations
 
 import json
+import re
 import sys
 import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -99,7 +100,11 @@ def answer(body: dict) -> str:
         schema = body["tools"][0]["function"]["parameters"]
     schema = schema or {"type": "object", "properties": {}}
     last = str((body.get("messages") or [{}])[-1].get("content", ""))
-    scene = next((s for s, v in SCENES.items() if v[0] in last.lower()), None)
+    # the turn's own words are the event line ('Ella: [cues] "..." (kitchen, Day 2 08:00)'); memories and
+    # advice may quote earlier turns
+    event = re.findall(r'"([^"]*)" \(\w[\w ]*, Day \d+ \d\d:\d\d\)', last)
+    words = (event[-1] if event else last).lower()
+    scene = next((s for s, v in SCENES.items() if v[0] in words), None)
     props = set(schema.get("properties", {}))
     want: dict = {}
     if scene and {"thought", "action"} <= props:

@@ -305,7 +305,7 @@ def test_every_text_carries_its_provenance_and_the_structure_only_texts(bella, p
     assert t.speech == "For emergency mood repairs." and t.appraisal.intended_meaning == "The exam went badly."
     so = t.to_dict()["structure_only"]
     assert set(so) == {"speech", "thought", "intended_meaning"} and all(so.values())
-    assert "ice cream bowl" in so["speech"] and "Ella" in so["speech"]       # same action and arguments
+    assert "ice cream" in so["speech"] and "Ella" in so["speech"]       # same action and arguments
     assert "The exam went badly" not in so["thought"] and "frustration" not in so["thought"]  # no LLM words
     assert so["intended_meaning"].startswith("sarcasm")
     # the structure lead (a small model): the LLM is not asked for speech, and an echoed instruction in its thought

@@ -74,6 +74,8 @@ class GroundingConfig:
         leaving_intents: When the words take leave and ask for nothing, the actions offered are those with one of
             these intents (a goodbye, an acknowledgement), plus the hand-over of what memory says the person needs to
             take: nothing is served to someone walking out of the door.
+        situational: (action, dialogue acts) pairs: an action offered only on those acts of the words, unless asked
+            for (the playful door block as someone leaves; moving things about when asked), on lead ``structure``.
     """
 
     request_verbs: tuple[str, ...] = ("make", "bring", "give", "pour", "open", "get", "hand", "fetch", "dance",
@@ -106,6 +108,8 @@ class GroundingConfig:
     request_offer: Literal["only", "or_decline", "first"] = "only"  # REQUEST_OFFERS
     agreed_offer: Literal["only", "first"] = "only"  # AGREED_OFFERS
     leaving_intents: tuple[str, ...] = ("greet", "acknowledge")
+    situational: tuple[tuple[str, tuple[str, ...]], ...] = (("block_door", ("farewell",)),
+                                                            ("pick_and_place", ("request",)))
 
 
 #: kinds of object a memory does not propose handing over: what things come in or are done with, not what is given

@@ -83,9 +83,19 @@ def _cap(s: str) -> str:
     return s[:1].upper() + s[1:] if s else s
 
 
+#: Words that name what holds something ("ice_cream_bowl" is said as its description's "bowl of ice cream").
+_HOLDERS = ("bowl", "box", "tin", "jar", "plate", "cup", "glass", "bottle", "bag", "pot", "tray", "basket", "mug")
+
+
 def object_words(obj: str, reading: Reading) -> str:
-    """An object in words, "your favourite X" when memory says the person likes it (and it is for them)."""
+    """An object in words, "your favourite X" when memory says the person likes it (and it is for them). A name
+    that ends in a holder ("ice_cream_bowl") is said as its description says it ("bowl of ice cream")."""
     w = words_of(obj)
+    holder = obj.rsplit("_", 1)[-1] if "_" in obj else ""
+    desc = re.sub(r"\b[\w-]+'s\s+|\bfavou?rite\s+", "", (reading.descriptions or {}).get(obj, ""))  # whose: memory
+    m = re.search(rf"\b({holder}) of ([a-z][a-z ,'-]*?)\s*(?:[,.;(]|$)", desc.lower()) if holder in _HOLDERS else None
+    if m and len(m.group(2).split()) <= 4:
+        w = f"{m.group(1)} of {m.group(2).strip()}"
     return f"your favourite {w}" if w and obj in reading.liked and not reading.for_other else w
 
 
@@ -191,6 +201,11 @@ def _usable(options, act: Act, reading: Reading, voice: dict) -> bool:
     return any(_fill(w.text, values) for w in options)
 
 
+#: Acts a hedging filler may open (a hesitant start fits sympathy or an answer, not a cheer or a greeting).
+HEDGED_ACTS = ("feel_bad", "comfort", "meaning_bad", "encourage_nervous", "answer", "decline", "notice", "ask_what",
+               "feel_good")
+
+
 def decorate(sentences: list[Sentence], speaker: str, rng, voice: dict, *, excl: bool, hedge: bool,
              name: bool) -> list[Sentence]:
     """A copy of ``sentences`` with at most one full stop made an exclamation (``excl``), a filler before the first
@@ -203,8 +218,10 @@ def decorate(sentences: list[Sentence], speaker: str, rng, voice: dict, *, excl:
         if plain:
             s = plain[int(rng.integers(len(plain)))]
             s.text, _ = s.text[:-1] + "!", s.markers.add("excl")
-    if hedge and voice["fillers"] and not re.match(r"(oh|um|hm+|well|hi|hey|hello|good|welcome|there|wow|ha)\b",
-                                                   out[0].text.lower()):
+    starts = re.match(r"(oh|um|hm+|well|hi|hey|hello|good|welcome|there|wow|ha)\b", out[0].text.lower())
+    oh_later = any(s.text.lower().startswith("oh") for s in out)
+    if hedge and voice["fillers"] and not starts and out[0].act in HEDGED_ACTS and not out[0].text.endswith("!") \
+            and not oh_later:
         filler = voice["fillers"][int(rng.integers(len(voice["fillers"])))]
         first = out[0].text
         keep = re.match(r"I\b|[A-Z][a-z]+\b(?!')", first) and first.split()[0] in ("I", "I'm", "I'll", "I've", "I'd")

@@ -52,9 +52,9 @@ _ADVERBS = frozenset("always usually often never still also sometimes really jus
 #: A request for someone else: "make him ...", "get her ...", "for them", "for Kofi" (a capitalised name).
 _FOR_OTHER = re.compile(r"\b(make|get|give|bring|pour|brew|fix|serve|hand|fetch) (him|her|them)\b|"
                         r"\bfor (him|her|them|[A-Z][a-z]+)\b")
-#: Someone named is arriving or here ("Kofi's here", "Lena is coming over", "Sam just arrived").
-_ARRIVES = (r"\b{name}(?:'s|\s+is|\s+has)?\s+(?:just\s+)?(?:here|home|back|arrived|arriving|coming|on\s+(?:his|her|their)"
-            r"\s+way|at\s+the\s+door|outside)\b|\b{name}\s+just\s+(?:arrived|got\s+here|texted)")
+#: Someone named is here now ("Kofi's here", "Sam just arrived"; not "here in ten minutes").
+_ARRIVES = (r"\b{name}(?:'s|\s+is|\s+has)?\s+(?:just\s+)?(?:here|home|back|arrived|at\s+the\s+door|outside)\b(?!\s+in\b)|"
+            r"\b{name}\s+just\s+(?:arrived|got\s+here)")
 _POINTING = re.compile(r"^\W*(it|that|this)\b|\b(it|that|this) (went|was|is|turned|worked|got)\b|"
                        r"\b(so|really|totally) (well|great|fine|fun)\b", re.IGNORECASE)
 
@@ -115,6 +115,7 @@ class Reading:
         hour: The simulated hour of the day (None: unknown).
         for_other: The request is for someone else ("make him a cocoa", "a tea for Kofi").
         guests: People the words say are arriving or here ("Kofi's here!"): greeted, not explained.
+        descriptions: Object name -> its description (the action space's), for naming it in speech.
     """
 
     speaker: str
@@ -138,6 +139,7 @@ class Reading:
     hour: float | None = None
     for_other: bool = False
     guests: list = field(default_factory=list)
+    descriptions: dict = field(default_factory=dict)
 
     @property
     def plain(self) -> bool:

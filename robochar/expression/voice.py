@@ -39,7 +39,8 @@ def memory_of(hit) -> Memory:
 def reading_for(speaker: str, utterance: str, *, act: str = "statement", emotion: str | None = None,
                 valence: float | None = None, sarcasm: bool = False, states=(), action: str = "speak_only",
                 args: dict | None = None, intents=(), grounding: dict | None = None, hits=(),
-                facts_about=None, robot_emotion: str | None = None, hour: float | None = None) -> Reading:
+                facts_about=None, robot_emotion: str | None = None, hour: float | None = None,
+                descriptions: dict | None = None) -> Reading:
     """What the robot understood this turn (the generator's input).
 
     Args:
@@ -54,11 +55,13 @@ def reading_for(speaker: str, utterance: str, *, act: str = "statement", emotion
         facts_about: ``name -> list of memories`` about a person the words name, or None (no memory).
         robot_emotion: The robot's emotion family.
         hour: The simulated hour of the day.
+        descriptions: Object name -> description (to name an object in speech as it is described).
     """
     base = Reading(speaker=speaker, utterance=utterance or "", act=act or "statement", emotion=emotion,
                    valence=valence, sarcasm=bool(sarcasm), states=list(states or ()), action=action,
                    args=dict(args or {}), action_intents=tuple(intents or ()), grounding=grounding,
-                   recalled=len(list(hits)), robot_emotion=robot_emotion, hour=hour)
+                   recalled=len(list(hits)), robot_emotion=robot_emotion, hour=hour,
+                   descriptions=dict(descriptions or {}))
     memories = [memory_of(h) for h in hits]
     name_facts = {}
     if facts_about is not None:
