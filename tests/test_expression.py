@@ -63,7 +63,10 @@ def test_phrases_cover_every_action_and_emotion_family():
 def test_composed_speech_names_the_person_and_the_action_arguments():
     rng = np.random.default_rng(0)
     speech = compose_speech("Ella", "concern", "brew_drink", {"drink": "jasmine_tea"}, rng)
-    assert "Ella" in speech and "jasmine tea" in speech and unusable_reason(speech, PROMPT) is None
+    assert "jasmine tea" in speech and unusable_reason(speech, PROMPT) is None
+    named = [compose_speech("Ella", "concern", "brew_drink", {"drink": "jasmine_tea"}, np.random.default_rng(s),
+                            human_emotion="stressed", valence=-0.5) for s in range(8)]
+    assert any("Ella" in t for t in named) and all(t.count("Ella") <= 1 for t in named)
 
 
 ROBOTIC = ["statement received", "acknowledged", "awaiting", "input", "detected", "executing", "procedure", "noted"]

@@ -1,8 +1,8 @@
 """Make a blind reader's packet from run folders (../shared/blind-reading.md): items, the story sheet, the key.
 
-    python tools/blind_packet.py answers --runs runs/x runs/y --out /tmp/reader1 --seed 0
-    python tools/blind_packet.py pairs   --runs data/recorded --robots adam bella caleb --out /tmp/reader3 --seed 0
-    python tools/blind_packet.py who     --runs data/recorded --robots adam bella caleb --out /tmp/reader4 --seed 0
+    python tools/blind_packet.py answers --runs runs/x runs/y --out readers/one --seed 0
+    python tools/blind_packet.py pairs   --runs data/recorded --robots adam bella caleb --out readers/three --seed 0
+    python tools/blind_packet.py who     --runs data/recorded --robots adam bella caleb --out readers/four --seed 0
 
 ``answers``: one item per answer (a turn of a run): the story's background, the scenario's title and time, what the
 person says and shows, the robot's speech and its action in plain words with the arm's result. ``pairs``: per turn

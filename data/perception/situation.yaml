@@ -61,9 +61,10 @@ acts:
     - '\bsee you (tomorrow|later|soon|in the morning|tonight)\b'
     # leave-taking in its general forms: it is time to go, I'll be back by a time, I'm off (added 2026-12-25 for the
     # voice's leave-taking rule, issue 36; general English, tested on sentences of no story)
-    - '\b(it\W?s|its) (about )?time (for me |for us )?to (go|leave|head (out|off)|get going|be off|make a move)\b'
+    - '\b((it\W?s|its) )?(about )?time (for me |for us )?to (go|leave|head (out|off)|get going|be off|make a move)\b'
     - '\b(i|we) (should|must|need to|have to|gotta|got to) (get going|be going|make a move|leave)\b'
-    - '\b(i\W?ll|i will|we\W?ll|we will) be (back|home) (by|at|around|before|after|later|soon|tonight|in (a|an|the|\d)|for (dinner|lunch|supper|tea)|this (afternoon|evening))\b'
+    - '\b(i|we)(\W?ll| will| shall| should| must|\W?d| would) be (back|home) (by|at|around|before|after|later|soon|tonight|in (a|an|the|\d)|for (dinner|lunch|supper|tea)|this (afternoon|evening))\b'
+    - '\b(i\W?m|i am|we\W?re|we are) off (to|out|now|then)\b'
     - '\b(i\W?m|i am|we\W?re|we are) (off|out) (now|then|for (the day|a (bit|while|walk)))\b'
     - '^\W*(right|okay|ok|so|well)?\W*(i\W?m|i am) off\b'
     - '\bwish me luck\b'
@@ -78,7 +79,7 @@ acts:
     - '\bplease\b'
     - '\b(could|can|may|might) (i|we) (have|get|grab|borrow|ask for|trouble you for|please have)\b'
     - '\b(i\W?d|i would|we\W?d|we would) (like|love|prefer|appreciate)( to have)? (a|an|some|the|another|more|one|you to|it if)\b'
-    - '\b(i\W?d|i would) (really )?(like|love) (a|an|some) \w+'
+    - '\b(i\W?d|i would) (really )?(like|love) (a|an|some|something|anything) \w+'
     - '\b(i|we) (want|need) (you to|a cup|a glass|a mug|a plate|a bowl|a slice|a bite|some tea|some coffee|some water|some food|a drink|a snack)\b'
     - '\bi could (really )?(use|do with) (a|an|some)\b'
     - '\b(is there any chance|any chance (you|of|i)|would it be possible|is it possible (for you|to get))\b'

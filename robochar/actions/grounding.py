@@ -50,6 +50,8 @@ class GroundingConfig:
         negation_window: Words after a negation within which an object or a rule term is vetoed.
         preference_words: The negations that state a taste, not a rule ("hates", "dislikes"): their vetoes are
             advice to an LLM that leads, never a hard rule (a negated rule, "no caffeine after 6 pm", is one).
+        rule_verbs: Verbs of taking something that a rule's term skips ("must not have caffeine": the term is
+            "caffeine", not "have").
         kind_actions: Object kind -> actions that give the person such an object, preferred first (a drink poured
             from a vessel other than itself is brewed, ``brewed_action``; one that is its own vessel is poured).
         kind_words: Object kind -> words that ask for any object of that kind ("something to eat": food).
@@ -88,6 +90,7 @@ class GroundingConfig:
                                   "hate", "hates", "allergic", "avoid", "avoids", "without", "anymore")
     negation_window: int = 4
     preference_words: tuple[str, ...] = ("dislike", "dislikes", "hate", "hates")
+    rule_verbs: tuple[str, ...] = ("have", "take", "drink", "drinks", "eat", "eats", "touch", "get", "use", "any")
     kind_actions: tuple[tuple[str, tuple[str, ...]], ...] = (
         ("food", ("serve_dish", "slide_plate", "hand_over")), ("item", ("hand_over", "fetch")),
         ("container", ("hand_over", "fetch")), ("tool", ("hand_over", "hold_up")))
@@ -365,7 +368,8 @@ class Grounder:
                 for o in named:
                     out.setdefault(o, sentence.strip())
                     rules |= {o} if rule else set()
-                terms = [w for w in window[:2] if w not in STOP and w not in cfg.negations and len(w) > 3]
+                terms = [w for w in window[:2] if w not in STOP and w not in cfg.negations and len(w) > 3
+                         and w not in cfg.rule_verbs]
                 if terms and present and not named:  # a rule's term ("no caffeine"), not an object's name
                     vecs = self.embed([" ".join(terms)] + [self.object_text(o) for o in present])
                     for o, c in zip(present, vecs[1:] @ vecs[0]):
@@ -389,7 +393,7 @@ class Grounder:
             # a fact without a relation proposes only the objects it was stored with ("takes his pills with lunch",
             # objects: [pill_box]); a relation's fact (a person, a dislike, an event) proposes nothing
             explicit = [o for o in (meta.get("objects") or []) if o in scene and o in self.space.objects]
-            return explicit if relation in (None, "") else []
+            return explicit if relation in (None, "", "fact") else []  # "fact": a seed's default relation
         if meta.get("source") == "turn" and not (meta.get("has_reaction")
                                                  and float(meta.get("reaction_valence") or 0) >= self.config.reacted_min):
             return []

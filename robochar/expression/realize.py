@@ -172,6 +172,8 @@ def wordings(act: Act, reading: Reading, voice: dict) -> list[Sentence]:
     if act.kind == "action" and reading.for_other:  # done for someone else: not "I'm making you ..."
         options = [w for w in options if not re.search(r"\byou\b|\byour\b", w.text, re.IGNORECASE)] or options
     options = [w for w in options if _suits(w, reading)]
+    if reading.plain:  # the robot without emotion does not exclaim
+        options = [w for w in options if not w.text.endswith("!")] or options
     values = slot_values(act, reading, voice)
     out = []
     for w in options:
