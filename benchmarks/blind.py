@@ -110,7 +110,7 @@ def answers(labels: list[dict], key: dict) -> dict:
                               for i, (n, o) in judged.items()], len(ids), (-1, 0, 1), cfg),
         "emotion": agreement([(n, first[i]["emotion"], int(bool(o["emotion_acknowledged"])))
                               for i, (n, o) in judged.items()], len(ids), (0, 1), cfg),
-        "facts": agreement([(n, int(f in _said(first[i]["facts"])), int(bool(v)))
+        "facts": agreement([(n, int(" ".join(f.lower().split()) in _said(first[i]["facts"])), int(bool(v)))
                             for i, (n, o) in judged.items() for f, v in (o.get("facts_used") or {}).items()],
                            len(ids), (0, 1), cfg)}
     return out

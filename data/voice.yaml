@@ -77,11 +77,13 @@ acts:
     - "Oh, you sound really {feeling}. | warm enth"
     - "I can tell you're {feeling}. | warm"
     - "You look a bit {feeling}, I think. | hedge warm"
-    - "That's a very {feeling} face. | tease"
+    - "{Feeling}, huh? | tease blunt"
     - "I can see you're {feeling}, and that's understandable. | calm warm formal"
     - "Oh no, you look {feeling}. I was a little worried about that. | worry"
     - "Hm, {feeling}, aren't you? | hedge tease"
   feel_good:
+    - "You must be thrilled! | excl warm"
+    - "Happy, huh? | tease blunt"
     - "You sound {feeling}! | excl enth"
     - "Look at you, all {feeling}. | tease"
     - "I can hear how {feeling} you are. | warm"
@@ -97,6 +99,13 @@ acts:
     - "Right, that tone tells me {topic} went badly. | tease blunt"
     - "I'm sorry {topic} went so badly. | warm formal"
     - "Hmm, so {topic} was a disaster, then? | hedge tease"
+  # a bad moment whose words name what it is about (not sarcasm): say so
+  meaning_topic_bad:
+    - "{Topic} sounds like a lot right now. | warm"
+    - "So {topic} is piling up on you. | calm"
+    - "{Topic} again? That's a heavy load. | blunt"
+    - "No wonder, with {topic} coming up. | plan"
+    - "I'd be worried about {topic} too. | worry warm"
   meaning_bad_plain:
     - "That doesn't sound like it went well at all. | warm"
     - "I'm guessing that went badly. | hedge"
@@ -115,10 +124,19 @@ acts:
     - "So {topic} went well. | calm blunt"
     - "That's the best outcome {topic} could have had. | warm formal"
   link:
-    - "{who}, who {pred}? | hedge"
     - "That's {who}, who {pred}. | plan formal"
     - "Ha, {who}! The one who {pred}! | excl tease"
     - "Oh, {who}, the one who {pred}! | warm enth"
+  # a named person and the event they are tied to, when the moment is good or bad
+  link_good:
+    - "So {who} came through on {topic}! | excl warm"
+    - "{who} and {topic}: good news at last. | calm formal"
+    - "Ha, {who} rescued {topic} for you! | tease excl novel"
+    - "Good old {who}! | warm enth"
+  link_bad:
+    - "And {who} isn't making {topic} any easier. | warm blunt"
+    - "{who} and {topic} again? | tease"
+    - "{Topic} with {who} sounds like a lot. | warm calm"
   link_appos:
     - "{who}, {appos}? | hedge"
     - "Ah, {who}, {appos}. | plan formal"
@@ -137,25 +155,33 @@ acts:
     - "That's a lot to carry. | warm"
     - "Anyone would feel like this. | warm calm"
     - "This will pass. | calm blunt"
-    - "We'll sort it out together. | warm plan"
+    - "We'll sort it out together. | warm plan fix"
     - "Ugh, I hate that for you. | worry enth"
-    - "Okay. Breathe. We'll deal with it. | plan calm blunt"
+    - "Okay. Breathe. We'll deal with it. | plan calm blunt fix"
     - "Rough days happen, and this one will end. | calm routine"
     - "Let's give the rest of today a softer ending. | novel warm"
     - "I'm a bit worried about you, honestly. | worry hedge"
+    - "No need to say anything. | warm calm"
+    - "Take all the time you need. | warm calm"
+    - "Whatever you need, I'm here. | warm"
+    - "Sit with me a minute. | warm novel"
+  # humour about the situation or the robot itself, never about the person's face or feelings (affiliative and
+  # self-deprecating humour; Martin et al. 2003)
   tease_bad:
-    - "Careful, that face might stick. | tease blunt"
-    - "Cheer up, you're scaring the cutlery. | tease novel"
-    - "Wow, and I thought I was the grumpy one in this kitchen. | tease excl"
+    - "Bad days are like my cooking: they do end eventually. | tease novel"
+    - "I'd offer to help, but my only real skill is stirring things. | tease novel"
+    - "Well, that's one way to spend a day. | tease blunt"
+    - "If it helps, I once burnt an empty pan. | tease novel"
+    - "Today clearly didn't read the script. | tease"
   tease_good:
     - "Careful, you'll float off the floor at this rate. | tease novel"
     - "Look who's smug now. | tease"
     - "That grin is going to need its own room. | tease novel"
   tease_leaving:
     - "Try not to get lost on the way. | tease"
-    - "Don't have all the fun without me. | tease novel"
+    - "Off you go, and no dawdling. | tease plan"
+    - "Don't have all the fun without me. | tease novel cheer"
   care:
-    - "Kidding. I'm on your side. | warm tease"
     - "Okay, jokes aside, I'm sorry. | warm"
     - "Seriously though, I've got you. | warm plan"
   celebrate:
@@ -232,7 +258,7 @@ acts:
   remind:
     - "Don't leave without your {obj}. | plan"
     - "Take your {obj} with you. | blunt plan"
-    - "Your {obj}! You nearly left without it {when}, remember? | excl worry"
+    - "Your {obj}! You forgot it {when}, remember? | excl worry"
     - "Wait, your {obj}. | blunt"
     - "Your {obj} goes with you, just in case. | calm warm"
     - "One thing before you go: your {obj}. | plan formal"

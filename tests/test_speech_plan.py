@@ -185,7 +185,7 @@ def test_a_remind_act_with_a_memory_mentions_the_object_and_when():
             assert_well_formed(sp.text)
 
 
-def test_only_a_playful_character_teases_and_a_tease_is_followed_by_care():
+def test_only_a_playful_character_teases_and_care_only_follows_a_tease():
     for seed in range(6):
         for robot in ("adam", "bella"):
             sp = _spoken("That went so well.", robot=robot, seed=seed, emotion="disappointed", valence=-0.6,
@@ -193,8 +193,8 @@ def test_only_a_playful_character_teases_and_a_tease_is_followed_by_care():
             assert not any(a.startswith("tease") for a in sp.acts), (robot, sp.text)
         sp = _spoken("That went so well.", robot="caleb", seed=seed, emotion="disappointed", valence=-0.6,
                      sarcasm=True)
-        if "tease_bad" in sp.acts:
-            assert "care" in sp.acts
+        if "care" in sp.acts:
+            assert "tease_bad" in sp.acts
 
 
 # ---- echo of the person's words (the structure lead's style checks)

@@ -110,13 +110,14 @@ def test_only_a_playful_character_teases():
     assert share(speeches(playful), "tease") > 0.3
 
 
-def test_a_tease_on_a_bad_moment_is_followed_by_care():
+def test_care_comes_only_after_a_joke_and_no_joke_is_about_the_person():
     style = style_for(levels(agreeableness=0.0, extraversion=1.0, openness=1.0))
     for seed in range(20):
         r = understand(Reading(speaker="Noor", recalled=3, **SITUATIONS[0]), MEMS)
         sp = speak(r, style, np.random.default_rng(seed))
-        if "tease_bad" in sp.acts:
-            assert "care" in sp.acts and sp.acts.index("care") > sp.acts.index("tease_bad")
+        if "care" in sp.acts:
+            assert "tease_bad" in sp.acts and sp.acts.index("care") > sp.acts.index("tease_bad")
+        assert not re.search(r"\byour (face|frown|mood)\b|\bthat face\b", sp.text, re.IGNORECASE), sp.text
 
 
 def test_the_person_is_named_at_most_once_and_never_a_sentence_twice():

@@ -12,7 +12,7 @@ each marked required (said whatever the personality) or optional (said by a more
 * **say the understood meaning** where it differs from the words: sarcasm read as its opposite (about the event
   the words point to, when memory knows it), good news about a remembered worry (the worry is over);
 * **encourage** a person leaving for a remembered event, **remind** them of what memory says they need to take;
-* **comfort**, **celebrate** or **tease** (a playful character only, always followed by care on a bad moment);
+* **comfort**, **celebrate** or **tease** (a playful character only: a joke about the situation or itself);
 * **announce the action** (what the arm does, with its object, "your favourite" where memory says so);
 * **ask what happened** on a bad moment when no memory was retrieved (a robot that was not there asks);
 * **suggest an order** (food first, rest first) for an orderly character when the action feeds or rests.
@@ -26,7 +26,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from robochar.expression.understanding import Reading
+from robochar.expression.understanding import POINTING, Reading
 
 #: Actions that put food in front of the person (a "food first" suggestion goes with them).
 NOURISHING = ("serve_dish", "slide_plate", "open_cabinet")
@@ -74,6 +74,11 @@ def _item_to_take(reading: Reading) -> str:
 ANSWERED_STATES = ("hungry", "thirsty")
 
 
+def _points_back(reading: Reading) -> bool:
+    """The words point back to something unnamed ("it", "that", "so well", or nothing at all)."""
+    return bool(POINTING.search(reading.utterance or "")) or not (reading.utterance or "").strip()
+
+
 def _noticed(reading: Reading) -> list[str]:
     """The perceived states to notice aloud (not the emotion itself; a hunger or thirst only when answered)."""
     g = reading.grounding or {}
@@ -94,7 +99,9 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
     action_act = Act("action", required=acting)
     req, vetoed, reason = _request(reading)
     named = [(w, f) for w, f in reading.named if f]
-    link = [Act("link", required=mood == "good" or plain, slots={"who": w, "fact": f}) for w, f in named[:1]]
+    # a link is said for its own sake on good news without a remembered worry (else the worry's end says it)
+    link = [Act("link", required=plain or (mood == "good" and not (reading.topic and reading.worry)),
+                slots={"who": w, "fact": f}) for w, f in named[:1]]
     link += [Act("greet_guest", slots={"who": w}) for w in reading.guests[:1]]
 
     if req is not None:
@@ -142,18 +149,20 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
 
     states = _noticed(reading)
     if mood == "bad":
-        acts.append(Act("feel_bad", required=not states and not reading.sarcasm))
+        acts.append(Act("feel_bad", required=not states))
         if states:
             acts.append(Act("notice", slots={"state": states[0]}))
         acts += link
         if reading.sarcasm:
             acts.append(Act("meaning_bad", slots={"topic": reading.topic}))
+        elif reading.topic and not named:
+            acts.append(Act("meaning_topic_bad", slots={"topic": reading.topic}))
         if teases:
             acts += [Act("tease_bad", required=False), Act("care", required=False)]
         acts.append(Act("comfort", required=not acting))
         acts.append(action_act)
-        if reading.recalled == 0:
-            acts.append(Act("ask_what"))
+        if reading.recalled == 0 and not reading.topic and (reading.sarcasm or _points_back(reading)):
+            acts.append(Act("ask_what"))  # the words point to something the robot was not there for
         elif reading.action in NOURISHING:
             acts.append(Act("plan_food", required=False))
         elif "tired" in states:
@@ -163,7 +172,7 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
         if reading.act != "thanks":
             # praise ("well done") for a remembered worry now over; else shared joy
             acts.append(Act("praise" if reading.topic and reading.worry else "celebrate"))
-        acts.append(Act("feel_good", required=False))
+        acts.append(Act("feel_good"))
         acts += link
         if reading.topic and reading.worry:
             acts.append(Act("meaning_good", slots={"topic": reading.topic}))

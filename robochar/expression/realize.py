@@ -96,6 +96,8 @@ def object_words(obj: str, reading: Reading) -> str:
     m = re.search(rf"\b({holder}) of ([a-z][a-z ,'-]*?)\s*(?:[,.;(]|$)", desc.lower()) if holder in _HOLDERS else None
     if m and len(m.group(2).split()) <= 4:
         w = f"{m.group(1)} of {m.group(2).strip()}"
+    elif obj.rsplit("_", 1)[-1] in _HOLDERS:
+        return w  # a plate or a cup is nobody's favourite: what is in it may be
     return f"your favourite {w}" if w and obj in reading.liked and not reading.for_other else w
 
 
@@ -145,8 +147,8 @@ def _fill(text: str, values: dict) -> str | None:
         text = text.replace("Here's the {obj}", "Here are the {obj}").replace("{obj} is", "{obj} are")
     text = _SLOT.sub(lambda m: values[m.group(1)], text)
     # "some your favourite tea" -> "your favourite tea": a possessive takes the determiner's place
-    return re.sub(r"\b(?:[Tt]he|[Aa]n?|[Ss]ome|[Oo]ne)(?: (?:warm|hot|cold|fresh|little|small|big|nice|cup of|glass "
-                  r"of|bowl of|plate of|warm cup of))? (?=[Yy]our favourite\b)", "", text)
+    return re.sub(r"\b(?:(?:[Tt]he|[Aa]n?|[Ss]ome|[Oo]ne)(?: (?:warm|hot|cold|fresh|little|small|big|nice|cup of|"
+                  r"glass of|bowl of|plate of|warm cup of))?|[Hh]ot|[Ww]arm|[Ff]resh) (?=[Yy]our favourite\b)", "", text)
 
 
 def wordings(act: Act, reading: Reading, voice: dict) -> list[Sentence]:
@@ -167,8 +169,11 @@ def wordings(act: Act, reading: Reading, voice: dict) -> list[Sentence]:
         options = plain
     if act.kind == "link":
         linked = slot_values(act, reading, voice)
-        options = voice["acts"].get("link" if linked["pred"] else "link_appos" if linked["appos"] else "link_fact",
-                                    [])
+        if reading.topic and reading.mood in ("good", "bad"):
+            options = voice["acts"].get(f"link_{reading.mood}", [])
+        else:
+            options = voice["acts"].get("link" if linked["pred"] else "link_appos" if linked["appos"]
+                                        else "link_fact", [])
     if act.kind == "action" and reading.for_other:  # done for someone else: not "I'm making you ..."
         options = [w for w in options if not re.search(r"\byou\b|\byour\b", w.text, re.IGNORECASE)] or options
     options = [w for w in options if _suits(w, reading)]
@@ -184,13 +189,16 @@ def wordings(act: Act, reading: Reading, voice: dict) -> list[Sentence]:
 
 
 #: Content tags of a wording (not style markers): ``cheer`` (chirpy: not for a person who is down or worn out),
-#: ``liked`` (says the drink is the person's own: only when memory says they like it).
-CONTENT_TAGS = ("cheer", "liked")
+#: ``liked`` (says the drink is the person's own: only when memory says they like it), ``fix`` (offers to sort the
+#: problem out: not when the bad thing is already past, read from sarcasm).
+CONTENT_TAGS = ("cheer", "liked", "fix")
 
 
 def _suits(w: Wording, reading: Reading) -> bool:
     """Whether a wording's content tags fit the reading (:data:`CONTENT_TAGS`)."""
     if "cheer" in w.markers and (reading.mood == "bad" or reading.states):
+        return False
+    if "fix" in w.markers and reading.sarcasm:
         return False
     if "liked" in w.markers:
         drink = (reading.args or {}).get("drink") or (reading.args or {}).get("object")
@@ -243,8 +251,8 @@ def candidates(acts: list[Act], reading: Reading, style: Style, rng, n: int, voi
     """``n`` candidate speeches (lists of sentences), varied in the optional acts said, the wording of each act and
     the decorations. Wordings are drawn with a probability growing with how much the style favours them
     (``exp(sharpness * wording_fit)``), so the candidates cluster around the character without all being alike.
-    An act without a usable wording is left out; a tease on a bad moment always keeps its care, and care comes only
-    after a tease."""
+    An act without a usable wording is left out; care comes only after a joke (the jokes are about the situation or
+    the robot, never the person: ``data/voice.yaml``)."""
     voice = voice or load_voice()
     options = [(a, wordings(a, reading, voice)) for a in acts]
     options = [(a, w) for a, w in options if w]
@@ -271,9 +279,7 @@ def candidates(acts: list[Act], reading: Reading, style: Style, rng, n: int, voi
         if max_sentences is not None:
             k = min(k, max(0, max_sentences - required))
         chosen = set(rng.permutation(optional)[:k].tolist()) if optional else set()
-        if chosen & tease and reading.mood == "bad":
-            chosen |= care
-        if not chosen & tease:
+        if not chosen & tease:  # care follows a joke, never stands alone
             chosen -= care
         speech = []
         for i, (a, _) in enumerate(options):

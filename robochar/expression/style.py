@@ -21,7 +21,7 @@ warm       empathy, affection, praise, "we" and "you" focus       A+ (Mairesse &
                                                                   "in-group" markers; Pennebaker & King 1999)
 blunt      direct imperative or flat statement, no softening      A- (Brown & Levinson 1987 politeness; Mairesse &
                                                                   Walker: disagreeable -> direct requests)
-tease      ironic jab, a joke at the person's expense, kept kind  A-, E+, O+ (Martin et al. 2003 humour styles:
+tease      a joke about the situation or the robot itself         A-, E+, O+ (Martin et al. 2003 humour styles:
                                                                   aggressive humour with low A and low C,
                                                                   affiliative humour with high E and O)
 hedge      tentative wording (I think, maybe, sort of), fillers   N+, E- (Mairesse & Walker: introverts and

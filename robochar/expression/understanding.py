@@ -55,7 +55,7 @@ _FOR_OTHER = re.compile(r"\b(make|get|give|bring|pour|brew|fix|serve|hand|fetch)
 #: Someone named is here now ("Kofi's here", "Sam just arrived"; not "here in ten minutes").
 _ARRIVES = (r"\b{name}(?:'s|\s+is|\s+has)?\s+(?:just\s+)?(?:here|home|back|arrived|at\s+the\s+door|outside)\b(?!\s+in\b)|"
             r"\b{name}\s+just\s+(?:arrived|got\s+here)")
-_POINTING = re.compile(r"^\W*(it|that|this)\b|\b(it|that|this) (went|was|is|turned|worked|got)\b|"
+POINTING = re.compile(r"^\W*(it|that|this)\b|\b(it|that|this) (went|was|is|turned|worked|got)\b|"
                        r"\b(so|really|totally) (well|great|fine|fun)\b", re.IGNORECASE)
 
 
@@ -273,7 +273,7 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
                 break
     episodes = sorted((m for m in memories if m.kind == "episodic" and m.speaker == speaker and m.source == "turn"),
                       key=lambda m: -m.hours)
-    pointing = bool(_POINTING.search(base.utterance or "")) or not base.utterance.strip()
+    pointing = bool(POINTING.search(base.utterance or "")) or not base.utterance.strip()
     if not topic and memories and (pointing or base.act in ("farewell", "greeting")):
         pool = episodes + [m for m in memories if m not in episodes]
         for m in pool:
