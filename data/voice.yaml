@@ -131,8 +131,8 @@ acts:
   link_good:
     - "So {who} came through on {topic}! | excl warm"
     - "{who} and {topic}: good news at last. | calm formal"
+    - "So {who} was kind to you on {topic}! | warm enth"
     - "Ha, {who} rescued {topic} for you! | tease excl novel"
-    - "Good old {who}! | warm enth"
   link_bad:
     - "And {who} isn't making {topic} any easier. | warm blunt"
     - "{who} and {topic} again? | tease"

@@ -99,9 +99,9 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
     action_act = Act("action", required=acting)
     req, vetoed, reason = _request(reading)
     named = [(w, f) for w, f in reading.named if f]
-    # a link is said for its own sake on good news without a remembered worry (else the worry's end says it)
-    link = [Act("link", required=plain or (mood == "good" and not (reading.topic and reading.worry)),
-                slots={"who": w, "fact": f}) for w, f in named[:1]]
+    # a link is said on good news (with the event it is tied to: "So Mike came through on the fluids final!", which
+    # also says the worry is over) and for the plain robot; on a bad moment it is optional
+    link = [Act("link", required=plain or mood == "good", slots={"who": w, "fact": f}) for w, f in named[:1]]
     link += [Act("greet_guest", slots={"who": w}) for w in reading.guests[:1]]
 
     if req is not None:
@@ -174,8 +174,8 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
             acts.append(Act("praise" if reading.topic and reading.worry else "celebrate"))
         acts.append(Act("feel_good"))
         acts += link
-        if reading.topic and reading.worry:
-            acts.append(Act("meaning_good", slots={"topic": reading.topic}))
+        if reading.topic and reading.worry:  # said by the link already when a named person is tied to the event
+            acts.append(Act("meaning_good", required=not (named and reading.topic), slots={"topic": reading.topic}))
         elif reading.topic:
             acts.append(Act("good_news", required=False, slots={"topic": reading.topic}))
         if teases:

@@ -236,8 +236,8 @@ def event_phrase(text: str) -> str:
 
 
 def _your(phrase: str) -> str:
-    """The person's event said to them: "my / her exam" -> "your exam", "that exam" -> "the exam"."""
-    return re.sub(r"^(that|this)\b", "the", re.sub(r"^(my|her|his|their)\b", "your", phrase))
+    """The person's event said to them: "my / her exam" -> "your exam", "that / an exam" -> "the exam"."""
+    return re.sub(r"^(that|this|an?)\b", "the", re.sub(r"^(my|her|his|their)\b", "your", phrase))
 
 
 def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list[Memory]] | None = None) -> Reading:
