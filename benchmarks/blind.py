@@ -83,6 +83,9 @@ def answers(labels: list[dict], key: dict) -> dict:
     for i in ids:
         groups.setdefault(f"scenario {key['key'][i]['scenario']}", []).append(i)
         groups.setdefault(f"robot {key['key'][i]['robot']}", []).append(i)
+        if "+" not in key["key"][i]["robot"]:  # the full robots (no ablation)
+            groups.setdefault("full robots", []).append(i)
+            groups.setdefault(f"full robots, scenario {key['key'][i]['scenario']}", []).append(i)
     differs = [i for i in ids if scen[i].gold.sarcasm or scen[i].gold.misreading_keywords]
     groups["where the meaning differs from the words"] = differs
     out["shares"] = {g: {"fits": _share([first[i]["fits"] == 1 for i in members]),
