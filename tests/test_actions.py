@@ -82,6 +82,16 @@ def test_reply_schema_is_closed_and_bounded(space):
         schema.model_validate({"thought": thought, "action": {"name": "speak_only"}, "speech": "dance"})
 
 
+def test_reply_schema_without_speech_sets_volunteered_speech_aside(space):
+    schema = space.reply_schema(["slide_plate", "speak_only"], ["plate"], speech=False)
+    assert "speech" not in schema.model_json_schema()["properties"]  # not asked for
+    thought = "I see that she is sad today."
+    reply = schema.model_validate({"thought": thought, "action": {"name": "speak_only"}, "speech": "Here you go."})
+    assert "speech" not in reply.model_dump()  # a capable model's extra line is not an error, and not used
+    with pytest.raises(ValidationError):   # anything else extra still is
+        schema.model_validate({"thought": thought, "action": {"name": "speak_only"}, "mood": "sad"})
+
+
 def test_bad_action_space_file_is_rejected():
     data = {"objects": {"cup": {"kind": "container", "graspable": True}}, "argument_types": {},
             "actions": {"speak_only": {"description": "d"}, "x": {"description": "d", "arguments": {"a": {"type": "nope"}}}}}

@@ -82,7 +82,7 @@ def test_talk_to_a_robot_in_jupyterlab_in_chromium(tmp_path):
     root = tmp_path / "lab"
     root.mkdir()
     pm.execute_notebook(str(NOTEBOOK), str(root / NOTEBOOK.name), kernel_name="robochar", prepare_only=True,
-                        parameters={"robot": "caleb", "backend": "scripted", "seed": 0, "run_id": "browser",
+                        parameters={"robot": "caleb", "backend": "scripted", "lead": "llm", "seed": 0, "run_id": "browser",
                                     "scripted_replies": replies_for((SARCASM, SPEECH)),
                                     "runs_dir": str(tmp_path / "runs")})
     port, token = _free_port(), secrets.token_hex(16)

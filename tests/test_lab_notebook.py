@@ -33,7 +33,7 @@ def test_notebook_plays_its_utterances_under_papermill_and_nbval(tmp_path):
 
     replies = replies_for((SARCASM, "Rough one? I saved you some ice cream for emergencies."),
                           (HAPPY, "That is wonderful news, I am so proud of you!", CELEBRATE))
-    params = {"robot": "bella", "backend": "scripted", "scripted_replies": replies, "run_id": "nb05",
+    params = {"robot": "bella", "backend": "scripted", "lead": "llm", "scripted_replies": replies, "run_id": "nb05",
               "runs_dir": str(tmp_path / "runs"), "reflect_after": False,
               "forget_id": "seed-student-id-last-semester",
               "utterances": [{"utterance": u, "cues": c} for u, c in (SARCASM, HAPPY)]}

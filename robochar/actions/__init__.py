@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, create_model
+from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
 from robochar import DATA_DIR
 from robochar.util import yamlio
@@ -284,7 +284,18 @@ class ActionSpace:
                   "action": action_field}
         if speech:
             fields["speech"] = (str, Field(min_length=min(10, max_speech_chars), max_length=max_speech_chars))
-        return create_model("ActionReply", __config__=ConfigDict(extra="forbid"), **fields)
+            return create_model("ActionReply", __config__=ConfigDict(extra="forbid"), **fields)
+        # Not asked for speech, a model may still volunteer it: set aside (not an error), the schema unchanged.
+        return create_model("ActionReply", __config__=ConfigDict(extra="forbid"),
+                            __validators__={"_speech_set_aside": model_validator(mode="before")(_set_speech_aside)},
+                            **fields)
+
+
+def _set_speech_aside(cls, data):
+    """Drop a volunteered ``speech`` key from a reply whose schema does not ask for one."""
+    if isinstance(data, dict) and "speech" in data:
+        data = {k: v for k, v in data.items() if k != "speech"}
+    return data
 
 
 def load_action_space(path: str | Path | None = None) -> ActionSpace:
