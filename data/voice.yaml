@@ -24,8 +24,6 @@ acts:
     - "Well, well, look who's here. | tease"
     - "Hey! Perfect timing, I was just thinking about you. | enth warm novel cheer"
     - "Hi there. All well? | plan calm"
-    - "Hello! What adventure are we having today? | novel enth excl cheer"
-    - "Hi. Everything in its place? | plan blunt"
   greet_morning:
     - "Morning. | blunt routine"
     - "Good morning. | formal calm"
@@ -49,9 +47,6 @@ acts:
     - "Have a good one out there! | enth excl"
     - "Right. Keys, phone, everything? Then off you go. | plan blunt"
     - "Go show the world what you've got! | novel excl enth"
-    - "Leave in good time, and come back safe. | plan warm"
-    - "Off on an adventure, then! | novel excl"
-    - "Back at the usual time? I'll be here. | routine calm"
   encourage_nervous:
     - "You'll handle {topic} well. | calm warm"
     - "{Topic} doesn't stand a chance! | tease excl novel"
@@ -62,8 +57,6 @@ acts:
     - "I think {topic} will go better than you expect. | hedge warm"
     - "Nerves before {topic} are normal. They mean you care. | calm formal warm"
     - "Go and make {topic} look easy. | tease novel"
-    - "Check your bag once, then go: you've got {topic} covered. | plan warm"
-    - "Wing it if you have to, {topic} will be fine. | loose calm"
   encourage_nervous_plain:
     - "You're ready for this. | calm blunt"
     - "Deep breath. You can handle today. | plan calm"
@@ -88,9 +81,6 @@ acts:
     - "I can see you're {feeling}, and that's understandable. | calm warm formal"
     - "Oh no, you look {feeling}. I was a little worried about that. | worry"
     - "Hm, {feeling}, aren't you? | hedge tease"
-    - "I noticed you're {feeling}; let me take one thing off your plate. | plan warm"
-    - "You're {feeling}, I can tell. Whatever. We'll manage. | loose calm"
-    - "You look {feeling}, like a storm cloud with shoes on. | novel tease"
   feel_good:
     - "You must be thrilled! | excl warm"
     - "Happy, huh? | tease blunt"
@@ -110,8 +100,6 @@ acts:
     - "I'm sorry {topic} went so badly. | warm formal"
     - "Hmm, so {topic} was a disaster, then? | hedge tease"
   # a bad moment whose words name what it is about (not sarcasm): say so
-    - "Right. {Topic} didn't go to plan. | plan blunt"
-    - "So {topic} turned into a bit of a mystery novel. | novel"
   meaning_topic_bad:
     - "{Topic} sounds like a lot right now. | warm"
     - "So {topic} is piling up on you. | calm"
@@ -131,8 +119,6 @@ acts:
     - "I'm so relieved {topic} went well. | worry warm enth"
     - "{Topic} came good in the end, didn't it! | novel excl tease"
     - "So {topic} is behind you now. | plan calm formal"
-    - "So {topic} ended exactly the way it should. | plan calm"
-    - "{Topic} turned into a happy surprise! | novel excl"
   good_news:
     - "Good news about {topic}, then! | excl enth"
     - "So {topic} went well. | calm blunt"
@@ -181,10 +167,6 @@ acts:
     - "Sit with me a minute. | warm novel"
   # humour about the situation or the robot itself, never about the person's face or feelings (affiliative and
   # self-deprecating humour; Martin et al. 2003)
-    - "Here's the plan: something warm first, then we take it slowly. | plan"
-    - "Meh, it'll sort itself out somehow. | loose calm"
-    - "Think of today as a rough draft. | novel calm"
-    - "Same as always: we get through it. | routine calm"
   tease_bad:
     - "Bad days are like my cooking: they do end eventually. | tease novel"
     - "I'd offer to help, but my only real skill is stirring things. | tease novel"
@@ -211,8 +193,6 @@ acts:
     - "That sounds wonderful! | excl warm"
     - "Oh, that's exciting! | excl worry enth"
     - "Now that is a bright spot in the day! | novel excl"
-    - "Now that's worth marking on the calendar. | plan"
-    - "Whatever it is, I'm in! | loose excl enth"
   praise:
     - "That's great news! | excl enth"
     - "Well done. | blunt formal"
@@ -221,9 +201,6 @@ acts:
     - "I'm so happy for you! | warm excl enth"
     - "Nicely done, you earned it. | plan warm"
     - "Oh, what a relief! | worry excl"
-    - "Well done, exactly as planned. | plan formal"
-    - "Look at you, writing a whole new chapter! | novel excl enth"
-    - "Good. Back to normal, then. | routine calm blunt"
   notice:
     tired:
       - "You look worn out. | blunt"
@@ -322,16 +299,11 @@ actions:
     - "{Drink}, steeping now. | plan blunt"
     - "How about a {drink}? Already brewing. | novel warm"
     - "Hot {drink} coming up! | excl enth"
-    - "First things first: {drink}, brewing now. | plan"
-    - "{Drink}, or whatever you fancy after. | loose"
-    - "I'm making {drink} with a little twist today. | novel warm"
   pour:
     - "Here's a {container} of {drink}. | calm"
     - "One {drink}, poured. | blunt"
     - "{Drink}, coming up! | excl enth"
     - "I poured you some {drink}. | warm"
-    - "One {container} of {drink}, measured just right. | plan"
-    - "Some {drink}. Or whatever you like. | loose blunt"
   pour_good:
     - "A {drink} to celebrate! | excl enth liked"
     - "This calls for {drink}! | excl novel liked"
@@ -345,19 +317,14 @@ actions:
   hand_over:
     - "Here, take the {obj}. | blunt"
     - "Here's the {obj} for you. | warm"
-    - "Your {obj}, straight into your hand. | plan blunt"
   serve_dish:
     - "Here's the {obj}. | calm"
     - "There you go, the {obj}. | plan routine"
     - "Dig into the {obj}! | excl enth"
-    - "The {obj}, served in order: you eat, then we talk. | plan"
-    - "Here's the {obj}, same as ever. | routine"
   slide_plate:
     - "Here comes the {obj}, with style! | excl tease novel"
     - "One {obj}, sliding your way. | novel"
     - "Here's the {obj}. | calm blunt"
-    - "The {obj}, right on schedule. | plan routine"
-    - "The {obj}, sailing across the counter like a tiny ship! | novel excl tease"
   offer_flower:
     - "A flower for you. | warm"
     - "This flower is yours. | calm"
