@@ -60,8 +60,8 @@ def rescore(run: Path, sha: str) -> dict:
         d["state_better"] = sum(t["state_better"] for t in turns)
     metrics = json.loads((run / rf.METRICS_FILE).read_text(encoding="utf-8"))
     summary = summarise(days, metrics["summary"]["change_day"])
-    if metrics.get("rescored", {}).get("reader") == reader_name() and summary == metrics["summary"] \
-            and days == _read(run / "adaptation.jsonl"):
+    counted_by = metrics.get("rescored", {}).get("reader") or metrics["summary"].get("reader")
+    if counted_by == reader_name() and summary == metrics["summary"] and days == _read(run / "adaptation.jsonl"):
         return summary  # counted by this reader already: nothing to write
     metrics["summary"] = summary
     metrics["rescored"] = {"reader": reader_name(), "git_sha": sha}
