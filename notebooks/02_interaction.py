@@ -34,6 +34,7 @@ run_dir = ""                     # empty: runs_dir/<run id>
 replay_log = ""                  # call log for the replay backend (empty: data/recorded/<run id>/llm_calls.jsonl)
 recorded_backend = "local"       # the backend whose recorded run a replay reproduces
 lead = "auto"                    # who leads the turn: llm | structure | auto ($ROBOCHAR_LEAD, else per backend)
+n_threads = 0                    # llama.cpp threads of the local model (0: the LLM layer's default)
 
 # %%
 import os
@@ -46,7 +47,8 @@ from robochar.experiments import RunConfig, load_run, run_experiment
 config = RunConfig(robot=robot, ablation=ablation, backend=backend, model=model or None,
                    base_url=base_url or None, seed=seed, scenario_file=scenario_file,
                    scenarios=list(scenarios), arm=arm, runs_dir=runs_dir, run_dir=run_dir or None,
-                   replay_log=replay_log or None, recorded_backend=recorded_backend, lead=lead)
+                   replay_log=replay_log or None, recorded_backend=recorded_backend, lead=lead,
+                   n_threads=n_threads or None)
 run_path = run_experiment(config)
 run = load_run(run_path)
 print("run folder:", run_path, "· lead:", run["config"].get("lead"))

@@ -51,3 +51,7 @@ def data_dir() -> Path:
 PROJECT_ROOT = _package_root().resolve()
 #: The data folder: personalities, scenarios, the action space, lexicons, seed memories, recorded call logs.
 DATA_DIR = data_dir()
+
+from robochar.util import moved as _moved  # noqa: E402  (old import paths of moved modules, with a warning)
+
+_moved.install()

@@ -107,6 +107,15 @@ def test_parallel_local_runs_share_the_cores_and_bad_settings_name_the_field(tmp
 
     local = next(r for r in todo if r.backend == "local")
     assert notebook_parameters(local)["n_threads"] == threads_per_run(2)  # what notebook 02 passes to RunConfig
+    import nbformat
+
+    from robochar import PROJECT_ROOT
+
+    nb = nbformat.read(PROJECT_ROOT / "notebooks" / "02_interaction.ipynb", as_version=4)
+    (cell,) = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
+    knobs = {line.split("=")[0].strip() for line in cell.source.splitlines() if "=" in line and line[:1].isalpha()}
+    assert set(notebook_parameters(local)) <= knobs  # papermill would warn "unknown parameter", and ignore it
+    assert "n_threads=n_threads or None" in "".join(c.source for c in nb.cells)  # and it reaches RunConfig
     one = SweepConfig(robots=["adam"], seeds=[0], runs_dir=str(tmp_path), workers=1)
     todo, _ = plan(one)
     assert resolve_parallelism(one, todo).workers == 1 and todo[0].n_threads is None  # the LLM layer's default

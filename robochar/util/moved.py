@@ -1,0 +1,58 @@
+"""Old import paths of modules that moved, kept working for one release with a ``DeprecationWarning``.
+
+``import robochar.clock`` (moved to ``robochar.util.clock``) still works: a finder on ``sys.meta_path`` imports the
+new module, warns with both names, and registers the module under the old name too (the same module object, so
+``robochar.clock.SimTime is robochar.util.clock.SimTime``). Remove an entry one release after its move.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.abc
+import importlib.machinery
+import sys
+import warnings
+
+#: Old dotted path -> new dotted path (moves of the last release; ``git log --diff-filter=R -- robochar``).
+MOVED = {
+    "robochar.clock": "robochar.util.clock",
+    "robochar.paths": "robochar.util.paths",
+    "robochar.yamlio": "robochar.util.yamlio",
+    "robochar.grounding": "robochar.actions.grounding",
+    "robochar.motion": "robochar.actions.motion",
+    "robochar.objects": "robochar.actions.objects",
+    "robochar.speech_plan": "robochar.expression.plan",
+    "robochar.action_prompt": "robochar.prompts.action",
+    "robochar.prompt_parts": "robochar.prompts.parts",
+    "robochar.readings": "robochar.prompts.readings",
+    "robochar.turn_prompt": "robochar.prompts.turn",
+}
+
+
+class _MovedLoader(importlib.abc.Loader):
+    def __init__(self, old: str, new: str) -> None:
+        self.old, self.new = old, new
+
+    def create_module(self, spec):
+        warnings.warn(f"{self.old} moved to {self.new}; import {self.new} (the old path goes in the next release)",
+                      DeprecationWarning, stacklevel=2)
+        return importlib.import_module(self.new)
+
+    def exec_module(self, module) -> None:  # the new module is already executed
+        return None
+
+
+class MovedFinder(importlib.abc.MetaPathFinder):
+    """Finds the old names of :data:`MOVED` only; every other import goes on to the usual finders."""
+
+    def find_spec(self, fullname, path=None, target=None):
+        new = MOVED.get(fullname)
+        if new is None:
+            return None
+        return importlib.machinery.ModuleSpec(fullname, _MovedLoader(fullname, new))
+
+
+def install() -> None:
+    """Put :class:`MovedFinder` on ``sys.meta_path`` once."""
+    if not any(isinstance(f, MovedFinder) for f in sys.meta_path):
+        sys.meta_path.append(MovedFinder())
