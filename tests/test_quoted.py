@@ -19,7 +19,7 @@ needs_recording = pytest.mark.skipif(not any(RECORDED.glob("*/metrics.json")), r
 #: they are benchmarks on other data or timings, and the sentence names the command or the date it comes from.
 ALLOWED_OUTSIDE = {
     "kappa 0.73 [0.54, 0.88]": "the judge's agreement with the hand labels (data/judging), benchmarks/judge.py",
-    "7:54 minutes": "a timing of make paper, dated in the sentence",
+    "| 8:34 |": "a timing of make paper, dated in its row of the timing table",
     "rho 0.58-0.95": "personality fidelity runs (data/fidelity/recorded), benchmarks/personality_fidelity.py",
 }
 
