@@ -26,7 +26,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from robochar.expression.understanding import POINTING, Reading
+from robochar.expression.understanding import Reading, points_back
 
 #: Actions that put food in front of the person (a "food first" suggestion goes with them).
 NOURISHING = ("serve_dish", "slide_plate", "open_cabinet")
@@ -72,11 +72,6 @@ def _item_to_take(reading: Reading) -> str:
 #: States whose notice says what the action should answer ("You need food" goes with food, not with a glass of
 #: water): noticed only when the action is what grounding proposed for the state, or the robot only speaks.
 ANSWERED_STATES = ("hungry", "thirsty")
-
-
-def _points_back(reading: Reading) -> bool:
-    """The words point back to something unnamed ("it", "that", "so well", or nothing at all)."""
-    return bool(POINTING.search(reading.utterance or "")) or not (reading.utterance or "").strip()
 
 
 def _noticed(reading: Reading) -> list[str]:
@@ -161,7 +156,7 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
             acts += [Act("tease_bad", required=False), Act("care", required=False)]
         acts.append(Act("comfort", required=not acting))
         acts.append(action_act)
-        if reading.recalled == 0 and not reading.topic and (reading.sarcasm or _points_back(reading)):
+        if reading.recalled == 0 and not reading.topic and (reading.sarcasm or points_back(reading.utterance)):
             acts.append(Act("ask_what"))  # the words point to something the robot was not there for
         elif reading.action in NOURISHING:
             acts.append(Act("plan_food", required=False))

@@ -91,12 +91,13 @@ def object_words(obj: str, reading: Reading) -> str:
     """An object in words, "your favourite X" when memory says the person likes it (and it is for them). A name
     that ends in a holder ("ice_cream_bowl") is said as its description says it ("bowl of ice cream")."""
     w = words_of(obj)
-    holder = obj.rsplit("_", 1)[-1] if "_" in obj else ""
+    last = obj.rsplit("_", 1)[-1]  # "plate", or the holder of "ice_cream_bowl"
+    holder = last if "_" in obj else ""
     desc = re.sub(r"\b[\w-]+'s\s+|\bfavou?rite\s+", "", (reading.descriptions or {}).get(obj, ""))  # whose: memory
     m = re.search(rf"\b({holder}) of ([a-z][a-z ,'-]*?)\s*(?:[,.;(]|$)", desc.lower()) if holder in _HOLDERS else None
     if m and len(m.group(2).split()) <= 4:
         w = f"{m.group(1)} of {m.group(2).strip()}"
-    elif obj.rsplit("_", 1)[-1] in _HOLDERS:
+    elif last in _HOLDERS:
         return w  # a plate or a cup is nobody's favourite: what is in it may be
     return f"your favourite {w}" if w and obj in reading.liked and not reading.for_other else w
 

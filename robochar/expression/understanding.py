@@ -59,6 +59,11 @@ POINTING = re.compile(r"^\W*(it|that|this)\b|\b(it|that|this) (went|was|is|turne
                        r"\b(so|really|totally) (well|great|fine|fun)\b", re.IGNORECASE)
 
 
+def points_back(utterance: str | None) -> bool:
+    """The words point back to something unnamed ("it", "that", "so well"), or there are no words at all."""
+    return bool(POINTING.search(utterance or "")) or not (utterance or "").strip()
+
+
 @dataclass(frozen=True)
 class Memory:
     """A memory as the generator sees it.
@@ -273,8 +278,7 @@ def understand(base: Reading, memories: list[Memory], name_facts: dict[str, list
                 break
     episodes = sorted((m for m in memories if m.kind == "episodic" and m.speaker == speaker and m.source == "turn"),
                       key=lambda m: -m.hours)
-    pointing = bool(POINTING.search(base.utterance or "")) or not base.utterance.strip()
-    if not topic and memories and (pointing or base.act in ("farewell", "greeting")):
+    if not topic and memories and (points_back(base.utterance) or base.act in ("farewell", "greeting")):
         pool = episodes + [m for m in memories if m not in episodes]
         for m in pool:
             topic = _your(event_phrase(_words_of(m, speaker)))
