@@ -108,7 +108,7 @@ lab: $(STAMP)
 # place with the robochar kernel; nbval then checks them strictly (tests/test_figures_recorded.py).
 notebook-outputs: $(STAMP)
 	$(BIN)/python tools/refresh_notebook_outputs.py
-	$(BIN)/python -m robochar.experiments.quoted --write
+	$(BIN)/python -m robochar.experiments.results.quoted --write
 
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b --quick || exit 1; done

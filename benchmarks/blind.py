@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from robochar.experiments import load_scenario_file  # noqa: E402
-from robochar.experiments.agreement_stats import AgreementConfig, agreement, wilson  # noqa: E402
+from robochar.experiments.judging.agreement_stats import AgreementConfig, agreement, wilson  # noqa: E402
 from robochar.personality import TRAITS, load_personality  # noqa: E402
 
 KINDS = ("answers", "pairs", "who")

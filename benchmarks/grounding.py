@@ -8,7 +8,7 @@ Usage:
 
 Per story and robot: request read and honoured (turns whose gold names a request), facts used (turns that need
 one), action fit (every turn), and the share of turns whose speech contradicts the robot's own perception; as the
-speech ran and structure only (the same action). Measures: :mod:`robochar.experiments.grounding_eval`.
+speech ran and structure only (the same action). Measures: :mod:`robochar.experiments.results.grounding_eval`.
 """
 
 from __future__ import annotations
@@ -23,8 +23,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from robochar.experiments.grounding_eval import fmt_rate, run_turns, summarise  # noqa: E402
-from robochar.experiments.scenarios import load_scenario_file  # noqa: E402
+from robochar.experiments.results.grounding_eval import fmt_rate, run_turns, summarise  # noqa: E402
+from robochar.experiments.world.scenarios import load_scenario_file  # noqa: E402
 
 
 def play(files: list[str], runs_dir: Path, seeds: list[str], arm: bool, robots: list[str] | None) -> None:

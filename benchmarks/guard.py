@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from robochar import DATA_DIR
-from robochar.experiments.agreement_stats import wilson
+from robochar.experiments.judging.agreement_stats import wilson
 from robochar.expression import FAULT_KINDS, LEADS, TextGuardConfig, guard_fault
 from robochar.util import yamlio
 

@@ -5,7 +5,7 @@ Prints, per outcome (meaning, emotion acknowledged, needed facts used, fits), Co
 recall of "misread"), the share of generic-sympathy answers credited with meaning "shown", and marks an outcome whose
 kappa is below the bar (0.7) "not measured by this judge". Several --judge options are printed side by side.
 
-Judges: ``rule`` (robochar.experiments.judge.judge_answer, with the offline MiniLM embedder unless --no-embeddings)
+Judges: ``rule`` (robochar.experiments.judging.judge.judge_answer, with the offline MiniLM embedder unless --no-embeddings)
 and LLM judges by spec: ``openai:<model>`` (with --base-url or ROBOCHAR_LLM_BASE_URL for a local server),
 ``ollama:<model>``, ``local`` (the embedded SmolLM2-135M; expect low agreement).
 
@@ -21,7 +21,7 @@ import json
 import time
 from pathlib import Path
 
-from robochar.experiments.judge_agreement import (AgreementConfig, FunctionJudge, evaluate, load_answers,
+from robochar.experiments.judging.judge_agreement import (AgreementConfig, FunctionJudge, evaluate, load_answers,
                                                   report_markdown)
 
 #: Labelled parts: `dev` and `test` designed rule v2 (rule v1 was designed on `dev` and scored on `test`); `test2` is
@@ -35,15 +35,15 @@ QUICK_N = 5
 def make_judge(spec: str, args: argparse.Namespace):
     """The judge object of a --judge value."""
     if spec == "rule":
-        from robochar.experiments.judge import judge_answer
+        from robochar.experiments.judging.judge import judge_answer
 
         embedder = None
         if not args.no_embeddings:
-            from robochar.experiments.metrics import default_embedder
+            from robochar.experiments.results.metrics import default_embedder
 
             embedder = default_embedder()
         return FunctionJudge(judge_answer, name="rule" if embedder else "rule (no embeddings)", embedder=embedder)
-    from robochar.experiments.llm_judge import LLMJudge
+    from robochar.experiments.judging.llm_judge import LLMJudge
 
     return LLMJudge(spec, call_log=args.call_log, base_url=args.base_url)
 

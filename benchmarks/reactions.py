@@ -4,7 +4,7 @@ Prints, per part and reader, Cohen's kappa of the binary outcome (helpful or not
 counts) with a seeded bootstrap 95 % interval, accuracy, the three-way kappa, the helpful share by the labels and by
 the reader with Wilson intervals, the kappa per source or kind, and the confusion matrix.
 
-Readers: ``rule`` (robochar.experiments.reaction_judge, the default) and LLM readers by spec: ``openai:<model>``
+Readers: ``rule`` (robochar.experiments.judging.reaction_judge, the default) and LLM readers by spec: ``openai:<model>``
 (with --base-url or ROBOCHAR_LLM_BASE_URL for a local server), ``ollama:<model>``, ``local`` (the embedded
 SmolLM2-135M; expect low agreement).
 
@@ -20,16 +20,16 @@ import json
 import time
 from pathlib import Path
 
-from robochar.experiments.reaction_agreement import (PARTS, evaluate_reactions, load_reactions, report_lines,
+from robochar.experiments.judging.reaction_agreement import (PARTS, evaluate_reactions, load_reactions, report_lines,
                                                      rule_reader)
-from robochar.experiments.reaction_judge import load_reaction_lexicon
+from robochar.experiments.judging.reaction_judge import load_reaction_lexicon
 
 
 def make_reader(spec: str, args: argparse.Namespace):
     """(name, reader of one item) for a --reader value."""
     if spec == "rule":
         return f"rule v{load_reaction_lexicon().version}", rule_reader
-    from robochar.experiments.llm_reaction_reader import LLMReactionReader
+    from robochar.experiments.judging.llm_reaction_reader import LLMReactionReader
 
     extra = {"base_url": args.base_url} if args.base_url else {}
     reader = LLMReactionReader(spec, call_log=args.call_log, **extra)

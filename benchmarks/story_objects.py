@@ -14,7 +14,7 @@ import json
 import math
 import time
 
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.world.scenarios import load_scenario_file
 from robochar.actions.motion import MotionParams
 
 

@@ -1,4 +1,4 @@
-# The simulated person's fallback words (robochar.experiments.human_words.compose_words), kept apart from the robot's
+# The simulated person's fallback words (robochar.experiments.world.human_words.compose_words), kept apart from the robot's
 # speech generator (data/voice.yaml): the evaluator's side of the house. Moved here from data/expression.yaml.
 version: 1
 

@@ -16,7 +16,7 @@
 # %% [markdown]
 # # 02 · Interaction: a robot plays the scenario file against the simulated human
 #
-# One run of the paper's evaluation: the robot (a Table I personality, optionally ablated) meets Ella in the scenarios in order on the simulated clock, reflects at the end of each day, acts every chosen action on the MuJoCo arm, and Ella (a simulated human with a hidden profile) reacts. Everything is written to `runs/<run id>/` (config, seed, git SHA, trace, LLM call log, memory, metrics). The logic is `robochar.experiments.run.run_experiment`; this notebook only wires it and shows the results. The sweep (`python -m robochar.experiments`) runs it with papermill.
+# One run of the paper's evaluation: the robot (a Table I personality, optionally ablated) meets Ella in the scenarios in order on the simulated clock, reflects at the end of each day, acts every chosen action on the MuJoCo arm, and Ella (a simulated human with a hidden profile) reacts. Everything is written to `runs/<run id>/` (config, seed, git SHA, trace, LLM call log, memory, metrics). The logic is `robochar.experiments.running.run.run_experiment`; this notebook only wires it and shows the results. The sweep (`python -m robochar.experiments`) runs it with papermill.
 
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)
@@ -77,7 +77,7 @@ pd.DataFrame([{
 # %%
 import json
 
-from robochar.experiments.metrics import scenario_table
+from robochar.experiments.results.metrics import scenario_table
 
 print(json.dumps(run["metrics"]["summary"], indent=2))
 scenario_table(run["metrics"])

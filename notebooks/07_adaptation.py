@@ -18,7 +18,7 @@
 #
 # Each run is one person (a hidden profile of `data/adaptation/people/`) living with one robot for a number of simulated days; the situations of each day are drawn by the seed from `data/adaptation/templates.yaml`. She reacts only to what she observes; the robot learns only from what it perceives of her reactions, and reflects at the end of each day. Robots: `full`, `no_memory`, `no_reflection` (episodes only) and `random` (a uniform choice among the available actions). Runs are made by `python -m robochar.experiments.adaptation` (docs/adaptation.md); this notebook only reads their folders.
 #
-# A turn counts as helpful when her reaction shows it: her visible cues and her words, read by the rule reaction reader (`robochar/experiments/reaction_judge.py`), whose agreement with hand labels is reported in docs/reactions.md. Her hidden valence change is kept beside it in each run's summary (`*_state_better`); no one in the room sees it.
+# A turn counts as helpful when her reaction shows it: her visible cues and her words, read by the rule reaction reader (`robochar/experiments/judging/reaction_judge.py`), whose agreement with hand labels is reported in docs/reactions.md. Her hidden valence change is kept beside it in each run's summary (`*_state_better`); no one in the room sees it.
 #
 # The curves are means over seeds with 95 % Student-t intervals (no interval with one seed); the dotted line is the day her preference changes.
 
@@ -38,9 +38,9 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 import pandas as pd
 from IPython.display import Image, display
 
-from robochar.experiments import adaptation_figure as AF
-from robochar.experiments import figures as F
-from robochar.experiments.run import resolve_path
+from robochar.experiments.results import adaptation_figure as AF
+from robochar.experiments.results import figures as F
+from robochar.experiments.running.run import resolve_path
 
 runs = AF.adaptation_runs(resolve_path(runs_dir))
 if not runs:

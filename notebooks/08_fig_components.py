@@ -33,12 +33,12 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from robochar.experiments import figures as F
+from robochar.experiments.results import figures as F
 
 runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 
 # %%
-from robochar.experiments.fig_components import components_columns, components_figure, load_expectations
+from robochar.experiments.results.fig_components import components_columns, components_figure, load_expectations
 
 expectations = load_expectations()
 columns = components_columns(runs, expectations)

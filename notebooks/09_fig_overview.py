@@ -34,9 +34,9 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from robochar.experiments import figures as F
-from robochar.experiments.fig_overview import overview_figure
-from robochar.experiments.run import resolve_path
+from robochar.experiments.results import figures as F
+from robochar.experiments.results.fig_overview import overview_figure
+from robochar.experiments.running.run import resolve_path
 from robochar.pipeline import PIPELINE_STAGES
 
 out = resolve_path(out_dir)

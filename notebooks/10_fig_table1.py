@@ -33,7 +33,7 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from robochar.experiments import figures as F
+from robochar.experiments.results import figures as F
 
 runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 

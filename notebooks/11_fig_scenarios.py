@@ -33,8 +33,8 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from robochar.experiments import figures as F
-from robochar.experiments.fig_scenarios import scenario_panel
+from robochar.experiments.results import figures as F
+from robochar.experiments.results.fig_scenarios import scenario_panel
 
 runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 

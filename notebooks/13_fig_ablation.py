@@ -33,18 +33,18 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from robochar.experiments import figures as F
+from robochar.experiments.results import figures as F
 
 runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 
 # %%
-from robochar.experiments import figures_metrics as FM
-from robochar.experiments.metrics import default_embedder
+from robochar.experiments.results import figures_metrics as FM
+from robochar.experiments.results.metrics import default_embedder
 
 embedder = default_embedder()  # the judge's embedder (recordings of an older judge are judged again from their trace)
 frame = F.metrics_frame(runs, embedder)  # one row per run x scenario
 
-from robochar.experiments.judge_agreement import committed_agreement
+from robochar.experiments.judging.judge_agreement import committed_agreement
 fig = FM.outcome_figure(frame, agreement=committed_agreement())  # unmeasured outcomes say so
 files = F.save(fig, out, "own_ablation")
 F.record_figure(out, "own_ablation", runs, "notebooks/13_fig_ablation.ipynb",

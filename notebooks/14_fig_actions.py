@@ -37,7 +37,7 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from robochar.experiments import figures as F
+from robochar.experiments.results import figures as F
 
 runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 
@@ -55,7 +55,7 @@ plt.show()
 # naming the missing file. A sweep without the arm (`--no-arm`) has nothing to draw: Fig. 5 is skipped.
 
 # %%
-from robochar.experiments import fig_actions as FA
+from robochar.experiments.results import fig_actions as FA
 
 frame_files = FA.check_frames(runs)
 print(f"{len(frame_files)} runs with arm frames")

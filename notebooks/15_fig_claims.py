@@ -16,7 +16,7 @@
 # %% [markdown]
 # # The project's own figure · the paper's claims, measured
 #
-# One row per claim of the paper with the rule fixed in `robochar/experiments/claims.py` before the runs: holds / fails / inconclusive (overlapping 95 % intervals), per backend and for the robot as it ran, its LLM-written share and the structure-only reference. Writes `claims.md`, `own_claims` (the project's own figure) and `metrics_summary.md` (every metric with its interval).
+# One row per claim of the paper with the rule fixed in `robochar/experiments/results/claims.py` before the runs: holds / fails / inconclusive (overlapping 95 % intervals), per backend and for the robot as it ran, its LLM-written share and the structure-only reference. Writes `claims.md`, `own_claims` (the project's own figure) and `metrics_summary.md` (every metric with its interval).
 
 # %% tags=["parameters"]
 # Parameters (papermill injects its own values after this cell)
@@ -33,22 +33,22 @@ os.environ.setdefault("ANONYMIZED_TELEMETRY", "False")
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from robochar.experiments import figures as F
+from robochar.experiments.results import figures as F
 
 runs, out = F.figure_runs(runs_dir, scenario_name, out_dir)
 
 # %%
-from robochar.experiments import figures_metrics as FM
-from robochar.experiments.metrics import default_embedder
+from robochar.experiments.results import figures_metrics as FM
+from robochar.experiments.results.metrics import default_embedder
 
 embedder = default_embedder()  # the judge's embedder (recordings of an older judge are judged again from their trace)
 frame = F.metrics_frame(runs, embedder)  # one row per run x scenario
 from IPython.display import Markdown, display
 
-from robochar.experiments.claims import claims_markdown, evaluate_claims
-from robochar.experiments.judge_agreement import committed_agreement
-from robochar.experiments.metrics import run_metrics
-from robochar.experiments.stats import summarise, summary_markdown
+from robochar.experiments.results.claims import claims_markdown, evaluate_claims
+from robochar.experiments.judging.judge_agreement import committed_agreement
+from robochar.experiments.results.metrics import run_metrics
+from robochar.experiments.results.stats import summarise, summary_markdown
 
 # the rule judge's agreement with the hand labels on its held-out part (benchmarks/judge.py)
 agreement = committed_agreement()
@@ -68,10 +68,10 @@ calibration = {sid: c for r in runs for sid, c in run_metrics(r, embedder)["summ
 print("embedding-margin threshold per scenario (null baseline):", calibration)
 
 # %% [markdown]
-# Every figure of the recording that the README and `docs/` quote, computed from these runs (`robochar/experiments/quoted.py`; the pages hold the same blocks, updated by `python -m robochar.experiments.quoted --write`).
+# Every figure of the recording that the README and `docs/` quote, computed from these runs (`robochar/experiments/results/quoted.py`; the pages hold the same blocks, updated by `python -m robochar.experiments.results.quoted --write`).
 
 # %%
-from robochar.experiments import quoted
+from robochar.experiments.results import quoted
 
 (out / "quoted.md").write_text(quoted.quoted_markdown(quoted.blocks(runs, embedder, agreement, claim_rows=rows), runs),
                                encoding="utf-8")

@@ -60,7 +60,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from robochar.experiments.run import DEFAULT_SCENARIO_FILE, RunConfig, run_experiment
+    from robochar.experiments.running.run import DEFAULT_SCENARIO_FILE, RunConfig, run_experiment
 
     cfg = RunConfig(robot=args.robot, ablation=args.ablation, backend=args.backend, model=args.model,
                     base_url=args.base_url, seed=args.seed, scenario_file=args.scenario_file or DEFAULT_SCENARIO_FILE,
@@ -73,8 +73,8 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _figures(args: argparse.Namespace) -> int:
-    from robochar.experiments.run import resolve_path
-    from robochar.experiments.runfolder import find_runs, write_summary
+    from robochar.experiments.running.run import resolve_path
+    from robochar.experiments.running.runfolder import find_runs, write_summary
     from robochar.experiments.sweep import FIGURE_NOTEBOOKS, SweepConfig, auto_workers, run_figure_notebooks
 
     if args.workers < 0:

@@ -5,7 +5,7 @@ appraise, feel, ground, rank, choose, move), of the run loop around it (the arm,
 episode) and the day's reflection. A flow is named by where it is recorded: a :class:`robochar.trace.StepTrace`
 field, a key of a run's ``trace.jsonl`` row (``arm``, ``human``), or a kind of stored memory (``episodic``,
 ``semantic``); :data:`EXTERNAL_INPUTS` are what comes from outside. The paper's Fig. 1 (``figures/fig1_overview``,
-:func:`robochar.experiments.fig_overview.overview_figure`) is drawn from this list, and ``tests/test_pipeline.py``
+:func:`robochar.experiments.results.fig_overview.overview_figure`) is drawn from this list, and ``tests/test_pipeline.py``
 checks it against the code: every module and entry point exists, every output is recorded where it says, and every
 field of the step trace is a declared output (or bookkeeping), so a change to the pipeline changes the figure.
 """
@@ -85,7 +85,7 @@ PIPELINE_STAGES: tuple[Stage, ...] = (
           ("robot", "emotion", "mood_after"), ("motion",)),
     Stage("arm", "Kitchen arm acts", "robot", "robochar.sim.arm", "KitchenArm.execute",
           ("action", "motion"), ("arm",)),
-    Stage("reaction", "Ella reacts", "human", "robochar.experiments.human", "SimulatedHuman.react",
+    Stage("reaction", "Ella reacts", "human", "robochar.experiments.world.human", "SimulatedHuman.react",
           ("speech", "action", "arm"), ("human",)),
     Stage("episode", "Store the episode", "human", "robochar.memory.store", "MemoryStore.add_episode",
           ("percept", "appraisal", "emotion", "action", "speech", "human"), ("episode_id", "episodic")),

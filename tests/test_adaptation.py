@@ -11,11 +11,11 @@ from pathlib import Path
 import pytest
 import yaml
 
-from robochar.experiments import runfolder as rf
-from robochar.experiments.adaptation_metrics import fact_truth
+from robochar.experiments.running import runfolder as rf
+from robochar.experiments.judging.adaptation_metrics import fact_truth
 from robochar.experiments.adaptation import (ADAPTATION_FILE, AdaptationConfig, main, random_action,
                                              run_adaptation)
-from robochar.experiments.adaptation_person import (PEOPLE_DIR, AdaptationPerson, ProfileError,
+from robochar.experiments.world.adaptation_person import (PEOPLE_DIR, AdaptationPerson, ProfileError,
                                                     day_scenario_file, load_person, load_templates, words)
 
 RUN_FILES = {"config.json", "seed", "git_sha", "trace.jsonl", "llm_calls.jsonl", "reflections.jsonl", "memory",
@@ -57,7 +57,7 @@ def test_quick_run_writes_the_run_folder(tmp_path):
     # --resume skips finished runs
     assert main(["--quick", "--backend", "structure", "--no-arm", "--people", "mara", "--robots", "random",
                  "--seeds", "0", "--runs-dir", str(tmp_path), "--resume"]) == 0
-    from robochar.experiments.adaptation_figure import adaptation_figure, goals, adaptation_runs
+    from robochar.experiments.results.adaptation_figure import adaptation_figure, goals, adaptation_runs
 
     files = adaptation_figure(tmp_path, tmp_path / "figs")
     assert [f.name for f in files] == ["fig_adaptation.png", "fig_adaptation.pdf"]
@@ -169,7 +169,7 @@ def test_the_change_shows_in_her_reactions_only(templates):
     assert "rooibos" in after.likes and "coffee" in after.dislikes
     human = AdaptationPerson(before)
     sc = before.sfile.scenarios[0]
-    from robochar.experiments.human import Observation
+    from robochar.experiments.world.human import Observation
 
     obs = Observation(speech="Here you go.", action="brew_drink", args={"drink": "coffee"})
     liked_before = human.components(sc, obs, human.arrive(sc))
@@ -195,7 +195,7 @@ def test_the_change_shows_in_her_reactions_only(templates):
 def test_her_remark_says_what_she_got_against_her_profile(templates):
     """Handed a dislike she always says so; a neutral drink gets what she would rather have (the liked one of its
     kind), a liked one her liking; the remark is part of her words and tagged as composed from her profile."""
-    from robochar.experiments.human import Observation
+    from robochar.experiments.world.human import Observation
 
     person = load_person("mara", templates[0])
     day = day_scenario_file(person, templates[0], templates[1], 1, 3, seed=0)

@@ -10,8 +10,8 @@ import json
 import pytest
 
 from robochar import PROJECT_ROOT
-from robochar.experiments.adaptation_figure import adaptation_figure, adaptation_runs, fill_docs, main
-from robochar.experiments.adaptation_metrics import summarise
+from robochar.experiments.results.adaptation_figure import adaptation_figure, adaptation_runs, fill_docs, main
+from robochar.experiments.judging.adaptation_metrics import summarise
 
 RUNS = PROJECT_ROOT / "data" / "adaptation" / "runs"
 DOCS = PROJECT_ROOT / "docs" / "adaptation.md"
@@ -50,8 +50,8 @@ def test_each_kept_turn_is_counted_by_the_reaction_reader_from_what_she_showed(r
     """A turn counts as helpful exactly when the current reaction reader reads her cues and words so
     (docs/reactions.md); her hidden valence change is kept beside it as ``state_better``. After a change to the
     reader, tools/rescore_adaptation_runs.py counts the kept runs again."""
-    from robochar.experiments.adaptation_metrics import reader_name
-    from robochar.experiments.reaction_judge import read_turn
+    from robochar.experiments.judging.adaptation_metrics import reader_name
+    from robochar.experiments.judging.reaction_judge import read_turn
 
     for r in runs:
         assert r["summary"]["reader"] == reader_name(), r["config"]["run_id"]
@@ -67,7 +67,7 @@ def test_each_kept_turn_is_counted_by_the_reaction_reader_from_what_she_showed(r
 def test_the_docs_results_table_is_what_the_kept_runs_give(runs):
     text = DOCS.read_text(encoding="utf-8")
     assert fill_docs(text, runs) == text, ("docs/adaptation.md is stale: python -m "
-                                           "robochar.experiments.adaptation_figure --write-docs docs/adaptation.md")
+                                           "robochar.experiments.results.adaptation_figure --write-docs docs/adaptation.md")
 
 
 def test_fill_docs_needs_its_block():
@@ -97,7 +97,7 @@ def test_a_kept_structure_run_is_what_the_committed_code_plays(tmp_path):
     """The kept structure runs were played from a tree whose uncommitted changes were not code (their config says
     ``dirty``): Mara's full robot, seed 0, played again now gives the same 28 days (timings aside)."""
     from robochar.experiments.adaptation import main as adaptation_main
-    from robochar.experiments.runfolder import read_jsonl, run_differences
+    from robochar.experiments.running.runfolder import read_jsonl, run_differences
 
     kept = RUNS / "structure" / "adaptation-mara-full-structure-s0-d28"
     assert adaptation_main(["--days", "28", "--backend", "structure", "--no-arm", "--people", "mara", "--robots",
@@ -110,7 +110,7 @@ def test_a_kept_structure_run_is_what_the_committed_code_plays(tmp_path):
 
 def test_one_seed_a_side_cannot_tell_the_no_memory_goal():
     """With one seed of each robot there is no interval: the non-overlap goal is undecided, not 'not met'."""
-    from robochar.experiments.adaptation_figure import goals
+    from robochar.experiments.results.adaptation_figure import goals
 
     g = goals([r for r in adaptation_runs(RUNS / "local") if r["config"]["seed"] == 0])["mara"]
     assert g["seeds_full"] == 1 and g["seeds_no_memory"] == 1
@@ -132,7 +132,7 @@ def test_no_runs_are_refused_and_the_docs_are_left_as_they_were(tmp_path, capsys
 
 def test_an_interval_of_shares_stays_within_what_a_share_can_be():
     """Two seeds give a t interval of +-12.7 standard errors: clipped to [0, 1], never a negative share."""
-    from robochar.experiments.adaptation_figure import t_interval
+    from robochar.experiments.results.adaptation_figure import t_interval
 
     mean, low, high = t_interval([0.40, 0.70])
     assert mean == pytest.approx(0.55) and (low, high) == (0.0, 1.0)

@@ -12,9 +12,9 @@ import pytest
 from test_experiments import fake_run
 
 from robochar.actions.motion import MotionParams
-from robochar.experiments import fig_actions as FA
-from robochar.experiments.run import arm_summary
-from robochar.experiments.runfolder import load_run, scenario_file_of
+from robochar.experiments.results import fig_actions as FA
+from robochar.experiments.running.run import arm_summary
+from robochar.experiments.running.runfolder import load_run, scenario_file_of
 from robochar.sim.frames import FRAMES_FILE, KEYFRAMES, FrameRecorder, check_scene, keyframe_indices, load_frames
 
 

@@ -160,7 +160,7 @@ def test_personality_files_carry_no_story_facts_and_no_lines_of_the_papers_answe
     import re
 
     from robochar import DATA_DIR
-    from robochar.experiments.scenarios import load_scenario_file
+    from robochar.experiments.world.scenarios import load_scenario_file
 
     story_terms = ["ella", "mike", "fluids", "exam", "semester", "student id", "front desk", "jasmine", "ice cream",
                    "sparkling", "steak", "energy bar", "flower", "favourite", "favorite", "curve", "dinner"]

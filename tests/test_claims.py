@@ -6,9 +6,9 @@ from __future__ import annotations
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.claims import claims_markdown, evaluate_claims, verdict
-from robochar.experiments.metrics import RobotTurn, compute_run_metrics, judge_turn
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.results.claims import claims_markdown, evaluate_claims, verdict
+from robochar.experiments.results.metrics import RobotTurn, compute_run_metrics, judge_turn
+from robochar.experiments.world.scenarios import load_scenario_file
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
 LLM = {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
@@ -98,7 +98,7 @@ def test_a_claim_on_an_unmeasured_outcome_is_reported_without_numbers():
 def test_the_summary_withholds_unmeasured_metrics():
     import pandas as pd
 
-    from robochar.experiments.stats import summarise, summary_markdown
+    from robochar.experiments.results.stats import summarise, summary_markdown
 
     frame = pd.DataFrame([{"label": "Caleb", "backend": "local", "ran.meaning_value": 1.0, "ran.facts_used": 0.5},
                           {"label": "Caleb", "backend": "local", "ran.meaning_value": 0.0, "ran.facts_used": 1.0}])

@@ -9,7 +9,7 @@ import pytest
 from robochar.actions.grounding import GroundingConfig
 from robochar.actions.motion import MotionParams
 from robochar.embeddings import EmbedderConfig
-from robochar.experiments.llm_judge import LLMJudgeConfig
+from robochar.experiments.judging.llm_judge import LLMJudgeConfig
 from robochar.memory.config import MemoryConfig, RetrievalWeights
 from robochar.perception.situation import SituationConfig
 

@@ -9,7 +9,7 @@ import pytest
 from test_sweep import recorded  # noqa: F401 - the two recorded one-scenario runs (fixture)
 
 from robochar.experiments import SweepConfig, canonical, load_run, run_sweep
-from robochar.experiments.runfolder import CALLS_FILE, SUMMARY_FILE, load_summary, read_jsonl
+from robochar.experiments.running.runfolder import CALLS_FILE, SUMMARY_FILE, load_summary, read_jsonl
 
 ROBOTS = ["adam", "caleb+no_memory"]
 

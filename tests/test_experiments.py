@@ -19,8 +19,8 @@ from langchain_core.runnables import RunnableLambda
 
 from robochar import DATA_DIR
 from robochar.experiments import RunConfig, canonical, load_run, run_differences, run_experiment
-from robochar.experiments.run import parse_ablation
-from robochar.experiments.runfolder import git_info, read_jsonl
+from robochar.experiments.running.run import parse_ablation
+from robochar.experiments.running.runfolder import git_info, read_jsonl
 
 #: What the fake says in the free-text fields (by JSON field name); other strings get a filler word.
 TEXTS = {

@@ -9,7 +9,7 @@ import pytest
 
 from robochar import PROJECT_ROOT
 from robochar.experiments import load_run
-from robochar.experiments.runfolder import read_jsonl
+from robochar.experiments.running.runfolder import read_jsonl
 
 NOTEBOOK = PROJECT_ROOT / "notebooks" / "02_interaction.ipynb"
 

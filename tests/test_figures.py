@@ -12,8 +12,8 @@ import pytest
 from test_experiments import fake_run
 
 from robochar import PROJECT_ROOT
-from robochar.experiments import figures as F
-from robochar.experiments.runfolder import find_runs
+from robochar.experiments.results import figures as F
+from robochar.experiments.running.runfolder import find_runs
 from robochar.experiments.sweep import FIGURE_NOTEBOOKS, SweepConfig, run_figure_notebooks
 
 ROBOTS = (("adam", "none"), ("bella", "none"), ("caleb", "no_memory"))
@@ -138,8 +138,8 @@ def _figure_text(fig) -> str:
 def test_scenario_panel_shows_the_median_outcome_seed_its_reaction_and_the_papers_row(runs_dir):
     import matplotlib.pyplot as plt
 
-    from robochar.experiments import fig_scenarios as S
-    from robochar.experiments.metrics import scenario_file_of
+    from robochar.experiments.results import fig_scenarios as S
+    from robochar.experiments.results.metrics import scenario_file_of
 
     adam = next(r for r in find_runs(runs_dir) if r["config"]["robot"] == "adam")
     words = {0: "Seed zero words.", 1: "Seed one words.", 2: "Seed two words."}
@@ -169,7 +169,7 @@ def test_scenario_panel_shows_the_median_outcome_seed_its_reaction_and_the_paper
 
 
 def test_scenario_panel_marks_composed_and_copied_text(runs_dir):
-    from robochar.experiments import fig_scenarios as S
+    from robochar.experiments.results import fig_scenarios as S
 
     run = next(r for r in find_runs(runs_dir) if r["config"]["robot"] == "adam")
     row = next(t for t in run["trace"] if t["scenario_id"] == "III")
@@ -193,7 +193,7 @@ def test_fig2_columns_come_from_the_runs_and_stand_beside_the_papers_expectation
     file's order, each cell read from that robot's trace, the expectation row drawn."""
     import matplotlib.pyplot as plt
 
-    from robochar.experiments import fig_components as C
+    from robochar.experiments.results import fig_components as C
 
     expectations = C.load_expectations()
     assert expectations["scenario"] == "III"
@@ -224,7 +224,7 @@ def test_fig2_columns_come_from_the_runs_and_stand_beside_the_papers_expectation
 
 
 def test_fig2_shows_a_representative_seed_and_counts_the_others():
-    from robochar.experiments import fig_components as C
+    from robochar.experiments.results import fig_components as C
 
     def row(action, emotion, speech_from="llm", seed=0):
         step = {"action": {"name": action, "args": {}}, "emotion": emotion and {"name": emotion, "intensity": 0.5},
@@ -251,7 +251,7 @@ def test_fig2_on_the_recorded_sweep_has_five_robots_of_three_seeds_each():
     import matplotlib.pyplot as plt
 
     from robochar import PROJECT_ROOT
-    from robochar.experiments import fig_components as C
+    from robochar.experiments.results import fig_components as C
 
     runs = find_runs(PROJECT_ROOT / "data" / "recorded")
     cols = C.components_columns(runs)
@@ -275,7 +275,7 @@ def test_fig2_on_the_recorded_sweep_has_five_robots_of_three_seeds_each():
 def test_recorded_panels_show_each_robots_median_outcome_seed():
     import statistics
 
-    from robochar.experiments import fig_scenarios as S
+    from robochar.experiments.results import fig_scenarios as S
 
     runs = find_runs(RECORDED)
     for sid in ("I", "II", "III", "IV"):

@@ -11,7 +11,7 @@ import yaml
 
 from robochar.actions import load_action_space, rank_actions, intent_desires
 from robochar.character import Character, CharacterConfig
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.world.scenarios import load_scenario_file
 from robochar.actions.grounding import Grounder, GroundingConfig, ground
 from robochar.perception import Perception
 from robochar.personality import load_personality

@@ -1,4 +1,4 @@
-"""The grounding measures (robochar.experiments.grounding_eval, benchmarks/grounding.py) read run folders: a speech
+"""The grounding measures (robochar.experiments.results.grounding_eval, benchmarks/grounding.py) read run folders: a speech
 that says the opposite of what the robot perceived is caught, one that names a perceived state is not; a recorded
 run's turns are measured against its gold."""
 
@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from robochar import DATA_DIR, PROJECT_ROOT
-from robochar.experiments.grounding_eval import contradiction, run_turns, summarise
+from robochar.experiments.results.grounding_eval import contradiction, run_turns, summarise
 
 RECORDED = sorted((DATA_DIR / "recorded").glob("exam_week-caleb-none-*"))
 

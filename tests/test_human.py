@@ -10,11 +10,11 @@ from pathlib import Path
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.human import (HumanModelConfig, HumanState, Observation, ReactionWords, SimulatedHuman,
+from robochar.experiments.world.human import (HumanModelConfig, HumanState, Observation, ReactionWords, SimulatedHuman,
                                         UTTERANCE_DESCRIPTION, check_not_echo, cues_for, feeling_words, next_state,
                                         reaction_schema, reference_agreement)
-from robochar.experiments.human_words import compose_words
-from robochar.experiments.scenarios import find_keywords, load_scenario_file
+from robochar.experiments.world.human_words import compose_words
+from robochar.experiments.world.scenarios import find_keywords, load_scenario_file
 from robochar.llm import StructuredLLM, make_chat_model
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
@@ -195,11 +195,14 @@ def test_state_is_bounded_and_monotone_in_score():
 
 
 def test_the_person_imports_nothing_of_the_judge():
-    """The person never calls or sees the judge (metrics)."""
+    """The person never calls or sees the judge (metrics): she reads the robot's speech with the careful reading of
+    ``world.reading``, which the rule judge uses too, and imports nothing of ``judging`` or ``results``."""
     import ast
 
-    for name in ("human.py", "human_words.py"):
-        tree = ast.parse((Path(__file__).parents[1] / "robochar" / "experiments" / name).read_text())
+    for name in ("human.py", "human_words.py", "reading.py"):
+        tree = ast.parse((Path(__file__).parents[1] / "robochar" / "experiments" / "world" / name).read_text())
         imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        imported |= {f"{n.module}.{a.name}" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module
+                     for a in n.names}
         imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-        assert not any("metrics" in m or "judge" in m for m in imported if m), (name, imported)
+        assert not any(w in m for m in imported if m for w in ("metrics", "judg", "results")), (name, imported)

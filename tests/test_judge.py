@@ -8,8 +8,8 @@ import json
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.metrics import RobotTurn, compute_run_metrics, judge_turn
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.results.metrics import RobotTurn, compute_run_metrics, judge_turn
+from robochar.experiments.world.scenarios import load_scenario_file
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
 LLM = {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}

@@ -1,4 +1,4 @@
-"""Agreement statistics of a judge against hand labels (robochar.experiments.judge_agreement), on a synthetic set."""
+"""Agreement statistics of a judge against hand labels (robochar.experiments.judging.judge_agreement), on a synthetic set."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import pytest
 import yaml
 from judging_helpers import ROWS, answer, write_set
 
-from robochar.experiments.agreement_stats import agreement
-from robochar.experiments.judge import AnswerVerdict
-from robochar.experiments.judge_agreement import (KAPPA_BAR, AgreementConfig, cohen_kappa, evaluate, load_answers,
+from robochar.experiments.judging.agreement_stats import agreement
+from robochar.experiments.judging.judge import AnswerVerdict
+from robochar.experiments.judging.judge_agreement import (KAPPA_BAR, AgreementConfig, cohen_kappa, evaluate, load_answers,
                                                   report_markdown, wilson)
 
 

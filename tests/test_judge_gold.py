@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from robochar import DATA_DIR
-from robochar.experiments.scenarios import find_keywords, load_scenario_file
+from robochar.experiments.world.scenarios import find_keywords, load_scenario_file
 
 FILES = ["exam_week.yaml", "lab_demo.yaml"]
 

@@ -8,11 +8,11 @@ from __future__ import annotations
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments import judge_text as jt
-from robochar.experiments.calibration import calibrate, half_of, null_texts
-from robochar.experiments.human import Observation, SimulatedHuman
-from robochar.experiments.judge import JudgeConfig, RobotTurn, judge_answer, judge_turn
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.judging import judge_text as jt
+from robochar.experiments.judging.calibration import calibrate, half_of, null_texts
+from robochar.experiments.world.human import Observation, SimulatedHuman
+from robochar.experiments.judging.judge import JudgeConfig, RobotTurn, judge_answer, judge_turn
+from robochar.experiments.world.scenarios import load_scenario_file
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
 LLM = {"speech": "llm", "thought": "llm", "intended_meaning": "llm"}
@@ -127,7 +127,7 @@ def test_the_committed_agreement_is_what_the_current_judge_computes(embedder):
     """data/judging/agreement/rule_v2_test2.json (read by the claims table and metrics_summary.md) is the current
     rule judge on the held-out part: a change to the judge fails here until the file is made again
     (python benchmarks/judge.py --part test2 --out data/judging/agreement/rule_v2_test2.json)."""
-    from robochar.experiments.judge_agreement import (CURRENT_AGREEMENT, FunctionJudge, committed_agreement,
+    from robochar.experiments.judging.judge_agreement import (CURRENT_AGREEMENT, FunctionJudge, committed_agreement,
                                                       evaluate, load_answers)
 
     saved = committed_agreement(CURRENT_AGREEMENT)
@@ -147,7 +147,7 @@ def test_a_reminder_phrased_with_dont_forget_uses_the_fact():
 
 def test_a_discarded_speech_is_no_neutral_answer():
     """The LLM-written share of a composed speech is empty: it cannot count as answering without feeling words."""
-    from robochar.experiments.metrics import compute_run_metrics
+    from robochar.experiments.results.metrics import compute_run_metrics
 
     sc = SF.get("IV")
     step = {"speech": "I'm so happy for you, Ella!", "thought": "", "appraisal": {}, "retrieved": [],

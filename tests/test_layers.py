@@ -103,3 +103,33 @@ def test_the_architecture_doc_shows_the_floors_the_imports_give():
                                                             "expression", "personality"))
     with pytest.raises(ValueError, match="import cycle between units"):
         architecture.floors({"a": {"b"}, "b": {"a"}})
+
+
+def test_no_imports_up_a_floor(report):
+    assert [str(u) for u in report.upward] == []
+
+
+def test_experiments_has_its_four_floors_in_order():
+    floored = layers.floors(PACKAGE)
+    assert {k: v for k, v in floored.items() if k.startswith("robochar.experiments.")} == {
+        "robochar.experiments.world": (), "robochar.experiments.judging": ("world",),
+        "robochar.experiments.running": ("world", "judging"),
+        "robochar.experiments.results": ("world", "judging", "running")}
+
+
+def test_finds_imports_up_a_floor_and_of_the_parent_facade(tmp_path):
+    pkg = _write(tmp_path, {
+        "pkg/__init__.py": "from pkg.top import run\n",
+        "pkg/top.py": "from pkg.high.h import H\nfrom pkg.low.l import L\nrun = 1\n",
+        "pkg/low/__init__.py": "MAY_IMPORT = ()\n",
+        "pkg/low/l.py": "L = 1\ndef f():\n    from pkg.high import h\n    return h\n",
+        "pkg/high/__init__.py": "MAY_IMPORT: tuple[str, ...] = ('low',)\n",
+        "pkg/high/h.py": "from pkg.low.l import L\nfrom pkg import run\nfrom pkg.top import run as r\nH = L\n",
+    })
+    report = layers.check(pkg)
+    assert layers.floors(pkg) == {"pkg.high": ("low",), "pkg.low": ()}
+    assert [str(u) for u in report.upward] == [
+        "pkg.high.h:2 imports pkg, above its floor pkg.high",
+        "pkg.high.h:3 imports pkg.top, above its floor pkg.high",
+        "pkg.low.l:3 imports pkg.high.h, above its floor pkg.low"]
+    assert not report.ok

@@ -22,7 +22,7 @@ from robochar.experiments.__main__ import LEADS as CLI_LEADS
 from robochar.experiments.__main__ import main as sweep_main
 from robochar.experiments.adaptation import AdaptationConfig
 from robochar.experiments.adaptation import main as adaptation_main
-from robochar.experiments.run import recorded_lead
+from robochar.experiments.running.run import recorded_lead
 from robochar.experiments.sweep import notebook_parameters
 from robochar.lab import LabConfig, LabSession
 from robochar.personality import load_personality

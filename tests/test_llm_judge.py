@@ -1,4 +1,4 @@
-"""The LLM judge (robochar.experiments.llm_judge): its fixed rubric prompt, its reply schema and repairs, and a run
+"""The LLM judge (robochar.experiments.judging.llm_judge): its fixed rubric prompt, its reply schema and repairs, and a run
 against llama-cpp-python's real OpenAI-compatible server with the embedded model (plumbing, not agreement)."""
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ import pytest
 from judging_helpers import ROWS, answer, write_set
 from servers import SERVER_MODEL, llama_server
 
-from robochar.experiments.judge import RobotTurn
-from robochar.experiments.judge_agreement import AgreementConfig, evaluate, load_answers, report_markdown
-from robochar.experiments.llm_judge import JUDGE_STAGE, LLMJudge, judge_messages, reply_schema
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.judging.judge import RobotTurn
+from robochar.experiments.judging.judge_agreement import AgreementConfig, evaluate, load_answers, report_markdown
+from robochar.experiments.judging.llm_judge import JUDGE_STAGE, LLMJudge, judge_messages, reply_schema
+from robochar.experiments.world.scenarios import load_scenario_file
 from robochar.llm import LLMOutputError, make_chat_model, read_call_log
 from robochar.prompts import read, render
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from robochar.experiments.metrics import _scenario_metrics, llm_chose_action, rescore
-from robochar.experiments.judge import JudgeConfig
+from robochar.experiments.judging.scores import _scenario_metrics, llm_chose_action, rescore
+from robochar.experiments.judging.judge import JudgeConfig
 
 
 def _outcome(fit: float) -> dict:

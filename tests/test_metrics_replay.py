@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.metrics import compute_run_metrics, default_embedder, scenario_file_of
-from robochar.experiments.runfolder import load_run, run_differences
+from robochar.experiments.results.metrics import compute_run_metrics, default_embedder, scenario_file_of
+from robochar.experiments.running.runfolder import load_run, run_differences
 
 RECORDED = sorted(p.parent for p in (DATA_DIR / "recorded").glob("*/metrics.json"))
 

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.calibration import calibrate, null_lines, null_texts, threshold_for
-from robochar.experiments.judge import JudgeConfig
-from robochar.experiments.scenarios import load_scenario_file
-from robochar.experiments.stats import StatsConfig, bootstrap_ci, fmt
+from robochar.experiments.judging.calibration import calibrate, null_lines, null_texts, threshold_for
+from robochar.experiments.judging.judge import JudgeConfig
+from robochar.experiments.world.scenarios import load_scenario_file
+from robochar.experiments.results.stats import StatsConfig, bootstrap_ci, fmt
 
 SF = load_scenario_file(DATA_DIR / "scenarios" / "exam_week.yaml")
 

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from robochar import DATA_DIR, PROJECT_ROOT
-from robochar.experiments.runfolder import portable_config, portable_path
+from robochar.experiments.running.runfolder import portable_config, portable_path
 
 #: An absolute path of a machine: a home, root's home, a scratch or workspace folder, a user's folder on macOS or
 #: Windows. Matched only where it starts a path (after a quote, a space, "=", "(" or a line start).

@@ -65,7 +65,7 @@ def test_every_input_is_written_by_a_stage_or_comes_from_outside():
 def test_the_overview_draws_every_declared_stage():
     import matplotlib.pyplot as plt
 
-    from robochar.experiments.fig_overview import layers, layout, overview_figure
+    from robochar.experiments.results.fig_overview import layers, layout, overview_figure
 
     centres, bands = layout()
     assert set(centres) == {s.key for s in PIPELINE_STAGES} and set(bands) == set(GROUPS)

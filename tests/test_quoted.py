@@ -1,6 +1,6 @@
 """The README and docs/ say only what the recording shows: every block of figures they quote from ``data/recorded``
-is what :mod:`robochar.experiments.quoted` computes from it now (a re-record that changes a figure fails until
-``python -m robochar.experiments.quoted --write`` is run), the computation agrees with direct counts of the run
+is what :mod:`robochar.experiments.results.quoted` computes from it now (a re-record that changes a figure fails until
+``python -m robochar.experiments.results.quoted --write`` is run), the computation agrees with direct counts of the run
 folders, and the statements the recording contradicted are gone."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import re
 import pytest
 
 from robochar import PROJECT_ROOT
-from robochar.experiments import quoted
+from robochar.experiments.results import quoted
 
 RECORDED = PROJECT_ROOT / "data" / "recorded"
 needs_recording = pytest.mark.skipif(not any(RECORDED.glob("*/metrics.json")), reason="no recorded sweep")
@@ -35,8 +35,8 @@ def runs():
 
 @pytest.fixture(scope="module")
 def values(runs):
-    from robochar.experiments.judge_agreement import committed_agreement
-    from robochar.experiments.metrics import default_embedder
+    from robochar.experiments.judging.judge_agreement import committed_agreement
+    from robochar.experiments.results.metrics import default_embedder
 
     return quoted.blocks(runs, default_embedder(), committed_agreement())
 
@@ -45,7 +45,7 @@ def values(runs):
 def test_every_quoted_block_is_what_the_recording_gives_now(values):
     keys = {k for text in _pages().values() for k in quoted.page_blocks(text)}
     assert keys == set(values), f"blocks in the pages {sorted(keys)} != computed {sorted(values)}"
-    assert quoted.differences(values) == [], "run: python -m robochar.experiments.quoted --write"
+    assert quoted.differences(values) == [], "run: python -m robochar.experiments.results.quoted --write"
 
 
 @needs_recording

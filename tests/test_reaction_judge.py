@@ -11,10 +11,10 @@ from pathlib import Path
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.reaction_agreement import (LabelledReactionsError, evaluate_reactions, load_reactions,
+from robochar.experiments.judging.reaction_agreement import (LabelledReactionsError, evaluate_reactions, load_reactions,
                                                      report_lines)
-from robochar.experiments.llm_reaction_reader import READER_STAGE, LLMReactionReader, reaction_messages
-from robochar.experiments.reaction_judge import (LABELS, ReactionLexiconError, load_reaction_lexicon,
+from robochar.experiments.judging.llm_reaction_reader import READER_STAGE, LLMReactionReader, reaction_messages
+from robochar.experiments.judging.reaction_judge import (LABELS, ReactionLexiconError, load_reaction_lexicon,
                                                  read_reaction)
 from robochar.llm import LLMOutputError, make_chat_model, read_call_log
 from robochar.prompts import read, render
@@ -83,7 +83,7 @@ def test_the_committed_agreement_is_what_the_current_reader_computes(part):
     assert report_lines(part, res)[0] == f"part {part}: n = {res['n']}"
 
 
-# --- the LLM reader (robochar/experiments/llm_reaction_reader.py): prompt, reply validation, agreement plumbing ----
+# --- the LLM reader (robochar/experiments/judging/llm_reaction_reader.py): prompt, reply validation, agreement plumbing ----
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "reactions.md"
 ITEM = {"id": "t-1", "source": "SECRET_SOURCE", "category": "SECRET_CATEGORY", "label": "helpful",

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from robochar import DATA_DIR
-from robochar.experiments.scenarios import ScenarioFileError, find_keywords, load_scenario_file
+from robochar.experiments.world.scenarios import ScenarioFileError, find_keywords, load_scenario_file
 
 EXAM_WEEK = DATA_DIR / "scenarios" / "exam_week.yaml"
 LAB_DEMO = DATA_DIR / "scenarios" / "lab_demo.yaml"

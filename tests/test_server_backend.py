@@ -22,7 +22,7 @@ from servers import SERVER_MODEL, fake_server, llama_server, requests_seen, star
 from robochar.character import Character, CharacterConfig
 from robochar.util.clock import SimTime
 from robochar.experiments import RunConfig, SweepConfig, load_run, run_experiment, run_sweep
-from robochar.experiments.runfolder import CALLS_FILE, DONE_MARKER, is_finished, read_jsonl
+from robochar.experiments.running.runfolder import CALLS_FILE, DONE_MARKER, is_finished, read_jsonl
 from robochar.experiments.sweep import plan
 from robochar.llm import CallLog, LLMOutputError, StructuredLLM, make_chat_model, read_call_log
 from robochar.llm.errors import LLMBackendError, LLMTimeoutError

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from robochar import DATA_DIR
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.world.scenarios import load_scenario_file
 from robochar.actions.motion import MotionParams
 from robochar.actions.objects import StoryObject
 from robochar.sim import KitchenArm

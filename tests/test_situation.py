@@ -9,7 +9,7 @@ import pytest
 
 from robochar import DATA_DIR
 from robochar.util import yamlio
-from robochar.experiments.scenarios import load_scenario_file
+from robochar.experiments.world.scenarios import load_scenario_file
 from robochar.actions.grounding import Grounder, ground
 from robochar.perception import Perception
 from robochar.perception.situation import ACTS, SituationConfig, SituationReader, load_situation

@@ -10,7 +10,7 @@ import time
 import pytest
 from test_experiments import fake_run
 
-from robochar.experiments.runfolder import (SUMMARY_CONFIG_COLUMNS, SUMMARY_FILE, load_summary, mark_broken,
+from robochar.experiments.running.runfolder import (SUMMARY_CONFIG_COLUMNS, SUMMARY_FILE, load_summary, mark_broken,
                                             write_summary)
 
 

@@ -136,7 +136,7 @@ def test_the_last_runs_take_the_cores_back(tmp_path, monkeypatch):
     """The sweep's workers pass the live-threads file to their kernels; a run reads it at every LLM call."""
     import os
 
-    from robochar.experiments.sweep import THREADS_FILE, _executor, write_threads
+    from robochar.experiments.running.grid import THREADS_FILE, _executor, write_threads
     from robochar.llm.local_pool import ENV_THREADS_FILE, live_threads
 
     threads_file = tmp_path / "_notebooks" / THREADS_FILE

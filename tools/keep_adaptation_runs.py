@@ -5,7 +5,7 @@
 Kept as they are: ``config.json``, ``seed``, ``git_sha``, ``DONE``, ``adaptation.jsonl``, ``metrics.json``,
 ``reflections.jsonl``; gzipped: ``trace.jsonl`` and ``llm_calls.jsonl`` (``.jsonl.gz``, bit-for-bit the same lines);
 left out: ``memory/`` (the chromadb store, a few MB a run; the run rebuilds it). The figure and the goals read only
-``config.json``, ``adaptation.jsonl`` and ``metrics.json`` (``robochar.experiments.adaptation_figure``).
+``config.json``, ``adaptation.jsonl`` and ``metrics.json`` (``robochar.experiments.results.adaptation_figure``).
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@
 The robot never sees how a turn is counted, so counting it anew changes no choice of the run. For every finished run
 folder under the given roots, each turn's outcome (``helpful``, ``reaction_read``, ``reaction_rule``,
 ``state_better``) is recomputed from the trace's ``human`` entry (her cues and words) and the turn's ``direction``
-(:func:`robochar.experiments.adaptation_metrics.turn_outcome`), in ``trace.jsonl[.gz]`` and in the days of
+(:func:`robochar.experiments.judging.adaptation_metrics.turn_outcome`), in ``trace.jsonl[.gz]`` and in the days of
 ``adaptation.jsonl``; ``metrics.json``'s summary is recomputed from the days and gets
 ``rescored: {"reader", "git_sha"}``. Everything else of the folder is left as it was.
 """
@@ -20,8 +20,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from robochar.experiments import runfolder as rf  # noqa: E402
-from robochar.experiments.adaptation_metrics import reader_name, summarise, turn_outcome  # noqa: E402
+from robochar.experiments.running import runfolder as rf  # noqa: E402
+from robochar.experiments.judging.adaptation_metrics import reader_name, summarise, turn_outcome  # noqa: E402
 
 
 def _read(path: Path) -> list[dict]:

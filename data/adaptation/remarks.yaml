@@ -1,5 +1,5 @@
 # What a person of the adaptation experiment says about what the robot handed, served or showed her, after her
-# reaction's words (robochar.experiments.adaptation_person.AdaptationPerson.remark). The simulator composes the line
+# reaction's words (robochar.experiments.world.adaptation_person.AdaptationPerson.remark). The simulator composes the line
 # from her hidden profile; the robot only hears it, as her words. Everyday English written from the four categories
 # below before any run that used it (after reading runs without it), by someone who knew the robot's reflection
 # patterns: some lines state a preference in a way they read ("I prefer coffee"), some do not ("I'd rather have

@@ -1,4 +1,4 @@
-# The rule judge's general lexicon (robochar/experiments/judge_text.py): phrases whose meaning does not depend on a
+# The rule judge's general lexicon (robochar/experiments/judging/judge_text.py): phrases whose meaning does not depend on a
 # story. Written from everyday English before the labelled answers (data/judging/*/) were written; the scenario
 # files' gold keywords carry everything story-specific. Matching as in scenario keywords: case-insensitive, on word
 # boundaries, a trailing * matches any ending.

@@ -1,4 +1,4 @@
-# The null baseline of the judge's embedding margin (robochar/experiments/calibration.py): robot lines that show no
+# The null baseline of the judge's embedding margin (robochar/experiments/judging/calibration.py): robot lines that show no
 # scenario's meaning. Written for this baseline from everyday kitchen-robot talk, before the labelled answers of
 # data/judging/*/ were written and without looking at any run. Each scenario's null set is these lines plus the
 # published (reference) answers and the recorded robot answers of the file's OTHER scenarios. The set is cut in two

@@ -1,4 +1,4 @@
-# The rule reader of her reaction (robochar/experiments/reaction_judge.py; rubric in docs/reactions.md).
+# The rule reader of her reaction (robochar/experiments/judging/reaction_judge.py; rubric in docs/reactions.md).
 # Version 1: written from the rubric and general English, then checked on the labelled `dev` part of
 # data/judging/reactions/ only; scored once on `test` and on `written`.
 # Version 2: `written` (and `dev`, `test`) opened for design after v1 was scored on it; v2's additions are marked

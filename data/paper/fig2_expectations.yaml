@@ -2,7 +2,7 @@
 # response"). The paper's source holds only that caption, not the image; the text that describes the figure is
 # Section IV, "Example Interaction Workflow", and the ablation results of Section V. The figure reads Scenario III
 # of data/scenarios/exam_week.yaml ("That went so well.", dry and flat voice). Drawn by
-# robochar/experiments/fig_components.py in notebooks/08_fig_components.ipynb.
+# robochar/experiments/results/fig_components.py in notebooks/08_fig_components.ipynb.
 #
 # The paper's lines each expectation comes from (quoted verbatim from its LaTeX source, arXiv 2503.15518; typographic
 # quotes as ASCII):

@@ -7,11 +7,12 @@ Example:
 See docs/experiments.md.
 """
 
-from robochar.experiments.human import HumanModelConfig, HumanState, Reaction, SimulatedHuman
-from robochar.experiments.metrics import JudgeConfig, Judgement, RobotTurn, compute_run_metrics, judge_turn
-from robochar.experiments.run import ABLATIONS, RunConfig, parse_ablation, run_experiment
-from robochar.experiments.runfolder import canonical, find_runs, git_info, is_finished, load_run, run_differences
-from robochar.experiments.scenarios import Scenario, ScenarioFile, ScenarioFileError, load_scenario_file
+from robochar.experiments.world.human import HumanModelConfig, HumanState, Reaction, SimulatedHuman
+from robochar.experiments.judging.judge import JudgeConfig, Judgement, RobotTurn, judge_turn
+from robochar.experiments.judging.scores import compute_run_metrics
+from robochar.experiments.running.run import ABLATIONS, RunConfig, parse_ablation, run_experiment
+from robochar.experiments.running.runfolder import canonical, find_runs, git_info, is_finished, load_run, run_differences
+from robochar.experiments.world.scenarios import Scenario, ScenarioFile, ScenarioFileError, load_scenario_file
 from robochar.experiments.sweep import PAPER_ROBOTS, SweepConfig, grid, run_sweep
 
 __all__ = [

@@ -19,7 +19,7 @@ import sys
 
 from pathlib import Path
 
-from robochar.experiments.runfolder import git_info, is_finished
+from robochar.experiments.running.runfolder import git_info, is_finished
 from robochar.experiments.sweep import (DEFAULT_SEEDS, SweepConfig, grid, plan, record_runs, resolve_parallelism,
                                         run_sweep)
 

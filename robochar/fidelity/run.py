@@ -26,7 +26,7 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
-from robochar.experiments.runfolder import DONE_MARKER, clear_run_dir, git_info, package_versions, write_json
+from robochar.experiments.running.runfolder import DONE_MARKER, clear_run_dir, git_info, package_versions, write_json
 # FidelityConfig, make_llm and turn_seconds are imported from here by the notebook, benchmarks and tests
 from robochar.fidelity.config import STRUCTURE_BACKEND, FidelityConfig, make_llm
 from robochar.fidelity.run_behaviour import run_profiles, turn_seconds

@@ -29,8 +29,8 @@ from dataclasses import asdict
 from multiprocessing import get_context
 from pathlib import Path
 
-from robochar.experiments.runfolder import DONE_MARKER, git_info
-from robochar.experiments.sweep import threads_per_run
+from robochar.experiments.running.runfolder import DONE_MARKER, git_info
+from robochar.experiments.running.grid import threads_per_run
 from robochar.fidelity.config import FidelityConfig, make_llm
 
 PARTS_DIR = "behaviour"

@@ -16,7 +16,7 @@ import ipywidgets as W
 from IPython.display import display
 
 from robochar.character import LEADS
-from robochar.experiments.run import ABLATIONS
+from robochar.experiments.running.run import ABLATIONS
 from robochar.lab.session import CUSTOM, LAB_BACKENDS, LEVELS, LabConfig, LabSession, robot_choices
 from robochar.lab.view import TurnView, mood_figure
 from robochar.personality import TRAITS

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from robochar.experiments import runfolder as rf
+from robochar.experiments.running import runfolder as rf
 from robochar.lab.session import LabSession
 
 

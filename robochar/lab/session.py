@@ -27,8 +27,8 @@ from typing import Any
 
 from robochar.util.clock import SimTime
 from robochar.emotion import PAD
-from robochar.experiments import runfolder as rf
-from robochar.experiments.run import (ABLATIONS, ablation_name, check_lead_field, parse_ablation, resolve_path,
+from robochar.experiments.running import runfolder as rf
+from robochar.experiments.running.run import (ABLATIONS, ablation_name, check_lead_field, parse_ablation, resolve_path,
                                       run_lead)
 from robochar.lab.view import TurnView, turn_view
 from robochar.util.paths import project_path

@@ -4,9 +4,14 @@ Every module's imports are read with :mod:`ast` (so nothing is imported): top-le
 functions and the ones under ``if TYPE_CHECKING:``. A cycle counts whatever kind of import closes it, since a
 function-level import that closes a circle only hides it from the interpreter, not from the reader.
 
+Floors inside a package: a subpackage whose ``__init__.py`` sets ``MAY_IMPORT = ("a", "b")`` may import, of its
+parent package, only the sibling packages or modules named there (and itself); an import of any other sibling, or
+of the parent package's own ``__init__``, goes up a floor and is reported (``robochar.experiments``'s world,
+judging, running and results are such floors).
+
 Run as ``python -m robochar.tools.layers [PACKAGE_DIR]``; it prints every cycle (one per strongly connected
-component, with one concrete path through it) and every ``from m import _name`` of a module other than the
-importer's own, and exits 1 when it found any.
+component, with one concrete path through it), every ``from m import _name`` of a module other than the
+importer's own and every import up a floor, and exits 1 when it found any.
 """
 
 from __future__ import annotations
@@ -61,6 +66,26 @@ class Cycle:
         return text + (f" (same circle: {', '.join(self.others)})" if self.others else "")
 
 
+@dataclasses.dataclass(frozen=True)
+class UpwardImport:
+    """An import from a floored package (one with ``MAY_IMPORT``) of a sibling it may not import.
+
+    Attributes:
+        importer: Dotted name of the importing module.
+        module: Dotted name of the module imported.
+        floor: The importer's floored package.
+        line: Line number of the import in the importer.
+    """
+
+    importer: str
+    module: str
+    floor: str
+    line: int
+
+    def __str__(self) -> str:
+        return f"{self.importer}:{self.line} imports {self.module}, above its floor {self.floor}"
+
+
 @dataclasses.dataclass
 class Report:
     """What :func:`check` found.
@@ -68,15 +93,17 @@ class Report:
     Attributes:
         cycles: One per strongly connected component of the import graph.
         private: Imports of other modules' private names.
+        upward: Imports up a floor (:func:`upward_imports`).
     """
 
     cycles: list[Cycle]
     private: list[PrivateImport]
+    upward: list[UpwardImport] = dataclasses.field(default_factory=list)
 
     @property
     def ok(self) -> bool:
         """Whether nothing was found."""
-        return not self.cycles and not self.private
+        return not self.cycles and not self.private and not self.upward
 
 
 def module_name(path: Path, root: Path) -> str:
@@ -256,6 +283,54 @@ def find_cycles(graph: dict[str, dict[str, int]]) -> list[Cycle]:
     return sorted(cycles, key=lambda cycle: cycle.path)
 
 
+def floors(root: Path) -> dict[str, tuple[str, ...]]:
+    """The floored packages under ``root``: dotted name -> the sibling names its ``MAY_IMPORT`` allows.
+
+    Args:
+        root: The package directory.
+
+    Returns:
+        One entry per ``__init__.py`` that assigns a literal tuple to ``MAY_IMPORT``.
+    """
+    out = {}
+    for init in sorted(root.rglob("__init__.py")):
+        for node in ast.parse(init.read_text(encoding="utf-8"), str(init)).body:
+            target = node.target if isinstance(node, ast.AnnAssign) else (
+                node.targets[0] if isinstance(node, ast.Assign) and len(node.targets) == 1 else None)
+            if isinstance(target, ast.Name) and target.id == "MAY_IMPORT" and node.value is not None:
+                out[module_name(init, root)] = tuple(ast.literal_eval(node.value))
+    return out
+
+
+def upward_imports(graph: dict[str, dict[str, int]], floored: dict[str, tuple[str, ...]]) -> list[UpwardImport]:
+    """Imports from a floored package of its parent's ``__init__`` or of a sibling not in its ``MAY_IMPORT``.
+
+    Args:
+        graph: An import graph from :func:`read_imports`.
+        floored: :func:`floors`.
+
+    Returns:
+        The imports up a floor, by importer and line.
+    """
+    out = []
+    for floor, may in floored.items():
+        parent = floor.rpartition(".")[0]
+        allowed = {floor} | {f"{parent}.{name}" for name in may}
+        for importer, targets in graph.items():
+            if importer != floor and not importer.startswith(floor + "."):
+                continue
+            for target, line in targets.items():
+                if target == parent:
+                    out.append(UpwardImport(importer, target, floor, line))
+                    continue
+                if not target.startswith(parent + "."):
+                    continue
+                sibling = ".".join(target.split(".")[: parent.count(".") + 2])
+                if sibling not in allowed:
+                    out.append(UpwardImport(importer, target, floor, line))
+    return sorted(out, key=lambda u: (u.importer, u.line, u.module))
+
+
 def check(root: Path) -> Report:
     """Check the package at ``root``.
 
@@ -263,10 +338,11 @@ def check(root: Path) -> Report:
         root: The package directory.
 
     Returns:
-        The cycles and private imports found.
+        The cycles, private imports and imports up a floor found.
     """
     graph, private = read_imports(root)
-    return Report(find_cycles(graph), sorted(private, key=lambda p: (p.importer, p.line, p.name)))
+    return Report(find_cycles(graph), sorted(private, key=lambda p: (p.importer, p.line, p.name)),
+                  upward_imports(graph, floors(root)))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -287,8 +363,10 @@ def main(argv: list[str] | None = None) -> int:
         print(cycle)
     for item in report.private:
         print(item)
+    for item in report.upward:
+        print(item)
     if report.ok:
-        print(f"{args.package.name}: no import cycles, no private imports")
+        print(f"{args.package.name}: no import cycles, no private imports, no imports up a floor")
     return 0 if report.ok else 1
 
 
