@@ -1,5 +1,6 @@
 """The action space (``data/action_space.yaml``): loading, scene-aware validation and repair, the LLM reply schema,
-and the motion parameters that personality and mood give an action.
+and the ranking of the actions offered; the motion parameters that personality and mood give an action are
+:mod:`robochar.actions.motion`'s (imported from here too).
 
 Nothing invalid reaches the arm: :meth:`ActionSpace.validate` raises :class:`ActionValidationError` naming the field
 and the allowed values; :meth:`ActionSpace.repair` fixes near misses (a close action or object name, a missing
@@ -22,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
 from robochar import DATA_DIR
 from robochar.util import yamlio
-from robochar.actions.motion import MotionParams
+from robochar.actions.motion import MotionConfig, MotionParams, motion_params
 from robochar.actions.objects import extend_argument_types, extend_objects, why_not_allowed
 
 ACTION_SPACE_PATH = DATA_DIR / "action_space.yaml"
@@ -302,50 +303,6 @@ def load_action_space(path: str | Path | None = None) -> ActionSpace:
     """Load ``data/action_space.yaml`` (or ``path``)."""
     with open(path or ACTION_SPACE_PATH, encoding="utf-8") as fh:
         return ActionSpace(yamlio.safe_load(fh))
-
-
-# ---------------------------------------------------------------------------------------------------- motion
-@dataclass(frozen=True)
-class MotionConfig:
-    """Coefficients from centred traits (T_c in [-1, 1]) and mood (PAD in [-1, 1]) to motion parameters.
-
-    speed = 1 + speed_extraversion*E_c + speed_arousal*A + speed_conscientiousness*C_c
-    amplitude = 1 + amp_extraversion*E_c + amp_arousal*A + amp_pleasure*P + amp_intensity*intensity (positive emotion)
-    hesitation = hes_neuroticism*max(0, N_c) + hes_low_dominance*max(0, -D) + hes_negative*intensity (negative emotion)
-    Each is clipped to MotionParams' range.
-    """
-
-    speed_extraversion: float = 0.3
-    speed_arousal: float = 0.25
-    speed_conscientiousness: float = 0.1
-    amp_extraversion: float = 0.35
-    amp_arousal: float = 0.25
-    amp_pleasure: float = 0.15
-    amp_intensity: float = 0.3
-    hes_neuroticism: float = 0.6
-    hes_low_dominance: float = 0.5
-    hes_negative: float = 0.3
-
-
-def motion_params(traits: dict[str, float], mood=None, emotion=None,
-                  config: MotionConfig = MotionConfig()) -> MotionParams:
-    """How to move: speed, amplitude, hesitation from traits in [0, 1], a PAD mood (None: neutral) and an
-    :class:`robochar.emotion.EmotionState` (None: no affect)."""
-    from robochar.emotion import NEGATIVE, centred
-
-    c = {k: centred(v) for k, v in traits.items()}
-    p, a, d = (mood.pleasure, mood.arousal, mood.dominance) if mood is not None else (0.0, 0.0, 0.0)
-    intensity = emotion.intensity if emotion is not None else 0.0
-    negative = emotion is not None and emotion.name in NEGATIVE
-    speed = 1 + config.speed_extraversion * c["extraversion"] + config.speed_arousal * a \
-        + config.speed_conscientiousness * c["conscientiousness"]
-    amplitude = 1 + config.amp_extraversion * c["extraversion"] + config.amp_arousal * a + config.amp_pleasure * p \
-        + (0.0 if negative else config.amp_intensity * intensity)
-    hesitation = config.hes_neuroticism * max(0.0, c["neuroticism"]) + config.hes_low_dominance * max(0.0, -d) \
-        + (config.hes_negative * intensity if negative else 0.0)
-    clip = lambda x, lo, hi: round(min(hi, max(lo, x)), 4)  # noqa: E731
-    return MotionParams(speed=clip(speed, 0.25, 2.0), amplitude=clip(amplitude, 0.25, 2.0),
-                        hesitation=clip(hesitation, 0.0, 2.0))
 
 
 # ---------------------------------------------------------------------------------------------------- ranking
