@@ -12,6 +12,9 @@ Their disagreement is the sarcasm signal: positive words delivered with a negati
 well." said flatly), or a thumbs-up with a frown. Accuracy on every cue of the paper's appendix:
 ``python benchmarks/perception.py``.
 
+This module holds the reader (:class:`Perception`) and the injection check. Its weights and thresholds are in
+:mod:`.config`, what it returns in :mod:`.features`, the cue lexicon's scan in :mod:`.cues`.
+
 Example:
     >>> features = Perception().perceive(percept)
     >>> features.sarcasm, features.emotion, round(features.valence, 2)
@@ -20,7 +23,6 @@ Example:
 from __future__ import annotations
 
 import re
-from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
@@ -28,184 +30,18 @@ import numpy as np
 
 from robochar import DATA_DIR
 from robochar.util import yamlio
-from robochar.percept import MAX_UTTERANCE_CHARS, Percept
-from robochar.perception.situation import SituationReader, term_pattern
+from robochar.percept import Percept
+from robochar.perception.config import MELD_SPREADS, PerceptionConfig
+from robochar.perception.cues import CueLexicon
+from robochar.perception.features import FLAGS, PerceptionFeatures
+from robochar.perception.situation import SituationReader
 from robochar.perception.words import MELD_EMOTIONS, SENTIMENTS
 
+# The config, the features and their constants live in .config and .features; they stay importable from here.
+__all__ = ["FLAGS", "MELD_SPREADS", "PERCEPTION_DIR", "Perception", "PerceptionConfig", "PerceptionFeatures",
+           "get_perception", "injection_suspected"]
+
 PERCEPTION_DIR = DATA_DIR / "perception"
-
-#: Ways of spreading the words head's MELD emotions over robochar's categories (``PerceptionConfig.words_emotion_spread``).
-MELD_SPREADS = ("top", "reading")
-
-#: Flags a :class:`PerceptionFeatures` can carry.
-FLAGS = ("empty_utterance", "truncated_utterance", "no_cues", "injection_suspected")
-
-
-@dataclass(frozen=True)
-class PerceptionConfig:
-    """Weights and thresholds of perception (all unitless).
-
-    Attributes:
-        lexicon_weight: Weight of the cue-lexicon distribution when the lexicon found emotion words in the cue.
-        embedding_weight: Weight of the MiniLM prototype-similarity distribution.
-        temperature: Softmax temperature over cosine similarities (smaller: sharper).
-        cue_valence_weight: Share of the cues in the combined valence when cues are present (the words get the rest).
-        valence_consistency_sigma: Width of the Gaussian that reweights emotion probabilities by how well each
-            category's valence matches the combined valence.
-        sarcasm_min_words_valence: Words must be at least this positive for sarcasm.
-        sarcasm_tone_weight: Weight of flat/dry tone markers in the sarcasm score.
-        sarcasm_threshold: Sarcasm score from which the percept is read as sarcastic.
-        sarcasm_emotion: Category the intended meaning of sarcasm moves probability to.
-        sarcasm_emotion_weight: Share of the probability moved there.
-        exclamation_arousal: Arousal added per "!" in the words (capped by ``max_word_arousal``).
-        max_word_arousal: Cap of the words' arousal.
-        neutral_band: |valence| below this is "neu" in the three-class valence.
-        top_k: Number of candidate emotions reported (and offered to the appraisal LLM).
-        max_utterance_chars: Utterances are truncated to this length (flag ``truncated_utterance``).
-        resources: Read cues with general lexical resources too (:mod:`.resources`: the NRC emotion lexicon and
-            VADER) and embed each category's definition as an extra prototype.
-        resource_weight: Weight of the NRC emotion distribution when the cue has NRC affect words and no term of
-            the curated cue lexicon (the resources are a back-off for words the lexicon does not know). Set a priori.
-        resource_valence_weight: Share of the resources' valence (NRC positive/negative words and VADER on the cue
-            text) in the cue valence when they found any. Set a priori.
-        words_head: Use the MELD-fitted words head (``data/perception/meld_head.npz``, :mod:`.words`).
-        words_head_weight: Share of the head's sentiment (P(positive) - P(negative)) in the words' valence; VADER's
-            compound gets the rest. Set a priori (not tuned on any data set).
-        words_emotion_weight: Without cues, share of the head's emotion (spread over the categories by
-            ``data/perception/meld_map.yaml``) in the emotion distribution read from the words. Chosen with
-            ``words_emotion_spread`` on held-out MELD *train* dialogues (the best cell of
-            ``tools/perception_settings.py``'s grid; MELD dev read only after the choice).
-        words_emotion_spread: How a MELD emotion's mass is spread over its categories (one of
-            :data:`MELD_SPREADS`): ``"top"``, all of it to the category the words' own reading (lexicon and
-            prototypes) ranks highest among them; ``"reading"``, in proportion to that reading (equally where it gives
-            them nothing). Chosen on held-out MELD *train* dialogues (``tools/perception_settings.py``).
-        words_neutral_shrink: Without cues (the words are the only evidence), the words' valence is scaled by
-            ``1 - words_neutral_shrink * P(neutral)`` of the words head: words the head reads as neutral carry little
-            valence (0: off). Chosen on held-out MELD *train* dialogues; with cues the valence is unchanged.
-        situation: Read the turn's dialogue act and bodily states too (:mod:`.situation`).
-        plain_weight: When neither the words nor the cues hold an emotion term (and no sarcasm was read), share of
-            the reading moved to what the situation says: a plain act (greeting, farewell, thanks, request,
-            question) to ``neutral`` at valence 0, a bodily state to its typical valence and arousal (relief to
-            ``relieved``, any other state to ``neutral``). Set a priori. This is the share with cues, or without the
-            words head; for the words alone see ``plain_words_min``.
-        plain_words_min: Without cues and with the words head (the words are the only evidence and the head has read
-            them), the situation moves the emotion category only, by ``plain_weight`` times the head's P(neutral),
-            and only when P(neutral) is at least this (from 0.5 on the head finds "no feeling" more likely than any
-            feeling); the valence stays the words' (the head's reading of the same words, already scaled by
-            P(neutral)). Without the gate the layer read every plain act of the words as neutral whatever they said
-            ("What?!": a question, surprise): on MELD test 1,852 of 2,610 utterances neutral, gold 1,256 (issue 36).
-            Set a priori at 0.5; on held-out MELD *train* dialogues (three splits, ``tools/perception_settings.py``)
-            0, 0.3 and 0.5 all keep both macro-F1s at or above the layer off, 0.5 moving the fewest utterances to
-            neutral; MELD dev read only after that choice. (Leaving the valence to the words came after dev had
-            lost one utterance's sentiment; train cannot tell it from moving the valence too.) 0: no gate.
-    """
-
-    lexicon_weight: float = 0.65
-    embedding_weight: float = 0.35
-    temperature: float = 0.05
-    cue_valence_weight: float = 0.7
-    valence_consistency_sigma: float = 0.6
-    sarcasm_min_words_valence: float = 0.3
-    sarcasm_tone_weight: float = 0.5
-    sarcasm_threshold: float = 0.25
-    sarcasm_emotion: str = "disappointed"
-    sarcasm_emotion_weight: float = 0.3
-    exclamation_arousal: float = 0.15
-    max_word_arousal: float = 0.6
-    neutral_band: float = 0.15
-    top_k: int = 3
-    max_utterance_chars: int = MAX_UTTERANCE_CHARS
-    resources: bool = True
-    resource_weight: float = 0.35
-    resource_valence_weight: float = 0.4
-    words_head: bool = True
-    words_head_weight: float = 0.8
-    words_emotion_weight: float = 0.7
-    words_emotion_spread: str = "top"
-    words_neutral_shrink: float = 1.0
-    situation: bool = True
-    plain_weight: float = 0.6
-    plain_words_min: float = 0.5
-
-
-@dataclass
-class PerceptionFeatures:
-    """What perception read off one percept. Valences and arousals are in [-1, 1]; probabilities sum to 1.
-
-    Attributes:
-        utterance: The utterance as analysed (truncated if it was too long).
-        words_valence: VADER compound of the words plus communicative gestures in the cues.
-        cue_valence: Valence of the felt state read from the cues (None without cues).
-        cue_arousal: Arousal read from the cues (None without cues).
-        valence: Combined valence of the person (sarcasm inverts the words' share).
-        arousal: Combined arousal.
-        emotion: Most probable category.
-        emotion_probs: Category -> probability, most probable first.
-        mismatch: |words_valence - cue_valence| / 2, in [0, 1] (0 without cues).
-        sarcasm_score: Positive words times (negative felt state + tone markers).
-        sarcasm: Whether the percept reads as sarcastic.
-        cue_terms: Lexicon terms found in the cues (for the trace's "why").
-        flags: Any of :data:`FLAGS`.
-        words: The words head's reading of the utterance, ``{"sentiment": {negative, neutral, positive -> p},
-            "emotion": {MELD emotion -> p}}`` (empty without an utterance or with the head off).
-        act: The dialogue act of the words (:data:`robochar.perception.situation.ACTS`).
-        states: Bodily and felt states read from the words and cues (tired, hungry, thirsty, cold, unwell, relieved).
-        situation: The whole situation reading (:class:`~robochar.perception.situation.SituationReading` as a dict:
-            the evidence of each state and the words of what helps).
-    """
-
-    utterance: str
-    words_valence: float
-    cue_valence: float | None
-    cue_arousal: float | None
-    valence: float
-    arousal: float
-    emotion: str
-    emotion_probs: dict[str, float]
-    mismatch: float
-    sarcasm_score: float
-    sarcasm: bool
-    cue_terms: list[str] = field(default_factory=list)
-    flags: list[str] = field(default_factory=list)
-    words: dict = field(default_factory=dict)
-    act: str = "statement"
-    states: list[str] = field(default_factory=list)
-    situation: dict = field(default_factory=dict)
-
-    def top(self, k: int = 3) -> list[tuple[str, float]]:
-        """The ``k`` most probable emotions as (category, probability)."""
-        return list(self.emotion_probs.items())[:k]
-
-    def valence_class(self, band: float = 0.15) -> str:
-        """"neg", "neu" or "pos"."""
-        return "pos" if self.valence > band else "neg" if self.valence < -band else "neu"
-
-    def summary(self) -> str:
-        """One paragraph for the appraisal prompt."""
-        parts = [f"words read {self.words_valence:+.2f}"]
-        if self.cue_valence is not None:
-            terms = f" ({', '.join(self.cue_terms)})" if self.cue_terms else ""
-            parts.append(f"cues read {self.cue_valence:+.2f}{terms}")
-            parts.append(f"word/cue mismatch {self.mismatch:.2f}")
-        if self.sarcasm:
-            parts.append("SARCASM likely: the words mean the opposite of what they say")
-        if self.act != "statement":
-            parts.append(f"the words are a {self.act}")
-        if self.states:
-            parts.append(f"looks {', '.join(self.states)}")
-        top = ", ".join(f"{name} {p:.2f}" for name, p in self.top(3))
-        parts.append(f"overall valence {self.valence:+.2f}, arousal {self.arousal:+.2f}; likely emotion: {top}")
-        return "; ".join(parts) + "."
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "PerceptionFeatures":
-        return cls(**d)
-
-
-_pattern = term_pattern
 
 
 @lru_cache(maxsize=4)
@@ -291,7 +127,7 @@ class Perception:
                                      f"allowed: {self.labels}")
                 for name in names:
                     self._meld_spread[i, self.labels.index(name)] = 1.0 / len(names)
-        self._load_lexicon(_load_yaml(str(data_dir / "cue_lexicon.yaml")))
+        self._lexicon = CueLexicon(_load_yaml(str(data_dir / "cue_lexicon.yaml")), self.labels, self.valences)
         self._injection = _injection_patterns(str(data_dir / "injection_patterns.yaml"))
         self._situation = SituationReader(embedder) if self.config.situation else None
         if not 0.0 <= self.config.plain_weight <= 1.0:
@@ -326,67 +162,7 @@ class Perception:
         share = np.where(sums > 0, weights / np.where(sums > 0, sums, 1.0), self._meld_spread)
         return np.asarray(meld_probs, dtype=np.float64) @ share
 
-    def _load_lexicon(self, lex: dict) -> None:
-        unknown = set(lex["emotions"]) - set(self.labels)
-        if unknown:
-            raise ValueError(f"cue_lexicon.yaml: unknown emotion categories {sorted(unknown)}; allowed: {self.labels}")
-        entries: list[tuple[re.Pattern, str, object]] = []  # (regex, kind, payload)
-        for label, terms in lex["emotions"].items():
-            entries += [(re.compile(_pattern(t), re.I), "emotion", label) for t in terms]
-        entries += [(re.compile(_pattern(t), re.I), "signal", float(v)) for t, v in lex["signals"].items()]
-        entries += [(re.compile(_pattern(t), re.I), "tone", v) for t, v in lex["tones"].items()]
-        entries += [(re.compile(_pattern(t), re.I), "arousal", float(v)) for t, v in lex["arousal"].items()]
-        self._entries = entries
-        mods = lex["modifiers"]
-        self._mods = mods
-        word = lambda terms: r"(?:" + "|".join(_pattern(t) for t in terms) + r")"  # noqa: E731
-        # A modifier right before the term, with at most one word in between ("less concerned", "not very happy").
-        self._dim_re = re.compile(word(mods["diminishers"]) + r"\s+(?:\w+\s+)?$", re.I)
-        self._int_re = re.compile(word(mods["intensifiers"]) + r"\s+(?:\w+\s+)?$", re.I)
-        self._seq_re = re.compile(word(mods["sequence"]), re.I)
-
     # ----------------------------------------------------------------------------------------------- channels
-    def _lexicon(self, text: str) -> dict:
-        """Scan cue text: emotion mass per category, signal valence, tone and arousal shifts, matched terms."""
-        hits = []
-        for regex, kind, payload in self._entries:
-            hits += [(m.start(), m.end(), kind, payload, m.group(0)) for m in regex.finditer(text)]
-        hits.sort(key=lambda h: (h[0], -(h[1] - h[0])))
-        mass = np.zeros(len(self.labels))
-        signal = tone_v = tone_a = sarcasm_tone = 0.0
-        terms: list[str] = []
-        end = -1
-        improving = self.labels.index(self._mods["improving"])
-        worsening = self.labels.index(self._mods["worsening"])
-        for start, stop, kind, payload, text_hit in hits:
-            if start < end:  # overlapping a longer or earlier match
-                continue
-            end = stop
-            terms.append(text_hit.lower())
-            if kind == "signal":
-                signal += payload
-            elif kind == "tone":
-                tone_v += float(payload["valence"])
-                tone_a += float(payload["arousal"])
-                sarcasm_tone += float(payload["sarcasm"])
-            elif kind == "arousal":
-                tone_a += payload
-            else:
-                before = text[:start]
-                weight = self._mods["sequence_weight"] ** len(self._seq_re.findall(before))
-                if self._int_re.search(before):
-                    weight *= self._mods["intensifier_weight"]
-                i = self.labels.index(payload)
-                if self._dim_re.search(before):
-                    keep = self._mods["diminisher_weight"]
-                    shift = improving if self.valences[i] < 0 else worsening
-                    mass[i] += keep * weight
-                    mass[shift] += (1.0 - keep) * weight
-                else:
-                    mass[i] += weight
-        return dict(mass=mass, signal=signal, tone_valence=tone_v, tone_arousal=tone_a,
-                    sarcasm_tone=sarcasm_tone, terms=terms)
-
     def _embedding_probs(self, text: str, vec: np.ndarray | None = None) -> np.ndarray:
         if vec is None:
             vec = np.asarray(self._embedder.embed([text]), dtype=np.float32)[0]  # (d,)
@@ -399,7 +175,7 @@ class Perception:
 
     def _felt(self, text: str, vec: np.ndarray | None = None) -> tuple[np.ndarray, dict]:
         """Emotion distribution of a cue text (lexicon + embeddings) and the lexicon scan."""
-        lex = self._lexicon(text)
+        lex = self._lexicon.scan(text)
         p = self.config.embedding_weight * self._embedding_probs(text, vec)
         if lex["mass"].sum() > 0:
             p = p + self.config.lexicon_weight * lex["mass"] / lex["mass"].sum()
@@ -409,7 +185,7 @@ class Perception:
             # Communicative gestures (the lexicon's signals, e.g. a thumbs-up) belong to the words' channel, not the
             # felt state: the resources read the cue without them.
             felt_text = text
-            for regex, kind, _ in self._entries:
+            for regex, kind, _ in self._lexicon.entries:
                 if kind == "signal":
                     felt_text = regex.sub(" ", felt_text)
             res = self._resources.read(felt_text)
@@ -472,7 +248,8 @@ class Perception:
         emotion_terms = 0.0  # emotion-category terms of the cue lexicon found in the cues or the words
         if cues:
             probs, lex = self._felt(cues)
-            emotion_terms = float(lex["mass"].sum()) + (float(self._lexicon(utterance)["mass"].sum()) if utterance else 0.0)
+            emotion_terms = float(lex["mass"].sum()) + (
+                float(self._lexicon.scan(utterance)["mass"].sum()) if utterance else 0.0)
             words_v = float(np.clip(words_v + lex["signal"], -1.0, 1.0))
             cue_v = float(probs @ self.valences)
             if lex["resource_valence"] is not None:
