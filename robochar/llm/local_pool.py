@@ -12,6 +12,9 @@ tokens before it only (``tests/test_llm_local_cache.py`` checks identical replie
 
 Per-call counters come from llama.cpp (``llama_perf_context``): prompt tokens evaluated and their time, decoded
 tokens and their time; the rest of the call's wall time is sampling, the JSON-schema grammar and Python.
+
+The process holds one pool per model file and context configuration (:func:`get_pool`), so every chat model of the
+same configuration shares its contexts; :func:`loaded_models` lists the ones loaded.
 """
 
 from __future__ import annotations
@@ -24,8 +27,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "hold_exactly",
-           "live_threads", "perf_counters", "prime_prefix"]
+__all__ = ["CallStats", "ContextPool", "PoolKey", "call_stats", "common_prefix_len", "default_threads", "get_pool",
+           "hold_exactly", "live_threads", "loaded_models", "perf_counters", "prime_prefix"]
 
 #: OpenMP threads that sleep instead of spinning while waiting. llama.cpp's OpenMP build spins by default, which
 #: on a shared 2-core machine slowed decoding ~15x (0.8 vs 12.8 tokens/s measured); set before llama_cpp loads.
@@ -255,6 +258,39 @@ class ContextPool:
             slot.threads = threads
             llama_cpp.llama_perf_context_reset(slot.llama.ctx)
             yield index, slot.llama
+
+
+_POOLS: dict[PoolKey, ContextPool] = {}
+_POOLS_LOCK = threading.Lock()
+
+
+def get_pool(model_path: str | Path, n_ctx: int, n_threads: int, *, n_batch: int = 512, n_ubatch: int = 512,
+             flash_attn: bool = False, n_slots: int = 4, grammar_check_first: bool = True) -> ContextPool:
+    """The process-wide :class:`~robochar.llm.local_pool.ContextPool` of a model and context configuration.
+
+    Args:
+        model_path: GGUF file.
+        n_ctx: Context window in tokens (per context).
+        n_threads: CPU threads.
+        n_batch, n_ubatch: Logical and physical prompt batch sizes, tokens.
+        flash_attn: llama.cpp flash attention.
+        n_slots: Contexts the pool may hold (the first caller's value is kept).
+        grammar_check_first: Grammar checked on the sampled token first (see ``PoolKey``).
+
+    Returns:
+        The pool (its contexts are loaded on first use).
+    """
+    key = PoolKey(str(Path(model_path).resolve()), int(n_ctx), int(n_threads), int(n_batch), int(n_ubatch),
+                  bool(flash_attn), bool(grammar_check_first))
+    with _POOLS_LOCK:
+        if key not in _POOLS:
+            _POOLS[key] = ContextPool(key, n_slots=n_slots)
+        return _POOLS[key]
+
+
+def loaded_models() -> list[tuple[str, int, int]]:
+    """Keys (path, n_ctx, n_threads) of the models loaded in this process (a reload would add a key)."""
+    return list(dict.fromkeys((k.model_path, k.n_ctx, k.n_threads) for k, pool in _POOLS.items() if pool.slots))
 
 
 def call_stats(slot: int, llama: Any, usage: dict[str, Any] | None, total_s: float) -> CallStats:
