@@ -1,5 +1,5 @@
-"""The pieces of text every prompt layout of a turn is made of: the profile, the retrieved memories, the mood and the
-appraisal line of the action call.
+"""The pieces of text every prompt layout of a turn is made of: the profile, the retrieved memories, the event as the
+robot perceives it, the notes on its input, the mood, the emotion and mood lines and the appraisal of the action call.
 
 The three layouts (``CharacterConfig.action_prompt``: shared, separate, continuation) put them in different places;
 the texts themselves are the same, so they are written here once.
@@ -13,7 +13,8 @@ from typing import Any
 from robochar.emotion import PAD
 from robochar.prompts import render
 
-__all__ = ["appraisal_line", "memories_text", "mood_text", "profile_text"]
+__all__ = ["affect_text", "appraisal_line", "appraisal_summaries", "input_note", "memories_text", "mood_text",
+           "percept_line", "percept_text", "profile_text"]
 
 
 def profile_text(profile: Any) -> str:
@@ -63,3 +64,47 @@ def appraisal_line(summary: str) -> str:
         summary: The appraisal as the action call shows it (:meth:`robochar.appraisal.Appraisal.summary`), or "".
     """
     return render("action_appraisal", appraisal=summary) if summary else ""
+
+
+def percept_text(percept: Any, emotion: bool) -> str:
+    """The percept as the robot perceives it: with its cues, or (emotion off) the words only."""
+    return percept.describe() if emotion else f'{percept.speaker}: "{percept.utterance}"'
+
+
+def percept_line(percept: Any, emotion: bool) -> str:
+    """The percept as perceived, with place and time (the event in the appraisal prompt and the shared one)."""
+    return f"{percept_text(percept, emotion)} ({percept.location}, {percept.time})"
+
+
+def input_note(stage: str, flags: Sequence[str], speaker: str) -> str:
+    """The ``stage`` call's notes on the input, one a line (templates ``<stage>_note_injection`` for a suspected
+    injection, ``<stage>_note_empty`` for an empty utterance), or ""."""
+    parts = []
+    if "injection_suspected" in flags:
+        parts.append(render(f"{stage}_note_injection", speaker=speaker).strip())
+    if "empty_utterance" in flags:
+        parts.append(render(f"{stage}_note_empty", speaker=speaker).strip())
+    return "\n".join(parts)
+
+
+def affect_text(emotion: Any, mood: PAD | None) -> str:
+    """The action call's emotion and mood lines (template ``action_affect``); ``emotion`` may be None."""
+    return render("action_affect", emotion=emotion.describe() if emotion else "", mood=mood_text(mood))
+
+
+def appraisal_summaries(appraisal: Any, meaning_prov: str, emotion: bool) -> tuple[str, str]:
+    """The appraisal summary (shown, reading): as the action call shows it and the episode stores it, and as a
+    reading of the pipeline's for the copy check.
+
+    The robot with emotion is shown the whole summary. The emotionless robot sees only what it perceives and its
+    own LLM appraisal: a meaning the pipeline composed (``composed``, ``fallback``) is left out, and a fallen-back
+    appraisal (nothing of the LLM's) is not shown at all. As a reading for the copy check the LLM's own meaning
+    (``llm``) is left out: repeating its own words is not copying the pipeline.
+    """
+    own = meaning_prov in ("llm", "copied")
+    if emotion or own:
+        shown = appraisal.summary()
+    else:
+        shown = "" if appraisal.source == "fallback" else appraisal.summary(meaning=False)
+    reading = appraisal.summary(meaning=False) if shown and meaning_prov == "llm" else shown
+    return shown, reading

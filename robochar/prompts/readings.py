@@ -22,10 +22,15 @@ from langchain_core.messages import AIMessage, BaseMessage
 from robochar.prompts.action import ActionPromptParts
 from robochar.prompts.turn import TurnPrompt
 
-__all__ = ["BLANK", "blank_parts", "blank_turn_prompt", "readings_text"]
+__all__ = ["BLANK", "blank_parts", "blank_turn_prompt", "prompt_text", "readings_text"]
 
 #: What stands in for a blanked part: a line break, which ends a segment, so no n-gram of the copy check spans it.
 BLANK = "\n"
+
+
+def prompt_text(messages: Sequence[BaseMessage]) -> str:
+    """The text of every message of a prompt, the assistant's too (what an echo of the prompt is looked for in)."""
+    return "\n".join(str(m.content) for m in messages)
 
 
 def readings_text(messages: Sequence[BaseMessage]) -> str:
