@@ -186,11 +186,6 @@ def concepts(text: str, config: WordsConfig = WordsConfig(), exclude: frozenset 
     return {concept(t, config) for t in content_words(text, config, exclude)}
 
 
-def is_stopword(word: str, config: WordsConfig = WordsConfig()) -> bool:
-    """Whether ``word`` (lower-case) is a stopword of ``config``."""
-    return word in _tables(config)[0]
-
-
 def names(speaker: str = "", *texts: str) -> set[str]:
     """Lower-cased names: the speaker's, and words capitalised inside a sentence of ``texts`` ("her brother Sam")."""
     out = {t.lower() for t in raw_tokens(speaker)}

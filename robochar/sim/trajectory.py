@@ -64,11 +64,6 @@ def rot_y(angle: float) -> np.ndarray:
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
-def rot_x(angle: float) -> np.ndarray:
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
 def rotate_about_axis(axis: np.ndarray, angle: float) -> np.ndarray:
     """Rotation matrix of `angle` (rad) about the unit `axis` (Rodrigues)."""
     axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)

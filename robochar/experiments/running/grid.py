@@ -177,11 +177,16 @@ def execute_notebook(notebook: str, output: str, parameters: dict[str, Any], ker
     import papermill
     from traitlets.config import Config
 
+    from robochar.util.kernel import QUIET_SHUTDOWN
+
     # Every kernel ipykernel starts over plain TCP logs "Kernel is running over TCP without encryption" (ipykernel
     # >= 7.3, kernelapp.init_sockets), once per notebook of the sweep. "auto": jupyter_client provisions CurveZMQ
     # keys when the kernelspec declares support (``ipykernel install`` writes it), which is what the warning asks
     # for; a kernel that does not declare it starts unencrypted as before.
-    kernel_config = Config({"KernelManager": {"transport_encryption": "auto"}})
+    # The kernel manager leaves out the SIGINT jupyter_client sends before every shutdown, which ipykernel reports as
+    # "KeyboardInterrupt caught in kernel" when it lands mid-message (robochar.util.kernel).
+    kernel_config = Config({"KernelManager": {"transport_encryption": "auto"},
+                            "NotebookClient": {"kernel_manager_class": QUIET_SHUTDOWN}})
     Path(output).parent.mkdir(parents=True, exist_ok=True)
     timeout = None if execution_timeout_s is None else max(1, int(round(execution_timeout_s)))
     # cwd: the checkout root; in an installed wheel PROJECT_ROOT is the package folder, whose modules (trace.py, ...)
