@@ -18,6 +18,7 @@ from langchain_core.outputs import ChatResult
 from langchain_core.runnables import RunnableLambda
 
 from robochar import DATA_DIR
+from robochar.llm.schema_example import schema_example
 from robochar.experiments import RunConfig, canonical, load_run, run_differences, run_experiment
 from robochar.experiments.running.run import parse_ablation
 from robochar.experiments.running.runfolder import git_info, read_jsonl
@@ -53,36 +54,13 @@ class SchemaChatModel(BaseChatModel):
                                                                                    "output_tokens": len(reply) // 4,
                                                                                    "total_tokens": 10 + len(reply) // 4})})
 
+    def text(self, node: dict[str, Any], name: str) -> str:
+        text = self.texts.get(name, "ok")
+        text = (text + " ok" * int(node.get("minLength", 0)))[: max(int(node.get("minLength", 0)), len(text))]
+        return text[: int(node.get("maxLength", len(text)))]
+
     def example(self, node: dict[str, Any], root: dict[str, Any], name: str = "") -> Any:
-        if "$ref" in node:
-            target: Any = root
-            for part in node["$ref"][2:].split("/"):
-                target = target[part]
-            return self.example(target, root, name)
-        if "const" in node:
-            return node["const"]
-        if "enum" in node:
-            return node["enum"][0]
-        for key in ("anyOf", "oneOf", "allOf"):
-            if key in node:
-                options = [o for o in node[key] if o.get("type") != "null"] or node[key]
-                return self.example(options[0], root, name)
-        kind = node.get("type")
-        if kind == "object" or "properties" in node:
-            return {k: self.example(v, root, k) for k, v in node.get("properties", {}).items()}
-        if kind == "array":
-            return [self.example(node.get("items", {}), root, name) for _ in range(int(node.get("minItems", 0)))]
-        if kind == "string":
-            text = self.texts.get(name, "ok")
-            text = (text + " ok" * int(node.get("minLength", 0)))[: max(int(node.get("minLength", 0)), len(text))]
-            return text[: int(node.get("maxLength", len(text)))]
-        if kind in ("integer", "number"):
-            lo, hi = node.get("minimum", 0), node.get("maximum", 1)
-            mid = (lo + hi) / 2
-            return int(round(mid)) if kind == "integer" else mid
-        if kind == "boolean":
-            return False
-        return None
+        return schema_example(node, root, self.text, name, walk=self.example)
 
 
 def fake_run(tmp: Path, **kw) -> Path:

@@ -28,32 +28,7 @@ class StructureChatModel:
         from langchain_core.messages import AIMessage
         from langchain_core.runnables import RunnableLambda
 
-        def example(node: dict, root: dict) -> Any:
-            if "$ref" in node:
-                target: Any = root
-                for part in node["$ref"][2:].split("/"):
-                    target = target[part]
-                return example(target, root)
-            if "const" in node:
-                return node["const"]
-            if "enum" in node:
-                return node["enum"][0]
-            for key in ("anyOf", "oneOf", "allOf"):
-                if key in node:
-                    options = [o for o in node[key] if o.get("type") != "null"] or node[key]
-                    return example(options[0], root)
-            kind = node.get("type")
-            if kind == "object" or "properties" in node:
-                return {k: example(v, root) for k, v in node.get("properties", {}).items()}
-            if kind == "array":
-                return [example(node.get("items", {}), root) for _ in range(int(node.get("minItems", 0)))]
-            if kind == "string":
-                n = int(node.get("minLength", 0))
-                return ("x " * n)[:n] if n else ""
-            if kind in ("integer", "number"):
-                mid = (node.get("minimum", 0) + node.get("maximum", 1)) / 2
-                return int(round(mid)) if kind == "integer" else mid
-            return False if kind == "boolean" else None
+        from robochar.llm.schema_example import schema_example
 
         class _Structure(BaseChatModel):
             @property
@@ -64,7 +39,7 @@ class StructureChatModel:
                 raise NotImplementedError("the structure backend answers structured requests only")
 
             def with_structured_output(self, schema, *, method="json_schema", include_raw=False, **kwargs):
-                reply = json.dumps(example(schema, schema))
+                reply = json.dumps(schema_example(schema, schema))
                 return RunnableLambda(lambda _m: {"raw": AIMessage(content=reply, usage_metadata={
                     "input_tokens": 0, "output_tokens": 0, "total_tokens": 0})})
 
