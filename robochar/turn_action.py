@@ -30,7 +30,7 @@ def rank_offers(space, config, lead: str, traits: dict[str, float], rng, grounde
     """The offered actions, best first, and what grounding read (None with grounding off, ``grounder`` None).
 
     With grounding the ranker scores every available action (the same jitter draws), then the request's or a
-    retrieved memory's proposal goes first (:func:`robochar.actions.grounding.combine`).
+    retrieved memory's proposal goes first (:func:`robochar.actions.offers.combine`).
 
     Args:
         space: The :class:`robochar.actions.ActionSpace`; config: the ``CharacterConfig``; lead: the lead that

@@ -20,7 +20,7 @@ TEXTS = ("speech", "thought", "intended_meaning")
 #: How the turn view says who led the turn (``CharacterConfig.lead``).
 LEAD_LINES = {"llm": "llm (every allowed action offered, grounding as advice; the LLM wrote the speech)",
               "structure": "structure (grounding's offers; the speech generator wrote the speech)"}
-#: Note prefixes of the pipeline that mark a text as not written by the LLM (robochar.character).
+#: Note prefixes of the pipeline that mark a text as not written by the LLM (the notes of a turn of robochar.character).
 _COMPOSED_NOTES = {"speech": "speech composed from structure", "thought": "thought composed from structure",
                    "intended_meaning": "intended meaning read from perception"}
 _FALLBACK_NOTES = {"speech": "action LLM reply invalid", "thought": "action LLM reply invalid",
