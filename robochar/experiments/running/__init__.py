@@ -1,7 +1,8 @@
 """Running: one run, its run folder, the sweep's grid of runs (processes or Dask) and the simulated month.
 
 Modules: :mod:`.run` (one run of a story: the robot, the simulated person, the judge, written to a run folder),
-:mod:`.runfolder` (the run folder's files: config, seed, git SHA, trace, LLM call log, metrics, ``DONE``),
+:mod:`.run_config` (a run's settings, its ablations and lead), :mod:`.runfolder` (the run folder's files: config,
+seed, git SHA, trace, LLM call log, metrics, ``DONE``), :mod:`.run_compare` (two runs' records compared),
 :mod:`.grid` (the sweep's grid of runs as papermill executions, on processes or a Dask scheduler, and the figure
 notebooks run on them), :mod:`.month` and :mod:`.adaptation_llm` (the simulated month and its LLM).
 
