@@ -199,7 +199,7 @@ def test_the_person_imports_nothing_of_the_judge():
     ``world.reading``, which the rule judge uses too, and imports nothing of ``judging`` or ``results``."""
     import ast
 
-    for name in ("human.py", "human_words.py", "reading.py"):
+    for name in ("human.py", "human_state.py", "human_words.py", "reading.py"):
         tree = ast.parse((Path(__file__).parents[1] / "robochar" / "experiments" / "world" / name).read_text())
         imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
         imported |= {f"{n.module}.{a.name}" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module
