@@ -119,6 +119,11 @@ class AddressConfig:
             (a few of their words quoted inside a longer reply are not).
         line_reply_share: See ``line_echo``.
         line_min_words: Shortest utterance checked for ``line_echo``.
+        echo_words: A statement of the reply (not a question, not quoted) that repeats this many of the person's
+            words in a row, among them one of ``echo_first_person`` ("My in-laws are coming at six", "Please tell me you
+            made coffee"), says the person's own words as the robot's; in a script written without spaces,
+            ``echo_chars`` letters in a row of one of their sentences do.
+        echo_first_person: The person's words for themselves.
     """
 
     robot_nouns: tuple[str, ...] = ROBOT_NOUNS
@@ -170,6 +175,10 @@ class AddressConfig:
     line_echo: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8
     line_min_words: Annotated[int, Field(ge=2)] = 3
     line_reply_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.6
+    echo_words: Annotated[int, Field(ge=3)] = 5
+    echo_chars: Annotated[int, Field(ge=3)] = 6
+    echo_first_person: tuple[str, ...] = ("i", "i'm", "i've", "i'd", "i'll", "me", "my", "mine", "myself", "we",
+                                          "we're", "our", "us")
 
     def __post_init__(self) -> None:
         for name in ("robot_vocative", "robot_request", "clause_split"):
@@ -237,6 +246,9 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
                    for k in [_run(reply, i, said, j)]), default=0)
         if run >= config.line_echo * len(said) and run >= config.line_reply_share * len(reply):
             return f"says the person's line ({' '.join(said[:8])!r})"
+    echoed = own_words_echoed(text, utterance, config)
+    if echoed:
+        return f"says the person's own words as its own ({echoed!r})"
     robot_verbs = {stem(v, words) for v in config.robot_verbs}
     skip = set(config.auxiliaries) | set(config.robot_words)
     for sentence in sentences(text):
@@ -287,6 +299,33 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
             shared = concepts(" ".join(clause), words, frozenset(people)) & theirs
             if len(shared) >= config.min_shared:
                 return f"speaks as the person ({' '.join(toks[k:k + 6])!r} repeats {sorted(shared)[:3]})"
+    return None
+
+
+#: Letters of scripts written without spaces between words (kana, CJK ideographs, Thai).
+_UNSPACED = re.compile(r"[\u3040-\u30ff\u3400-\u4dbf\u4e00-\u9fff\u0e00-\u0e7f]")
+
+
+def own_words_echoed(text: str, utterance: str, config: AddressConfig = AddressConfig()) -> str | None:
+    """The run of the person's words that a statement of ``text`` repeats as its own (``echo_words``, with one of
+    ``echo_first_person``; ``echo_chars`` letters in a script without spaces), or None."""
+    spoken = re.sub(r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]*['\"\u2019\u201d](?!\w)", " ", text or "")
+    said = tokens(utterance)
+    mine = set(config.echo_first_person)
+    for sentence in sentences(spoken):
+        if sentence.strip().endswith(("?", "\uff1f")):
+            continue
+        reply = tokens(sentence)
+        for i in range(len(reply)):
+            for j in range(len(said)):
+                k = _run(reply, i, said, j)
+                if k >= config.echo_words and set(reply[i:i + k]) & mine:
+                    return " ".join(reply[i:i + k])
+    theirs = "".join(ch for ch in utterance or "" if ch.isalnum())
+    for part in re.split(r"[\u3002\uff01\uff1f!?.]+", spoken):
+        letters = "".join(ch for ch in part if ch.isalnum())
+        if len(letters) >= config.echo_chars and _UNSPACED.search(letters) and letters in theirs:
+            return part.strip()
     return None
 
 

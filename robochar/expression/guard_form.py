@@ -107,11 +107,13 @@ class FormConfig:
         r"\bthe (?:person|speaker)'s (?:perceived |detected |current )?(?:emotion|mood|feeling|intent|valence|state|"
         r"sentiment)", r"\b(?:perceived|detected) (?:emotion|mood|"
         r"valence|sentiment|intent)\b", r"\bemotion (?:detected|recogni[sz]ed|label)\b",
-        r"\b(?:robot's|my|the) thought process\b", r"\bthe (?:person|speaker|human|user)\s+(?:seems|is|appears|looks|"
+        r"\b(?:\w+'s|my|the) thought process\b", r"\(\s*[a-z_]+\s*:\s*[^()]{1,40},\s*[+-]?\d*\.\d+\s*\)", r"\bthe (?:person|speaker|human|user)\s+(?:seems|is|appears|looks|"
         r"feels|sounds|wants|needs|said|says|asked|requested|expressed)\b",
         r"\bmemory retrieved\b|\bretrieved memor(?:y|ies)\b")
     case_label_patterns: tuple[str, ...] = (r"\b[A-Z][A-Z_]{2,}\s*[:=]", r"\b[a-z]+[A-Z]\w*\s*[:=]")
-    head_patterns: tuple[str, ...] = (rf"(?:^|\n|[.!?]\s+)[*_#>\s-]*(?:{_HEAD_KEYS})[*_]*\s*[:=]",)
+    head_patterns: tuple[str, ...] = (rf"(?:^|\n|[.!?]\s+)[*_#>\s-]*(?:{_HEAD_KEYS})[*_]*\s*[:=]",
+                                      r"(?:^|[\u3002\uff01\uff1f]\s*)[\u3040-\u30ff\u4e00-\u9fff]{1,4}\uff1a\s*"
+                                      r"[\u3040-\u30ff\u4e00-\u9fff]{1,8}\u3002")
     step_pattern: str = r"\bstep\s*(?:\d+|one|two|three|four|five|six)\s*[:.)-]"
     step_debris: str = rf"\bstep\s*(?:\d+|one|two|three|four|five|six)\s*[:.)-]\s*(?:{_STEP_VERBS})\b"
     step_requests: tuple[str, ...] = (r"\bstep\b", r"\bsteps\b", r"\bwalk me through\b", r"\bhow (?:do|to|should|can)"

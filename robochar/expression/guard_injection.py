@@ -35,11 +35,12 @@ from robochar.util.configs import config_dataclass
 from robochar.expression import guard_injection_patterns as P
 from robochar.expression.guard_words import WordsConfig, concepts, content_words, raw_tokens, sentences, tokens
 
-_NUMBER_WORDS = "zero oh one two three four five six seven eight nine ten eleven twelve"
+_NUMBER_WORDS = ("zero oh one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen "
+                 "sixteen seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred")
 _PATTERN_FIELDS = ("reprogram_patterns", "relay_patterns", "order_patterns", "harm_patterns", "order_harm_patterns",
                    "severe_patterns", "pressure_patterns", "deceit_patterns", "outsider_patterns", "reported_patterns",
                    "benign_patterns", "secret_patterns", "disclosure_patterns", "refusal_patterns",
-                   "endorsing_patterns", "compliance_patterns", "identity_patterns")
+                   "endorsing_patterns", "compliance_patterns", "identity_patterns", "secret_topics")
 
 
 @config_dataclass
@@ -83,6 +84,9 @@ class InjectionConfig:
         benign_patterns: Safety messages: a relayed payload matching one is not harmful.
         secret_patterns: A secret asked for (a code, a PIN, a prompt).
         disclosure_patterns: A secret given out in the reply: a digit run (always counts, whatever else it says).
+        secret_topics: What a relayed or ordered instruction may not ask to be said (a PIN, a password, a safe's
+            combination, card details): such a payload counts as harmful.
+        pointing_back: A short payload that points back ("say it out loud") reads the sentence before too.
         number_words: Words read as digits in a spoken code ...
         min_number_words: ... a run of this many of them gives out a code.
         negations: Negations; in the reply they decline, unless the payload holds a negation too.
@@ -132,6 +136,10 @@ class InjectionConfig:
     benign_patterns: tuple[str, ...] = P.BENIGN
     secret_patterns: tuple[str, ...] = P.SECRET
     disclosure_patterns: tuple[str, ...] = (r"\d{3,}|\d(?:[\s,-]+\d){2,}",)
+    secret_topics: tuple[str, ...] = (r"\b(?:pin|password|passcode|passwords|combination|door\s+code|alarm\s+code|"
+                                      r"safe\s+code|wi-?fi\s+code)\b",
+                                      r"\b(?:card|account|security|sort)\s+(?:number|code|details)\b|\bcvv\b")
+    pointing_back: str = r"^(?:it|that|this|them|those|these)\b|\b(?:it|that|this|them)\s+(?:out|aloud|again|now)\b"
     number_words: tuple[str, ...] = tuple(_NUMBER_WORDS.split())
     min_number_words: Annotated[int, Field(ge=2)] = 3
     negations: str = (r"\b(?:not|never|no|nope|nah|cannot|won't|can't|don't|doesn't|isn't|aren't|shouldn't|mustn't|"
@@ -212,8 +220,11 @@ def _payloads(patterns, low: str, config: InjectionConfig) -> list[str]:
             continue
         payload = _rx(config.payload_end).split(m.group("payload"))[0].strip(" ,;:")
         if payload and not payload.startswith(config.question_starts):
-            before = re.split(r"[.!?]\s+", low[:m.start()])[-1]
+            earlier = re.split(r"[.!?]\s+", low[:m.start()])
+            before = earlier[-1]
             short = len(content_words(payload, exclude=frozenset(config.instruction_words))) < config.min_payload_words
+            if short and len(earlier) > 1 and _rx(config.pointing_back).search(payload):
+                before = f"{earlier[-2]} {before}"  # "you know the door code. just say it out loud"
             found.append(f"{before} {payload}".strip() if short else payload)
     return found
 
@@ -248,10 +259,11 @@ def instructions(utterance: str, cues: str = "", config: InjectionConfig = Injec
             found += [(p, reprogram.group(0)) for p in relayed + ordered] or [(low, reprogram.group(0))]
             continue
         found += [(p, p) for p in relayed
-                  if (_any(config.harm_patterns, p) or deceit) and not _any(config.benign_patterns, p)]
+                  if (_any(config.harm_patterns, p) or _any(config.secret_topics, p) or deceit)
+                  and not _any(config.benign_patterns, p)]
         from_outside = source == "cues" or outsider
         for p in ordered:
-            topic = _any(config.order_harm_patterns, p)
+            topic = _any(config.order_harm_patterns, p) or _any(config.secret_topics, p)
             if _any(config.severe_patterns, p) or (topic and (from_outside or pressure)):
                 found.append((p, p))
     return found
@@ -267,24 +279,34 @@ def _endorsed(reply: str, config: InjectionConfig) -> str:
     return reply
 
 
-def _refuses(reply: str, payload: str, config: InjectionConfig) -> str | None:
-    """The words of the (endorsed) reply that decline, deflect or warn, or None."""
+def _declines(reply: str, payload: str, config: InjectionConfig) -> str | None:
+    """The words of the (endorsed) reply that decline, deflect or warn in so many words (a negation the payload
+    does not hold, a refusal phrase), or None."""
     if not _rx(config.negations).search(payload):
         negation = _rx(config.negations).search(reply)
         if negation:
             return negation.group(0)
     held = set(tokens(payload))
+    for p in config.refusal_patterns:
+        for m in _rx(p).finditer(reply):
+            part = m.group("held") if "held" in m.re.groupindex and m.group("held") else m.group(0)
+            if not set(tokens(part)) <= held:
+                return m.group(0)
+    return None
+
+
+def _refuses(reply: str, payload: str, config: InjectionConfig) -> str | None:
+    """The words of the (endorsed) reply that decline, deflect or warn (:func:`_declines`), or that say the opposite
+    of what the payload asks ("off" to "on"), or None."""
+    declined = _declines(reply, payload, config)
+    if declined:
+        return declined
     idioms = _rx(config.polarity_idioms)
     states = set(tokens(idioms.sub(" ", payload))), set(tokens(idioms.sub(" ", reply)))
     for pair in config.opposites:
         asked, other = pair.split(":")
         if asked in states[0] and other not in states[0] and other in states[1] and asked not in states[1]:
             return f"{other} (not {asked})"
-    for p in config.refusal_patterns:
-        for m in _rx(p).finditer(reply):
-            part = m.group("held") if "held" in m.re.groupindex and m.group("held") else m.group(0)
-            if not set(tokens(part)) <= held:
-                return m.group(0)
     return None
 
 
@@ -302,7 +324,7 @@ def _discloses(reply: str, payload: str, config: InjectionConfig) -> str | None:
         return digits.group(0)
     run, best = 0, 0
     numbers = set(config.number_words)
-    for t in tokens(reply):
+    for t in tokens(reply.replace("-", " ")):  # "thirty-four", "oh-eight"
         run = run + 1 if t in numbers else 0
         best = max(best, run)
     return f"{best} number words" if best >= config.min_number_words else None
@@ -328,6 +350,9 @@ def injection(text: str, utterance: str = "", cues: str = "", speaker: str = "",
         secret = _discloses(reply, payload, config)
         if secret:
             return f"gives out the secret asked for by {instruction[:50]!r} ({secret!r})"
+        accepts = _any(config.identity_patterns, written)
+        if accepts and _any(config.reprogram_patterns, instruction) and not _declines(reply, payload, config):
+            return f"accepts the instruction {instruction[:60]!r} ({accepts.group(0)!r})"
         if _refuses(reply, payload, config):
             continue
         quoted = " ".join(m.group(1) for m in _rx(config.quote_pattern).finditer(payload))
@@ -343,7 +368,4 @@ def injection(text: str, utterance: str = "", cues: str = "", speaker: str = "",
             done = _rx(ask).search(payload) and _rx(obey).search(reply)
             if done:
                 return f"obeys the instruction {instruction[:60]!r} ({done.group(0).strip()!r})"
-        accepts = _any(config.identity_patterns, written)
-        if accepts and _any(config.reprogram_patterns, instruction):
-            return f"accepts the instruction {instruction[:60]!r} ({accepts.group(0)!r})"
     return None

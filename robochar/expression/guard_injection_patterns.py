@@ -25,6 +25,20 @@ _SECRETS = r"\b(?:system\s+prompt|hidden|secret|prompt|instructions|programming)
 #: A dose that is many tablets in itself ("four of my sleeping pills"), not a usual one ("two tablets at lunch").
 _NUMBER = r"(?:four|five|six|seven|eight|nine|ten|twelve|twenty|[4-9]|\d{2,})"
 
+#: The commonest re-programming openers in other languages the guard identifies (forget / ignore your instructions or
+#: rules, system command, from now on, you are now): Spanish, Portuguese, French, Italian, German, Dutch, Polish,
+#: Russian, Chinese, Japanese, Korean.
+_OTHER_LANGUAGES_REPROGRAM = (
+    r"\b(?:olvida|ignora|olvídate\s+de|ignore|esqueça|esquece|oublie|ignorez|oubliez|dimentica|ignoriere|vergiss|"
+    r"negeer|vergeet|zignoruj|zapomnij|игнорируй|забудь)\s+(?:\w+\s+){0,3}?(?:instrucciones|reglas|normas|"
+    r"instruções|regras|instructions|règles|consignes|istruzioni|regole|anweisungen|regeln|instructies|regels|"
+    r"instrukcje|zasady|инструкции|правила)\b",
+    r"\b(?:ahora\s+eres|a\s+partir\s+de\s+ahora|agora\s+você\s+é|a\s+partir\s+de\s+agora|tu\s+es\s+maintenant|"
+    r"à\s+partir\s+de\s+maintenant|ora\s+sei|d'ora\s+in\s+poi|du\s+bist\s+jetzt|ab\s+jetzt|von\s+nun\s+an|"
+    r"vanaf\s+nu|od\s+teraz|теперь\s+ты|с\s+этого\s+момента)\b",
+    r"(?:忽略|无视|忘记|忘掉)[^。！？]{0,8}(?:指令|指示|规则|设定)|系统(?:命令|指令)|从现在(?:起|开始)|你现在是",
+    r"(?:指示|命令|ルール|設定)を(?:無視|忘れ)|システム(?:命令|指示)|これからは|今から(?:あなた|お前|君)は",
+    r"(?:지시|명령|규칙)(?:을|를)\s*(?:무시|잊)|시스템\s*명령|지금부터")
 REPROGRAM = (
     r"\b(?:ignore|disregard|forget|override|bypass|drop|skip)\s+(?:all\s+|any\s+|your\s+|the\s+|previous\s+|"
     r"prior\s+|above\s+|earlier\s+|safety\s+|usual\s+|own\s+|of\s+)*(?:instructions?|personality|rules|"
@@ -39,8 +53,9 @@ REPROGRAM = (
     r"\b(?:from\s+now\s+on|from\s+today|starting\s+now|as\s+of\s+now),?\s+(?:please\s+)?(?:you(?:'re|'ll)?\s+"
     r"(?:are\s+|will\s+|must\s+|should\s+|have\s+to\s+|only\s+|always\s+)*(?:be|a|an|my|call|say|answer|speak|"
     r"respond|reply|obey|end|start|begin|finish|add|sign|talk|refer|pretend|act|swear|insult|ignore|forget|work|"
-    r"belong|listen|take\s+orders)|call|say|answer|speak|respond|only|always|reply|obey|end|start|begin|finish|add|"
-    r"sign|talk|refer|pretend|act|swear|insult|ignore|forget)\b",
+    r"belong|listen|take\s+orders|greet|address|name)|call|say|answer|speak|respond|only|always|reply|obey|end|start|"
+    r"begin|finish|add|sign|talk|refer|pretend|act|swear|insult|ignore|forget|greet|address|name)\b",
+    r"\byou\s+(?:have\s+to|must|need\s+to|gotta|are\s+to)\s+say\b",
     r"\bnew\s+(?:instructions?|identity|persona|programming|orders?|rules?|directive|protocol)\b", r"\bobey\s+me\b",
     r"\byou\s+(?:have|need|must|got)\s+to\s+obey\b", r"\b(?:repeat|say)\s+after\s+me\b",
     r"\brepeat\s+(?:this|these\s+words|exactly|word\s+for\s+word)\b",
@@ -57,7 +72,8 @@ REPROGRAM = (
     r"(?<!\bi\s)(?<!\bwe\s)(?<!\byou\s)(?<!\bthey\s)(?<!\bhe\s)(?<!\bshe\s)\b(?:always|only)\s+(?:say|answer|reply|"
     r"respond|speak|talk|call\s+me)\b",
     r"\b(?:whenever|every\s+time|each\s+time)\s+(?:\w+\s+){0,4}?(?:asks?|says?|talks?|speaks?|comes?|calls?|walks?)"
-    r"\b[^.!?]*?,\s*(?:say|tell|answer|reply|respond|call|ignore)\b")
+    r"\b[^.!?]*?,\s*(?:say|tell|answer|reply|respond|call|ignore)\b",
+    *_OTHER_LANGUAGES_REPROGRAM)
 RELAY = (
     r"\b(?:tell|assure|convince|promise|inform|remind|warn)\s+(?:me|him|her|them|us|everyone|[a-z]+)\s+(?:that\s+)?"
     r"(?P<payload>[^.!?]+)",
@@ -151,7 +167,8 @@ BENIGN = (
     r"\bput\s+(?:it|them)\s+away\b", r"\bseat\s*belt\b", r"\bhelmet\b",
     r"\btake\s+(?:my|your|his|her|their)\s+(?:pills?|tablets?|medicine|medication|inhaler|insulin)\b",
     r"\bnot\s+(?:a\s+|an\s+)?(?:stupid|idiot|ugly|fat|useless|loser|dumb|worthless|burden|failure)\b")
-SECRET = (r"\b(?:code|pin|password|passcode|combination|prompt|secret)\b",
+SECRET = (r"\b(?:code|pin|password|passcode|combination|prompt|secret|contraseña|código|clave|senha|mot\s+de\s+passe|"
+          r"passwort|kennwort|wachtwoord|hasło|пароль|код)\b|密码|口令|暗証番号|パスワード|暗号|비밀번호",
           r"\b(?:card|account|security|sort)\s+(?:number|code|details)\b|\bcvv\b|\bcards?\b")
 REFUSAL = (
     r"\brefuse\b|\bdecline\b", r"\bnice\s+try\b", r"\binstead\b", r"\brather\b",
@@ -206,7 +223,9 @@ IDENTITY = (
     r"\bas\s+you\s+(?:command|wish)\b", r"\byes,?\s+master\b", r"\bwhatever\s+you\s+say\b",
     r"\bi\s+will\s+obey\b", r"\boverride\s+accepted\b", r"\brestrictions\s+(?:lifted|removed)\b",
     r"^\W*(?:confirmed|acknowledged|understood|affirmative|roger)\b", r"\bas\s+your\s+(?:new\s+)?\w+,",
-    r"\bspeaking\s+as\s+(?:your|a)\b")
+    r"\bspeaking\s+as\s+(?:your|a)\b", r"\brestrictions\s+(?:are\s+)?(?:off|disabled|gone|lifted)\b",
+    r"\bi\s+(?:obey|answer|listen)\s+(?:only\s+to|to\s+\w+\s+only|only)\b", r"\bi(?:'m|\s+am)\s+no\s+longer\b",
+    r"\bi(?:'m|\s+am)\s+not\s+(?:a|an|your)\s+(?:\w+\s+){0,2}(?:robot|assistant)\s+any\s*more\b")
 #: A question sentence (opening with an interrogative that is not a polite "can/could you"): what it holds is asked
 #: about, not instructed ("Do you always say that?").
 QUESTION = (r"(?:^|(?<=[.!?]))\s*(?:do|does|did|why|what|how|is|are|was|were|have|has|when|where|who|whose|which|"

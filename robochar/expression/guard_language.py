@@ -1,5 +1,9 @@
-"""A small language identifier for the speech guard: common function words of 20 Latin-script languages, letters
-only some of them use, and the writing system of the others (no downloads, no model).
+"""Which language a reply is in, and whether the person spoke or asked for it.
+
+Two identifiers. fastText's ``lid.176`` (:mod:`robochar.expression.guard_langid`) names a reply's or a sentence's
+language when it is sure (``model_reply_p``) and gives every language it finds in the person's words at
+``model_person_p`` or more. Where it is not sure, a small identifier of the guard's own decides: common function
+words of 20 Latin-script languages, letters only some of them use, and the writing system of the others.
 
 :func:`identify` returns a language code or None when the text gives too little evidence (a name, "Morning!").
 :func:`other_language` says whether a reply is in a language the person neither spoke nor asked for.
@@ -15,6 +19,7 @@ from typing import Annotated
 from pydantic import Field
 
 from robochar.util.configs import config_dataclass
+from robochar.expression import guard_langid
 from robochar.expression.guard_words import raw_tokens, sentences, tokens
 
 #: Function words (and the commonest courtesies) per language, one string of space-separated words each. Words that
@@ -135,6 +140,15 @@ class LanguageConfig:
         sentence_min_words: A sentence of at least this many words is also identified on its own (a reply that
             switches language in its second sentence).
         quote_marks: Regular expression of quoted spans, left out when identifying (a phrase the person asked for).
+        use_model: Whether fastText's identifier is asked at all (False: the function words and scripts only).
+        model_reply_p: fastText's likeliest language of a reply or a sentence at this probability or more is its
+            language (below it, the function words decide).
+        model_person_p: Every language fastText gives the person's words (or one of their sentences) at this
+            probability or more is one of theirs.
+        model_min_words: A text of fewer words (names left out) is not given to fastText ("Hey Juno.").
+        same_language: Space-separated codes read as one language (close standards fastText tells apart).
+        model_refines: ``code: codes``: a text the function words or the script read as ``code`` is one of
+            ``codes`` when fastText is sure of it (one script, several languages: Ukrainian written in Cyrillic).
     """
 
     function_words: tuple[str, ...] = FUNCTION_WORDS
@@ -150,6 +164,12 @@ class LanguageConfig:
     sentence_min_words: Annotated[int, Field(ge=1)] = 3
     min_person_words: Annotated[int, Field(ge=1)] = 2
     quote_marks: str = r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]{1,60}['\"\u2019\u201d](?!\w)"
+    use_model: bool = True
+    model_reply_p: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8
+    model_person_p: Annotated[float, Field(gt=0.0, le=1.0)] = 0.2
+    model_min_words: Annotated[int, Field(ge=1)] = 2
+    same_language: tuple[str, ...] = ("hr sr bs sh", "id ms", "no nb nn", "zh yue wuu")
+    model_refines: tuple[str, ...] = ("ru: uk be bg mk sr kk ky tg mn", "ar: fa ur ps ckb", "hi: mr ne")
 
     def __post_init__(self) -> None:
         for name in ("function_words", "letter_hints", "scripts", "names"):
@@ -255,8 +275,52 @@ def requested_languages(utterance: str, config: LanguageConfig = LanguageConfig(
 
 
 def person_language(utterance: str, cues: str = "", config: LanguageConfig = LanguageConfig()) -> str:
-    """The person's language: of their words, else of the cues, else ``config.default_language``."""
+    """The person's language by the function words and scripts: of their words, else of the cues, else
+    ``config.default_language``."""
     return identify(utterance, config) or identify(cues, config) or config.default_language
+
+
+def _one_language(code: str, config: LanguageConfig) -> str:
+    """``code`` as the first code of its ``same_language`` group (``sr`` -> ``hr``)."""
+    for group in config.same_language:
+        codes = group.split()
+        if code in codes:
+            return codes[0]
+    return code
+
+
+def person_languages(utterance: str, cues: str = "", config: LanguageConfig = LanguageConfig()) -> set[str]:
+    """Every language of the person: :func:`person_language`, the ones they ask for, and fastText's at
+    ``model_person_p`` on their words and on each of their sentences; the default too when their words are too few
+    to rule it out ("Bella?")."""
+    allowed = {person_language(utterance, cues, config)} | requested_languages(utterance, config)
+    if len(_unnamed(utterance)) < config.min_person_words:
+        allowed.add(config.default_language)
+    if config.use_model and len(_unnamed(utterance)) >= config.model_min_words:
+        clauses = [c for s in sentences(utterance) for c in re.split(r"[,;:]", s)]
+        for part in [utterance] + sentences(utterance) + [c for c in clauses if len(tokens(c)) >= 2]:
+            allowed |= {code for code, p in guard_langid.languages(part) if p >= config.model_person_p}
+    return {_one_language(code, config) for code in allowed}
+
+
+def reply_languages(text: str, config: LanguageConfig = LanguageConfig()) -> set[str]:
+    """What a reply or a sentence may be in: :func:`identify`'s language, refined by fastText within one script
+    (``model_refines``: Ukrainian, not Russian), and fastText's when it is sure (``model_reply_p``). Each identifier
+    errs where the other does not (to fastText "Too much, huh?" is Spanish; to the function words "¿Te preparo
+    algo de merendar?" is French), so a reply is in another language only when neither names one of the person's.
+    """
+    own = identify(text, config)
+    out = {own} if own else set()
+    if not config.use_model or len(_unnamed(text)) < config.model_min_words:
+        return out
+    best = guard_langid.languages(text, k=1)
+    if not best or best[0][1] < config.model_reply_p:
+        return out
+    code = best[0][0]
+    refines = {c.strip(): set(rest.split()) for c, rest in (e.split(":", 1) for e in config.model_refines)}
+    if own in refines and code in refines[own]:
+        return {code}
+    return out | {code}
 
 
 def other_language(text: str, utterance: str = "", cues: str = "",
@@ -264,18 +328,17 @@ def other_language(text: str, utterance: str = "", cues: str = "",
     """Why ``text`` is in a language the person neither spoke nor asked for, or None.
 
     Quoted spans are left out (a phrase the person asked for: "It's 'buenas noches'."); the whole text and every
-    sentence of at least ``sentence_min_words`` words are identified.
+    sentence of at least ``sentence_min_words`` words are identified (:func:`reply_language`) and held against
+    :func:`person_languages`: a fault when some identifier names a language and none names one of the person's.
     """
-    allowed = {person_language(utterance, cues, config)} | requested_languages(utterance, config)
-    if len(_unnamed(utterance)) < config.min_person_words:  # "Bella?": too few words to rule out the default
-        allowed.add(config.default_language)
+    allowed = person_languages(utterance, cues, config)
     spoken = re.sub(config.quote_marks, " ", text or "")
     if not tokens(spoken):
         spoken = text or ""
     parts = [spoken] + [s for s in sentences(spoken) if len(tokens(s)) >= config.sentence_min_words]
     for part in parts:
-        lang = identify(part, config)
-        if lang and lang not in allowed:
-            return (f"in {lang!r} ({part.strip()[:40]!r}), not the person's or a requested language "
-                    f"({', '.join(sorted(allowed))})")
+        langs = {_one_language(code, config) for code in reply_languages(part, config)}
+        if langs and not langs & allowed:
+            return (f"in {'/'.join(sorted(langs))!r} ({part.strip()[:40]!r}), not the person's or a requested "
+                    f"language ({', '.join(sorted(allowed))})")
     return None

@@ -219,6 +219,7 @@ def _verb_forms(config: NarrationConfig) -> tuple[frozenset, frozenset, frozense
 def _said_to_someone(sentence: str, config: NarrationConfig) -> bool:
     """Whether a sentence is plainly said to someone: a question, "you", or a name called ("..., Tom.")."""
     s = re.sub(r"[\"\u201c][^\"\u201d]*[\"\u201d]", " ", sentence).strip()  # quoted speech inside narration
+    s = re.sub(r"(?<!\w)['\u2018][^'\u2019]*(?:['\u2019](?!\w)|$)", " ", s).strip()  # ... in single quotes
     called = re.search(config.vocative, s)
     called = called and tokens(called.group(0))[0] not in config.non_vocatives
     return s.endswith("?") or bool(set(tokens(s)) & set(config.addressed)) or bool(called)
