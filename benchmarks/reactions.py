@@ -4,12 +4,14 @@ Prints, per part and reader, Cohen's kappa of the binary outcome (helpful or not
 counts) with a seeded bootstrap 95 % interval, accuracy, the three-way kappa, the helpful share by the labels and by
 the reader with Wilson intervals, the kappa per source or kind, and the confusion matrix.
 
-Readers: ``rule`` (robochar.experiments.judging.reaction_judge, the default) and LLM readers by spec: ``openai:<model>``
+Readers: ``rule`` (robochar.experiments.judging.reaction_judge, the default), ``learned`` (robochar.experiments.judging.
+learned_reaction_reader, trained on dev, test, written and written2) and LLM readers by spec: ``openai:<model>``
 (with --base-url or ROBOCHAR_LLM_BASE_URL for a local server), ``ollama:<model>``, ``local`` (the embedded
 SmolLM2-135M; expect low agreement).
 
 Usage:
-    python benchmarks/reactions.py [--part dev|test|written|written2 ...] [--reader rule] [--reader openai:<m> ...]
+    python benchmarks/reactions.py [--part dev|test|written|written2|written3 ...] [--reader rule|learned]
+                                   [--reader openai:<m> ...]
                                    [--limit N] [--call-log calls.jsonl] [--out result.json]
 """
 
@@ -17,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -29,6 +32,15 @@ def make_reader(spec: str, args: argparse.Namespace):
     """(name, reader of one item) for a --reader value."""
     if spec == "rule":
         return f"rule v{load_reaction_lexicon().version}", rule_reader
+    if spec == "learned":
+        from robochar.experiments.judging.learned_reaction_reader import TRAIN_PARTS, LearnedReactionReader
+
+        seen = sorted(set(args.part or []) & set(TRAIN_PARTS))
+        if seen:
+            print(f"note: the learned reader was trained on {', '.join(seen)}; its agreement there is not a score",
+                  file=sys.stderr)
+        reader = LearnedReactionReader()
+        return reader.name, reader.read_item
     from robochar.experiments.judging.llm_reaction_reader import LLMReactionReader
 
     extra = {"base_url": args.base_url} if args.base_url else {}

@@ -18,7 +18,7 @@ from robochar.experiments.judging.agreement_stats import AgreementConfig, agreem
 from robochar.experiments.judging.reaction_judge import LABELS, ReactionReading, read_reaction
 
 REACTIONS_DIR = DATA_DIR / "judging" / "reactions"
-PARTS = ("dev", "test", "written", "written2")
+PARTS = ("dev", "test", "written", "written2", "written3")
 _REQUIRED = ("id", "situation", "robot", "reaction", "label")
 
 
