@@ -80,7 +80,7 @@ class LearnedReactionReader:
         ValueError: no items to learn from, or an item whose label is not one of ``LABELS``.
     """
 
-    name = "learned (MiniLM + rule verdict, logistic regression)"
+    name = "learned (MiniLM, logistic regression)"
 
     def __init__(self, parts: tuple[str, ...] = TRAIN_PARTS, items: list[dict[str, Any]] | None = None,
                  embed: Embed | None = None, config: LearnedReaderConfig = LearnedReaderConfig()) -> None:
