@@ -20,6 +20,7 @@ needs_recording = pytest.mark.skipif(not any(RECORDED.glob("*/metrics.json")), r
 ALLOWED_OUTSIDE = {
     "kappa 0.73 [0.54, 0.88]": "the judge's agreement with the hand labels (data/judging), benchmarks/judge.py",
     "| 8:34 |": "a timing of make paper, dated in its row of the timing table",
+    "| 9:16 |": "a timing of make paper, dated in its row of the timing table",
     "rho 0.58-0.95": "personality fidelity runs (data/fidelity/recorded), benchmarks/personality_fidelity.py",
 }
 
