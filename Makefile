@@ -66,7 +66,7 @@ $(STAMP): environment.txt pyproject.toml tools/system-packages.txt
 	    CMAKE_ARGS="$(LLAMA_CMAKE_ARGS)" $(BIN)/python -m pip wheel --quiet --no-deps --no-cache-dir "$(LLAMA_PIN)" \
 	        -w $(LLAMA_WHEELS) && echo "$(LLAMA_CMAKE_ARGS)" > $(LLAMA_WHEELS)/cmake_args.txt; }
 	$(BIN)/python -m pip install --quiet --no-deps --force-reinstall $(LLAMA_WHEELS)/*.whl
-	$(BIN)/python -m pip install --no-deps -r environment.txt
+	$(BIN)/python -m pip install --quiet --no-deps -r environment.txt
 	@# left out on purpose (tests/test_environment.py, UNUSED_DECLARED): removed from a venv made before
 	$(BIN)/python -m pip uninstall --quiet --yes $(LEFT_OUT) 2>/dev/null || true
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .

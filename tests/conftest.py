@@ -45,3 +45,19 @@ def llm_leads(monkeypatch):
     """The LLM leads the turn (``ROBOCHAR_LEAD=llm``): for tests of the LLM-written path with a scripted model, whose
     ``auto`` lead is otherwise ``structure`` (robochar.character.resolve_lead)."""
     monkeypatch.setenv("ROBOCHAR_LEAD", "llm")
+
+
+@pytest.fixture(scope="module")
+def perception():
+    """The project's perception with its default settings, made once per test module."""
+    from robochar.perception import Perception
+
+    return Perception()
+
+
+@pytest.fixture(scope="module")
+def bella():
+    """Bella's Table I profile."""
+    from robochar.personality import load_personality
+
+    return load_personality("Bella")

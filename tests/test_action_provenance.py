@@ -7,23 +7,11 @@ import pytest
 
 from robochar.character import Character, CharacterConfig
 from robochar.lab.view import turn_view
-from robochar.perception import Perception
-from robochar.personality import load_personality
 from robochar.trace import ACTION_PROVENANCES, PROVENANCES, StepTrace
 from test_character import appraisal_reply, percept, scripted
 
 
 THOUGHT = "I detect frustration in her flat tone."
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
-
-
-@pytest.fixture(scope="module")
-def bella():
-    return load_personality("Bella")
 
 
 def reply(name, thought=THOUGHT, **args) -> str:

@@ -9,7 +9,6 @@ from robochar.character import Character, CharacterConfig
 from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.percept import Percept
-from robochar.perception import Perception
 from robochar.personality import load_personality
 from robochar.trace import StepTrace
 
@@ -45,16 +44,6 @@ def action_reply(name="slide_plate", speech="For emergency mood repairs.", **arg
 
 def scripted(*replies, max_repairs=2):
     return StructuredLLM(make_chat_model("scripted", replies=list(replies)), max_repairs=max_repairs)
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
-
-
-@pytest.fixture(scope="module")
-def bella():
-    return load_personality("Bella")
 
 
 def percept(utterance="That went so well.", cues=CUE_III, t=SimTime(2, 15.0), scene=SCENE, speaker="Ella"):

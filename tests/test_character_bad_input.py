@@ -8,7 +8,7 @@ from robochar.character import Character, CharacterConfig
 from robochar.util.clock import SimTime
 from robochar.llm import StructuredLLM, make_chat_model
 from robochar.percept import Percept
-from robochar.perception import Perception, PerceptionConfig
+from robochar.perception import PerceptionConfig
 from robochar.personality import load_personality
 
 #: These tests exercise the LLM-written path with a scripted model (tests/test_lead.py and tests/test_voice.py test
@@ -20,11 +20,6 @@ APPRAISAL = json.dumps({"literal_meaning": "l", "intended_meaning": "i", "human_
                         "relevance_to_goals": "low", "relevance_to_human": "medium", "goal_congruence": "neutral",
                         "certainty": "medium", "agency": "human", "coping_potential": "high",
                         "controllability": "high", "urgency": "low", "norm_compatibility": "neutral"})
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
 
 
 @pytest.fixture(scope="module")

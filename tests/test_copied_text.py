@@ -10,8 +10,6 @@ import pytest
 from robochar.character import Character, CharacterConfig
 from robochar.util.clock import SimTime
 from robochar.expression import compose_meaning
-from robochar.perception import Perception
-from robochar.personality import load_personality
 from robochar.prompts import read, render
 from test_character import UntouchablePerception, appraisal_reply, percept, scripted
 
@@ -22,16 +20,6 @@ pytestmark = pytest.mark.usefixtures("llm_leads")
 COPY = "The words are sarcastic, and I'm not sure how to explain it."   # recorded: the prompt held the 2nd sentence
 ECHOED_MEANING = "what the person really means, using the tone"          # an instruction: the meaning is composed
 THOUGHT = "I detect frustration in her flat tone."
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
-
-
-@pytest.fixture(scope="module")
-def bella():
-    return load_personality("Bella")
 
 
 def reply(speech="For emergency mood repairs.", thought=THOUGHT, name="speak_only") -> str:

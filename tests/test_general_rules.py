@@ -24,7 +24,6 @@ from robochar.actions.offers import advice_text, combine, follow, hard_vetoes
 from robochar.character import Character, CharacterConfig
 from robochar.experiments import load_scenario_file
 from robochar.memory import MemoryStore
-from robochar.perception import Perception
 from robochar.perception.situation import SituationReader, act_of, load_situation
 from robochar.personality import load_personality
 from robochar.util.clock import SimTime
@@ -159,11 +158,6 @@ def mem(story, tmp_path_factory):
     hits = {h.id: h for h in store.retrieve("Tariq", now=SimTime(1, 12.0), k=10, refresh=False)}
     assert set(hits) == {"tq-caffeine", "tq-green-mug", "tq-mint", "tq-gloves", "tq-amal"}
     return hits
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
 
 
 def reply(name, **args) -> str:

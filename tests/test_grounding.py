@@ -13,17 +13,11 @@ from robochar.actions import load_action_space, rank_actions, intent_desires
 from robochar.character import Character, CharacterConfig
 from robochar.experiments.world.scenarios import load_scenario_file
 from robochar.actions.grounding import Grounder, GroundingConfig, ground
-from robochar.perception import Perception
 from robochar.personality import load_personality
 from robochar.trace import StepTrace
 from test_character import appraisal_reply, scripted
 
 SCENARIO_FILES = sorted(glob.glob("data/scenarios/*.yaml"))
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
 
 
 @pytest.fixture(scope="module")

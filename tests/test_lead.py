@@ -25,7 +25,6 @@ from robochar.experiments.adaptation import main as adaptation_main
 from robochar.experiments.running.run import recorded_lead
 from robochar.experiments.sweep import notebook_parameters
 from robochar.lab import LabConfig, LabSession
-from robochar.personality import load_personality
 
 ALLOWED = "must be one of llm, structure, auto; got 'boss'"
 THOUGHT = "I detect frustration in her flat tone."
@@ -34,11 +33,6 @@ THOUGHT = "I detect frustration in her flat tone."
 @pytest.fixture(autouse=True)
 def no_lead_in_the_environment(monkeypatch):
     monkeypatch.delenv("ROBOCHAR_LEAD", raising=False)
-
-
-@pytest.fixture(scope="module")
-def bella():
-    return load_personality("Bella")
 
 
 def action_reply(lead: str) -> str:

@@ -8,11 +8,6 @@ from robochar.perception import Perception, PerceptionConfig, evaluate, injectio
 
 
 @pytest.fixture(scope="module")
-def perception():
-    return Perception()
-
-
-@pytest.fixture(scope="module")
 def report(perception):
     return evaluate(perception)
 

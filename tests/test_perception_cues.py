@@ -6,15 +6,9 @@ Measured before the resources were added (commit 'Held-out cue test set ...'): e
 
 from dataclasses import replace
 
-import pytest
 
 from robochar.perception import Perception, evaluate, load_appendix_cues, load_cue_testset
 from robochar.perception.resources import lookup, nrc_lexicon
-
-
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
 
 
 def test_cue_testset_is_held_out_and_complete():

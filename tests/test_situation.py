@@ -20,11 +20,6 @@ ACT_ACCURACY_BAR = 0.8
 STATE_F1_BAR = 0.7
 
 
-@pytest.fixture(scope="module")
-def perception():
-    return Perception()
-
-
 def test_a_plain_greeting_or_request_is_read_as_such_not_as_an_emotion(perception):
     for utterance, cues, act in [("Good evening.", "Comes in and puts her bag down.", "greeting"),
                                  ("Could you pass me the salt, please?", "Sits down at the table.", "request"),
