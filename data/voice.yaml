@@ -245,12 +245,12 @@ acts:
     - "Happy to! | excl warm enth"
   decline:
     - "I'd better not {request}: {reason}. | formal plan"
-    - "No {request}, sorry. {Reason}. | blunt"
+    - "No, I won't {request}, sorry. {Reason}. | blunt"
     - "Hmm, I don't think I should {request}. {Reason}. | hedge worry"
     - "I wish I could, but {reason}. | warm"
   decline_plain:
     - "I'd better not {request} right now. | formal hedge"
-    - "Not {request}, sorry. | blunt"
+    - "I won't {request}, sorry. | blunt"
   instead:
     - "Here's what I can do instead. | plan"
     - "How about this instead? | novel warm"

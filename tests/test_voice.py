@@ -249,3 +249,31 @@ def test_a_linked_fact_names_what_the_words_may_be_about():
     assert r.named == [("Ines", "Ines coaches you for the marathon race")]
     texts = {speak(r, style_for(MID), np.random.default_rng(s)).text for s in range(6)}
     assert any("marathon race" in t for t in texts)
+
+
+def test_a_request_is_worded_as_a_verb_phrase_after_a_modal_or_to():
+    """``{request}`` is a verb phrase ("pour you red wine"): every wording puts it after a modal, "to" or a modal's
+    "not" ("I'd better not {request}"), never after a bare "No" ("No pour you red wine, sorry")."""
+    import re
+
+    from robochar.expression.realize import load_voice
+
+    heads = {"not", "to", "should", "won't", "will", "can", "could", "would", "shall", "must", "might"}
+    found = []
+
+    def walk(node):
+        if isinstance(node, dict):
+            for v in node.values():
+                walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v)
+        elif isinstance(node, str) and "{request}" in node:
+            found.append(node)
+        elif hasattr(node, "text") and "{request}" in str(node.text):
+            found.append(str(node.text))
+
+    walk(load_voice())
+    assert found, "no wording of a request found in the voice file"
+    bad = [w for w in found for before in re.findall(r"([\w']+)\s+\{request\}", w) if before.lower() not in heads]
+    assert bad == []
