@@ -277,3 +277,14 @@ def test_a_request_is_worded_as_a_verb_phrase_after_a_modal_or_to():
     assert found, "no wording of a request found in the voice file"
     bad = [w for w in found for before in re.findall(r"([\w']+)\s+\{request\}", w) if before.lower() not in heads]
     assert bad == []
+
+
+@pytest.mark.parametrize("text, event", [
+    ("She took her pill an hour before the driving test.", "the driving test"),   # not "the hour before ..."
+    ("We argued after the wedding rehearsal.", "the wedding rehearsal"),
+    ("He feels like he is sitting an exam every single night.", ""),              # a comparison names no event
+    ("It was as if the whole interview had been a dream.", ""),
+    ("If the interview goes well, we'll celebrate.", "the interview"),
+])
+def test_an_event_phrase_stops_at_a_preposition_and_skips_a_comparison(text, event):
+    assert event_phrase(text) == event

@@ -42,7 +42,10 @@ i you he she it we they me him her us them my your his its our their a an the th
 so if then when what who why how where which oh ok okay well yes no not hey hi hello please thanks thank sorry
 just guess really wow look listen yeah hmm um uh ah
 """.split())
-_STOP_NP = frozenset("of to for with and or but in on at by from about is are was were be been".split())
+_STOP_NP = frozenset("""of to for with and or but in on at by from about is are was were be been before after during
+until till since past through into than like as""".split())
+#: What makes the words after it a comparison, not an event the person has ("feels like failing an exam").
+_SIMILE = re.compile(r"\b(?:like|as if|as though)\b")
 _THIRD_TO_SECOND = {"she": "you", "he": "you", "they": "you", "herself": "yourself", "himself": "yourself",
                     "themselves": "yourself", "hers": "yours", "his": "your", "their": "your", "theirs": "yours",
                     "him": "you", "them": "you"}
@@ -221,11 +224,14 @@ def names_in(utterance: str, speaker: str, known: set[str] = frozenset()) -> lis
 
 def event_phrase(text: str) -> str:
     """The first noun phrase headed by an event noun in ``text`` ("the fluids final", "her driving test"), with at
-    most two words before the noun, or ""."""
+    most two words before the noun and none across a preposition ("an hour before physio" is "physio"), or "";
+    a noun in a comparison ("feels like he is failing an exam") names no event."""
     words = _WORD.findall(text or "")
     for i, w in enumerate(words):
         if w.lower() not in EVENT_NOUNS:
             continue
+        if _SIMILE.search(" ".join(words[max(0, i - 6):i]).lower()):
+            continue  # "he feels like he is failing an exam": a comparison, not an event of his
         while i + 1 < len(words) and words[i + 1].lower() in EVENT_NOUNS:  # "the test results"
             i += 1
         start = i
