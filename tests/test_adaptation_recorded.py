@@ -160,3 +160,20 @@ def test_rescoring_a_run_counted_by_this_reader_writes_nothing_and_bad_roots_are
     (tmp_path / "empty").mkdir()
     assert rescore_main([str(tmp_path / "empty")]) == 2
     assert "no finished adaptation run" in capsys.readouterr().err
+
+
+def test_the_curve_is_read_from_day_one_too():
+    """The first three days' helpful share is the turns of days 1-3 pooled, and the goals say whether the last week
+    is 0.25 above it (learning happens inside the first week, so the first week is already partly learned)."""
+    from robochar.experiments.results.adaptation_figure import FIRST_DAYS, goals, t_interval
+
+    runs = [r for r in adaptation_runs(RUNS / "structure") if r["config"]["person_id"] == "mara"
+            and r["config"]["robot"] == "full"]
+    shares = []
+    for r in runs:
+        first = r["days"][:FIRST_DAYS]
+        shares.append(sum(d["helpful"] for d in first) / sum(d["turns"] for d in first))
+    g = goals(adaptation_runs(RUNS / "structure"))["mara"]
+    assert FIRST_DAYS == 3 and g["full_first_days"] == t_interval(shares)
+    last = g["full_last_week"][0]
+    assert g["gain_from_day_one_goal_met"] is (last >= g["full_first_days"][0] + 0.25)

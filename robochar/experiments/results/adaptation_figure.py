@@ -20,6 +20,8 @@ ROBOT_ORDER = ("full", "no_memory", "no_reflection", "random")
 COLOURS = {"full": "#1b7837", "no_memory": "#c51b7d", "no_reflection": "#2166ac", "random": "#7f7f7f"}
 STYLES = {"full": "-", "no_memory": "-", "no_reflection": "--", "random": ":"}
 WEEK = 7
+#: The first days a learning curve is read from (issue 38: learning happens inside the first week).
+FIRST_DAYS = 3
 
 
 def adaptation_runs(runs_dir: str | Path) -> list[dict[str, Any]]:
@@ -98,6 +100,12 @@ def _week_share(run: dict[str, Any], first: bool) -> float | None:
     return sum(d["helpful"] for d in days) / n if n else None
 
 
+def _first_days_share(run: dict[str, Any], days: int = FIRST_DAYS) -> float | None:
+    """The helpful share of the run's first ``days`` days (turns pooled): where learning starts."""
+    n = sum(d["turns"] for d in run["days"][:days])
+    return sum(d["helpful"] for d in run["days"][:days]) / n if n else None
+
+
 def _week_state_better(run: dict[str, Any], first: bool) -> float | None:
     """The week's share of turns after which her hidden valence went up (no one in the room sees it)."""
     days = run["days"][:WEEK] if first else run["days"][-WEEK:]
@@ -108,8 +116,9 @@ def _week_state_better(run: dict[str, Any], first: bool) -> float | None:
 def goals(runs: list[dict[str, Any]]) -> dict[str, Any]:
     """The issue's goals per person, on the finished runs (each value with its 95 % interval over seeds):
 
-    - the full robot's last-week helpful share >= its first week's + 0.25, and above no_memory's with
-      non-overlapping intervals;
+    - the full robot's last-week helpful share >= its first week's + 0.25, and >= its first three days' + 0.25
+      (``FIRST_DAYS``: learning happens inside the first week), and above no_memory's with non-overlapping
+      intervals;
     - learned-fact precision >= 0.8 (facts learned by reflection that are checkable against her profile);
     - the changed preference followed within 5 days of the change (every seed).
     """
@@ -124,6 +133,10 @@ def goals(runs: list[dict[str, Any]]) -> dict[str, Any]:
             last = t_interval([_week_share(r, False) for r in full])
             res["full_first_week"], res["full_last_week"] = first, last
             res["gain_goal_met"] = last[0] is not None and first[0] is not None and last[0] >= first[0] + 0.25
+            start = t_interval([_first_days_share(r) for r in full])
+            res["full_first_days"] = start
+            res["gain_from_day_one_goal_met"] = (last[0] is not None and start[0] is not None
+                                                 and last[0] >= start[0] + 0.25)
             prec = t_interval([r["summary"]["learned_precision"] for r in full])
             res["learned_precision"] = prec
             res["precision_goal_met"] = prec[0] is not None and prec[0] >= 0.8
@@ -212,13 +225,14 @@ def _ci(v: tuple[float | None, float | None, float | None]) -> str:
 
 
 def results_markdown(runs: list[dict[str, Any]]) -> str:
-    """The runs' results as a markdown table (one row per person x robot: seeds, first and last week's helpful
+    """The runs' results as a markdown table (one row per person x robot: seeds, the first three days', first and last
+    week's helpful
     share (her reaction as the reaction reader reads it), the last week's share of turns that raised her hidden
     valence, and learned-fact precision with their 95 % t intervals over seeds, days until the change was followed per
     seed, LLM seconds per day) and the goals per person (:func:`goals`), for docs/adaptation.md."""
-    lines = ["| backend | person | robot | seeds | first week helpful | last week helpful | last week, her valence up "
-             "(hidden) | learned-fact precision | change followed after (days, per seed) | LLM s/day |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| backend | person | robot | seeds | days 1-3 helpful | first week helpful | last week helpful | last week, "
+             "her valence up (hidden) | learned-fact precision | change followed after (days, per seed) | LLM s/day |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     key = lambda r: (r["config"]["backend"], r["config"]["person_id"], ROBOT_ORDER.index(r["config"]["robot"]))
     groups: dict[tuple, list] = {}
     for r in sorted(runs, key=key):
@@ -232,6 +246,7 @@ def results_markdown(runs: list[dict[str, Any]]) -> str:
         llm_txt = f"{sum(llm) / len(llm):.1f}" if llm else "–"
         prec_txt = _ci(t_interval(prec)) if prec else "–"
         lines.append(f"| {backend} | {person} | {ROBOT_ORDER[robot_i]} | {len(rs)} | "
+                     f"{_ci(t_interval([_first_days_share(r) for r in rs]))} | "
                      f"{_ci(t_interval([_week_share(r, True) for r in rs]))} | "
                      f"{_ci(t_interval([_week_share(r, False) for r in rs]))} | "
                      f"{_ci(t_interval([_week_state_better(r, False) for r in rs]))} | {prec_txt} | {lat} | "
@@ -241,7 +256,8 @@ def results_markdown(runs: list[dict[str, Any]]) -> str:
         for person, g in goals([r for r in runs if r["config"]["backend"] == backend]).items():
             verdict = lambda k: {True: "met", False: "not met", None: "cannot tell"}[g.get(k)]
             above = verdict("above_no_memory_goal_met") if "above_no_memory_goal_met" in g else "cannot tell"
-            out.append(f"- {backend}, {person}: gain >= 0.25 {verdict('gain_goal_met')}; above no_memory "
+            out.append(f"- {backend}, {person}: gain >= 0.25 {verdict('gain_goal_met')} (over days 1-3: "
+                       f"{verdict('gain_from_day_one_goal_met')}); above no_memory "
                        f"(non-overlapping intervals) {above}; precision >= 0.8 {verdict('precision_goal_met')}; "
                        f"change within 5 days {verdict('change_goal_met')}.")
     return "\n".join(out)
