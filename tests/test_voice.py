@@ -285,6 +285,7 @@ def test_a_request_is_worded_as_a_verb_phrase_after_a_modal_or_to():
     ("He feels like he is sitting an exam every single night.", ""),              # a comparison names no event
     ("It was as if the whole interview had been a dream.", ""),
     ("If the interview goes well, we'll celebrate.", "the interview"),
+    ("I'd like to move my interview to Friday.", "my interview"),                 # "like" the verb is no comparison
 ])
 def test_an_event_phrase_stops_at_a_preposition_and_skips_a_comparison(text, event):
     assert event_phrase(text) == event

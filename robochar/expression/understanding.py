@@ -44,8 +44,10 @@ just guess really wow look listen yeah hmm um uh ah
 """.split())
 _STOP_NP = frozenset("""of to for with and or but in on at by from about is are was were be been before after during
 until till since past through into than like as""".split())
-#: What makes the words after it a comparison, not an event the person has ("feels like failing an exam").
-_SIMILE = re.compile(r"\b(?:like|as if|as though)\b")
+#: What makes the words after it a comparison, not an event the person has ("feels like failing an exam"); "like"
+#: as a verb ("I'd like to move my interview") is none.
+_SIMILE = re.compile(r"\b(?:feels?|felt|feeling|looks?|looked|looking|seems?|seemed|sounds?|sounded|just|exactly|"
+                     r"much)\s+like\b|\bas\s+(?:if|though)\b")
 _THIRD_TO_SECOND = {"she": "you", "he": "you", "they": "you", "herself": "yourself", "himself": "yourself",
                     "themselves": "yourself", "hers": "yours", "his": "your", "their": "your", "theirs": "yours",
                     "him": "you", "them": "you"}
