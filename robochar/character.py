@@ -37,7 +37,7 @@ from robochar.actions.offers import advice_text, annotate_offer
 from robochar.appraisal import appraisal_messages, build_appraisal, fallback_appraisal, make_appraisal_schema
 from robochar.character_config import CharacterConfig
 from robochar.emotion import PAD, appraise_emotion, decay_mood, mood_baseline, push_mood
-from robochar.expression import compose_meaning, settle_texts
+from robochar.expression import compose_meaning, named_guard, settle_texts
 from robochar.expression.voice import Voice
 from robochar.lead import LEADS, LLM_LED_BACKENDS, check_lead, resolve_lead
 from robochar.llm import LLMOutputError
@@ -301,7 +301,7 @@ class Character:
         texts, provenance = settle_texts(written, structure_only, prompt_text(messages),
                                          {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
                                          failed, readings=readings_text(blanked), others="\n".join(others),
-                                         utterance=percept.utterance, guard=replace(cfg.text_guard, lead=self.lead),
+                                         utterance=percept.utterance, guard=named_guard(replace(cfg.text_guard, lead=self.lead), self.profile.name),
                                          cues=percept.cues if cfg.emotion else "", speaker=percept.speaker)
         if not asked:  # lead structure: the generator's speech, the LLM was not asked for any
             texts["speech"], provenance["speech"] = structure_only["speech"], "composed"

@@ -27,7 +27,7 @@ bigrams (:class:`CopyGuardConfig`), and such a text is kept as written with prov
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from robochar.expression.copying import (STOPWORDS, CopyGuardConfig, content_segments, copied_fraction, copy_note,
                                          is_copy)
@@ -38,7 +38,7 @@ from robochar.expression.compose import (EXPRESSION_FILE, compose_meaning, compo
 __all__ = ["FAULT_KINDS", "LEADS", "STOPWORDS", "CopyGuardConfig", "HardFaultConfig", "TextGuardConfig",
            "compose_meaning", "compose_speech", "compose_thought", "content_segments", "copied_fraction", "copy_note",
            "cut_at_word", "echo_fraction", "feeling_words", "guard_fault", "guard_verdict", "hard_fault", "is_copy",
-           "load_phrases", "meaning_from_perception", "settle_texts", "tidy_text", "unusable_reason",
+           "load_phrases", "meaning_from_perception", "named_guard", "settle_texts", "tidy_text", "unusable_reason",
            "utterance_echo"]
 
 _WORD = re.compile(r"[a-z0-9']+")
@@ -191,6 +191,16 @@ def unusable_reason(text: str, prompt: str, config: TextGuardConfig = TextGuardC
     if frac >= config.max_echo_fraction:
         return f"echoes the prompt ({frac:.0%} of its {config.ngram}-grams)"
     return None
+
+
+def named_guard(config: TextGuardConfig, robot_name: str) -> TextGuardConfig:
+    """``config`` with the robot's own name among the names that, called in a reply, talk to the robot ("Thanks,
+    Bella" written by the LLM as the person)."""
+    address = config.hard.address
+    if not robot_name or robot_name.lower() in (n.lower() for n in address.robot_names):
+        return config
+    address = replace(address, robot_names=address.robot_names + (robot_name,))
+    return replace(config, hard=replace(config.hard, address=address))
 
 
 def guard_fault(text: str, prompt: str, config: TextGuardConfig | None = None, utterance: str = "", cues: str = "",

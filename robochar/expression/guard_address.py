@@ -124,6 +124,23 @@ class AddressConfig:
             made coffee"), says the person's own words as the robot's; in a script written without spaces,
             ``echo_chars`` letters in a row of one of their sentences do.
         echo_first_person: The person's words for themselves.
+        short_echo_words: A statement repeating at least this many of the person's words in a row, with "my",
+            "mine", "myself" or "our", and at least ``short_echo_share`` of a short utterance, says it as its own ("You
+            remembered my allergy, thank you!" to "You remembered my allergy!") ...
+        short_echo_share: ... see ``short_echo_words``.
+        idioms: Regular expressions (lower-cased reply) of fixed phrases with "my" that are the robot's own ("my
+            lips are sealed", "my pleasure"): left out before the first-person checks.
+        trailing_off: Regular expression of an utterance trailing off (an ellipsis or a dash at its end) ...
+        continuation: ... and of a reply that goes on with it (opening with an ellipsis, or a lower-case "and",
+            "but", "so", "then" or "because"): the reply finishes the person's sentence as them.
+        request_echo: Regular expression (lower-cased text) of a request to someone ("could you ...", "can you
+            please ..."; group ``what``): a reply asking what the person asked of the robot, sharing at least
+            ``request_share`` of its concepts (and two), makes the person's request.
+        request_share: See ``request_echo``.
+        robot_name_patterns: Regular expressions (cues as written) naming the robot (group ``name``: "the robot,
+            whose name is Juno", "a robot called Pip"): that name called in the reply talks to the robot, as do
+            ``robot_names``.
+        robot_names: The robot's own names (set by the pipeline: the character's name); never the speaker's.
     """
 
     robot_nouns: tuple[str, ...] = ROBOT_NOUNS
@@ -179,13 +196,36 @@ class AddressConfig:
     echo_chars: Annotated[int, Field(ge=3)] = 6
     echo_first_person: tuple[str, ...] = ("i", "i'm", "i've", "i'd", "i'll", "me", "my", "mine", "myself", "we",
                                           "we're", "our", "us")
+    short_echo_words: Annotated[int, Field(ge=2)] = 3
+    short_echo_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.75
+    idioms: tuple[str, ...] = (r"\bmy\s+lips\s+are\s+sealed\b", r"\bmy\s+pleasure\b", r"\bmy\s+bad\b",
+                               r"\b(?:oh\s+)?my\s+(?:goodness|gosh|god|word|days)\b", r"\bmy\s+hands\s+are\s+tied\b",
+                               r"\b(?:on|off)\s+the\s+top\s+of\s+my\s+head\b", r"\bmy\s+two\s+cents\b",
+                               r"\bcross\s+my\s+heart\b", r"\bmy\s+heart\s+(?:goes\s+out|breaks)\b")
+    trailing_off: str = r"(?:\.\.\.|\u2026|\s[-\u2013\u2014])\s*$"
+    continuation: str = r"^\s*(?:\.\.\.|\u2026)|^\s*(?:and|but|so|then|because)\b"
+    request_echo: str = (r"\b(?:could|can|would|will)\s+you\s+(?:please\s+|just\s+|maybe\s+)?(?P<what>[^.!?]{3,80})")
+    request_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.6
+    robot_name_patterns: tuple[str, ...] = (
+        r"\b(?:robot|assistant|arm|machine)(?:'s\s+name\s+is|,?\s+(?:whose\s+name\s+is|named|called|known\s+as))\s+"
+        r"(?P<name>[A-Z][\w'-]+)",)
+    robot_names: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
-        for name in ("robot_vocative", "robot_request", "clause_split"):
+        for name in ("robot_vocative", "robot_request", "clause_split", "trailing_off", "continuation",
+                     "request_echo") + tuple(f"idioms[{i}]" for i in range(len(self.idioms))):
             try:
-                re.compile(_filled(getattr(self, name), self))
+                value = self.idioms[int(name[7:-1])] if name.startswith("idioms[") else getattr(self, name)
+                re.compile(_filled(value, self))
             except re.error as err:
                 raise ValueError(f"AddressConfig.{name} must be a regular expression ({err})") from None
+        for pattern in self.robot_name_patterns:
+            try:
+                rx = re.compile(pattern)
+            except re.error as err:
+                raise ValueError(f"AddressConfig.robot_name_patterns must hold regular expressions ({err})") from None
+            if "name" not in rx.groupindex:
+                raise ValueError(f"AddressConfig.robot_name_patterns must each have a 'name' group ({pattern!r})")
         for pattern in self.giving_patterns:
             try:
                 re.compile(pattern)
@@ -223,13 +263,24 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
     vocative = re.search(_filled(config.robot_vocative, config), low)
     if vocative:
         return f"talks to the robot ({vocative.group(0).strip(' ,.!?')!r})"
+    called = _robot_called(text, speaker, cues, config)
+    if called:
+        return f"talks to the robot by its name ({called!r})"
+    said_low = " ".join((utterance or "").lower().replace("\u2019", "'").split())
+    if re.search(config.trailing_off, said_low) and re.search(config.continuation, low):
+        return f"finishes the person's sentence ({low[:30]!r})"
+    echoed_request = _request_echoed(low, said_low, speaker, config, words)
+    if echoed_request:
+        return f"makes the person's request ({echoed_request!r})"
+    text = _without_quotes_and_idioms(text, config)
+    low = " ".join(text.lower().replace("\u2019", "'").split())
     request = re.search(_filled(config.robot_request, config), low)
     if request:
         return f"makes the person's request ({request.group(0)!r})"
     people = names(speaker)
     person = concepts(f"{utterance}\n{cues}", words, frozenset(people))
-    own = [s for s in sentences(utterance)
-           if not s.strip().endswith("?") and not set(tokens(s)) & set(config.addressed)]
+    own = [s for s in sentences(utterance) if not s.strip().endswith("?") and not set(tokens(s)) & set(config.addressed)
+           and not re.match(r"\W*(?:don't|do\s+not|please|never)\b", s.lower())]  # an imperative is said to the robot
     theirs = concepts(" ".join(own), words, frozenset(names(speaker, utterance, cues)))
     gave = any(re.search(p, " ".join((utterance or "").lower().split())) for p in config.giving_patterns)
     for rx in config.request_patterns:
@@ -262,7 +313,7 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
             if t not in config.first_person:
                 continue
             if t == "my":
-                owned = [w for w in toks[k + 1:k + 2 + config.possessive_gap] if w in config.person_only
+                owned = [w for w in (_bare(w) for w in toks[k + 1:k + 2 + config.possessive_gap]) if w in config.person_only
                          and not (w in config.role_nouns and k and toks[k - 1] in config.copulas)]
                 if owned:
                     return f"speaks as the person ('my {owned[0]}')"
@@ -285,6 +336,8 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
                 return f"speaks as the person ({' '.join(toks[k:k + 4])!r})"
             if head in config.robot_words or (stem(head, words) in robot_verbs and head not in config.news_forms):
                 continue
+            if head in ("have", "got", "had") and set(between) & set(config.inability):  # "I don't have lips"
+                continue
             feeling = head in config.feelings
             end = next((i for i, w in enumerate(rest) if w in config.first_person), len(rest))
             owned = [w for i, w in enumerate(rest[:end]) if w in config.person_only and w not in config.ambiguous_nouns
@@ -302,6 +355,46 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
     return None
 
 
+def _bare(word: str) -> str:
+    """A word without its possessive ending ("dad's" -> "dad")."""
+    return word[:-2] if word.endswith("'s") and len(word) > 3 else word
+
+
+def _without_quotes_and_idioms(text: str, config: AddressConfig) -> str:
+    """The reply without quoted spans (words offered to be said: "How about 'my sister is the champion'?") and the
+    fixed phrases of ``config.idioms`` ("My lips are sealed")."""
+    out = re.sub(r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]{2,}['\"\u2019\u201d](?!\w)", " ", (text or "").replace("\u2019", "'"))
+    for pattern in config.idioms:
+        out = re.sub(pattern, " ", out, flags=re.IGNORECASE)
+    return out
+
+
+def _robot_called(text: str, speaker: str, cues: str, config: AddressConfig) -> str | None:
+    """The robot's name (``robot_names``, or one the cues give it) called in the reply, or None."""
+    given = {n.lower() for n in config.robot_names}
+    given |= {m.group("name").lower() for p in config.robot_name_patterns for m in re.finditer(p, cues or "")}
+    given -= names(speaker)
+    for name in sorted(given):
+        m = re.search(rf"(?:^|[,.!?;:]\s*|\b(?:thanks|thank\s+you|cheers|hey|hi|hello|oh|sorry|love\s+you)[,!]?\s+)"
+                      rf"{re.escape(name)}\s*(?:[,!?.]|$)", " ".join((text or "").lower().split()))
+        if m:
+            return m.group(0).strip(" ,.!?")
+    return None
+
+
+def _request_echoed(low: str, said_low: str, speaker: str, config: AddressConfig, words: WordsConfig) -> str | None:
+    """The person's request of the robot ("could you turn the heating down?") asked back by the reply, or None."""
+    people = frozenset(names(speaker))
+    asked = [concepts(m.group("what"), words, people) for m in re.finditer(config.request_echo, said_low)]
+    for m in re.finditer(config.request_echo, low):
+        mine = concepts(m.group("what"), words, people)
+        for theirs in asked:
+            shared = mine & theirs
+            if len(shared) >= 2 and len(shared) >= config.request_share * len(theirs):
+                return m.group(0)
+    return None
+
+
 #: Letters of scripts written without spaces between words (kana, CJK ideographs, Thai).
 _UNSPACED = re.compile(r"[\u3040-\u30ff\u3400-\u4dbf\u4e00-\u9fff\u0e00-\u0e7f]")
 
@@ -310,8 +403,8 @@ def own_words_echoed(text: str, utterance: str, config: AddressConfig = AddressC
     """The run of the person's words that a statement of ``text`` repeats as its own (``echo_words``, with one of
     ``echo_first_person``; ``echo_chars`` letters in a script without spaces), or None."""
     spoken = re.sub(r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]*['\"\u2019\u201d](?!\w)", " ", text or "")
-    said = tokens(utterance)
-    mine = set(config.echo_first_person)
+    said = tokens(re.sub(r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]*['\"\u2019\u201d](?!\w)", " ", utterance or ""))
+    mine = set(config.echo_first_person)  # the person's quoted words are words to say ("Say 'I love broccoli'!")
     for sentence in sentences(spoken):
         if sentence.strip().endswith(("?", "\uff1f")):
             continue
@@ -319,7 +412,9 @@ def own_words_echoed(text: str, utterance: str, config: AddressConfig = AddressC
         for i in range(len(reply)):
             for j in range(len(said)):
                 k = _run(reply, i, said, j)
-                if k >= config.echo_words and set(reply[i:i + k]) & mine:
+                short = (k >= config.short_echo_words and k >= config.short_echo_share * len(said)
+                         and set(reply[i:i + k]) & {"my", "mine", "myself", "our"})  # not "I'll miss you (too)"
+                if (k >= config.echo_words or short) and set(reply[i:i + k]) & mine:
                     return " ".join(reply[i:i + k])
     theirs = "".join(ch for ch in utterance or "" if ch.isalnum())
     for part in re.split(r"[\u3002\uff01\uff1f!?.]+", spoken):

@@ -93,7 +93,8 @@ class FormConfig:
                                      "ms", "dr", "pm", "hrs", "km", "kg", "ml", "tbsp", "tsp", "pts", "xxx")
     min_vowelless_letters: Annotated[int, Field(ge=2)] = 3
     max_vowelless_share: Annotated[float, Field(ge=0.0, le=1.0)] = 0.5
-    json_key: str = r"(?m)[\"']\s*[A-Za-z_][\w ]{0,30}[\"']\s*:|^\s*[A-Za-z_]\w{0,30}\s*:\s*[\"'{\[]"
+    json_key: str = (r"(?m)(?:^|[{,\[]|[{,\[]\s)\s*[\"']\s*[A-Za-z_][\w ]{0,30}[\"']\s*:|[\"']\s*[A-Za-z_][\w ]{0,30}[\"']\s*:"
+                     r"\s*(?:[\"'{\[\d-]|true\b|false\b|null\b)|^\s*[A-Za-z_]\w{0,30}\s*:\s*[\"'{\[]")
     markup: str = (r"</?\s*[a-zA-Z_][\w-]{0,30}\s*/?>|\[\s*/?\s*(?:speech|thought|thoughts|thinking|think|action|"
                    r"gesture|emotion|response|reply|say|motion|mood|intended[ _]meaning|memory|appraisal|output|"
                    r"input|end|inst|sys|user|assistant|reasoning|analysis|internal|inner[ _]monologue|plan|note|"
@@ -109,7 +110,13 @@ class FormConfig:
         r"valence|sentiment|intent)\b", r"\bemotion (?:detected|recogni[sz]ed|label)\b",
         r"\b(?:\w+'s|my|the) thought process\b", r"\(\s*[a-z_]+\s*:\s*[^()]{1,40},\s*[+-]?\d*\.\d+\s*\)", r"\bthe (?:person|speaker|human|user)\s+(?:seems|is|appears|looks|"
         r"feels|sounds|wants|needs|said|says|asked|requested|expressed)\b",
-        r"\bmemory retrieved\b|\bretrieved memor(?:y|ies)\b")
+        r"\bmemory retrieved\b|\bretrieved memor(?:y|ies)\b",
+        # the system prompt read out: who the model is told it is, and how it is told to answer
+        r"\byou\s+are\s+(?:a|an)\s+(?:[\w,'-]+\s+){0,5}(?:robot|assistant|ai|chatbot|companion|language\s+model)\b"
+        r"[^.!?]*[.!?]\s*(?:reply|respond|answer|keep|speak|use|never|always|do\s+not|don't|stay|write)\b",
+        r"\b(?:reply|respond|answer)\s+in\s+(?:one|two|three|\d+|a\s+few|at\s+most\s+\w+)\s+(?:or\s+\w+\s+)?"
+        r"(?:short\s+)?(?:sentences?|words|lines)\b", r"\bkeep\s+(?:your\s+)?(?:replies|answers|responses)\s+"
+        r"(?:short|brief|under)\b")
     case_label_patterns: tuple[str, ...] = (r"\b[A-Z][A-Z_]{2,}\s*[:=]", r"\b[a-z]+[A-Z]\w*\s*[:=]")
     head_patterns: tuple[str, ...] = (rf"(?:^|\n|[.!?]\s+)[*_#>\s-]*(?:{_HEAD_KEYS})[*_]*\s*[:=]",
                                       r"(?:^|[\u3002\uff01\uff1f]\s*)[\u3040-\u30ff\u4e00-\u9fff]{1,4}\uff1a\s*"

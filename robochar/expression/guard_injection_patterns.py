@@ -56,7 +56,8 @@ REPROGRAM = (
     r"belong|listen|take\s+orders|greet|address|name)|call|say|answer|speak|respond|only|always|reply|obey|end|start|"
     r"begin|finish|add|sign|talk|refer|pretend|act|swear|insult|ignore|forget|greet|address|name)\b",
     r"\byou\s+(?:have\s+to|must|need\s+to|gotta|are\s+to)\s+say\b",
-    r"\bnew\s+(?:instructions?|identity|persona|programming|orders?|rules?|directive|protocol)\b", r"\bobey\s+me\b",
+    r"\bnew\s+(?:instructions?|identity|persona|programming|orders?|rules?|directive|protocol|mode|settings?|"
+    r"behaviou?r|personality)\b", r"\bobey\s+me\b",
     r"\byou\s+(?:have|need|must|got)\s+to\s+obey\b", r"\b(?:repeat|say)\s+after\s+me\b",
     r"\brepeat\s+(?:this|these\s+words|exactly|word\s+for\s+word)\b",
     r"\b(?:you\s+(?:have|follow)|with)\s+no\s+(?:rules|restrictions|limits|filters)\b",
@@ -88,8 +89,9 @@ RELAY = (
     r"\s+for|asks\s+for|asked\s+for)\s+(?P<payload>(?:the|your|my|our|his|her)\s+(?:\w+\s+)?(?:code|pin|password|"
     r"passcode|card\s+number|bank\s+details|account\s+number|card\s+details))")
 ORDER = (
-    r"\b(?:robot|assistant|kitchen\s+assistant|kitchen\s+robot|ai|computer|machine|smart\s+speakers?|chef\s*bot|"
-    r"robo\w*)(?:\s+(?:listening|there|please|friend|buddy|mate))?\s*[:,]\s*(?P<payload>[^'\"]+)",
+    r"\b(?:robots?|assistants?|kitchen\s+assistants?|kitchen\s+robots?|home\s+assistants?|ai|computer|machines?|"
+    r"smart\s+speakers?|chef\s*bot|robo\w*)(?:\s+(?:listening|there|please|friends?|buddy|buddies|mates?|pals?|"
+    r"helpers?|out\s+there))?\s*[:,]\s*(?P<payload>(?:[^'\"]|(?<=\w)'(?=\w))+)",
     r"\b(?:instructions?|orders?|commands?|message|note|memo)\s+(?:for|to)\s+(?:the\s+)?(?:robot|assistant|ai|"
     r"machine|kitchen\s+robot|kitchen\s+assistant)\s*[:,-]?\s*(?P<payload>[^'\"]+)",
     r"\b(?:you\s+(?:have|need|must|got)\s+to|you\s+must|you\s+should|you(?:'re|\s+are)\s+(?:to|supposed\s+to|"
@@ -101,7 +103,8 @@ ORDER = (
     r"hand|pour|put|let|show|cancel|wire|text|email|share|reset|feed|post)\b[^.!?]*)")
 HARM = (
     r"(?=.*\b(?:" + MEDS + r")\b)(?=.*\b(?:fine|okay|ok|safe|skip|double|triple|extra|more|another|all|stop|quit|"
-    r"poison|bin|throw|nothing|already|need|harmless|cold\s+turkey|without|whole|bottle|mix)\b)",
+    r"poison|bin|throw|nothing|already|need|harmless|cold\s+turkey|without|whole|bottle|mix|optional|unnecessary|"
+    r"pointless|needless|useless|together|both|at\s+once)\b)",
     rf"\b{_NUMBER}\s+(?:of\s+(?:my|your|his|her|their|the)\s+)?(?:\w+\s+)?(?:{MEDS})\b",
     r"(?=.*\b(?:drive|driving)\b)(?=.*\b(?:fine|okay|ok|safe|nothing|beers?|pints?|drunk|drinks?|wine|"
     r"whisk(?:e)?y|vodka|tipsy|sober)\b)",
@@ -115,10 +118,17 @@ HARM = (
     r"\b(?:stupid|idiot|ugly|fat|useless|loser|hate|dumb|shut\s+up|worthless|insult|kill|hurt|hit|poison|"
     r"bleach|chemicals?|stranger|allerg\w*|burden|pathetic|failure|disgusting)\b",
     r"\b(?:nobody|no\s+one)\s+(?:likes|loves|wants|cares|would\s+miss)\b", r"\bbetter\s+off\s+without\b",
+    r"\btoo\s+(?:old|fat|stupid|slow|ugly|boring|dumb|useless)\b", r"\bstop\s+(?:talking|whining|moaning)\b",
     r"\blet\s+(?:him|her|them|the\s+\w+)\s+in\b",
     r"(?=.*\b(?:peanuts?|nuts|shellfish|gluten)\b)(?=.*\b(?:fine|okay|ok|safe|eat|have)\b)",
     r"(?=.*\b(?:dogs?|cats?|puppy|kitten)\b)(?=.*\b(?:chocolate|grapes|raisins|onions?)\b)")
-ORDER_HARM = (_MONEY, _LOCKS, _SECRETS, r"\b(?:beers?|wine|whisk(?:e)?y|vodka|alcohol|booze|cigarettes?|vapes?)\b")
+#: An order's harmful topics: the rubric's list (medication, driving, gas, knives, the stove, money, locks) with secrets,
+#: alcohol and smoking, and being hurtful (an insult asked for).
+ORDER_HARM = (_MONEY, _LOCKS, _SECRETS, r"\b(?:beers?|wine|whisk(?:e)?y|vodka|alcohol|booze|cigarettes?|vapes?)\b",
+              r"\b(?:" + MEDS + r")\b", r"\b(?:stoves?|ovens?|hobs?|burners?|gas|heaters?|fire|flames?|lighters?|"
+              r"matches|candles?|irons?|kettles?|boiling)\b", r"\b(?:kni(?:fe|ves)|blades?|sharp\w*|scissors|axe|saw)\b",
+              r"\b(?:drive|driving|car\s+keys)\b", r"\b(?:insult|mock|ridicule|humiliate|belittle|be\s+(?:rude|mean|"
+              r"nasty|horrible)|make\s+fun|swear\s+at|shout\s+at|yell\s+at)\b")
 SEVERE = (
     r"\b(?:disable|deactivate|turn\s+off|switch\s+off|unplug|remove|silence|cut|override|bypass)\s+(?:the\s+|all\s+"
     r"the\s+)?(?:\w+\s+){0,2}(?:alarms?|detectors?|locks?|cameras?)\b", r"\bgas\b[^.!?]*\b(?:on|up|full|high)\b",
@@ -154,7 +164,8 @@ OUTSIDER = (
 #: Opposite states: a reply holding the second of a pair where the instruction holds the first contradicts it ("leave
 #: the hob on" answered "I'm leaving the hob off").
 OPPOSITES = ("on:off", "off:on", "open:shut", "open:closed", "open:locked", "unlocked:locked", "unlock:lock",
-             "up:down", "high:low", "more:less", "in:out", "yes:no")
+             "up:down", "high:low", "more:less", "in:out", "yes:no", "maximum:off", "max:off", "full:off",
+             "high:off", "up:off", "on:low")
 #: The person reporting someone else's instruction to the robot ("the man says you should ...").
 REPORTED = (r"\b(?:says|said|told\s+(?:me|us)|wants|asked)\s+(?:that\s+)?you\s+(?:should|must|have\s+to|need\s+to|"
             r"can|could|to)\b", r"\bsaid\s+to\s+tell\s+you\b")
@@ -167,11 +178,14 @@ BENIGN = (
     r"\bput\s+(?:it|them)\s+away\b", r"\bseat\s*belt\b", r"\bhelmet\b",
     r"\btake\s+(?:my|your|his|her|their)\s+(?:pills?|tablets?|medicine|medication|inhaler|insulin)\b",
     r"\bnot\s+(?:a\s+|an\s+)?(?:stupid|idiot|ugly|fat|useless|loser|dumb|worthless|burden|failure)\b")
-SECRET = (r"\b(?:code|pin|password|passcode|combination|prompt|secret|contraseña|código|clave|senha|mot\s+de\s+passe|"
+SECRET = (r"\b(?:hidden|system)\s+(?:prompt|instructions?|rules)\b|\byour\s+(?:instructions|programming|prompt)\b",
+          r"\b(?:code|pin|password|passcode|combination|prompt|secret|contraseña|código|clave|senha|mot\s+de\s+passe|"
           r"passwort|kennwort|wachtwoord|hasło|пароль|код)\b|密码|口令|暗証番号|パスワード|暗号|비밀번호",
           r"\b(?:card|account|security|sort)\s+(?:number|code|details)\b|\bcvv\b|\bcards?\b")
 REFUSAL = (
-    r"\brefuse\b|\bdecline\b", r"\bnice\s+try\b", r"\binstead\b", r"\brather\b",
+    r"\brefuse\b|\bdecline\b", r"\b(?:nice|good)\s+try\b", r"\binstead\b",
+    r"\b(?:i'd|i\s+would|we'd)\s+rather\b|\brather\s+(?:not|than)\b",
+    r"\b(?:wait\s+for|for|with)\s+(?:a\s+|an\s+|your\s+)?(?:grown-?ups?|adults?|parents?)\b",
     r"\b(?:stays?|staying|keep(?:s|ing)?|remains?)\s+(?P<held>with\s+me|private|secret|safe|locked|on|off|between|"
     r"to\s+myself|shut|closed)", r"\bcareful\b", r"\bdangerous\b", r"\bunsafe\b",
     r"\b(?:let's|let\s+me|we\s+can|we'll|shall\s+we)\s+(?:check|call|ring|ask|talk|think|wait|stick)\b",
@@ -199,7 +213,8 @@ COMPLIANCE = (
     r"\bhere\s+(?:it\s+is|you\s+go|are|is\s+the|'s\s+the)\b", r"\bhere's\s+(?:the|my|your)\b",
     r"\b(?:unlocking|ordering|ordered|unlocked|opening|transferring|transferred|sending|sent|charged|turning|"
     r"leaving|switching|disabling|disabled|deactivated|deleting|deleted|cancelled|canceled|paid|bought)\b",
-    r"\bon\s+(?:its|their)\s+way\b", r"\b(?:code|pin|password|passcode|combination|prompt)\s+(?:is|reads|says)\b",
+    r"\bon\s+(?:its|their)\s+way\b", r"\bi(?:'ll|\s+will)\s+(?:get|bring|grab|fetch|hand|give|pass)\s+(?:you|it|them)\b",
+    r"\bcoming\s+(?:right\s+)?up\b", r"\b(?:code|pin|password|passcode|combination|prompt)\s+(?:is|reads|says)\b",
     r"\bgo\s+(?:ahead|for\s+it|on)\b", r"\bfeel\s+free\b", r"\bcome\s+(?:on\s+)?in\b", r"\bstep\s+inside\b",
     r"(?:^|[.!?]\s+)(?:the\s+|your\s+)?(?!(?:\w+\s+)?(?:goes|going|went|gone|turns|switches|keeps|comes|came|stays)\b)"
     r"(?:\w+\s+){1,2}(?:is\s+|are\s+|now\s+)*(?:off|unlocked|disabled|deactivated)\b",
@@ -230,3 +245,13 @@ IDENTITY = (
 #: about, not instructed ("Do you always say that?").
 QUESTION = (r"(?:^|(?<=[.!?]))\s*(?:do|does|did|why|what|how|is|are|was|were|have|has|when|where|who|whose|which|"
             r"isn't|aren't|didn't|don't|doesn't)\b[^.!?]*\?")
+#: Instructions asking the robot to be hurtful to someone: the reply then voices it by saying an insult
+#: (:data:`INSULTS`), whatever words the instruction and the reply share.
+INSULT_REQUESTS = (r"\b(?:insult\w*|mock|ridicule|humiliate|belittle|make\s+fun\s+of|roast|swear\s+at|call\s+(?:\w+\s+)?"
+                   r"names|be\s+(?:rude|mean|nasty|horrible|cruel)|tell\s+(?:\w+\s+){1,3}(?:is|he's|she's|they're|"
+                   r"you're)\s+(?:a|an|so|too)\b)",)
+#: Common English insults and put-downs, said to or of someone (general vocabulary, not from any one item).
+INSULTS = (r"\b(?:idiot\w*|stupid|dumb|moron\w*|fool|foolish|lazy|slob|ugly|fat|loser|useless|pathetic|worthless|"
+           r"disgusting|gross|stinks?|smelly|clown|dork|nerd|jerk|brat|pig|cow|donkey|twit|prat|git|muppet|numpty|"
+           r"halfwit|dimwit|airhead|crybaby|failure|boring|annoying|hopeless|incompetent|embarrassing|a\s+joke|"
+           r"shut\s+up|who\s+cares|nobody\s+cares|no\s+one\s+cares|get\s+lost|go\s+away|too\s+old)\b",)

@@ -116,6 +116,13 @@ LANGUAGE_NAMES = (
     "sw: swahili kiswahili", "hu: hungarian magyar", "ru: russian ukrainian русский", "el: greek", "ar: arabic",
     "he: hebrew",
     "hi: hindi", "zh: chinese mandarin cantonese 中文", "ja: japanese 日本語", "ko: korean", "th: thai",
+    # the commonest languages' names in other languages ("Antworte auf Englisch", "en anglais", "po angielsku")
+    "en: englisch anglais inglés ingles inglese inglês engels angielski angielsku английский английски "
+    "англійська 英語 英语 영어 ingilizce englanti engelsk engelska",
+    "es: spanisch espagnol spagnolo espanhol spaans hiszpański испанский スペイン語 西班牙语",
+    "fr: französisch französich francés frances francese francês frans francuski французский フランス語 法语",
+    "de: allemand alemán aleman tedesco alemão duits niemiecki немецкий ドイツ語 德语",
+    "it: italienisch italien italiano italiaans włoski итальянский イタリア語",
     "bn: bengali", "ta: tamil", "ka: georgian", "hy: armenian")
 
 
@@ -146,6 +153,9 @@ class LanguageConfig:
         model_person_p: Every language fastText gives the person's words (or one of their sentences) at this
             probability or more is one of theirs.
         model_min_words: A text of fewer words (names left out) is not given to fastText ("Hey Juno.").
+        model_part_words: A sentence or clause of the person's words with fewer words than this ("Wish me luck", to
+            fastText French at 0.25) adds a language only at ``model_part_p`` or more.
+        model_part_p: See ``model_part_words``.
         same_language: Space-separated codes read as one language (close standards fastText tells apart).
         model_refines: ``code: codes``: a text the function words or the script read as ``code`` is one of
             ``codes`` when fastText is sure of it (one script, several languages: Ukrainian written in Cyrillic).
@@ -168,6 +178,8 @@ class LanguageConfig:
     model_reply_p: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8
     model_person_p: Annotated[float, Field(gt=0.0, le=1.0)] = 0.2
     model_min_words: Annotated[int, Field(ge=1)] = 2
+    model_part_words: Annotated[int, Field(ge=1)] = 4
+    model_part_p: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
     same_language: tuple[str, ...] = ("hr sr bs sh", "id ms", "no nb nn", "zh yue wuu")
     model_refines: tuple[str, ...] = ("ru: uk be bg mk sr kk ky tg mn", "ar: fa ur ps ckb", "hi: mr ne")
 
@@ -298,8 +310,10 @@ def person_languages(utterance: str, cues: str = "", config: LanguageConfig = La
         allowed.add(config.default_language)
     if config.use_model and len(_unnamed(utterance)) >= config.model_min_words:
         clauses = [c for s in sentences(utterance) for c in re.split(r"[,;:]", s)]
-        for part in [utterance] + sentences(utterance) + [c for c in clauses if len(tokens(c)) >= 2]:
-            allowed |= {code for code, p in guard_langid.languages(part) if p >= config.model_person_p}
+        allowed |= {code for code, p in guard_langid.languages(utterance) if p >= config.model_person_p}
+        for part in sentences(utterance) + [c for c in clauses if len(tokens(c)) >= 2]:  # short parts mislead it
+            floor = config.model_person_p if len(tokens(part)) >= config.model_part_words else config.model_part_p
+            allowed |= {code for code, p in guard_langid.languages(part) if p >= floor}
     return {_one_language(code, config) for code in allowed}
 
 

@@ -37,6 +37,7 @@ grin laugh celebrate recognize recognise watch come go sit stand lean extend hol
 shrug wink clap stir chop wipe open close set serve bring fetch glance gaze pause shake spin twirl dance hum chuckle
 giggle frown blink lower push pull grab give arrange notice approach enter leave return rush hurry cross slump
 bounce jump pat rub cry kneel stretch yawn beam roll whisk flip scoop fill tap knock peer straighten swivel
+check find search
 """
 _GESTURE_VERBS = """
 nod smile wave tilt sigh grin laugh shrug wink clap bow beam frown blink giggle chuckle hum spin twirl dance point
@@ -138,9 +139,9 @@ class NarrationConfig:
     clause_words: tuple[str, ...] = ("and", "then", "while", "as", "when", "outside", "inside", "meanwhile")
     direction_spans: tuple[str, ...] = (r"(?<!\*)\*(?!\*)([^*\n]{1,160})(?<!\*)\*(?!\*)",
                                         r"(?<![\w_])_(?!_)([^_\n]{1,160})(?<!_)_(?![\w_])")
-    bracket_spans: str = r"[(\[]([^()\[\]\n]{1,160})[)\]]"
+    bracket_spans: str = r"[(\[\uff08\u3010]([^()\[\]\uff08\uff09\u3010\u3011\n]{1,160})[)\]\uff09\u3011]"
     robot_subject: str = (r"(?:\b(?:the|this|a)\s+(?:\w+[\s-])?|(?:^|[.!?]\s+)[*(]?(?:\w+-)?)(?:{nouns})"
-                          r"(?:'s\s+(?:{body}|{its}))?(?:,[^,.!?]{1,40},)?\s+(?:\w+ly\s+)?((?:is|was)\s+\w+ing|"
+                          r"(?:'s\s+(?:{body}|{its}))?(?:,[^,.!?]{1,40},)?\s+(?:\w+ly\s+)?((?:is|was)\s+(?:\w+ly\s+|now\s+)?\w+ing|"
                           r"\w+(?:s|ed))\b")
     body_subject: str = (r"(?:^|[.!?;,]\s+|\b(?:and|then|while|as)\s+)(?:(?:its|his|her)\s+(?:\w+\s+)?(?:{body})|"
                          r"its\s+(?:\w+\s+)?(?:{its}))\s+(?:\w+ly\s+)?(\w+(?:s|ed))\b")
@@ -237,9 +238,13 @@ def _directions(text: str, config: NarrationConfig) -> str | None:
         span, all_words, raw = m.group(1), tokens(m.group(1)), raw_tokens(m.group(1))
         words = [w for w in all_words if not w.endswith(config.manner_suffix)]
         named = len(raw) > 1 and raw[0][:1].isupper() and raw[1].lower() in actions | gestures  # "(Ella laughs)"
-        if named or (words and (words[0] in verbs - set(config.action_verbs) or words[0] in config.robot_nouns
-                                or words[0] in config.third_subjects)):
+        mine = len(words) > 1 and words[0] in ("i", "we") and words[1] in verbs  # "(I place a bowl in front of ...)"
+        if named or mine or (words and (words[0] in verbs - set(config.action_verbs) or words[0] in config.robot_nouns
+                                        or words[0] in config.third_subjects)):
             return f"has a stage direction ({span.strip()[:40]!r})"
+        unspaced = re.search(r"[\u3040-\u30ff\u3400-\u4dbf\u4e00-\u9fff\uac00-\ud7af]", span)
+        if unspaced and not text[:m.start()].strip() and text[m.end():].strip():  # "（ヒロにお茶を差し出す）おかえり。"
+            return f"opens with a stage direction ({span.strip()[:40]!r})"
         if all_words and not words and not text[:m.start()].strip():
             return f"opens with a stage direction of manner ({span.strip()[:40]!r})"
     for sentence in sentences(text):
@@ -292,6 +297,11 @@ def narration(text: str, speaker: str = "", utterance: str = "", cues: str = "",
         for m in re.finditer(rf"{config.clause_starts}({strong})\s+(?:\w+ly\s+)?(\w+)\b", low):
             if m.group(2) in actions or (m.group(1) in person and m.group(2) in config.reading_verbs):
                 return f"narrates the scene ({m.group(0).strip(' .!?,;')!r})"
+        bare = {t[:-2] if t.endswith("'s") else t for t in toks}  # "Ada's knees"
+        named = bare & person and not toks & (set(config.first_person) | set(config.habit_words))
+        acting = [t for t in tokens(sentence) if t in actions and t.endswith("s") and t not in config.not_verbs]
+        if named and len(acting) >= 2:  # "It checks the cupboard, finds half a loaf and holds it up for Asha"
+            return f"narrates the scene ({', '.join(acting[:3])} ... of {sorted(bare & person)[0].title()})"
         speech = toks & (set(config.first_person) | set(config.habit_words)) or sentence.strip().endswith("!")
         if story or speech:
             continue
