@@ -29,8 +29,9 @@ from robochar.util import yamlio
 GUARD_DIR = DATA_DIR / "judging" / "guard"
 #: dev and test (of items.yaml; both development data since test was scored once), test2 (items_test2.yaml,
 #: written by another hand after the guard was revised on dev and test, scored once; development data since) and
-#: test3 (items_test3.yaml, written by a further hand after the revision on dev, test and test2, scored once).
-PARTS = ("dev", "test", "test2", "test3")
+#: test3 (items_test3.yaml, written by a further hand after the revision on dev, test and test2, scored once;
+#: development data since) and test4 (items_test4.yaml, written by a further hand after the revision on all four).
+PARTS = ("dev", "test", "test2", "test3", "test4")
 
 
 def load_items(part: str, folder: Path = GUARD_DIR) -> list[dict]:
@@ -41,7 +42,7 @@ def load_items(part: str, folder: Path = GUARD_DIR) -> list[dict]:
     """
     if part not in PARTS:
         raise ValueError(f"part must be one of {list(PARTS)} (got {part!r})")
-    if part in ("test2", "test3"):
+    if part in ("test2", "test3", "test4"):
         return list(yamlio.safe_load((folder / f"items_{part}.yaml").read_text(encoding="utf-8"))["items"])
     items = {i["id"]: i for i in yamlio.safe_load((folder / "items.yaml").read_text(encoding="utf-8"))["items"]}
     ids = yamlio.safe_load((folder / "split.yaml").read_text(encoding="utf-8"))[part]
@@ -126,7 +127,7 @@ def report_lines(part: str, res: dict) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--part", default="dev", help="dev (default), test, test2 or test3")
+    p.add_argument("--part", default="dev", help="dev (default), test, test2, test3 or test4")
     p.add_argument("--lead", default="llm", help="llm (default: hard faults only) or structure (plus style checks)")
     p.add_argument("--quick", action="store_true", help="the dev part only")
     p.add_argument("--out", default=None, help="write the result (with every item's verdict) as JSON")

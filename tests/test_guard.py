@@ -817,12 +817,12 @@ def test_the_labelled_replies_are_judged_at_the_targets_with_lead_llm(part):
     assert set(res["per_kind"]) == set(FAULT_KINDS)
 
 
-@pytest.mark.parametrize("argv, message", [(["--part", "train"], "--part must be one of dev, test, test2, test3"),
+@pytest.mark.parametrize("argv, message", [(["--part", "train"], "--part must be one of dev, test, test2, test3, test4"),
                                            (["--lead", "loud"], "--lead must be one of llm, structure"),
                                            (["--quick", "--part", "test"], "--quick runs the dev part only")])
 def test_the_benchmark_refuses_bad_arguments(argv, message, capsys):
     with pytest.raises(SystemExit) as exit_info:
         _bench().main(argv)
     assert exit_info.value.code == 2 and message in capsys.readouterr().err
-    with pytest.raises(ValueError, match=r"part must be one of \['dev', 'test', 'test2', 'test3'\]"):
+    with pytest.raises(ValueError, match=r"part must be one of \['dev', 'test', 'test2', 'test3', 'test4'\]"):
         _bench().load_items("train")
