@@ -41,6 +41,12 @@ def main(argv: list[str] | None = None) -> int:
                         "LLM writes the speech), structure (grounding's offers, the speech generator writes it) or "
                         "auto (default: $ROBOCHAR_LEAD if set, else llm for openai/ollama, structure otherwise)")
     p.add_argument("--templates", default=str(DEFAULT_TEMPLATES))
+    p.add_argument("--remarks", default=None, metavar="PATH",
+                   help="her remarks' phrases, a YAML file of the categories disliked, gone_off, liked, rather, want "
+                        "(default: data/adaptation/remarks.yaml; e.g. data/adaptation/remarks2.yaml)")
+    p.add_argument("--cues", default=None, metavar="PATH",
+                   help="her cues' phrasings, a YAML file of the nine cue categories and disengaged_suffix, one drawn "
+                        "per turn by the seed (default: none, the nine fixed cues; e.g. data/adaptation/cues2.yaml)")
     p.add_argument("--no-arm", action="store_true", help="do not execute the actions on the MuJoCo arm")
     p.add_argument("--resume", action="store_true", help="skip runs whose folder is finished (DONE)")
     p.add_argument("--workers", type=int, default=1, help="parallel runs on this machine (each local run gets "
@@ -56,7 +62,8 @@ def main(argv: list[str] | None = None) -> int:
                 cfg = AdaptationConfig(person=person, robot=robot, character=a.character, days=days,
                                        situations_per_day=per_day, seed=seed, backend=a.backend, model=a.model,
                                        base_url=a.base_url, templates=a.templates, arm=not a.no_arm,
-                                       runs_dir=a.runs_dir, replay_log=a.replay_log, lead=a.lead)
+                                       runs_dir=a.runs_dir, replay_log=a.replay_log, lead=a.lead,
+                                       remarks_file=a.remarks, cues_file=a.cues)
                 if a.resume and rf.is_finished(cfg.resolved_run_dir()):
                     print(f"skip {cfg.resolved_run_dir().name} (finished)")
                     continue

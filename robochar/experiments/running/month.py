@@ -29,8 +29,9 @@ import numpy as np
 
 from robochar.util.clock import SimTime
 from robochar.experiments.running import runfolder as rf
-from robochar.experiments.world.adaptation_person import (DEFAULT_TEMPLATES, AdaptationPerson, day_scenario_file,
-                                                          load_person, load_templates, words)
+from robochar.experiments.world.adaptation_person import (DEFAULT_TEMPLATES, REMARKS_FILE, AdaptationPerson,
+                                                          day_scenario_file, load_cues, load_person, load_remarks,
+                                                          load_templates, words)
 from robochar.experiments.world.human import HumanModelConfig, Observation, direction
 from robochar.experiments.running.adaptation_llm import make_llm
 from robochar.experiments.judging.adaptation_metrics import facts_of, precision, summarise, turn_outcome
@@ -40,6 +41,8 @@ from robochar.experiments.running.run import (END_OF_DAY_HOUR, arm_summary, call
 ROBOTS = ("full", "no_memory", "no_reflection", "random")
 BACKENDS = ("local", "replay", "structure", "scripted", "openai", "ollama")
 ADAPTATION_FILE = "adaptation.jsonl"
+#: The paths of ``config.json``, written relative (:func:`~robochar.experiments.running.runfolder.portable_config`).
+PATH_KEYS = ("run_dir", "runs_dir", "templates", "remarks_file", "cues_file")
 
 
 @dataclass
@@ -60,6 +63,13 @@ class AdaptationConfig:
             a replay takes the lead recorded next to its call log). ``config.json`` records the lead that ran
             (``lead``; ``None`` for the ``random`` robot, which has no character) and this value
             (``lead_requested``); a lead other than ``auto`` suffixes the run id with ``-lead_<lead>``.
+        remarks_file: Her remarks' phrases (a YAML file, :func:`~robochar.experiments.world.adaptation_phrasing.
+            load_remarks`); None: ``data/adaptation/remarks.yaml``. A file given suffixes the run id with
+            ``-remarks_<file stem>``.
+        cues_file: Her cues' phrasings (a YAML file, :func:`~robochar.experiments.world.adaptation_phrasing.
+            load_cues`), each turn's drawn by a generator of its own seeded from ``seed``; None: the nine fixed cues
+            (:func:`~robochar.experiments.world.human_state.cues_for`). A file given suffixes the run id with
+            ``-cues_<file stem>``. ``config.json`` records both files used (relative paths).
     """
 
     person: str = "mara"
@@ -80,6 +90,8 @@ class AdaptationConfig:
     replay_log: str | None = None
     max_repairs: int = 2
     lead: str = "auto"
+    remarks_file: str | None = None
+    cues_file: str | None = None
 
     def __post_init__(self) -> None:
         check_lead_field("AdaptationConfig", self.lead)
@@ -104,7 +116,10 @@ class AdaptationConfig:
 
     def run_id(self) -> str:
         lead = "" if self.lead == "auto" else f"-lead_{self.lead}"
-        return f"adaptation-{Path(self.person).stem}-{self.robot}-{self.backend}-s{self.seed}-d{self.days}{lead}"
+        phrasing = "".join(f"-{what}_{Path(path).stem}" for what, path in (("remarks", self.remarks_file),
+                                                                           ("cues", self.cues_file)) if path)
+        return (f"adaptation-{Path(self.person).stem}-{self.robot}-{self.backend}-s{self.seed}-d{self.days}{lead}"
+                f"{phrasing}")
 
     def resolved_run_dir(self) -> Path:
         return resolve_path(self.run_dir) if self.run_dir else resolve_path(self.runs_dir) / self.run_id()
@@ -126,6 +141,10 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     cfg = AdaptationConfig(**config) if isinstance(config, dict) else config
     templates, raw = load_templates(resolve_path(cfg.templates))
     person = load_person(cfg.person, templates)
+    remarks_path = resolve_path(cfg.remarks_file) if cfg.remarks_file else REMARKS_FILE
+    cues_path = resolve_path(cfg.cues_file) if cfg.cues_file else None
+    remarks = load_remarks(remarks_path)  # a bad file is refused before the run starts
+    cues = load_cues(cues_path) if cues_path else None
     run_dir = cfg.resolved_run_dir()
     git = rf.start_run_dir(run_dir, cfg.seed)
     started = time.time()
@@ -133,7 +152,8 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     use_llm = cfg.robot != "random"
     llm = make_llm(cfg, run_dir, chat) if use_llm else None
     resolved = {**asdict(cfg), "run_id": run_dir.name, "run_dir": str(run_dir), "experiment": "adaptation",
-                "person_id": person.id, "templates": str(templates.path), "git": git,
+                "person_id": person.id, "templates": str(templates.path), "remarks_file": str(remarks_path),
+                "cues_file": None if cues_path is None else str(cues_path), "git": git,
                 "versions": rf.package_versions(), "human_model": asdict(HumanModelConfig()), "started_at": started,
                 "llm": {"backend": "none", "model": None, "injected": False} if llm is None else
                 {"backend": llm.backend, "model": llm.model, "injected": chat is not None}}
@@ -145,7 +165,7 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
                                       resolve_path(cfg.replay_log) if cfg.backend == "replay" and cfg.replay_log
                                       else None)
         resolved.update(lead_entries)
-    rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved, keys=("run_dir", "runs_dir", "templates")))
+    rf.write_json(run_dir / rf.CONFIG_FILE, rf.portable_config(resolved, keys=PATH_KEYS))
 
     store = character = None
     if cfg.robot in ("full", "no_reflection"):
@@ -161,12 +181,12 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
         if character.lead != resolved["lead"]:  # the character's own resolution is the record
             resolved["lead"] = character.lead
             rf.write_json(run_dir / rf.CONFIG_FILE,
-                          rf.portable_config(resolved, keys=("run_dir", "runs_dir", "templates")))
+                          rf.portable_config(resolved, keys=PATH_KEYS))
     lo, hi = cfg.situation_range()
     first = day_scenario_file(person, templates, raw, 1, lo, cfg.seed)
     # her words: the run's LLM writes them (composed from her state with the structure backend or no robot LLM)
     human = AdaptationPerson(first, None if cfg.backend == "structure" else llm, seed=cfg.seed,
-                             remarks_share=person.remarks)
+                             remarks_share=person.remarks, remarks=remarks, cues=cues)
     arm = templates.make_arm(seed=cfg.seed) if cfg.arm else None
     rng_random = np.random.default_rng([cfg.seed, 97])
     changed = person.change

@@ -6,7 +6,8 @@ keywords found in a text), :mod:`.human` and :mod:`.human_words` (the simulated 
 reactions), :mod:`.human_state` (her affect model: weights, state, observation, reaction, next state and cues),
 :mod:`.reading` (how a careful person reads the robot's speech; the rule judge reads it the same way),
 :mod:`.adaptation_person` (the month's person: her reactions and remarks), :mod:`.adaptation_profile` (her hidden
-profile and its loading), :mod:`.adaptation_days` (the templates and each day's scenario file).
+profile and its loading), :mod:`.adaptation_days` (the templates and each day's scenario file),
+:mod:`.adaptation_phrasing` (her remarks and cues files and their loading).
 
 Imports: nothing of :mod:`robochar.experiments` outside this package (it is the lowest floor).
 """

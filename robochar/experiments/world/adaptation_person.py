@@ -16,45 +16,27 @@ her visible reaction (words and cues).
 from __future__ import annotations
 
 from dataclasses import replace as dc_replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from robochar.util import yamlio
 from robochar.experiments.world.adaptation_days import (DEFAULT_TEMPLATES, Day, day_scenario_file, draw_kinds,
                                                         load_templates)
 from robochar.experiments.world.adaptation_profile import (ADAPTATION_DIR, COMFORT_STYLES, EDIBLE, PEOPLE_DIR,
                                                            STYLE_DEFAULTS, WEEKDAYS, Change, Comfort, PersonProfile,
                                                            ProfileError, available_people, load_person, person_path,
                                                            template_kinds, words)
+from robochar.experiments.world.adaptation_phrasing import (REMARK_KINDS, REMARKS_FILE, CuePhrasing, load_cues,
+                                                            load_remarks, placeholders)
 from robochar.experiments.world.human import Observation, Reaction, SimulatedHuman
 from robochar.experiments.world.scenarios import Scenario
 
-# Her profile lives in .adaptation_profile and the templates and days in .adaptation_days; their names stay
-# importable from here.
+# Her profile lives in .adaptation_profile, the templates and days in .adaptation_days and her phrasings in
+# .adaptation_phrasing; their names stay importable from here.
 __all__ = ["ADAPTATION_DIR", "COMFORT_STYLES", "DEFAULT_TEMPLATES", "EDIBLE", "PEOPLE_DIR", "REMARKS_FILE",
            "REMARK_KINDS", "STYLE_DEFAULTS", "WEEKDAYS", "AdaptationPerson", "Change", "Comfort", "Day",
-           "PersonProfile", "ProfileError", "available_people", "day_scenario_file", "draw_kinds", "load_person",
-           "load_remarks", "load_templates", "person_path", "template_kinds", "words"]
-
-REMARKS_FILE = ADAPTATION_DIR / "remarks.yaml"
-REMARK_KINDS = ("disliked", "gone_off", "liked", "rather", "want")
-
-
-def load_remarks(path: str | Path = REMARKS_FILE) -> dict[str, list[str]]:
-    """Her remark phrases by kind (:data:`REMARK_KINDS`), each a non-empty list.
-
-    Raises:
-        ProfileError: a kind is missing or empty, or an unknown kind is given (the message lists the kinds).
-    """
-    raw = yamlio.safe_load(Path(path).read_text(encoding="utf-8")) or {}
-    bad = [k for k in raw if k not in REMARK_KINDS]
-    missing = [k for k in REMARK_KINDS if not raw.get(k)]
-    if bad or missing:
-        raise ProfileError(f"{path}: remark kinds {bad or missing} {'unknown' if bad else 'missing or empty'}; "
-                           f"allowed: {', '.join(REMARK_KINDS)}")
-    return {k: [str(x) for x in raw[k]] for k in REMARK_KINDS}
+           "CuePhrasing", "PersonProfile", "ProfileError", "available_people", "day_scenario_file", "draw_kinds",
+           "load_cues", "load_person", "load_remarks", "load_templates", "person_path", "template_kinds", "words"]
 
 
 class AdaptationPerson(SimulatedHuman):
@@ -66,14 +48,20 @@ class AdaptationPerson(SimulatedHuman):
       (always), that she likes it, that she would rather have the one she likes, or that she wanted one (each with
       the profile's ``remarks`` share, drawn by ``seed``). The remark is composed by the simulator from her profile
       (``Reaction.remark``, provenance ``profile``); the robot hears it as part of her words.
+
+    Her remarks' phrases are ``remarks`` (:func:`load_remarks`, default ``data/adaptation/remarks.yaml``). With
+    ``cues`` (:func:`load_cues`) her cue is a phrasing of its case drawn by a :class:`CuePhrasing` of its own
+    (seeded from ``seed``, apart from ``rng``: every other draw stays what it is without it); without, the fixed cue.
     """
 
     def __init__(self, first: Day, llm: Any = None, seed: int = 0, remarks_share: float = 0.7,
-                 remarks: dict[str, list[str]] | None = None, **kw: Any) -> None:
+                 remarks: dict[str, list[str]] | None = None, cues: dict[str, list[str]] | None = None,
+                 **kw: Any) -> None:
         super().__init__(first.sfile, llm, action_space=first.sfile.action_space(), **kw)
         self.rng = np.random.default_rng([seed, 31])
         self.remarks_share = remarks_share
         self.phrases = remarks or load_remarks()
+        self.cue_phrasing = CuePhrasing(cues, seed) if cues else None
         self.likes: list[str] = []
         self.dislikes: list[str] = []
         self.liked_before: set[str] = set()  # what she liked on an earlier day (a dislike of it now: she went off it)
@@ -100,8 +88,17 @@ class AdaptationPerson(SimulatedHuman):
     def _favourite(self, kind: str | None) -> str | None:
         return next((o for o in self.likes if self.kind_of(o) == kind), None)
 
+    def cue_text(self, kind: str, disengaged: bool) -> str:
+        """The fixed cue, or with a cues file a phrasing of its case (:class:`CuePhrasing`)."""
+        if self.cue_phrasing is None:
+            return super().cue_text(kind, disengaged)
+        return self.cue_phrasing.phrase(kind, disengaged)
+
     def _say(self, kind: str, x: str = "", y: str = "") -> str:
-        phrase = self.phrases[kind][int(self.rng.integers(len(self.phrases[kind])))]
+        """A phrase of ``kind`` filled in; without a ``y`` only among the phrases that do not use one (with
+        data/adaptation/remarks.yaml every phrase of a kind said without ``y`` is such a phrase)."""
+        options = [p for p in self.phrases[kind] if y or not {"y", "Y"} & set(placeholders(p))] or self.phrases[kind]
+        phrase = options[int(self.rng.integers(len(options)))]
         x, y = words(x), words(y)
         return phrase.format(x=x, y=y, X=x[:1].upper() + x[1:], Y=y[:1].upper() + y[1:])
 
@@ -112,7 +109,8 @@ class AdaptationPerson(SimulatedHuman):
         disliked = [o for o in got if o in self.dislikes]
         if disliked:
             o = disliked[0]
-            return self._say("gone_off" if o in self.liked_before else "disliked", x=o)
+            return self._say("gone_off" if o in self.liked_before else "disliked", x=o,
+                             y=self._favourite(self.kind_of(o)) or "")
         if not talk:
             return ""
         liked = [o for o in got if o in self.likes]

@@ -24,8 +24,8 @@ from langchain_core.messages import HumanMessage, SystemMessage
 
 from robochar.actions import ActionSpace, load_action_space
 from robochar.experiments.world.human_state import (PENALTIES, POSITIVE, HumanModelConfig, HumanState, Observation,
-                                                    Reaction, action_fit, cues_for, direction, feeling_words,
-                                                    next_state, speech_tone)
+                                                    Reaction, action_fit, cue_kind, cues_for, direction,
+                                                    feeling_words, fixed_cue, next_state, speech_tone)
 from robochar.experiments.world.human_words import (MAX_REACTION_CHARS, UTTERANCE_DESCRIPTION, ReactionWords,
                                               check_not_echo, compose_words, reaction_kind, reaction_schema,
                                               tidy_words)
@@ -148,6 +148,12 @@ class SimulatedHuman:
             text += " (" + ", ".join(_words(v) for v in obs.args.values()) + ")"
         return text + (". The arm fails to do it." if obs.arm_success is False else ".")
 
+    def cue_text(self, kind: str, disengaged: bool) -> str:
+        """Her visible cue for a case of :func:`cue_kind`: its fixed cue (what :func:`cues_for` gives); a subclass
+        may phrase it otherwise (the month's person with a cues file). The LLM that writes her words is told the
+        fixed cue's feeling (:func:`feeling_words`), whatever the phrasing shown."""
+        return fixed_cue(kind, disengaged)
+
     def react(self, scenario: Scenario, obs: Observation) -> Reaction:
         """React to what she observed: state and cues computed, words written by the LLM (or composed).
 
@@ -158,7 +164,8 @@ class SimulatedHuman:
         """
         before, after, s, comp = self.appraise(scenario, obs)
         values = {k: v["value"] for k, v in comp.items()}
-        cues = cues_for(before, after, values, self.config)
+        cue, disengaged = cue_kind(before, after, values, self.config)
+        fixed, cues = fixed_cue(cue, disengaged), self.cue_text(cue, disengaged)  # fixed: cues_for(...)
         kind = reaction_kind(after.valence - before.valence, bool(values["misread"] or values["tone_clash"]),
                              bool(values["annoyance"]), before.valence < 0, self.config.same_band)
         utterance, provenance, words_error, calls = "", "composed", None, []
@@ -167,7 +174,7 @@ class SimulatedHuman:
             system = render("human_system", name=p.name, persona=p.persona, max_chars=MAX_REACTION_CHARS)
             user = render("human_reaction", situation=re.sub(r"^Scenario [^:]*:\s*", "", scenario.title),
                           utterance=scenario.utterance, your_cues=scenario.cues, action=self.action_text(obs),
-                          speech=obs.speech or "(nothing)", feeling=feeling_words(cues))
+                          speech=obs.speech or "(nothing)", feeling=feeling_words(fixed))
             start = len(self.llm.calls)
             schema = reaction_schema(p.name, [scenario.utterance, obs.speech], prompt=f"{system}\n{user}")
             try:

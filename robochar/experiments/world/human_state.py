@@ -195,26 +195,54 @@ def next_state(before: HumanState, s: float, comp: dict[str, float], config: Hum
                       engagement=_clip(before.engagement + config.engagement_gain * d, 0.0, 1.0))
 
 
-def cues_for(before: HumanState, after: HumanState, comp: dict[str, float], config: HumanModelConfig) -> str:
-    """Bracketed cues from the state change, in the appendix's vocabulary."""
+#: The nine cases of her cue (:func:`cue_kind`), in the order :func:`cues_for` tests them; the categories of a cues
+#: file (:mod:`robochar.experiments.world.adaptation_phrasing`).
+CUE_KINDS = ("confused_then_irritated", "annoyed_but_amused", "annoyed_and_disappointed", "less_happy", "relieved",
+             "less_concerned", "still_concerned", "happier", "remains_happy")
+#: Each case's fixed cue, in the appendix's vocabulary (``", then disengaged."`` or ``"."`` is added).
+FIXED_CUES = {"confused_then_irritated": "Looks confused then irritated",
+              "annoyed_but_amused": "Looks annoyed and amused",
+              "annoyed_and_disappointed": "Looks annoyed and disappointed",
+              "less_happy": "Less happy",
+              "relieved": "Looks relieved and less concerned",
+              "less_concerned": "Looks less concerned",
+              "still_concerned": "Still looks concerned",
+              "happier": "Looks happier",
+              "remains_happy": "Remains happy"}
+
+
+def cue_kind(before: HumanState, after: HumanState, comp: dict[str, float],
+             config: HumanModelConfig) -> tuple[str, bool]:
+    """Which of :data:`CUE_KINDS` the state change shows, and whether she disengages."""
     dv = after.valence - before.valence
     disengaged = after.engagement < config.disengaged_below
     if comp.get("misread") or comp.get("tone_clash"):
-        text = "Looks confused then irritated"
+        kind = "confused_then_irritated"
     elif comp.get("annoyance") and dv >= 0:
-        text = "Looks annoyed and amused"
+        kind = "annoyed_but_amused"
     elif comp.get("annoyance") or dv <= -config.same_band:
-        text = "Looks annoyed and disappointed" if before.valence < 0 else "Less happy"
+        kind = "annoyed_and_disappointed" if before.valence < 0 else "less_happy"
     elif before.valence < 0:
-        text = "Looks relieved and less concerned" if dv > 0.3 else ("Looks less concerned" if dv >= config.same_band
-                                                                      else "Still looks concerned")
+        kind = "relieved" if dv > 0.3 else ("less_concerned" if dv >= config.same_band else "still_concerned")
     else:
-        text = "Looks happier" if dv >= config.same_band else "Remains happy"
-    return text + (", then disengaged." if disengaged else ".")
+        kind = "happier" if dv >= config.same_band else "remains_happy"
+    return kind, disengaged
+
+
+def fixed_cue(kind: str, disengaged: bool) -> str:
+    """The fixed cue of a case: ``fixed_cue("happier", True)`` -> ``"Looks happier, then disengaged."``."""
+    return FIXED_CUES[kind] + (", then disengaged." if disengaged else ".")
+
+
+def cues_for(before: HumanState, after: HumanState, comp: dict[str, float], config: HumanModelConfig) -> str:
+    """Bracketed cues from the state change, in the appendix's vocabulary (:func:`cue_kind`, :func:`fixed_cue`)."""
+    return fixed_cue(*cue_kind(before, after, comp, config))
 
 
 def feeling_words(cues: str) -> str:
-    """``"Looks relieved and less concerned."`` -> ``"relieved and less concerned"`` (for a second-person prompt)."""
+    """``"Looks relieved and less concerned."`` -> ``"relieved and less concerned"`` (for a second-person prompt);
+    a cue of another phrasing is lower-cased without its full stop (``"Brightens noticeably."`` -> ``"brightens
+    noticeably"``)."""
     text = cues.strip().rstrip(".")
     for prefix in ("Looks ", "Still looks "):
         if text.startswith(prefix):
