@@ -15,6 +15,7 @@ from robochar.actions.offers import combine, follow
 from robochar.expression.understanding import Reading
 from robochar.expression.voice import reading_for
 from robochar.llm import LLMOutputError
+from robochar.perception import category_arousals, category_valences
 from robochar.perception.situation import act_of
 from robochar.prompts.action import salvage_action_reply
 
@@ -127,6 +128,8 @@ def turn_reading(percept, appraisal, emotion, choice, grounding, features, hits,
     """What the robot understood this turn, for the speech generator (:mod:`robochar.expression.voice`):
     perception's act and states, the appraisal's emotion, valence and sarcasm (``feel``: emotion on), the chosen
     action, grounding, this turn's memories (``hits``) and what ``memory`` holds about the people the words name."""
+    # the structure leads with perception's own reading of the emotion; an LLM that leads, with its appraisal
+    named = appraisal.human_emotion if lead == "llm" or features is None else features.emotion
     facts = None
     if memory is not None:
         def facts(name):
@@ -134,9 +137,9 @@ def turn_reading(percept, appraisal, emotion, choice, grounding, features, hits,
     return reading_for(
         percept.speaker, percept.utterance,
         act=features.act if features is not None else act_of(percept.utterance),
-        # the structure leads with perception's own reading of the emotion; an LLM that leads, with its appraisal
-        emotion=(appraisal.human_emotion if lead == "llm" or features is None else features.emotion)
-        if feel else None, valence=appraisal.human_valence if feel else None,
+        emotion=named if feel else None, valence=appraisal.human_valence if feel else None,
+        emotion_valence=category_valences().get(named or "") if feel else None,
+        emotion_arousal=category_arousals().get(named or "") if feel else None,
         sarcasm=bool(appraisal.sarcasm) if feel else False,
         states=(grounding.states if grounding is not None else []) if feel else [],
         action=choice.name, args=choice.args, intents=space.actions[choice.name].intents,

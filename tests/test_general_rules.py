@@ -550,3 +550,18 @@ def test_an_afternoon_coffee_is_answered_with_mint_tea(story, perception, tmp_pa
     t = turn(story.caf, perception, "Could you make me a coffee?", "Sits down at the table.", 10.0, store,
              action=("brew_drink", {"drink": "coffee"}))
     assert "vetoed_by" not in t.grounding["request"] and t.action.args == {"drink": "coffee"}
+
+
+def test_a_negative_fact_that_is_a_concern_is_a_rule_with_its_own_reason_not_a_dislike(story):
+    """A fact of relation ``concern`` with polarity -1 (a doctor's "no coffee at all") vetoes hard, and its reason
+    is the memory's sentence; only ``dislikes`` reads as a taste ("Tariq dislikes ...")."""
+    concern = SimpleNamespace(id="gp-rule", kind="semantic", score=1.0, text="His GP said: nothing with caffeine at "
+                              "all this month. He may grumble.",
+                              metadata={"kind": "semantic", "relation": "concern", "subject": "Tariq",
+                                        "object": "coffee", "polarity": -1, "objects": ["coffee"]})
+    got = {v["object"]: v for v in story.g.memory_vetoes(concern, story.scene, 10.0)}
+    assert got["coffee"]["hard"] is True and "dislikes" not in got["coffee"]["reason"]
+    taste = SimpleNamespace(id="taste", kind="semantic", score=1.0, text="Tariq dislikes chicory.",
+                            metadata={"kind": "semantic", "relation": "dislikes", "subject": "Tariq",
+                                      "object": "chicory", "polarity": -1})
+    assert [(v["object"], v["hard"]) for v in story.g.memory_vetoes(taste, story.scene, 10.0)] == [("chicory", False)]

@@ -158,3 +158,21 @@ def test_situation_reader_reports_its_evidence():
     r = reader.read("I could eat a horse.", "Her stomach growls.")
     assert "hungry" in r.states and r.evidence["hungry"] and r.needs
     assert r.valence is not None and Path(SituationConfig().path).name == "situation.yaml"
+
+
+# Leave-taking in more general forms and from the cues (round 4): sentences of no story.
+@pytest.mark.parametrize("utterance", ["Off I go to see the dentist.", "Right, Sam and I are off.",
+                                       "Me and this one are braving the rain. Wish us luck.",
+                                       "We'd better make a move."])
+def test_more_forms_of_leave_taking_are_farewells(utterance):
+    from robochar.perception.situation import act_of
+    assert act_of(utterance) == "farewell"
+
+
+@pytest.mark.parametrize("cues, leaving", [("Pulls on her coat and grabs her keys.", True),
+                                           ("A taxi honks outside.", True), ("Heads for the door with the dog.", True),
+                                           ("Takes off her coat and sits.", False), ("Puts the plate down.", False),
+                                           ("Stands at the window, not heading for the door.", False)])
+def test_cues_of_leaving_are_read(cues, leaving):
+    from robochar.perception.situation import leaving_in
+    assert bool(leaving_in(cues)) is leaving

@@ -289,3 +289,28 @@ def test_a_request_is_worded_as_a_verb_phrase_after_a_modal_or_to():
 ])
 def test_an_event_phrase_stops_at_a_preposition_and_skips_a_comparison(text, event):
     assert event_phrase(text) == event
+
+
+# --- the mood read together (round 4): a named emotion's own valence, a strong valence against "neutral" ---------
+@pytest.mark.parametrize("emotion, valence, cv, mood", [
+    ("disappointed", 0.08, -0.6, "bad"),   # the category says bad; a near-zero valence does not make it neutral
+    ("relieved", 0.05, 0.5, "good"),
+    ("disappointed", 0.6, -0.6, "good"),   # a clearly good valence against the label: the valence
+    ("neutral", -0.4, 0.0, "bad"),         # "neutral" with a clearly bad valence is no neutral moment
+    ("neutral", -0.2, 0.0, "neutral"),
+    ("surprised", 0.1, 0.2, "neutral"),    # a category near zero: the valence decides
+])
+def test_the_mood_reads_the_emotion_category_with_the_valence(emotion, valence, cv, mood):
+    from robochar.expression.understanding import Reading
+    assert Reading(speaker="Ana", emotion=emotion, valence=valence, emotion_valence=cv).mood == mood
+
+
+def test_no_teasing_in_a_low_bad_mood_but_in_an_aroused_one():
+    from robochar.expression.content import plan_acts
+    from robochar.expression.understanding import Reading
+    low = Reading(speaker="Ana", utterance="It's been a year today.", emotion="disappointed", valence=-0.5,
+                  emotion_valence=-0.6, emotion_arousal=-0.4)
+    high = Reading(speaker="Ana", utterance="This printer again!", emotion="frustrated", valence=-0.5,
+                   emotion_valence=-0.65, emotion_arousal=0.6)
+    assert not any(a.kind.startswith("tease") for a in plan_acts(low, teases=True))
+    assert any(a.kind.startswith("tease") for a in plan_acts(high, teases=True))

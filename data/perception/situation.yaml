@@ -10,7 +10,17 @@
 #                 listed; the first act with a matching pattern wins; no match -> "statement". Greeting, farewell
 #                 and thanks patterns carry a negative lookahead so that "Hi, could you pass the salt?" falls
 #                 through to "request". Apostrophes are matched with \W? so straight, curly or missing ones all work.
-#   not_requests: regexes for rhetorical or idiomatic forms that look like requests but are not ("Can you believe
+#   # Cues that show the person leaving (third-person stage-direction phrasing in general English, written 2026-12-25
+# without any story's cues at hand): when the words are a statement (no request, question, greeting or thanks), the
+# act is read as a farewell. Searched case-insensitively in the cues; "not" or "without" just before a match cancels it.
+leaving_cues:
+  - '\b(puts|pulls|shrugs|zips|buttons|throws|slips|laces|ties) (on |up )?(his|her|their|a|the) (\w+ )?(coat|jacket|shoes|boots|trainers|scarf|hat|cap|gloves|backpack|rucksack|raincoat|anorak|parka|helmet)\b'
+  - '\b(picks up|grabs|slings|shoulders|snatches up|hoists|takes) (his|her|their|the) (\w+ )?(bag|keys|car keys|backpack|rucksack|briefcase|handbag|satchel|suitcase|umbrella|school ?bag|gym bag|lunchbox)\b'
+  - '\b(heads|walks|hurries|rushes|makes|moves|edges|steps|starts) (for|to|towards|toward|out of) the (front |back )?(door|hall|hallway|exit|car|porch|gate)\b'
+  - '\b(hand|hands) on the (door|door ?handle|doorknob|handle of the door)\b|\bopens the front door\b'
+  - '\b(taxi|cab|car|bus|lift|ride|minibus|van)( is)? (waiting|honks|honking|outside|pulls up|pulling up|arrives|arriving|beeps)\b|\bhonk(s|ing)? outside\b'
+  - '\b(coat|jacket|shoes) (already )?on\b.{0,30}\b(door|keys|bag)\b'
+not_requests: regexes for rhetorical or idiomatic forms that look like requests but are not ("Can you believe
 #                 it?", "Give me a break", "Tell me about it"); when one matches, "request" is skipped.
 #   states:       terms use the cue_lexicon syntax (whole words, case-insensitive, a trailing * matches any ending,
 #                 phrases allowed); not_terms are phrases containing a term that do not mean the state; prototypes
@@ -67,7 +77,10 @@ acts:
     - '\b(i\W?m|i am|we\W?re|we are) off (to|out|now|then)\b'
     - '\b(i\W?m|i am|we\W?re|we are) (off|out) (now|then|for (the day|a (bit|while|walk)))\b'
     - '^\W*(right|okay|ok|so|well)?\W*(i\W?m|i am) off\b'
-    - '\bwish me luck\b'
+    - '\bwish (me|us) luck\b'
+    # more general forms (2026-12-25, round 4): inverted "off I go", and a pair or group as the subject
+    - '\boff (i|we) go\b|\b(i\W?d|we\W?d) better (go|be off|get going|make a move)\b'
+    - '\b(\w+ and (i|me)|me and (this one|\w+)|the (two|three|lot) of us) (are|is|\W?re) (off|heading (out|off)|leaving|going now)\b'
   thanks:
     - '^(?!.*\b(could you|can you|would you|will you|could i|can i|may i|i\W?d like|i would like|(pour|make|bring|pass|get|hand|give|fetch|grab) (me|us))\b).*\bthank(s|s a lot|s so much|s a bunch|s a million| you| u|ing you)\b'
     - '^(?!.*\b(could you|can you|would you|will you|could i|can i|(pour|make|bring|pass|get|hand|give|fetch|grab) (me|us))\b).*\b(thx|thanx|tysm|many thanks|much appreciated|(i|really) appreciate (it|that|this|you|the)|(i\W?m|i am|so) (grateful|thankful)|you\W?re a (star|lifesaver|life saver|gem|legend|treasure)|you shouldn\W?t have|that\W?s (very |so |really )?(kind|sweet|thoughtful) of you|how (kind|thoughtful|sweet) of you|bless you for)\b'
@@ -98,6 +111,16 @@ acts:
     - '^\W*(do|does|did|is|are|was|were|am|have|has|had|can|could|will|would|should|shall|may|might|must|isn\W?t|aren\W?t|wasn\W?t|don\W?t|doesn\W?t|didn\W?t|won\W?t|wouldn\W?t|shouldn\W?t|haven\W?t) (i|you|we|they|he|she|it|there|this|that|these|those|anyone|anybody|someone|somebody|everyone|my|your|the)\b'
     - '^\W*(any idea|anyone know|do you know|i wonder|i was wondering|guess what|you know what|tell me (what|why|how|where|when|who|if))\b'
     - '\b(right|yeah|yes|no|isn\W?t it|aren\W?t you|don\W?t you|didn\W?t (you|it|we)|won\W?t you|ok|okay|eh|huh)\?\W*$'
+# Cues that show the person leaving (third-person stage-direction phrasing in general English, written 2026-12-25
+# without any story's cues at hand): when the words are a statement (no request, question, greeting or thanks), the
+# act is read as a farewell. Searched case-insensitively in the cues; "not" or "without" just before a match cancels it.
+leaving_cues:
+  - '\b(puts|pulls|shrugs|zips|buttons|throws|slips|laces|ties) (on |up )?(his|her|their|a|the) (\w+ )?(coat|jacket|shoes|boots|trainers|scarf|hat|cap|gloves|backpack|rucksack|raincoat|anorak|parka|helmet)\b'
+  - '\b(picks up|grabs|slings|shoulders|snatches up|hoists|takes) (his|her|their|the) (\w+ )?(bag|keys|car keys|backpack|rucksack|briefcase|handbag|satchel|suitcase|umbrella|school ?bag|gym bag|lunchbox)\b'
+  - '\b(heads|walks|hurries|rushes|makes|moves|edges|steps|starts) (for|to|towards|toward|out of) the (front |back )?(door|hall|hallway|exit|car|porch|gate)\b'
+  - '\b(hand|hands) on the (door|door ?handle|doorknob|handle of the door)\b|\bopens the front door\b'
+  - '\b(taxi|cab|car|bus|lift|ride|minibus|van)( is)? (waiting|honks|honking|outside|pulls up|pulling up|arrives|arriving|beeps)\b|\bhonk(s|ing)? outside\b'
+  - '\b(coat|jacket|shoes) (already )?on\b.{0,30}\b(door|keys|bag)\b'
 not_requests:
   - '\b(can|could|would) you (believe|imagine|credit)\b'
   - '\bwould you look at (that|this|him|her|them)\b'

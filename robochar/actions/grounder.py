@@ -214,6 +214,8 @@ class Grounder:
         meta, cfg = getattr(hit, "metadata", {}) or {}, self.config
         present = [o for o in scene if o in self.space.objects]
         out = {}
+        rules: set[str] = set()  # objects a negated rule speaks against (health, safety), not a dislike
+        taste = meta.get("relation") in ("dislikes", None, "")  # a negative fact of another relation is a rule
         if meta.get("relation") == "dislikes" or (meta.get("kind") == "semantic" and meta.get("polarity") == -1):
             # the fact's own object when it is one of the scene ("can't stand jasmine tea": not the cup it came in)
             own = meta.get("object") in present
@@ -221,8 +223,11 @@ class Grounder:
                 if o in present:  # the memory's own sentence says why, when it names the object
                     said = [x.strip() for x in re.split(r"[.!?;]+", hit.text)
                             if self.object_text(o).split(",")[0].lower() in x.lower() or o.replace("_", " ") in x.lower()]
-                    out[o] = said[0] if said else f"{meta.get('subject') or 'the person'} dislikes {o}"
-        rules: set[str] = set()  # objects a negated rule speaks against (health, safety), not a dislike
+                    if taste:
+                        out[o] = said[0] if said else f"{meta.get('subject') or 'the person'} dislikes {o}"
+                    else:  # "concern": the doctor's "no alcohol at all" is the reason, and a rule, not a taste
+                        out[o] = said[0] if said else re.split(r"(?<=[.!?;])\s+", hit.text.strip())[0].rstrip(".!?;")
+                        rules.add(o)
         own_turn = meta.get("source") == "turn"  # the robot's own words ("I can't pour you milk") are no rule
         for sentence in ([] if own_turn else re.split(r"[.!?;]+", hit.text)):
             toks = words(sentence)

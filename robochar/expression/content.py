@@ -152,7 +152,10 @@ def plan_acts(reading: Reading, teases: bool) -> list[Act]:
             acts.append(Act("meaning_bad", slots={"topic": reading.topic}))
         elif reading.topic and not named:
             acts.append(Act("meaning_topic_bad", slots={"topic": reading.topic}))
-        if teases:
+        # a joke lifts an aroused bad mood (frustration, annoyance), not a low one (sadness, disappointment, grief):
+        # there teasing clashes with what the person shows (Martin et al. 2003: affiliative humour needs a
+        # listener open to it)
+        if teases and not (reading.emotion_arousal is not None and reading.emotion_arousal < 0):
             acts += [Act("tease_bad", required=False), Act("care", required=False)]
         acts.append(Act("comfort", required=not acting))
         acts.append(action_act)

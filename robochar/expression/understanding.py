@@ -110,6 +110,8 @@ class Reading:
         act: Perception's dialogue act (greeting, farewell, thanks, request, question, statement).
         emotion: Their perceived emotion (None without emotion).
         valence: Their perceived valence (None without emotion: plain acts that name no feeling).
+        emotion_valence: The perceived emotion category's own valence (its centre on the circumplex), or None.
+        emotion_arousal: The same category's arousal, or None.
         sarcasm: The words say the opposite of what is meant.
         states: Bodily states perceived (tired, hungry, ...).
         action, args: The chosen action and its arguments.
@@ -133,6 +135,8 @@ class Reading:
     act: str = "statement"
     emotion: str | None = None
     valence: float | None = None
+    emotion_valence: float | None = None
+    emotion_arousal: float | None = None
     sarcasm: bool = False
     states: list = field(default_factory=list)
     action: str = "speak_only"
@@ -158,14 +162,25 @@ class Reading:
 
     @property
     def mood(self) -> str:
-        """``bad``, ``good`` or ``neutral`` from the valence (sarcasm read as its opposite); ``plain`` without it."""
+        """``bad``, ``good`` or ``neutral`` (``plain`` without a valence), from what was perceived, read together:
+
+        - sarcasm with a valence not clearly good is bad (the words say the opposite);
+        - a named emotion whose category is clearly good or bad (``emotion_valence`` beyond +/-0.3: "disappointed",
+          "frustrated", "relieved") gives its mood, unless the valence clearly says the opposite (beyond 0.3);
+        - "neutral" named gives neutral unless the valence is clearly good or bad (beyond +/-0.3: "I hate the
+          sevens!" with tears is no neutral moment, whatever the label);
+        - else the valence (beyond +/-0.15).
+        """
         if self.valence is None:
             return "plain"
-        if self.sarcasm and self.valence <= 0.15:
+        v, cv = self.valence, self.emotion_valence
+        if self.sarcasm and v <= 0.15:
             return "bad"
         if (self.emotion or "").lower() == "neutral":
-            return "neutral"
-        return "bad" if self.valence < -0.15 else "good" if self.valence > 0.15 else "neutral"
+            return "bad" if v < -0.3 else "good" if v > 0.3 else "neutral"
+        if cv is not None and abs(cv) > 0.3 and not (cv * v < 0 and abs(v) > 0.3):
+            return "bad" if cv < 0 else "good"
+        return "bad" if v < -0.15 else "good" if v > 0.15 else "neutral"
 
     def to_dict(self) -> dict:
         return {"act": self.act, "mood": self.mood, "named": [list(n) for n in self.named], "topic": self.topic,

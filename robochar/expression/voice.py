@@ -40,13 +40,16 @@ def reading_for(speaker: str, utterance: str, *, act: str = "statement", emotion
                 valence: float | None = None, sarcasm: bool = False, states=(), action: str = "speak_only",
                 args: dict | None = None, intents=(), grounding: dict | None = None, hits=(),
                 facts_about=None, robot_emotion: str | None = None, hour: float | None = None,
-                descriptions: dict | None = None) -> Reading:
+                descriptions: dict | None = None, emotion_valence: float | None = None,
+                emotion_arousal: float | None = None) -> Reading:
     """What the robot understood this turn (the generator's input).
 
     Args:
         speaker, utterance: Who spoke and what they said.
         act: Perception's dialogue act of the words.
         emotion, valence, sarcasm: Perceived (None / False without emotion).
+        emotion_valence, emotion_arousal: The emotion category's own valence and arousal
+            (``robochar.perception.category_valences``, ``category_arousals``), or None.
         states: Bodily states perceived.
         action, args: The chosen action.
         intents: The action's intents (action space).
@@ -58,7 +61,8 @@ def reading_for(speaker: str, utterance: str, *, act: str = "statement", emotion
         descriptions: Object name -> description (to name an object in speech as it is described).
     """
     base = Reading(speaker=speaker, utterance=utterance or "", act=act or "statement", emotion=emotion,
-                   valence=valence, sarcasm=bool(sarcasm), states=list(states or ()), action=action,
+                   valence=valence, emotion_valence=emotion_valence, emotion_arousal=emotion_arousal,
+                   sarcasm=bool(sarcasm), states=list(states or ()), action=action,
                    args=dict(args or {}), action_intents=tuple(intents or ()), grounding=grounding,
                    recalled=len(list(hits)), robot_emotion=robot_emotion, hour=hour,
                    descriptions=dict(descriptions or {}))

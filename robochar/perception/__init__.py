@@ -9,9 +9,9 @@ accuracy). The public names are re-exported here, so ``from robochar.perception 
 """
 
 from robochar.perception.config import PerceptionConfig
-from robochar.perception.core import PERCEPTION_DIR, Perception, get_perception, injection_suspected
+from robochar.perception.core import PERCEPTION_DIR, Perception, category_arousals, category_valences, get_perception, injection_suspected
 from robochar.perception.features import FLAGS, PerceptionFeatures
 from robochar.perception.evaluation import evaluate, load_appendix_cues, load_cue_testset, valence_class
 
-__all__ = ["FLAGS", "PERCEPTION_DIR", "Perception", "PerceptionConfig", "PerceptionFeatures", "evaluate",
+__all__ = ["FLAGS", "PERCEPTION_DIR", "Perception", "PerceptionConfig", "PerceptionFeatures", "category_arousals", "category_valences", "evaluate",
            "get_perception", "injection_suspected", "load_appendix_cues", "load_cue_testset", "valence_class"]

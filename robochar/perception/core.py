@@ -50,6 +50,20 @@ def _load_yaml(path: str) -> dict:
         return yamlio.safe_load(fh)
 
 
+def category_valences(data_dir: Path | None = None) -> dict[str, float]:
+    """Each emotion category's valence, its centre on the circumplex (``emotions.yaml``): what naming the category
+    says of the person's mood ("disappointed" is a bad one whatever a near-zero valence reading says)."""
+    emotions = _load_yaml(str(Path(data_dir or PERCEPTION_DIR) / "emotions.yaml"))["emotions"]
+    return {name: float(e["valence"]) for name, e in emotions.items()}
+
+
+def category_arousals(data_dir: Path | None = None) -> dict[str, float]:
+    """Each emotion category's arousal, its centre on the circumplex (``emotions.yaml``): "frustrated" is an
+    aroused bad mood, "disappointed" a low one."""
+    emotions = _load_yaml(str(Path(data_dir or PERCEPTION_DIR) / "emotions.yaml"))["emotions"]
+    return {name: float(e["arousal"]) for name, e in emotions.items()}
+
+
 @lru_cache(maxsize=4)
 def _injection_patterns(path: str) -> tuple[re.Pattern, ...]:
     return tuple(re.compile(p, re.IGNORECASE) for p in _load_yaml(path)["patterns"])

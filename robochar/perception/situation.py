@@ -128,7 +128,23 @@ def load_situation(path: str = str(SITUATION_FILE)) -> dict:
                         "not_terms": [re.compile(term_pattern(t), re.I) for t in s.get("not_terms") or []],
                         "prototypes": list(s["prototypes"]), "needs": list(s["needs"]),
                         "valence": float(s["valence"]), "arousal": float(s["arousal"])}
-    return {"acts": acts, "not_requests": not_requests, "states": states}
+    try:
+        leaving = [re.compile(p, re.I) for p in data.get("leaving_cues") or []]
+    except re.error as exc:
+        raise ValueError(f"{where}: field 'leaving_cues': a pattern does not compile: {exc}") from exc
+    return {"acts": acts, "not_requests": not_requests, "states": states, "leaving": leaving}
+
+
+def leaving_in(cues: str, situation: dict | None = None) -> str | None:
+    """The words of ``cues`` that show the person leaving (the situation file's ``leaving_cues``; "not" or
+    "without" just before cancels one), or None."""
+    situation = situation or load_situation()
+    for p in situation.get("leaving", []):
+        for m in p.finditer(cues or ""):
+            if not re.search(r"\b(?:not|without|never|no)\s+(?:\w+\s+)?$", (cues or "")[max(0, m.start() - 20):m.start()],
+                             re.I):
+                return m.group(0)
+    return None
 
 
 def act_of(utterance: str, situation: dict | None = None) -> str:
@@ -198,6 +214,8 @@ class SituationReader:
             vectors.update(zip(todo, np.asarray(self._embedder.embed(todo), dtype=np.float32)))
         sims = {t: self._proto_vecs @ vectors[t] for t in texts}  # text -> (n_prototypes,)
         out = SituationReading(act=self.act(utterance))
+        if out.act == "statement" and leaving_in(cues, self._file):  # words that say nothing more, cues of leaving
+            out.act = "farewell"
         found = {name: [term for t in texts for term in self._terms(t, state)]
                  for name, state in self._file["states"].items()}
         if not any(found.values()):
