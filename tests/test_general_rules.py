@@ -565,3 +565,16 @@ def test_a_negative_fact_that_is_a_concern_is_a_rule_with_its_own_reason_not_a_d
                             metadata={"kind": "semantic", "relation": "dislikes", "subject": "Tariq",
                                       "object": "chicory", "polarity": -1})
     assert [(v["object"], v["hard"]) for v in story.g.memory_vetoes(taste, story.scene, 10.0)] == [("chicory", False)]
+
+
+def test_the_usual_asks_for_what_memory_says_is_a_routine(story, mem):
+    """"The usual, please": with a memory telling a routine ("every morning ...") that proposes a drink, that is
+    the request; a plain like ("Tariq likes mint tea.") tells no routine, and "the usual" then asks for nothing."""
+    routine = SimpleNamespace(id="tq-morning", kind="semantic", score=1.0, text="Every morning Tariq has a chicory "
+                              "before his shift.", metadata={"kind": "semantic", "relation": "likes", "subject": "Tariq",
+                                                             "object": "chicory", "polarity": 1, "objects": ["chicory"]})
+    got = ground(story.g, "Morning. The usual, please.", [routine], story.scene, 7.0, {}, speaker="Tariq")
+    assert got.request is not None and got.request["args"].get("drink") == "chicory", got.request
+    assert got.request["memory_id"] == "tq-morning" and got.first["source"] == "request"
+    plain = ground(story.g, "Morning. The usual, please.", [mem["tq-mint"]], story.scene, 7.0, {}, speaker="Tariq")
+    assert plain.request is None

@@ -20,6 +20,7 @@ No story-specific word lists: everything is matched against the action space and
 
 from __future__ import annotations
 
+import re
 from dataclasses import asdict, dataclass, field
 
 from robochar.actions.grounder import NOT_OFFERED, STOP, WORD, Grounder, words
@@ -96,6 +97,13 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
     elif not any(p.get("agreed") for p in g.proposals):
         # leaving: what they need to take goes first
         g.proposals.sort(key=lambda p: not _takes_along(grounder, p))
+    usual = re.search(grounder.config.usual_pattern, (utterance or "").lower()) if g.request is None else None
+    routine = [p for p in g.proposals if re.search(grounder.config.routine_pattern, p.get("text", "").lower())]
+    if usual and routine:  # "The usual, please.": what memory says they have as a routine
+        p = routine[0]
+        g.request = {"text": usual.group(0), "action": p["action"], "args": dict(p["args"]), "score": 1.0,
+                     "objects": [v for v in p["args"].values() if isinstance(v, str)], "specific": True,
+                     "memory_id": p["memory_id"]}
     vetoed = {v["object"]: v for v in g.vetoes}
     g.states = list(states)
     if states:

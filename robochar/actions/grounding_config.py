@@ -48,6 +48,10 @@ class GroundingConfig:
             among the ranker's offers: for a capable LLM).
         agreed_offer: When a memory's proposal is also what the perceived state needs (the tea she likes, and she
             looks tired): ``only`` (offered alone, as a request is) or ``first`` (first among the ranker's offers).
+        usual_pattern: Regular expression (lower-cased words) of asking for "the usual" ("my usual", "same as
+            always", "same again"): with no request read otherwise, what a memory proposal whose text tells a routine
+            (``routine_pattern``: "every morning", "always", "her usual") offers is the request.
+        routine_pattern: See ``usual_pattern``.
         leaving_intents: When the words take leave and ask for nothing, the actions offered are those with one of
             these intents (a goodbye, an acknowledgement), plus the hand-over of what memory says the person needs to
             take: nothing is served to someone walking out of the door.
@@ -86,5 +90,9 @@ class GroundingConfig:
     request_offer: Literal["only", "or_decline", "first"] = "only"  # REQUEST_OFFERS
     agreed_offer: Literal["only", "first"] = "only"  # AGREED_OFFERS
     leaving_intents: tuple[str, ...] = ("greet", "acknowledge")
+    usual_pattern: str = (r"\b(?:the|my|our)\s+usual\b|\bthe\s+regular\b|\bsame\s+as\s+(?:always|usual|ever)\b|"
+                          r"\b(?:the\s+)?same\s+again\b")
+    routine_pattern: str = (r"\busual\b|\bevery\s+(?:single\s+)?(?:morning|day|evening|night|afternoon|time)\b|"
+                            r"\balways\b|\bregular(?:ly)?\b|\bhabit\b|\broutine\b|\bnever\s+without\b")
     situational: tuple[tuple[str, tuple[str, ...]], ...] = (("block_door", ("farewell",)),
                                                             ("pick_and_place", ("request",)))
