@@ -117,10 +117,16 @@ def matches(fact: dict, expected: dict) -> bool:
     return all(_stems(m) <= words for m in expected["match"])
 
 
+def _text(value) -> str:
+    """A cue field as text: a string, or a list of cue phrases (written so by some day logs) joined."""
+    return ", ".join(map(str, value)) if isinstance(value, (list, tuple)) else str(value or "")
+
+
 def play_day(store: MemoryStore, day: dict, perception) -> list[str]:
     """Store one day's turns as Character does; returns the episode ids."""
     ids = []
     for turn in day["turns"]:
+        turn = {**turn, "cues": _text(turn.get("cues")), "reaction_cues": _text(turn.get("reaction_cues"))}
         t = SimTime(int(day["day"]), float(turn["hour"]))
         feats = perception.analyse(turn["utterance"], turn.get("cues", ""))
         action = turn.get("action", "")
