@@ -8,7 +8,8 @@ perceived valence; sarcasm and the word/cue mismatch are perception's, never the
 emotionless ablation) there are no perception features and no emotion field; the prompt is the same template without
 the perception, mood and emotion parts, and the LLM still reads the intended meaning (from the words alone).
 If the LLM still fails after its repairs, :func:`fallback_appraisal` builds the appraisal from the priors alone and
-the reason is kept in ``notes``.
+the reason is kept in ``notes``; :func:`structure_appraisal` is the same reading when the LLM is not asked at all
+(``CharacterConfig.calls = "needed"`` with the structure leading).
 """
 
 from __future__ import annotations
@@ -227,6 +228,20 @@ def fallback_appraisal(utterance: str, features: PerceptionFeatures | None, reas
         literal_meaning=literal, intended_meaning=intended, source="fallback", priors=pri,
         notes=[f"appraisal LLM reply invalid, perception-only fallback: {reason}"],
     )
+
+
+#: The note of a turn whose appraisal the LLM was not asked for (``CharacterConfig.calls = "needed"``).
+APPRAISAL_SKIPPED = ("appraisal LLM call skipped (calls=needed): the structure leads and reads the appraisal from "
+                     "perception alone")
+
+
+def structure_appraisal(utterance: str, features: PerceptionFeatures | None) -> Appraisal:
+    """The appraisal the structure reads without asking the LLM (``calls="needed"``): :func:`fallback_appraisal`'s
+    perception-only reading (``source`` ``"fallback"``: nothing of the LLM's), its note saying the call was skipped,
+    not failed (:data:`APPRAISAL_SKIPPED`)."""
+    appraisal = fallback_appraisal(utterance, features, "the structure reads it (calls=needed)")
+    appraisal.notes = [APPRAISAL_SKIPPED]
+    return appraisal
 
 
 def appraisal_messages(*, profile_text: str, percept_text: str, perception_text: str, memories_text: str,

@@ -2,6 +2,8 @@
 
 perceive (no LLM) -> retrieve memories -> appraise (LLM call 1) -> emotion and mood (no LLM) -> rank the actions the
 scene allows -> choose action, speech and thought (LLM call 2) -> validate -> motion parameters -> store the episode.
+With the structure leading and ``CharacterConfig.calls = "needed"`` call 1 is perception's reading and call 2 is
+skipped when one action is offered (the turn's notes say so).
 Ablations (combinable), each differing from the full robot only by the stage it turns off: ``memory=False`` never
 touches the store; ``emotion=False`` never builds perception (no cues in what the robot perceives, no perceived
 emotion or valence, no emotion, no mood) but uses the same prompts, the same action ranking (minus its affect terms)
@@ -34,12 +36,13 @@ import numpy as np
 from robochar.actions import ActionSpace, load_action_space, motion_params
 from robochar.actions.grounding import Grounder, Grounding
 from robochar.actions.offers import advice_text, annotate_offer
-from robochar.appraisal import appraisal_messages, build_appraisal, fallback_appraisal, make_appraisal_schema
+from robochar.appraisal import (appraisal_messages, build_appraisal, fallback_appraisal, make_appraisal_schema,
+                                structure_appraisal)
 from robochar.character_config import CharacterConfig
 from robochar.emotion import PAD, appraise_emotion, decay_mood, mood_baseline, push_mood
 from robochar.expression import compose_meaning, named_guard, settle_texts
 from robochar.expression.voice import Voice
-from robochar.lead import LEADS, LLM_LED_BACKENDS, check_lead, resolve_lead
+from robochar.lead import CALLS, LEADS, LLM_LED_BACKENDS, asks_only_needed, check_calls, check_lead, resolve_lead
 from robochar.llm import LLMOutputError
 from robochar.percept import Percept, screen_percept
 from robochar.perception import Perception, get_perception, injection_suspected
@@ -53,10 +56,11 @@ from robochar.turn_action import FACT_RELATIONS, choose_action, rank_offers, tur
 from robochar.turn_record import (MEANING_GUARD, call_rows, previous_valence, settle_meaning, store_episode,
                                   store_reaction, structure_only_texts, timing)
 
-# The lead (robochar.lead), the config (robochar.character_config), FACT_RELATIONS (robochar.turn_action) and
-# MEANING_GUARD (robochar.turn_record) are defined below the facade and imported from here as before.
-__all__ = ["FACT_RELATIONS", "LEADS", "LLM_LED_BACKENDS", "MEANING_GUARD", "Character", "CharacterConfig", "check_lead",
-           "part_of_day", "resolve_lead"]
+# The lead and the calls (robochar.lead), the config (robochar.character_config), FACT_RELATIONS
+# (robochar.turn_action) and MEANING_GUARD (robochar.turn_record) are defined below the facade and imported from here
+# as before.
+__all__ = ["CALLS", "FACT_RELATIONS", "LEADS", "LLM_LED_BACKENDS", "MEANING_GUARD", "Character", "CharacterConfig",
+           "check_calls", "check_lead", "part_of_day", "resolve_lead"]
 
 
 def part_of_day(hour: float) -> str:
@@ -186,14 +190,18 @@ class Character:
             messages = appraisal_messages(profile_text=profile_text, percept_text=percept_text,
                                           memories_text=memories_text, **shared)
             blanked = appraisal_messages(profile_text=BLANK, percept_text=BLANK, memories_text=BLANK, **shared)
-        try:
-            reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
-            appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
-            raw = self.llm.calls[-1].raw
-        except LLMOutputError as err:
-            appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
-            raw = None
+        if asks_only_needed(cfg.calls, self.lead):  # calls=needed: the structure reads it, the LLM is not asked
+            appraisal, raw = structure_appraisal(percept.utterance, features), None  # no reply, as on failure
             notes += appraisal.notes
+        else:
+            try:
+                reply = self.llm.call(stage="appraisal", schema=schema, messages=messages)
+                appraisal = build_appraisal(reply, features, memory_ids, cfg.appraisal)
+                raw = self.llm.calls[-1].raw
+            except LLMOutputError as err:
+                appraisal = fallback_appraisal(percept.utterance, features, "; ".join(err.errors))
+                raw = None
+                notes += appraisal.notes
         exchange, blanked_exchange = (messages, raw), (blanked, raw)
         # The structure-only meaning: perception's emotion and sarcasm flag (or the words at face value), no LLM text.
         so_meaning = compose_meaning(percept.speaker, percept.utterance, appraisal.human_emotion, appraisal.sarcasm)
@@ -288,8 +296,9 @@ class Character:
         others += [appraisal.intended_meaning] if reading != shown else []  # shown, but the LLM's own words
         asked = self.lead == "llm"
         schema = space.reply_schema(names, scene, cfg.max_thought_chars, cfg.max_speech_chars, speech=asked)
+        skip = asks_only_needed(cfg.calls, self.lead) and len(names) == 1  # the only offer: no action call
         choice, action_prov, thought, speech, failed = choose_action(
-            self.llm, space, names, scene, schema, messages, asked, self.lead, notes, grounding)
+            self.llm, space, names, scene, schema, messages, asked, self.lead, notes, grounding, ask_llm=not skip)
         # The structure-only texts of this turn (a per-turn RNG, so composing them never shifts the ranking jitter).
         rng = np.random.default_rng([self.seed, self.steps])
         self._last_reading = turn_reading(percept, appraisal, emotion, choice, grounding, self._last_features,
@@ -297,7 +306,7 @@ class Character:
         spoken = self.voice.say(self._last_reading, rng, remember=False)
         structure_only = structure_only_texts(spoken.text, percept, appraisal, so_meaning, emotion,
                                               space.actions[choice.name].description, self._defining_trait(), cfg)
-        written = {"speech": speech, "thought": thought} if asked else {"thought": thought}
+        written = {} if skip else {"speech": speech, "thought": thought} if asked else {"thought": thought}
         texts, provenance = settle_texts(written, structure_only, prompt_text(messages),
                                          {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
                                          failed, readings=readings_text(blanked), others="\n".join(others),
@@ -305,6 +314,8 @@ class Character:
                                          cues=percept.cues if cfg.emotion else "", speaker=percept.speaker)
         if not asked:  # lead structure: the generator's speech, the LLM was not asked for any
             texts["speech"], provenance["speech"] = structure_only["speech"], "composed"
+        if skip:  # the action call was skipped: the structure's composed thought
+            texts["thought"], provenance["thought"] = structure_only["thought"], "composed"
         self.voice.history = (self.voice.history + [texts["speech"]])[-self.voice.config.history:]
         self._last_spoken = {**spoken.to_dict(), "understood": self._last_reading.to_dict(),
                              "style": self.voice.style.to_dict(), "used": provenance["speech"] == "composed"}

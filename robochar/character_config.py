@@ -15,7 +15,7 @@ from robochar.emotion import EmotionConfig
 from robochar.expression import TextGuardConfig
 from robochar.expression.select import SelectConfig
 from robochar.expression.style import StyleConfig
-from robochar.lead import check_lead
+from robochar.lead import check_calls, check_lead
 from robochar.perception import PerceptionConfig
 from robochar.prompts.action import check_action_prompt
 
@@ -53,6 +53,12 @@ class CharacterConfig:
             writes the speech and the LLM is not asked for any) or ``auto`` (the environment variable
             ``ROBOCHAR_LEAD`` if set, else ``llm`` for server backends, ``openai`` and ``ollama``, and
             ``structure`` for the embedded, scripted and replay backends). The trace records which ran.
+        calls: Which LLM calls a turn makes (:data:`robochar.lead.CALLS`): ``all`` (every call, as before this
+            switch) or ``needed``, which with lead ``structure`` skips the calls whose answer the structure already
+            fixes: the appraisal (perception's reading, :func:`robochar.appraisal.structure_appraisal`, provenance
+            of the meaning ``fallback``) and, when exactly one action is offered, the action call (that action with
+            grounding's arguments, provenance ``first_offer``; the composed thought). The trace's notes name each
+            skipped call and why. With lead ``llm`` a capable model is asked everything whatever this says.
         style: Weights of the speech style as a function of the trait levels (:mod:`robochar.expression.style`).
         speech: Overgeneration and selection bounds of the speech generator (:mod:`robochar.expression.select`).
         text_guard: The guard of LLM-written text (:class:`robochar.expression.TextGuardConfig`; its ``lead`` is set
@@ -77,6 +83,7 @@ class CharacterConfig:
     grounding_config: GroundingConfig = field(default_factory=GroundingConfig)
     known_preferences: bool = True
     lead: str = "auto"
+    calls: str = "all"
     style: StyleConfig = field(default_factory=StyleConfig)
     speech: SelectConfig = field(default_factory=SelectConfig)
     text_guard: TextGuardConfig = field(default_factory=TextGuardConfig)
@@ -84,6 +91,7 @@ class CharacterConfig:
     def __post_init__(self) -> None:
         check_action_prompt(self.action_prompt)
         check_lead(self.lead)
+        check_calls(self.calls)
 
     def switches(self) -> dict:
         return {"memory": self.memory, "emotion": self.emotion, "personality": self.personality}

@@ -23,7 +23,8 @@ PROVENANCES = ("llm", "copied", "composed", "fallback", "none")
 #: The text fields that carry a provenance (and a structure-only version).
 TEXT_FIELDS = ("speech", "thought", "intended_meaning")
 #: Values of ``StepTrace.provenance["action"]``: the LLM's valid reply named an offered action other than the ranker's
-#: first offer; it named the ranker's first offer (indistinguishable from the ranker choosing); its action was
+#: first offer; it named the ranker's first offer (indistinguishable from the ranker choosing), or the structure chose
+#: the only action offered without asking (``CharacterConfig.calls = "needed"``; a note says so); its action was
 #: invalid and ``ActionSpace.repair`` fixed it; the reply stayed invalid after the LLM layer's repairs and its action
 #: was salvaged from the raw text as it was, or nothing could be repaired (``speak_only``); no such key (recordings
 #: made before the action's provenance).

@@ -82,24 +82,35 @@ def rank_offers(space, config, lead: str, traits: dict[str, float], rng, grounde
 
 
 def choose_action(llm, space, names: list[str], scene: list[str], schema, messages, asked: bool, lead: str,
-                  notes: list[str], grounding: Grounding | None = None) -> tuple[ActionChoice, str, str, str, bool]:
+                  notes: list[str], grounding: Grounding | None = None,
+                  ask_llm: bool = True) -> tuple[ActionChoice, str, str, str, bool]:
     """LLM call 2 and its validation: (choice, action provenance, thought, speech, whether the reply failed).
 
     A reply still invalid after the LLM layer's repairs is salvaged from its raw text; an invalid action is repaired
     or falls back to :data:`robochar.actions.FALLBACK_ACTION`; grounding's arguments are then followed
     (:func:`robochar.actions.offers.follow`). ``asked``: the reply holds the robot's speech; ``names``: the offered
-    actions, the ranker's first offer first; ``notes``: the turn's notes, added to.
+    actions, the ranker's first offer first; ``notes``: the turn's notes, added to. ``ask_llm`` False (one action
+    offered, ``CharacterConfig.calls = "needed"``): the LLM is not called; the choice is the first offer with
+    grounding's arguments (validated, else repaired, as a reply's), provenance ``first_offer``, and no thought or
+    speech (the structure composes them); a note says so.
     """
     failed = False
-    try:
-        reply = llm.call(stage="action", schema=schema, messages=messages)
-        action = reply.action.model_dump()
-        name, args = action.pop("name"), action
-        thought, speech = reply.thought.strip(), (reply.speech.strip() if asked else "")
-    except LLMOutputError as err:
-        failed = True
-        name, args, thought, speech = salvage_action_reply(err.raw_text)
-        notes.append(f"action LLM reply invalid after repairs ({'; '.join(err.errors)}); salvaging raw text")
+    if not ask_llm:
+        first = grounding.first if grounding is not None else None
+        name, thought, speech = names[0], "", ""
+        args = dict(first["args"]) if first is not None and first["action"] == name else {}
+        notes.append(f"action LLM call skipped (calls=needed): {name} is the only action offered, the structure "
+                     f"chose it")
+    else:
+        try:
+            reply = llm.call(stage="action", schema=schema, messages=messages)
+            action = reply.action.model_dump()
+            name, args = action.pop("name"), action
+            thought, speech = reply.thought.strip(), (reply.speech.strip() if asked else "")
+        except LLMOutputError as err:
+            failed = True
+            name, args, thought, speech = salvage_action_reply(err.raw_text)
+            notes.append(f"action LLM reply invalid after repairs ({'; '.join(err.errors)}); salvaging raw text")
     # Where the action came from (trace.ACTION_PROVENANCES). The reply schema holds a valid reply to the offered
     # actions and their allowed values, so a repair only ever follows a salvaged reply.
     try:
