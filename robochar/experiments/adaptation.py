@@ -40,6 +40,10 @@ def main(argv: list[str] | None = None) -> int:
                    help="who leads the robot's turns: llm (every allowed action offered, grounding as advice, the "
                         "LLM writes the speech), structure (grounding's offers, the speech generator writes it) or "
                         "auto (default: $ROBOCHAR_LEAD if set, else llm for openai/ollama, structure otherwise)")
+    p.add_argument("--calls", choices=("all", "needed"), default="all",
+                   help="which LLM calls are made: all (default) or needed (with the structure leading: no appraisal "
+                        "call, no action call when one action is offered; her words not asked when she makes a "
+                        "remark); the run's metrics.json 'cost' holds the calls and LLM seconds per day")
     p.add_argument("--templates", default=str(DEFAULT_TEMPLATES))
     p.add_argument("--remarks", default=None, metavar="PATH",
                    help="her remarks' phrases, a YAML file of the categories disliked, gone_off, liked, rather, want "
@@ -63,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
                                        situations_per_day=per_day, seed=seed, backend=a.backend, model=a.model,
                                        base_url=a.base_url, templates=a.templates, arm=not a.no_arm,
                                        runs_dir=a.runs_dir, replay_log=a.replay_log, lead=a.lead,
-                                       remarks_file=a.remarks, cues_file=a.cues)
+                                       remarks_file=a.remarks, cues_file=a.cues, calls=a.calls)
                 if a.resume and rf.is_finished(cfg.resolved_run_dir()):
                     print(f"skip {cfg.resolved_run_dir().name} (finished)")
                     continue

@@ -1,5 +1,6 @@
 """What an adaptation run measures: the truth of a learned fact against her hidden profile that day, the precision
-of a set of facts, and a run's summary (first and last week's helpful share, days until the change is followed)."""
+of a set of facts, a run's summary (first and last week's helpful share, days until the change is followed) and
+its cost (LLM calls and seconds per simulated day, by stage)."""
 
 from __future__ import annotations
 
@@ -116,3 +117,24 @@ def summarise(days: list[dict], change_day: int) -> dict[str, Any]:
             "change_followed_after_days": followed[0] - change_day if followed else None,
             "llm_seconds_per_day": round(sum(r["llm_seconds"] for r in days) / len(days), 3) if days else None,
             "seconds_per_day": round(sum(r["day_seconds"] for r in days) / len(days), 3) if days else None}
+
+
+def call_costs(calls: list[Any], days: int) -> dict[str, Any]:
+    """LLM calls and seconds per simulated day over a run's ``calls`` (``StructuredLLM.calls``: every request,
+    repairs included), in all and by stage (``appraisal``, ``action``, ``human_reaction``, the reflection's)."""
+    by: dict[str, list] = {}
+    for c in calls:
+        n_s = by.setdefault(c.stage, [0, 0.0])
+        n_s[0], n_s[1] = n_s[0] + 1, n_s[1] + c.latency_s
+    per_day = (lambda x: round(x / days, 3)) if days else (lambda x: None)
+    return {"days": days, "llm_calls": len(calls), "llm_calls_per_day": per_day(len(calls)),
+            "llm_seconds_per_day": per_day(sum(c.latency_s for c in calls)),
+            "llm_calls_per_day_by_stage": {st: per_day(n) for st, (n, _) in sorted(by.items())},
+            "llm_seconds_per_day_by_stage": {st: per_day(t) for st, (_, t) in sorted(by.items())}}
+
+
+def cost_line(cost: dict[str, Any]) -> str:
+    """``"6.25 LLM calls/day (action 2.0, ...), 41.2 LLM s/day"``: a run's :func:`call_costs` in a line."""
+    stages = ", ".join(f"{st} {n}" for st, n in cost["llm_calls_per_day_by_stage"].items())
+    return (f"{cost['llm_calls_per_day']} LLM calls/day ({stages or 'none'}), {cost['llm_seconds_per_day']} "
+            f"LLM s/day (calls={cost['calls']})")

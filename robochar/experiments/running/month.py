@@ -34,7 +34,8 @@ from robochar.experiments.world.adaptation_person import (DEFAULT_TEMPLATES, REM
                                                           load_templates, words)
 from robochar.experiments.world.human import HumanModelConfig, Observation, direction
 from robochar.experiments.running.adaptation_llm import make_llm
-from robochar.experiments.judging.adaptation_metrics import facts_of, precision, summarise, turn_outcome
+from robochar.experiments.judging.adaptation_metrics import (call_costs, cost_line, facts_of, precision, summarise,
+                                                              turn_outcome)
 from robochar.experiments.running.run import (END_OF_DAY_HOUR, arm_summary, calls_dicts, check_lead_field, load_profile,
                                       resolve_path, run_lead)
 
@@ -70,6 +71,12 @@ class AdaptationConfig:
             load_cues`), each turn's drawn by a generator of its own seeded from ``seed``; None: the nine fixed cues
             (:func:`~robochar.experiments.world.human_state.cues_for`). A file given suffixes the run id with
             ``-cues_<file stem>``. ``config.json`` records both files used (relative paths).
+        calls: Which LLM calls are made (``robochar.character.CALLS``): ``all`` (every call, as before) or
+            ``needed``: the robot's ``CharacterConfig.calls`` (with the structure leading: no appraisal call, no
+            action call when one action is offered) and her words are not asked of the LLM on a turn she makes a
+            remark (:class:`~robochar.experiments.world.adaptation_person.AdaptationPerson`). ``needed`` suffixes
+            the run id with ``-calls_needed``; ``metrics.json``'s ``cost`` holds the LLM calls and seconds per day,
+            by stage.
     """
 
     person: str = "mara"
@@ -92,9 +99,13 @@ class AdaptationConfig:
     lead: str = "auto"
     remarks_file: str | None = None
     cues_file: str | None = None
+    calls: str = "all"
 
     def __post_init__(self) -> None:
+        from robochar.character import check_calls
+
         check_lead_field("AdaptationConfig", self.lead)
+        check_calls(self.calls, "AdaptationConfig")
         if self.robot not in ROBOTS:
             raise ValueError(f"robot {self.robot!r} unknown; allowed: {', '.join(ROBOTS)}")
         if self.backend not in BACKENDS:
@@ -118,8 +129,9 @@ class AdaptationConfig:
         lead = "" if self.lead == "auto" else f"-lead_{self.lead}"
         phrasing = "".join(f"-{what}_{Path(path).stem}" for what, path in (("remarks", self.remarks_file),
                                                                            ("cues", self.cues_file)) if path)
+        calls = "" if self.calls == "all" else f"-calls_{self.calls}"
         return (f"adaptation-{Path(self.person).stem}-{self.robot}-{self.backend}-s{self.seed}-d{self.days}{lead}"
-                f"{phrasing}")
+                f"{phrasing}{calls}")
 
     def resolved_run_dir(self) -> Path:
         return resolve_path(self.run_dir) if self.run_dir else resolve_path(self.runs_dir) / self.run_id()
@@ -176,8 +188,8 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
         from robochar.character import Character, CharacterConfig
 
         character = Character(load_profile(cfg.character), llm, memory=store,
-                              config=CharacterConfig(memory=store is not None, lead=lead), action_space=space,
-                              seed=cfg.seed)
+                              config=CharacterConfig(memory=store is not None, lead=lead, calls=cfg.calls),
+                              action_space=space, seed=cfg.seed)
         if character.lead != resolved["lead"]:  # the character's own resolution is the record
             resolved["lead"] = character.lead
             rf.write_json(run_dir / rf.CONFIG_FILE,
@@ -186,7 +198,7 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
     first = day_scenario_file(person, templates, raw, 1, lo, cfg.seed)
     # her words: the run's LLM writes them (composed from her state with the structure backend or no robot LLM)
     human = AdaptationPerson(first, None if cfg.backend == "structure" else llm, seed=cfg.seed,
-                             remarks_share=person.remarks, remarks=remarks, cues=cues)
+                             remarks_share=person.remarks, remarks=remarks, cues=cues, calls=cfg.calls)
     arm = templates.make_arm(seed=cfg.seed) if cfg.arm else None
     rng_random = np.random.default_rng([cfg.seed, 97])
     changed = person.change
@@ -269,7 +281,9 @@ def run_adaptation(config: AdaptationConfig | dict[str, Any], chat: Any = None) 
         summary_days.append(row)
 
     identity = {k: resolved[k] for k in ("run_id", "person", "robot", "character", "backend", "seed", "days")}
-    rf.write_json(run_dir / rf.METRICS_FILE, {"identity": identity, "summary": summarise(summary_days, changed.day)})
+    cost = {"calls": cfg.calls, **call_costs(llm.calls if llm else [], len(summary_days))}
+    rf.write_json(run_dir / rf.METRICS_FILE, {"identity": identity, "summary": summarise(summary_days, changed.day),
+                                              "cost": cost})
     (run_dir / rf.DONE_MARKER).write_text(f"{time.time() - started:.2f} s\n", encoding="utf-8")
     if store is not None:
         store.close()
@@ -286,10 +300,11 @@ def play(config: dict[str, Any]) -> str:
     except Exception as err:
         rf.mark_broken(run_dir, f"{type(err).__name__}: {err}")
         raise
-    s = json.loads((out / rf.METRICS_FILE).read_text())["summary"]
+    metrics = json.loads((out / rf.METRICS_FILE).read_text())
+    s = metrics["summary"]
     return (f"{out.name}: helpful first week {s['first_week_helpful']} last week {s['last_week_helpful']}"
             f" precision {s['learned_precision']} change followed after {s['change_followed_after_days']}"
-            f" days; {s['seconds_per_day']} s/day")
+            f" days; {s['seconds_per_day']} s/day; {cost_line(metrics['cost'])}")
 
 
 def play_all(configs: list[AdaptationConfig], workers: int = 1, dask_address: str | None = None) -> list[str]:

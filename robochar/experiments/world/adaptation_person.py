@@ -52,12 +52,19 @@ class AdaptationPerson(SimulatedHuman):
     Her remarks' phrases are ``remarks`` (:func:`load_remarks`, default ``data/adaptation/remarks.yaml``). With
     ``cues`` (:func:`load_cues`) her cue is a phrasing of its case drawn by a :class:`CuePhrasing` of its own
     (seeded from ``seed``, apart from ``rng``: every other draw stays what it is without it); without, the fixed cue.
+
+    ``calls`` (``robochar.lead.CALLS``): ``all`` asks the LLM for her words every turn; ``needed`` does not when she
+    makes a remark (her words about what she got say it): her line is then the composed one plus the remark
+    (``words_skipped`` says why). The remark is drawn before her words then, from the same draws as with ``all``.
     """
 
     def __init__(self, first: Day, llm: Any = None, seed: int = 0, remarks_share: float = 0.7,
                  remarks: dict[str, list[str]] | None = None, cues: dict[str, list[str]] | None = None,
-                 **kw: Any) -> None:
+                 calls: str = "all", **kw: Any) -> None:
+        from robochar.character import check_calls
+
         super().__init__(first.sfile, llm, action_space=first.sfile.action_space(), **kw)
+        self.calls = check_calls(calls, "AdaptationPerson")
         self.rng = np.random.default_rng([seed, 31])
         self.remarks_share = remarks_share
         self.phrases = remarks or load_remarks()
@@ -127,9 +134,16 @@ class AdaptationPerson(SimulatedHuman):
         return ""
 
     def react(self, scenario: Scenario, obs: Observation) -> Reaction:
-        """:meth:`SimulatedHuman.react`, then her remark (:meth:`remark`) after her words."""
-        reaction = super().react(scenario, obs)
-        said = self.remark(scenario, obs)
+        """:meth:`SimulatedHuman.react`, then her remark (:meth:`remark`) after her words. With ``calls="needed"``
+        the remark is drawn first (:meth:`SimulatedHuman.react` draws nothing of ``rng`` and changes nothing the
+        remark reads, so the draws are the same) and, when she makes one, her words are not asked of the LLM."""
+        if self.calls == "needed":
+            said = self.remark(scenario, obs)
+            reaction = super().react(scenario, obs, skip_words=(
+                "calls=needed: her remark says what she thinks of what she got" if said else None))
+        else:
+            reaction = super().react(scenario, obs)
+            said = self.remark(scenario, obs)
         if said:
             reaction = dc_replace(reaction, utterance=f"{reaction.utterance.rstrip()} {said}", remark=said)
         return reaction

@@ -154,13 +154,14 @@ class SimulatedHuman:
         fixed cue's feeling (:func:`feeling_words`), whatever the phrasing shown."""
         return fixed_cue(kind, disengaged)
 
-    def react(self, scenario: Scenario, obs: Observation) -> Reaction:
+    def react(self, scenario: Scenario, obs: Observation, skip_words: str | None = None) -> Reaction:
         """React to what she observed: state and cues computed, words written by the LLM (or composed).
 
         If the LLM's words still fail validation after the bounded repairs (none for words that echo: see
         :func:`repairable`), or there is no LLM, her line is composed from her state change
         (``utterance_provenance: "composed"``, ``words_error`` says why); the raw replies are in the call log. Her
-        state does not depend on her words.
+        state does not depend on her words. ``skip_words``: why the LLM is not asked for her words this turn (her
+        line is then composed and ``words_skipped`` says why); None: asked when there is an LLM.
         """
         before, after, s, comp = self.appraise(scenario, obs)
         values = {k: v["value"] for k, v in comp.items()}
@@ -169,7 +170,7 @@ class SimulatedHuman:
         kind = reaction_kind(after.valence - before.valence, bool(values["misread"] or values["tone_clash"]),
                              bool(values["annoyance"]), before.valence < 0, self.config.same_band)
         utterance, provenance, words_error, calls = "", "composed", None, []
-        if self.llm is not None:
+        if self.llm is not None and skip_words is None:
             p = self.profile
             system = render("human_system", name=p.name, persona=p.persona, max_chars=MAX_REACTION_CHARS)
             user = render("human_reaction", situation=re.sub(r"^Scenario [^:]*:\s*", "", scenario.title),
@@ -191,6 +192,7 @@ class SimulatedHuman:
         reasons = [f"{k}: {', '.join(map(str, v['observed'])) or '-'} ({v['effect']:+.2f})"
                    for k, v in comp.items() if v["effect"]]
         return Reaction(utterance=utterance, utterance_provenance=provenance, words_error=words_error, cues=cues,
+                        words_skipped=skip_words if self.llm is not None else None,
                         before=before, state=after, score=s, components=comp, reasons=reasons, llm_calls=len(calls),
                         llm={"prompt_tokens": sum(c.prompt_tokens for c in calls),
                              "completion_tokens": sum(c.completion_tokens for c in calls),

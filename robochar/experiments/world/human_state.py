@@ -133,6 +133,7 @@ class Reaction:
     llm: dict[str, float] = field(default_factory=dict)
     words_error: str | None = None  # why the LLM's words were rejected after the repairs (then the line is composed)
     remark: str = ""  # a line the simulator composed from her profile, appended to her words (adaptation runs)
+    words_skipped: str | None = None  # why the LLM was not asked for her words (calls=needed), else None
 
     @property
     def valence(self) -> float:
@@ -151,7 +152,8 @@ class Reaction:
         return {"utterance": self.utterance, "utterance_provenance": self.utterance_provenance, "cues": self.cues,
                 **self.state_dict(), "reasons": self.reasons, "llm_calls": self.llm_calls, "llm": self.llm,
                 "words_error": self.words_error, **({"remark": self.remark, "remark_provenance": "profile"}
-                                                    if self.remark else {})}
+                                                    if self.remark else {}),
+                **({"words_skipped": self.words_skipped} if self.words_skipped else {})}
 
 
 def _clip(x: float, lo: float, hi: float) -> float:
