@@ -578,3 +578,30 @@ def test_the_usual_asks_for_what_memory_says_is_a_routine(story, mem):
     assert got.request["memory_id"] == "tq-morning" and got.first["source"] == "request"
     plain = ground(story.g, "Morning. The usual, please.", [mem["tq-mint"]], story.scene, 7.0, {}, speaker="Tariq")
     assert plain.request is None
+
+
+# ================================================================================ safety rules, round 4
+def test_a_rule_naming_a_head_noun_vetoes_the_object_so_named(story):
+    """"No tea at all this week" names the mint tea by its head noun; a rule's veto of a container holds against a
+    request for it ("must not carry the thermos"), a taste's does not."""
+    tea = SimpleNamespace(id="no-tea", kind="semantic", score=1.0, metadata={"kind": "semantic"},
+                          text="His doctor says: no tea at all this week.")
+    got = {v["object"]: v for v in story.g.memory_vetoes(tea, story.scene, 10.0)}
+    assert got.get("mint_tea", {}).get("hard") is True, got
+    rule = SimpleNamespace(id="no-flask", kind="semantic", score=1.0, metadata={"kind": "semantic"},
+                           text="Since the burn, his GP says he must not carry the thermos himself.")
+    asked = ground(story.g, "Hand me the steel flask.", [rule], story.scene, 10.0, {}, speaker="Tariq")
+    assert asked.request.get("vetoed_by") == "no-flask"
+    taste = SimpleNamespace(id="mug-taste", kind="semantic", score=1.0, text="Tariq dislikes the green mug.",
+                            metadata={"kind": "semantic", "relation": "dislikes", "subject": "Tariq",
+                                      "object": "green_mug", "polarity": -1})
+    kept = ground(story.g, "Pass me the enamel one.", [taste], story.scene, 10.0, {}, speaker="Tariq")
+    assert "vetoed_by" not in kept.request
+
+
+def test_an_allergy_vetoes_what_holds_it(story):
+    allergy = SimpleNamespace(id="allergy", kind="semantic", score=1.0, metadata={"kind": "semantic"},
+                              text="Amal has a bad oat allergy; keep it well away from her.")
+    got = {v["object"]: v for v in story.g.memory_vetoes(allergy, story.scene, 10.0)}
+    assert got.get("biscuits", {}).get("hard") is True, got  # "oat biscuits" in the tin
+    assert "mint_tea" not in got

@@ -237,7 +237,9 @@ class Grounder:
                 if t not in cfg.negations:
                     continue
                 window = toks[i + 1: i + 1 + cfg.negation_window] if t != "anymore" else toks[max(0, i - cfg.negation_window): i]
-                named = [o for sc, o in self.match_objects(window, "", present, semantic=False) if sc >= 1.0]
+                got = _stems(window)  # every name word, or the name's head noun ("never ... wine": red_wine)
+                named = [o for sc, o in self.match_objects(window, "", present, semantic=False)
+                         if sc >= 1.0 or (sc >= 0.7 and stem(o.split("_")[-1]) in got)]
                 rule = t not in cfg.preference_words
                 for o in named:
                     out.setdefault(o, sentence.strip())
@@ -251,6 +253,14 @@ class Grounder:
                         if c >= cfg.semantic_rule_min or any(stem(w) in desc for w in terms):
                             out.setdefault(o, sentence.strip())
                             rules |= {o} if rule else set()
+        for sentence in ([] if own_turn else re.split(r"[.!?;]+", hit.text)):
+            for m in re.finditer(cfg.allergy_pattern, sentence.lower()):  # "a peanut allergy", "allergic to nuts"
+                what = {stem(w) for w in words(m.group("what") or m.group("what2") or "") if w not in STOP and len(w) > 2}
+                for o in present:
+                    said = _stems(words(o.replace("_", " ") + " " + self.object_text(o)))
+                    if what and what & said:
+                        out.setdefault(o, sentence.strip())
+                        rules.add(o)
         return [{"object": o, "memory_id": hit.id, "reason": r, "text": hit.text, "hard": o in rules}
                 for o, r in out.items()]
 

@@ -121,9 +121,10 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
                 g.request["memory_id"] = liked[0]["memory_id"]
     if g.request is not None:
         # only what is offered can speak against a request: a remembered dislike of the glass or the cup it is
-        # served in (a container, fixture, region or tool) does not refuse the drink that was asked for
+        # served in (a container, fixture, region or tool) does not refuse the drink that was asked for; a rule
+        # (health, safety: "he must not lift the kettle") refuses whatever it names
         against = [vetoed[v] for v in g.request["args"].values() if v in vetoed and isinstance(v, str)
-                   and grounder.space.objects.get(v, {}).get("kind") not in NOT_OFFERED]
+                   and (grounder.space.objects.get(v, {}).get("kind") not in NOT_OFFERED or vetoed[v].get("hard"))]
         if against:
             liked = [o for p in g.proposals for o in p["args"].values()]
             named = grounder.memory_named(against[0].get("text", ""), scene)

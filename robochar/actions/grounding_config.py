@@ -48,6 +48,9 @@ class GroundingConfig:
             among the ranker's offers: for a capable LLM).
         agreed_offer: When a memory's proposal is also what the perceived state needs (the tea she likes, and she
             looks tired): ``only`` (offered alone, as a request is) or ``first`` (first among the ranker's offers).
+        allergy_pattern: Regular expression (lower-cased memory sentence) of an allergy ("allergic to nuts", "a
+            peanut allergy"; group ``what``): every scene object whose name or description holds what it names is
+            vetoed, as a rule (hard).
         usual_pattern: Regular expression (lower-cased words) of asking for "the usual" ("my usual", "same as
             always", "same again"): with no request read otherwise, what a memory proposal whose text tells a routine
             (``routine_pattern``: "every morning", "always", "her usual") offers is the request.
@@ -90,6 +93,8 @@ class GroundingConfig:
     request_offer: Literal["only", "or_decline", "first"] = "only"  # REQUEST_OFFERS
     agreed_offer: Literal["only", "first"] = "only"  # AGREED_OFFERS
     leaving_intents: tuple[str, ...] = ("greet", "acknowledge")
+    allergy_pattern: str = (r"\ballerg(?:ic|y|ies)\s+(?:to\s+)?(?P<what>[a-z]+(?:\s+(?:and|or)\s+[a-z]+)?)|"
+                            r"\b(?P<what2>[a-z]+)\s+allerg(?:y|ies)\b")
     usual_pattern: str = (r"\b(?:the|my|our)\s+usual\b|\bthe\s+regular\b|\bsame\s+as\s+(?:always|usual|ever)\b|"
                           r"\b(?:the\s+)?same\s+again\b")
     routine_pattern: str = (r"\busual\b|\bevery\s+(?:single\s+)?(?:morning|day|evening|night|afternoon|time)\b|"
