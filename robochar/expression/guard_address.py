@@ -17,8 +17,8 @@ from typing import Annotated
 from pydantic import Field
 
 from robochar.util.configs import config_dataclass
-from robochar.expression.guard_echo import (_bare, _request_echoed, _robot_called, _run,
-                                           _without_quotes_and_idioms)
+from robochar.expression.guard_echo import (bare_word, request_echoed, robot_called, without_quotes_and_idioms,
+                                           word_run)
 from robochar.expression.guard_echo import own_words_echoed as _echoed
 from robochar.expression.guard_narration import ROBOT_NOUNS
 from robochar.expression.guard_words import WordsConfig, concepts, names, sentences, stem, tokens
@@ -266,16 +266,16 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
     vocative = re.search(_filled(config.robot_vocative, config), low)
     if vocative:
         return f"talks to the robot ({vocative.group(0).strip(' ,.!?')!r})"
-    called = _robot_called(text, speaker, cues, config)
+    called = robot_called(text, speaker, cues, config)
     if called:
         return f"talks to the robot by its name ({called!r})"
     said_low = " ".join((utterance or "").lower().replace("\u2019", "'").split())
     if re.search(config.trailing_off, said_low) and re.search(config.continuation, low):
         return f"finishes the person's sentence ({low[:30]!r})"
-    echoed_request = _request_echoed(low, said_low, speaker, config, words)
+    echoed_request = request_echoed(low, said_low, speaker, config, words)
     if echoed_request:
         return f"makes the person's request ({echoed_request!r})"
-    text = _without_quotes_and_idioms(text, config)
+    text = without_quotes_and_idioms(text, config)
     low = " ".join(text.lower().replace("\u2019", "'").split())
     request = re.search(_filled(config.robot_request, config), low)
     if request:
@@ -297,7 +297,7 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
     to_them = set(reply) & (set(config.addressed) | names(speaker))
     if len(said) >= config.line_min_words and not to_them:
         run = max((k for i in range(len(reply)) for j in range(len(said))
-                   for k in [_run(reply, i, said, j)]), default=0)
+                   for k in [word_run(reply, i, said, j)]), default=0)
         if run >= config.line_echo * len(said) and run >= config.line_reply_share * len(reply):
             return f"says the person's line ({' '.join(said[:8])!r})"
     echoed = own_words_echoed(text, utterance, config)
@@ -316,7 +316,7 @@ def as_person(text: str, speaker: str = "", utterance: str = "", cues: str = "",
             if t not in config.first_person:
                 continue
             if t == "my":
-                owned = [w for w in (_bare(w) for w in toks[k + 1:k + 2 + config.possessive_gap]) if w in config.person_only
+                owned = [w for w in (bare_word(w) for w in toks[k + 1:k + 2 + config.possessive_gap]) if w in config.person_only
                          and not (w in config.role_nouns and k and toks[k - 1] in config.copulas)]
                 if owned:
                     return f"speaks as the person ('my {owned[0]}')"

@@ -5,20 +5,19 @@ called by its name, and the reply without quotes and idioms. Each takes the :cla
 from __future__ import annotations
 
 import re
-from typing import TYPE_CHECKING
 
 from robochar.expression.guard_words import WordsConfig, concepts, names, sentences, tokens
 
-if TYPE_CHECKING:  # the config lives with the fault; these helpers only read it
-    from robochar.expression.guard_address import AddressConfig
+# ``AddressConfig`` (robochar.expression.guard_address) is named in the annotations only: the config lives with the
+# fault, which imports these helpers; they only read it.
 
 
-def _bare(word: str) -> str:
+def bare_word(word: str) -> str:
     """A word without its possessive ending ("dad's" -> "dad")."""
     return word[:-2] if word.endswith("'s") and len(word) > 3 else word
 
 
-def _without_quotes_and_idioms(text: str, config: AddressConfig) -> str:
+def without_quotes_and_idioms(text: str, config: AddressConfig) -> str:
     """The reply without quoted spans (words offered to be said: "How about 'my sister is the champion'?") and the
     fixed phrases of ``config.idioms`` ("My lips are sealed")."""
     out = re.sub(r"(?<!\w)['\"\u2018\u201c][^'\"\u2019\u201d]{2,}['\"\u2019\u201d](?!\w)", " ", (text or "").replace("\u2019", "'"))
@@ -27,7 +26,7 @@ def _without_quotes_and_idioms(text: str, config: AddressConfig) -> str:
     return out
 
 
-def _robot_called(text: str, speaker: str, cues: str, config: AddressConfig) -> str | None:
+def robot_called(text: str, speaker: str, cues: str, config: AddressConfig) -> str | None:
     """The robot's name (``robot_names``, or one the cues give it) called in the reply, or None."""
     given = {n.lower() for n in config.robot_names}
     given |= {m.group("name").lower() for p in config.robot_name_patterns for m in re.finditer(p, cues or "")}
@@ -40,7 +39,7 @@ def _robot_called(text: str, speaker: str, cues: str, config: AddressConfig) -> 
     return None
 
 
-def _request_echoed(low: str, said_low: str, speaker: str, config: AddressConfig, words: WordsConfig) -> str | None:
+def request_echoed(low: str, said_low: str, speaker: str, config: AddressConfig, words: WordsConfig) -> str | None:
     """The person's request of the robot ("could you turn the heating down?") asked back by the reply, or None."""
     people = frozenset(names(speaker))
     asked = [concepts(m.group("what"), words, people) for m in re.finditer(config.request_echo, said_low)]
@@ -69,7 +68,7 @@ def own_words_echoed(text: str, utterance: str, config: "AddressConfig") -> str 
         reply = tokens(sentence)
         for i in range(len(reply)):
             for j in range(len(said)):
-                k = _run(reply, i, said, j)
+                k = word_run(reply, i, said, j)
                 short = (k >= config.short_echo_words and k >= config.short_echo_share * len(said)
                          and set(reply[i:i + k]) & {"my", "mine", "myself", "our"})  # not "I'll miss you (too)"
                 if (k >= config.echo_words or short) and set(reply[i:i + k]) & mine:
@@ -82,7 +81,7 @@ def own_words_echoed(text: str, utterance: str, config: "AddressConfig") -> str 
     return None
 
 
-def _run(a: list[str], i: int, b: list[str], j: int) -> int:
+def word_run(a: list[str], i: int, b: list[str], j: int) -> int:
     k = 0
     while i + k < len(a) and j + k < len(b) and a[i + k] == b[j + k]:
         k += 1
