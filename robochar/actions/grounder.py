@@ -240,7 +240,10 @@ class Grounder:
                 got = _stems(window)  # every name word, or the name's head noun ("never ... wine": red_wine)
                 named = [o for sc, o in self.match_objects(window, "", present, semantic=False)
                          if sc >= 1.0 or (sc >= 0.7 and stem(o.split("_")[-1]) in got)]
-                rule = t not in cfg.preference_words
+                # a taste, not a rule: a dislike fact's own sentence, or a negated liking ("did not like the glass")
+                rule = (t not in cfg.preference_words and meta.get("relation") != "dislikes"
+                        and not (window and window[0] in ("like", "likes", "liked", "love", "loved", "enjoy",
+                                                          "enjoyed", "want", "fancy", "care")))
                 for o in named:
                     out.setdefault(o, sentence.strip())
                     rules |= {o} if rule else set()
