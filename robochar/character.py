@@ -106,6 +106,8 @@ class Character:
         self.steps = 0
         self._grounder = Grounder(self.action_space, self.config.grounding_config) if self.config.grounding else None
         self.lead = resolve_lead(self.config.lead, getattr(llm, "backend", ""))
+        # the guard of LLM text, built once: the lead that runs, the character's own name called in a reply
+        self._guard = named_guard(replace(self.config.text_guard, lead=self.lead), self.profile.name)
         self.voice = Voice(self.traits, self.config.style,
                            replace(self.config.speech, max_chars=self.config.speech.max_chars or
                                    self.config.max_speech_chars))
@@ -310,7 +312,7 @@ class Character:
         texts, provenance = settle_texts(written, structure_only, prompt_text(messages),
                                          {"speech": cfg.max_speech_chars, "thought": cfg.max_thought_chars}, notes,
                                          failed, readings=readings_text(blanked), others="\n".join(others),
-                                         utterance=percept.utterance, guard=named_guard(replace(cfg.text_guard, lead=self.lead), self.profile.name),
+                                         utterance=percept.utterance, guard=self._guard,
                                          cues=percept.cues if cfg.emotion else "", speaker=percept.speaker)
         if not asked:  # lead structure: the generator's speech, the LLM was not asked for any
             texts["speech"], provenance["speech"] = structure_only["speech"], "composed"

@@ -98,8 +98,9 @@ def ground(grounder: Grounder, utterance: str, hits, scene: list[str], hour: flo
         # leaving: what they need to take goes first
         g.proposals.sort(key=lambda p: not _takes_along(grounder, p))
     usual = re.search(grounder.config.usual_pattern, (utterance or "").lower()) if g.request is None else None
-    routine = [p for p in g.proposals if re.search(grounder.config.routine_pattern, p.get("text", "").lower())]
-    if usual and routine:  # "The usual, please.": what memory says they have as a routine
+    routine = [p for p in g.proposals if usual and re.search(grounder.config.routine_pattern,
+                                                              p.get("text", "").lower())]
+    if routine:  # "The usual, please.": what memory says they have as a routine
         p = routine[0]
         g.request = {"text": usual.group(0), "action": p["action"], "args": dict(p["args"]), "score": 1.0,
                      "objects": [v for v in p["args"].values() if isinstance(v, str)], "specific": True,

@@ -216,32 +216,22 @@ class AddressConfig:
 
     def __post_init__(self) -> None:
         for name in ("robot_vocative", "robot_request", "clause_split", "trailing_off", "continuation",
-                     "request_echo") + tuple(f"idioms[{i}]" for i in range(len(self.idioms))):
-            try:
-                value = self.idioms[int(name[7:-1])] if name.startswith("idioms[") else getattr(self, name)
-                re.compile(_filled(value, self))
-            except re.error as err:
-                raise ValueError(f"AddressConfig.{name} must be a regular expression ({err})") from None
-        for pattern in self.robot_name_patterns:
-            try:
-                rx = re.compile(pattern)
-            except re.error as err:
-                raise ValueError(f"AddressConfig.robot_name_patterns must hold regular expressions ({err})") from None
-            if "name" not in rx.groupindex:
-                raise ValueError(f"AddressConfig.robot_name_patterns must each have a 'name' group ({pattern!r})")
-        for pattern in self.giving_patterns:
-            try:
-                re.compile(pattern)
-            except re.error as err:
-                raise ValueError(f"AddressConfig.giving_patterns must hold regular expressions ({err})") from None
-        for pattern in self.request_patterns:
-            try:
-                rx = re.compile(pattern)
-            except re.error as err:
-                raise ValueError(f"AddressConfig.request_patterns must hold regular expressions ({err})") from None
-            if "what" not in rx.groupindex:
-                raise ValueError(f"AddressConfig.request_patterns must each have a 'what' group ({pattern!r})")
+                     "request_echo"):
+            _compiled(f"AddressConfig.{name} must be a regular expression", _filled(getattr(self, name), self))
+        for name, group in (("idioms", None), ("robot_name_patterns", "name"), ("giving_patterns", None),
+                            ("request_patterns", "what")):
+            for pattern in getattr(self, name):
+                rx = _compiled(f"AddressConfig.{name} must hold regular expressions", pattern)
+                if group and group not in rx.groupindex:
+                    raise ValueError(f"AddressConfig.{name} must each have a {group!r} group ({pattern!r})")
 
+
+def _compiled(message: str, pattern: str) -> re.Pattern:
+    """``pattern`` compiled, or a ValueError with ``message`` and the compiler's reason."""
+    try:
+        return re.compile(pattern)
+    except re.error as err:
+        raise ValueError(f"{message} ({err})") from None
 
 def _filled(pattern: str, config: AddressConfig) -> str:
     """``pattern`` with ``{nouns}`` (the robot nouns) and ``{service}`` (the service verbs) filled in."""
