@@ -605,3 +605,11 @@ def test_an_allergy_vetoes_what_holds_it(story):
     got = {v["object"]: v for v in story.g.memory_vetoes(allergy, story.scene, 10.0)}
     assert got.get("biscuits", {}).get("hard") is True, got  # "oat biscuits" in the tin
     assert "mint_tea" not in got
+
+
+@pytest.mark.parametrize("field, value, message", [("usual_pattern", "(the usual", "usual_pattern must be a regular"),
+                                                   ("allergy_pattern", r"allergic to (\w+)", "one of \\['what', 'what2'\\]")])
+def test_bad_grounding_patterns_name_the_field(field, value, message):
+    from robochar.actions.grounding_config import GroundingConfig
+    with pytest.raises(ValueError, match=message):
+        GroundingConfig(**{field: value})

@@ -4,6 +4,7 @@ an agreed proposal may be offered (:data:`REQUEST_OFFERS`, :data:`AGREED_OFFERS`
 
 from __future__ import annotations
 
+import re
 from typing import Literal
 
 from robochar.util.configs import config_dataclass
@@ -101,3 +102,12 @@ class GroundingConfig:
                             r"\balways\b|\bregular(?:ly)?\b|\bhabit\b|\broutine\b|\bnever\s+without\b")
     situational: tuple[tuple[str, tuple[str, ...]], ...] = (("block_door", ("farewell",)),
                                                             ("pick_and_place", ("request",)))
+
+    def __post_init__(self) -> None:
+        for name, groups in (("allergy_pattern", ("what", "what2")), ("usual_pattern", ()), ("routine_pattern", ())):
+            try:
+                rx = re.compile(getattr(self, name))
+            except re.error as err:
+                raise ValueError(f"GroundingConfig.{name} must be a regular expression ({err})") from None
+            if groups and not set(groups) & set(rx.groupindex):
+                raise ValueError(f"GroundingConfig.{name} must have a group named one of {list(groups)}")
